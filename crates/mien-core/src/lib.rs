@@ -2,13 +2,44 @@
 //! and their evaluation into channels, regions and frames.
 //!
 //! Pure and I/O-free: rule files are parsed from text the caller has read.
+//!
+//! ```
+//! use mien_core::{Action, EmotionPoint, RuleSet};
+//!
+//! let rules = RuleSet::arya2009();
+//! let mut eval = rules.new_evaluation();
+//! rules.evaluate(EmotionPoint::new(55.0, 33.3, 6.18), &mut eval);
+//! assert!((eval.action(Action::OpenCloseJaw) - -34.0).abs() < 1e-9);
+//! ```
 
+mod action;
+mod aggregation;
+mod blend;
 mod channel;
+mod dimension;
+mod emotion;
+mod evaluation;
 mod frame;
+mod label;
+mod membership;
 mod region;
+mod rule;
+mod rule_file;
+mod rule_set;
 mod viseme;
 
+pub use action::{Action, Target};
+pub use aggregation::Aggregation;
+pub use blend::{BlendError, BlendMode, EmotionState};
 pub use channel::{Channel, ChannelInfo, UnknownChannel};
+pub use dimension::{Dimension, EmotionPoint};
+pub use emotion::{Emotion, EmotionMix, MixError};
+pub use evaluation::Evaluation;
 pub use frame::Frame;
+pub use label::{Comparison, Label};
+pub use membership::{Magnitude, MembershipError, MembershipSet, Shape, ShapeError};
 pub use region::{Region, RegionSet, UnknownRegion};
+pub use rule::{Rule, RuleInput};
+pub use rule_file::{ARYA2009_RON, RULE_FILE_VERSION, RuleFileError};
+pub use rule_set::{Face, RuleSet};
 pub use viseme::{UnknownViseme, Viseme};

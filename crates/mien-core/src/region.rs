@@ -78,7 +78,8 @@ impl RegionSet {
     /// Every region.
     pub const ALL: RegionSet = RegionSet((1 << Region::ALL.len()) - 1);
     /// Brows, eyelids and gaze.
-    pub const UPPER_FACE: RegionSet = RegionSet::of(&[Region::Brows, Region::Eyelids, Region::Gaze]);
+    pub const UPPER_FACE: RegionSet =
+        RegionSet::of(&[Region::Brows, Region::Eyelids, Region::Gaze]);
     /// Cheeks, nose, jaw, lips and mouth corners.
     pub const LOWER_FACE: RegionSet = RegionSet::of(&[
         Region::Cheeks,
@@ -165,7 +166,10 @@ mod tests {
 
     #[test]
     fn groups_partition_the_face() {
-        assert_eq!(RegionSet::UPPER_FACE.union(RegionSet::LOWER_FACE), RegionSet::ALL);
+        assert_eq!(
+            RegionSet::UPPER_FACE.union(RegionSet::LOWER_FACE),
+            RegionSet::ALL
+        );
         assert!(RegionSet::LOWER_FACE.contains(Region::MouthCorners));
         assert!(!RegionSet::MOUTH.contains(Region::Cheeks));
     }
