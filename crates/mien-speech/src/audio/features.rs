@@ -1,0 +1,234 @@
+//! Per-frame measurements of a clip: level, band energies, band centroids and
+//! zero-crossing rate, over a Hann window centred on each frame's time.
+
+use std::sync::Arc;
+
+use realfft::num_complex::Complex;
+use realfft::{RealFftPlanner, RealToComplex};
+
+use super::frames::{frame_time_s, sample_at};
+use super::params::Bands;
+
+/// The level reported for digital silence, in dBFS.
+pub(crate) const SILENCE_DBFS: f64 = -200.0;
+
+/// What one analysis window holds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct FrameFeatures {
+    /// RMS level of the window, dBFS (full scale = 1.0).
+    pub level_dbfs: f64,
+    /// Energy share of the low, mid and high bands (of their sum; all 0 in silence).
+    pub band_share: [f64; 3],
+    /// Spectral centroid of the low band in Hz, a proxy of the first formant (0 in silence).
+    pub low_centroid_hz: f64,
+    /// Spectral centroid of the mid band in Hz, a proxy of the second formant (0 in silence).
+    pub mid_centroid_hz: f64,
+    /// Zero crossings per second within the window.
+    pub zero_crossings_per_s: f64,
+}
+
+/// Converts a mean square to dBFS.
+pub(crate) fn mean_square_to_db(ms: f64) -> f64 {
+    if ms > 0.0 {
+        (10.0 * ms.log10()).max(SILENCE_DBFS)
+    } else {
+        SILENCE_DBFS
+    }
+}
+
+/// The RMS level (dBFS) of `samples` over `[centre - half, centre + half]`, zeros outside.
+pub(crate) fn level_dbfs(samples: &[f32], centre: i64, half: i64) -> f64 {
+    let len = samples.len() as i64;
+    let (lo, hi) = (
+        (centre - half).clamp(0, len),
+        (centre + half + 1).clamp(0, len),
+    );
+    let n = (2 * half + 1) as f64;
+    let sum: f64 = samples[lo as usize..hi as usize]
+        .iter()
+        .map(|&s| f64::from(s) * f64::from(s))
+        .sum();
+    mean_square_to_db(sum / n)
+}
+
+/// Measures every frame of a clip; owns its FFT plan and buffers.
+pub(crate) struct FeatureExtractor {
+    rate: u32,
+    half: i64,
+    window: Vec<f32>,
+    fft: Arc<dyn RealToComplex<f32>>,
+    input: Vec<f32>,
+    spectrum: Vec<Complex<f32>>,
+    scratch: Vec<Complex<f32>>,
+    /// Bin ranges of the low, mid and high bands.
+    band_bins: [(usize, usize); 3],
+    bin_hz: f64,
+}
+
+impl FeatureExtractor {
+    /// An extractor for audio at `rate` Hz with a window of `window_s` seconds.
+    pub(crate) fn new(rate: u32, window_s: f64, bands: &Bands) -> FeatureExtractor {
+        let half = ((window_s * f64::from(rate) / 2.0).round() as i64).max(1);
+        let n_win = (2 * half + 1) as usize;
+        let n_fft = n_win.next_power_of_two();
+        let window = (0..n_win)
+            .map(|k| {
+                let x = std::f64::consts::PI * 2.0 * (k as f64 + 0.5) / n_win as f64;
+                (0.5 - 0.5 * x.cos()) as f32
+            })
+            .collect();
+        let fft = RealFftPlanner::<f32>::new().plan_fft_forward(n_fft);
+        let input = fft.make_input_vec();
+        let spectrum = fft.make_output_vec();
+        let scratch = fft.make_scratch_vec();
+        let bin_hz = f64::from(rate) / n_fft as f64;
+        let n_bins = spectrum.len();
+        let to_bins = |(lo, hi): (f64, f64)| {
+            let a = ((lo / bin_hz).ceil() as usize).min(n_bins);
+            let b = ((hi / bin_hz).floor() as usize + 1).min(n_bins);
+            (a, b.max(a))
+        };
+        let band_bins = [
+            to_bins(bands.low_hz),
+            to_bins(bands.mid_hz),
+            to_bins(bands.high_hz),
+        ];
+        FeatureExtractor {
+            rate,
+            half,
+            window,
+            fft,
+            input,
+            spectrum,
+            scratch,
+            band_bins,
+            bin_hz,
+        }
+    }
+
+    /// Measures the window centred on frame `i` at `fps`.
+    pub(crate) fn measure(&mut self, samples: &[f32], i: usize, fps: f64) -> FrameFeatures {
+        let centre = sample_at(frame_time_s(i, fps), self.rate);
+        let level = level_dbfs(samples, centre, self.half);
+        let len = samples.len() as i64;
+        let start = centre - self.half;
+        self.input.iter_mut().for_each(|x| *x = 0.0);
+        let mut crossings = 0usize;
+        let mut previous: Option<bool> = None;
+        for (k, w) in self.window.iter().enumerate() {
+            let idx = start + k as i64;
+            let s = if (0..len).contains(&idx) {
+                samples[idx as usize]
+            } else {
+                0.0
+            };
+            self.input[k] = s * w;
+            if s != 0.0 {
+                let positive = s > 0.0;
+                if previous.is_some_and(|p| p != positive) {
+                    crossings += 1;
+                }
+                previous = Some(positive);
+            }
+        }
+        let zero_crossings_per_s =
+            crossings as f64 * f64::from(self.rate) / self.window.len() as f64;
+        if level <= SILENCE_DBFS
+            || self
+                .fft
+                .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
+                .is_err()
+        {
+            return FrameFeatures {
+                level_dbfs: level,
+                band_share: [0.0; 3],
+                low_centroid_hz: 0.0,
+                mid_centroid_hz: 0.0,
+                zero_crossings_per_s,
+            };
+        }
+        let power = |c: &Complex<f32>| {
+            f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
+        };
+        let mut band = [0.0f64; 3];
+        let mut centroid = [0.0f64; 3];
+        for (b, &(lo, hi)) in self.band_bins.iter().enumerate() {
+            let mut weighted = 0.0;
+            for (k, c) in self.spectrum.iter().enumerate().take(hi).skip(lo) {
+                let p = power(c);
+                band[b] += p;
+                weighted += p * k as f64 * self.bin_hz;
+            }
+            centroid[b] = if band[b] > 0.0 {
+                weighted / band[b]
+            } else {
+                0.0
+            };
+        }
+        let sum: f64 = band.iter().sum();
+        let band_share = if sum > 0.0 {
+            band.map(|e| e / sum)
+        } else {
+            [0.0; 3]
+        };
+        FrameFeatures {
+            level_dbfs: level,
+            band_share,
+            low_centroid_hz: centroid[0],
+            mid_centroid_hz: centroid[1],
+            zero_crossings_per_s,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn bands() -> Bands {
+        Bands {
+            low_hz: (100.0, 900.0),
+            mid_hz: (900.0, 2800.0),
+            high_hz: (3500.0, 10000.0),
+        }
+    }
+
+    fn tone(freq: f64, rate: u32, secs: f64, amp: f64) -> Vec<f32> {
+        (0..(secs * f64::from(rate)) as usize)
+            .map(|n| {
+                (amp * (2.0 * std::f64::consts::PI * freq * n as f64 / f64::from(rate)).sin())
+                    as f32
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_tone_lands_in_its_band_at_its_level() {
+        let rate = 16_000;
+        let mut fx = FeatureExtractor::new(rate, 0.03, &bands());
+        let low = fx.measure(&tone(300.0, rate, 0.5, 0.5), 15, 60.0);
+        // RMS of a 0.5 sine: 0.5/sqrt(2) → about -9 dBFS.
+        assert!((low.level_dbfs - -9.03).abs() < 0.2, "{}", low.level_dbfs);
+        assert!(low.band_share[0] > 0.95);
+        assert!(
+            (low.low_centroid_hz - 300.0).abs() < 30.0,
+            "{}",
+            low.low_centroid_hz
+        );
+        assert!((low.zero_crossings_per_s - 600.0).abs() < 60.0);
+        let high = fx.measure(&tone(5000.0, rate, 0.5, 0.5), 15, 60.0);
+        assert!(high.band_share[2] > 0.95);
+    }
+
+    #[test]
+    fn silence_and_edges_are_quiet_not_errors() {
+        let mut fx = FeatureExtractor::new(8000, 0.03, &bands());
+        let f = fx.measure(&[0.0; 100], 0, 60.0);
+        assert_eq!(f.level_dbfs, SILENCE_DBFS);
+        assert_eq!(f.band_share, [0.0; 3]);
+        // A frame past the end of the samples is silence.
+        let f = fx.measure(&[0.5; 100], 100, 60.0);
+        assert_eq!(f.level_dbfs, SILENCE_DBFS);
+        assert!(fx.measure(&[], 0, 60.0).level_dbfs <= SILENCE_DBFS);
+    }
+}

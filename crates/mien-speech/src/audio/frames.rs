@@ -1,0 +1,55 @@
+//! The frame grid shared by the analyses: frame `i` at `t = i / fps`.
+
+use super::AnalysisError;
+
+/// Tolerance added before flooring `duration · fps`, so that a clip whose length is a
+/// whole number of frames keeps its last frame despite rounding.
+const FRAME_EPSILON: f64 = 1e-9;
+
+/// The number of frames of a clip lasting `duration_s` at `fps`: `floor(d · fps + 1e-9) + 1`.
+pub(crate) fn frame_count(duration_s: f64, fps: f64) -> usize {
+    // Both were validated as finite and non-negative / positive.
+    (duration_s * fps + FRAME_EPSILON).floor() as usize + 1
+}
+
+/// The time of frame `i` in seconds.
+pub(crate) fn frame_time_s(i: usize, fps: f64) -> f64 {
+    i as f64 / fps
+}
+
+/// Refuses a frame rate that is not a positive, finite number of frames per second.
+pub(crate) fn check_fps(fps: f64) -> Result<(), AnalysisError> {
+    if fps.is_finite() && fps > 0.0 && fps <= 10_000.0 {
+        Ok(())
+    } else {
+        Err(AnalysisError::InvalidFps(fps))
+    }
+}
+
+/// The sample nearest to time `t_s` at `rate` Hz.
+pub(crate) fn sample_at(t_s: f64, rate: u32) -> i64 {
+    (t_s * f64::from(rate)).round() as i64
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_grid_includes_both_ends() {
+        assert_eq!(frame_count(0.0, 60.0), 1);
+        assert_eq!(frame_count(1.0, 60.0), 61);
+        // 0.1 s at 30 fps is 3 frames after 0 even though 0.1 * 30 = 3.0000000000000004.
+        assert_eq!(frame_count(0.1, 30.0), 4);
+        assert_eq!(frame_count(0.7, 10.0), 8);
+        assert_eq!(frame_time_s(3, 60.0), 0.05);
+    }
+
+    #[test]
+    fn fps_must_be_positive() {
+        assert!(check_fps(60.0).is_ok());
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            assert!(check_fps(bad).is_err());
+        }
+    }
+}
