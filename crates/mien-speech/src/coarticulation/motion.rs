@@ -1,0 +1,234 @@
+//! Speech motion: a viseme track sampled at any time into mouth channels and viseme weights.
+
+use mien_core::{Frame, Viseme};
+
+use super::dominance::{falloff, hold_weight};
+use super::guarantees::{apply_closure, apply_labiodental};
+use super::params::{CoarticulationParams, Group, SPEECH_CHANNELS};
+use crate::VisemeTrack;
+
+/// How long the silence padding on either side of a clip lasts (seconds); longer than any reach.
+const PADDING_S: f64 = 2.0;
+
+/// The channel groups, in the order of [`Group`]'s discriminants.
+const GROUPS: [Group; 4] = [Group::Jaw, Group::Lips, Group::Protrusion, Group::Corners];
+
+/// One segment the model blends.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment {
+    start_s: f64,
+    end_s: f64,
+    viseme: Viseme,
+}
+
+/// Which contact a hold makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum ContactKind {
+    Closure,
+    Labiodental,
+}
+
+/// A span during which a contact is held, with its viseme.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Hold {
+    start_s: f64,
+    end_s: f64,
+    kind: ContactKind,
+    viseme: Viseme,
+}
+
+/// How strongly the articulatory contacts apply at a sampled time (0..1 each).
+///
+/// A mixer that puts other layers over speech uses them to keep the contacts:
+/// at 1 the lips must meet (closure) or the lower lip touch the teeth.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Contacts {
+    /// Bilabial closure (p, b, m).
+    pub closure: f64,
+    /// Labiodental contact (f, v).
+    pub labiodental: f64,
+}
+
+/// The mouth motion of one clip: built once from a viseme track, sampled at any
+/// `t` in any order, deterministically and without allocating.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpeechMotion {
+    params: CoarticulationParams,
+    segments: Vec<Segment>,
+    holds: Vec<Hold>,
+    anticipation_s: f64,
+    carryover_s: f64,
+    longest_hold_s: f64,
+    duration_s: f64,
+}
+
+impl SpeechMotion {
+    /// The motion of `track` under `params`.
+    pub fn new(track: &VisemeTrack, params: &CoarticulationParams) -> SpeechMotion {
+        let duration_s = track.duration_s();
+        let mut segments = Vec::with_capacity(track.cues().len() + 2);
+        segments.push(Segment {
+            start_s: -PADDING_S,
+            end_s: 0.0,
+            viseme: Viseme::Sil,
+        });
+        for cue in track.cues() {
+            segments.push(Segment {
+                start_s: cue.start_s,
+                end_s: cue.end_s,
+                viseme: cue.viseme,
+            });
+        }
+        segments.push(Segment {
+            start_s: duration_s,
+            end_s: duration_s + PADDING_S,
+            viseme: Viseme::Sil,
+        });
+        let mut holds = Vec::new();
+        for cue in track.cues() {
+            let (kind, rule) = if params.closure.visemes.contains(&cue.viseme) {
+                (ContactKind::Closure, &params.closure)
+            } else if params.labiodental.visemes.contains(&cue.viseme) {
+                (ContactKind::Labiodental, &params.labiodental)
+            } else {
+                continue;
+            };
+            let (mut start_s, mut end_s) = (cue.start_s, cue.end_s);
+            if end_s - start_s < rule.min_hold_s {
+                let mid = (start_s + end_s) / 2.0;
+                start_s = mid - rule.min_hold_s / 2.0;
+                end_s = mid + rule.min_hold_s / 2.0;
+            }
+            holds.push(Hold {
+                start_s,
+                end_s,
+                kind,
+                viseme: cue.viseme,
+            });
+        }
+        // Widened holds may start before an earlier one; keep them ordered by start.
+        holds.sort_by(|a, b| a.start_s.total_cmp(&b.start_s));
+        let (anticipation_s, carryover_s) = params.reach();
+        let longest_hold_s = holds
+            .iter()
+            .map(|h| h.end_s - h.start_s)
+            .fold(0.0, f64::max);
+        SpeechMotion {
+            params: params.clone(),
+            segments,
+            holds,
+            anticipation_s,
+            carryover_s,
+            longest_hold_s,
+            duration_s,
+        }
+    }
+
+    /// The clip's length in seconds.
+    pub fn duration_s(&self) -> f64 {
+        self.duration_s
+    }
+
+    /// The parameters the motion was built with.
+    pub fn params(&self) -> &CoarticulationParams {
+        &self.params
+    }
+
+    /// Writes the speech channels ([`SPEECH_CHANNELS`]) and the 15 viseme weights at
+    /// time `t` into `frame`, leaving its other channels as they are, and returns how
+    /// strongly the contacts apply. Before 0 and after the clip the mouth is at rest.
+    pub fn sample(&self, t: f64, frame: &mut Frame) -> Contacts {
+        let mut numerator = [0.0; SPEECH_CHANNELS.len()];
+        let mut denominator = [0.0; 4];
+        let mut visemes = [0.0; Viseme::COUNT];
+        let first = self
+            .segments
+            .partition_point(|s| s.end_s + self.carryover_s < t);
+        for s in &self.segments[first..] {
+            if s.start_s - self.anticipation_s > t {
+                break;
+            }
+            let dominance = &self.params.dominance[s.viseme.index()];
+            let pull_of = |group: Group| {
+                if t < s.start_s {
+                    falloff(s.start_s - t, dominance.anticipation(group))
+                } else {
+                    falloff(t - s.end_s, dominance.carryover_s)
+                }
+            };
+            let pulls = GROUPS.map(pull_of);
+            if pulls.iter().all(|p| *p <= 0.0) {
+                continue;
+            }
+            let target = &self.params.targets[s.viseme.index()];
+            for (g, group) in GROUPS.into_iter().enumerate() {
+                denominator[g] += pulls[g] * dominance.weight(group);
+            }
+            for (i, group) in Group::OF_CHANNEL.into_iter().enumerate() {
+                numerator[i] += pulls[group as usize] * dominance.weight(group) * target[i];
+            }
+            visemes[s.viseme.index()] += pulls[Group::Jaw as usize] * dominance.mean_weight();
+        }
+        for (i, channel) in SPEECH_CHANNELS.into_iter().enumerate() {
+            let d = denominator[Group::OF_CHANNEL[i] as usize];
+            frame[channel] = if d > 0.0 { numerator[i] / d } else { 0.0 };
+        }
+        let total: f64 = visemes.iter().sum();
+        if total > 0.0 {
+            for w in &mut visemes {
+                *w /= total;
+            }
+        } else {
+            visemes[Viseme::Sil.index()] = 1.0;
+        }
+
+        let mut contacts = Contacts::default();
+        let mut closure_viseme = Viseme::PP;
+        let mut labiodental_viseme = Viseme::FF;
+        let ramp = self
+            .params
+            .closure
+            .ramp_s
+            .max(self.params.labiodental.ramp_s);
+        let first = self.holds.partition_point(|h| h.start_s - ramp <= t);
+        for h in self.holds[..first].iter().rev() {
+            if h.start_s + self.longest_hold_s + ramp < t {
+                break;
+            }
+            let rule = match h.kind {
+                ContactKind::Closure => &self.params.closure,
+                ContactKind::Labiodental => &self.params.labiodental,
+            };
+            let w = hold_weight(t, h.start_s, h.end_s, rule.ramp_s);
+            match h.kind {
+                ContactKind::Closure if w > contacts.closure => {
+                    contacts.closure = w;
+                    closure_viseme = h.viseme;
+                }
+                ContactKind::Labiodental if w > contacts.labiodental => {
+                    contacts.labiodental = w;
+                    labiodental_viseme = h.viseme;
+                }
+                _ => {}
+            }
+        }
+        apply_labiodental(frame, &self.params.labiodental, contacts.labiodental);
+        apply_closure(frame, &self.params.closure, contacts.closure);
+        for (w, viseme) in [
+            (contacts.labiodental, labiodental_viseme),
+            (contacts.closure, closure_viseme),
+        ] {
+            if w > 0.0 {
+                for v in &mut visemes {
+                    *v *= 1.0 - w;
+                }
+                visemes[viseme.index()] += w;
+            }
+        }
+        frame.visemes = visemes;
+        contacts
+    }
+}
+
+#[cfg(test)]
+mod tests;
