@@ -2,6 +2,7 @@
 
 mod error;
 mod eval;
+mod lipsync;
 mod ordered_json;
 mod output_format;
 mod rules_arg;
@@ -26,11 +27,14 @@ struct Cli {
 enum Command {
     // The help text lives on `EvalArgs`.
     Eval(eval::EvalArgs),
+    /// Read a phoneme or mouth-shape timing and print its cues or its timed visemes.
+    Lipsync(lipsync::LipsyncArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Eval(args) => eval::run(args),
+        Command::Lipsync(args) => lipsync::run(args),
     }
 }
 

@@ -1,0 +1,107 @@
+//! The importers, one module per format; each turns text into timed segments.
+
+mod gentle;
+mod moho;
+mod native;
+mod papagayo;
+mod polly;
+mod rhubarb_json;
+mod rhubarb_tsv;
+mod rhubarb_xml;
+mod textgrid;
+mod timit;
+
+#[cfg(test)]
+mod fuzz_tests;
+
+use crate::cue::Segment;
+use crate::error::ParseResult;
+use crate::format::InputFormat;
+use crate::import::ImportOptions;
+use crate::symbol_set::SymbolSet;
+
+pub use native::to_json as native_json;
+
+/// How a format tells the symbol set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum SetHint {
+    /// The format has one set.
+    Fixed(SymbolSet),
+    /// One of these sets, told by the symbols (ties to the earlier).
+    Detect(&'static [SymbolSet]),
+}
+
+/// What an importer read: entries in time order, the clip's end where the file
+/// states it, the symbol set, and notes for the user.
+#[derive(Debug, Clone)]
+pub(crate) struct Parsed {
+    pub segments: Vec<Segment>,
+    pub clip_end_s: Option<f64>,
+    pub set: SetHint,
+    pub notes: Vec<String>,
+}
+
+/// Phoneme sets a TextGrid or similar may hold.
+pub(crate) const PHONEMIC: &[SymbolSet] = &[SymbolSet::Arpabet, SymbolSet::Ipa, SymbolSet::Timit];
+
+/// Reads `bytes` as `format`.
+pub(crate) fn parse(
+    format: InputFormat,
+    bytes: &[u8],
+    options: &ImportOptions,
+) -> ParseResult<Parsed> {
+    match format {
+        InputFormat::TextGrid => textgrid::parse(bytes, options.tier.as_deref()),
+        InputFormat::Timit => timit::parse(bytes, options.audio.map(|a| a.sample_rate_hz)),
+        InputFormat::Gentle => gentle::parse(bytes),
+        InputFormat::RhubarbTsv => rhubarb_tsv::parse(bytes),
+        InputFormat::RhubarbXml => rhubarb_xml::parse(bytes),
+        InputFormat::RhubarbJson => rhubarb_json::parse(bytes),
+        InputFormat::Polly => polly::parse(bytes, options.audio.map(|a| a.duration_s)),
+        InputFormat::Papagayo => papagayo::parse(bytes, options.tier.as_deref(), options.fps),
+        InputFormat::Moho => moho::parse(bytes, options.fps),
+        InputFormat::Native => native::parse(bytes),
+    }
+}
+
+/// Converts a serde_json error into a located syntax error.
+pub(crate) fn json_error(err: &serde_json::Error) -> crate::error::ParseError {
+    let message = err.to_string();
+    // serde_json appends " at line L column C"; the location carries that.
+    let message = match message.rfind(" at line ") {
+        Some(i) => message[..i].to_owned(),
+        None => message,
+    };
+    let location = crate::error::Location::at(err.line().max(1), err.column().max(1));
+    match err.classify() {
+        serde_json::error::Category::Eof => crate::error::ParseError::syntax(
+            location,
+            format!("the JSON ends early (truncated?): {message}"),
+        ),
+        _ => crate::error::ParseError::syntax(location, message),
+    }
+}
+
+/// Parses the JSON value `raw`, a slice of `text`, as `T`, reporting errors at
+/// their place in `text`; returns the value and where it starts.
+pub(crate) fn parse_located<T: serde::de::DeserializeOwned>(
+    text: &str,
+    raw: &serde_json::value::RawValue,
+) -> ParseResult<(T, crate::error::Location)> {
+    let slice = raw.get();
+    let offset = (slice.as_ptr() as usize).saturating_sub(text.as_ptr() as usize);
+    let base = crate::text::location_of(text, offset);
+    serde_json::from_str::<T>(slice)
+        .map(|value| (value, base))
+        .map_err(|err| {
+            let mut located = json_error(&err);
+            if let Some(location) = located.location.as_mut() {
+                if location.line == 1 {
+                    location.column =
+                        Some(base.column.unwrap_or(1) + location.column.unwrap_or(1) - 1);
+                }
+                location.line += base.line - 1;
+            }
+            located
+        })
+}
