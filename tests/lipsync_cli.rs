@@ -96,7 +96,7 @@ fn textgrid_from_an_aligner() {
 fn textgrid_long_short_and_utf16_give_the_same_track() {
     let cues = |file: &str| {
         let path = fixture(file);
-        let output = mien(&["lipsync", "--phonemes", &path, "--format", "json"]);
+        let output = mien(&["lipsync", "--phonemes", &path, "--cues", "--format", "json"]);
         assert!(output.status.success(), "{file}: {}", stderr(&output));
         stdout(&output)
     };
@@ -115,6 +115,7 @@ fn textgrid_other_tier_and_ipa_of_several_languages() {
         &path,
         "--tier",
         "words",
+        "--cues",
         "--format",
         "json",
     ]);
@@ -200,7 +201,9 @@ fn polly_gentle_timit_papagayo() {
     let timit = visemes("sa1.phn", &[]);
     assert_eq!(timit[1].0, 3050.0 / 16000.0);
     assert_eq!(timit.last().unwrap().1, 28800.0 / 16000.0);
-    let wav = fixture("sa1_8k.wav");
+    let wav = std::env::temp_dir().join(format!("mien-sa1-8k-{}.wav", std::process::id()));
+    write_silence(&wav, 8000, 3.7);
+    let wav = wav.display().to_string();
     let output = mien(&[
         "lipsync",
         "--phonemes",
@@ -214,7 +217,25 @@ fn polly_gentle_timit_papagayo() {
     assert!(output.status.success(), "{}", stderr(&output));
     let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&output)).unwrap();
     assert_eq!(rows[1]["start"].as_f64(), Some(3050.0 / 8000.0));
-    assert!(stderr(&output).contains("past the audio's end"));
+    assert!(!stderr(&output).contains("error"), "{}", stderr(&output));
+    // The same labels against a recording shorter than they are: an error, exit 2.
+    let short = std::env::temp_dir().join(format!("mien-sa1-short-{}.wav", std::process::id()));
+    write_silence(&short, 8000, 0.5);
+    let output = mien(&[
+        "lipsync",
+        "--phonemes",
+        &fixture("sa1.phn"),
+        "--audio",
+        &short.display().to_string(),
+    ]);
+    assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("the cue track ends at"),
+        "{}",
+        stderr(&output)
+    );
+    let _ = std::fs::remove_file(&short);
+    let _ = std::fs::remove_file(&wav);
 
     let pgo = visemes("hello.pgo", &[]);
     assert_eq!(
@@ -259,7 +280,7 @@ fn table_and_overrides() {
     assert!(as_blair.status.success());
     assert!(stderr(&as_blair).contains("unknown viseme symbol `X`"));
 
-    let csv_cues = mien(&["lipsync", "--phonemes", &path, "--format", "csv"]);
+    let csv_cues = mien(&["lipsync", "--phonemes", &path, "--cues", "--format", "csv"]);
     assert_eq!(csv_cues.status.code(), Some(2));
 
     let bad_set = mien(&["lipsync", "--phonemes", &path, "--phoneme-set", "klingon"]);
@@ -340,4 +361,19 @@ fn malformed_files_are_clear_errors_with_exit_2() {
         assert!(!err.contains("panicked"), "{file}: {err}");
         assert!(output.stdout.is_empty(), "{file}");
     }
+}
+
+/// Writes `seconds` of 16-bit mono silence at `rate` to `path`.
+fn write_silence(path: &std::path::Path, rate: u32, seconds: f64) {
+    let spec = hound::WavSpec {
+        channels: 1,
+        sample_rate: rate,
+        bits_per_sample: 16,
+        sample_format: hound::SampleFormat::Int,
+    };
+    let mut writer = hound::WavWriter::create(path, spec).expect("a temporary WAV");
+    for _ in 0..(seconds * f64::from(rate)) as usize {
+        writer.write_sample(0i16).expect("a sample");
+    }
+    writer.finalize().expect("the WAV is written");
 }

@@ -1,33 +1,71 @@
-//! `mien lipsync`: reads a phoneme or mouth-shape timing and prints its cue track or
-//! its timed viseme track.
+//! `mien lipsync`: a voice line's phoneme or mouth-shape timing into mouth motion,
+//! frame by frame (or its viseme track, or its cue track); the audio-only fallback
+//! when there is no timing.
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_speech::{
-    AudioInfo, ImportOptions, Imported, InputFormat, Mapped, SymbolSet, VisemeMaps, import,
+    AudioFallbackParams, AudioInfo, COARTICULATION_RON, CoarticulationParams, DecodedAudio,
+    FALLBACK_NOTE, ImportOptions, Imported, InputFormat, LoudnessEnvelope, Mapped, SpeechMotion,
+    SymbolSet, VISEME_TARGETS_RON, VisemeMaps, analyse_fallback, check_duration, decode_with_hint,
+    import,
 };
 
 use crate::error::CliError;
+use crate::lipsync_frames;
 use crate::output_format::OutputFormat;
 use crate::write_stdout;
 
-/// Read a phoneme or mouth-shape timing (Praat/MFA TextGrid, TIMIT .phn, Gentle JSON,
-/// Rhubarb TSV/XML/JSON, Amazon Polly speech marks, Papagayo .pgo, Moho .dat, mien JSON)
-/// and print its cues, or with --visemes its timed track of the 15 Oculus/MPEG-4 visemes.
+/// Turn a voice line's timing into mouth motion, frame by frame.
 #[derive(Debug, clap::Args)]
+#[command(
+    about = "Turn a voice line's phoneme or viseme timing into mouth motion, frame by frame",
+    long_about = "Turn a voice line's phoneme or viseme timing into mouth motion, frame by frame.\n\n\
+Reads a Praat/MFA TextGrid, TIMIT .phn, Gentle JSON, Rhubarb TSV/XML/JSON, Amazon Polly speech marks, \
+Papagayo .pgo, Moho .dat or mien JSON; maps it onto the 15 Oculus/MPEG-4 visemes; and coarticulates them into \
+smooth mouth channels (the lips always meet on p/b/m, the lower lip touches the teeth on f/v). Prints one row per \
+frame (frame i at i / fps): `time`, the mouth channels, then LipAperture (the opening between the lips in percent \
+of its largest value, 0 = touching).\n\n\
+Without --phonemes, the AUDIO-ONLY FALLBACK derives jaw and lip opening and a coarse viseme from the recording's \
+energy and spectrum (--audio required); it is rougher than cue-driven lip-sync.",
+    after_help = "Examples:\n  mien lipsync --phonemes line01.TextGrid --audio line01.wav > mouth.csv\n  \
+mien lipsync --phonemes line01.json --format json --fps 30\n  mien lipsync --audio line01.ogg                 \
+# no cues at hand: the audio-only fallback\n  mien lipsync --phonemes line01.TextGrid --visemes    # the timed viseme track"
+)]
 pub struct LipsyncArgs {
     /// The timing file: a forced aligner's phonemes or a lip-sync tool's mouth shapes.
-    #[arg(long, value_name = "FILE")]
-    phonemes: PathBuf,
+    /// Without it, the audio-only fallback reads --audio.
+    #[arg(long, value_name = "FILE", required_unless_present = "audio")]
+    phonemes: Option<PathBuf>,
 
-    /// Print the timed viseme track (`sil PP FF TH DD kk CH SS nn RR aa E ih oh ou`).
-    #[arg(long)]
+    /// Print the timed viseme track (`sil PP FF TH DD kk CH SS nn RR aa E ih oh ou`) instead of frames.
+    #[arg(long, conflicts_with = "cues")]
     visemes: bool,
 
-    /// The recording (WAV): its sample rate times TIMIT labels; its length ends the clip.
-    #[arg(long, value_name = "WAV")]
+    /// Print the imported cue track (as read, before mapping) instead of frames.
+    #[arg(long)]
+    cues: bool,
+
+    /// The recording (WAV, MP3, Ogg Vorbis or FLAC): its length is checked against the cues
+    /// (a track past the audio by more than a frame is an error), its rate times TIMIT labels,
+    /// and without --phonemes the fallback analyses it.
+    #[arg(long, value_name = "AUDIO")]
     audio: Option<PathBuf>,
+
+    /// Frames per second of the output (frame i at i / fps). A Moho .dat file, which has no
+    /// rate of its own, is read at this rate too (24 when not given), unless --cue-fps says otherwise.
+    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
+    fps: Option<f64>,
+
+    /// The frame rate of a Moho .dat or Papagayo .pgo file's frame numbers, instead of the
+    /// file's own (.pgo) or --fps (.dat).
+    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
+    cue_fps: Option<f64>,
+
+    /// Scale the jaw's opening by the recording's loudness (needs --audio; off by default).
+    #[arg(long, requires = "audio")]
+    loudness_jaw: bool,
 
     /// The output format.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
@@ -47,10 +85,6 @@ pub struct LipsyncArgs {
     #[arg(long, value_name = "NAME")]
     tier: Option<String>,
 
-    /// Frames per second of a Moho .dat file (default 24), or instead of a .pgo's own.
-    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
-    fps: Option<f64>,
-
     /// Make an unknown symbol an error instead of a warning.
     #[arg(long)]
     strict: bool,
@@ -59,6 +93,14 @@ pub struct LipsyncArgs {
     /// map of its set; may be given several times.
     #[arg(long, value_name = "FILE")]
     viseme_map: Vec<PathBuf>,
+
+    /// Viseme targets (RON, like assets/speech/viseme_targets.ron) instead of the built-in ones.
+    #[arg(long, value_name = "FILE")]
+    viseme_targets: Option<PathBuf>,
+
+    /// Coarticulation parameters (RON, like assets/speech/coarticulation.ron) instead of the built-in ones.
+    #[arg(long, value_name = "FILE")]
+    coarticulation: Option<PathBuf>,
 }
 
 fn parse_input_format(s: &str) -> Result<InputFormat, String> {
@@ -78,19 +120,51 @@ fn parse_fps(s: &str) -> Result<f64, String> {
     }
 }
 
+/// The default output frame rate.
+const DEFAULT_FPS: f64 = 60.0;
+
 /// Runs `mien lipsync`.
 pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
-    let maps = load_maps(&args.viseme_map)?;
+    let fps = args.fps.unwrap_or(DEFAULT_FPS);
     let audio = args.audio.as_deref().map(read_audio).transpose()?;
-    let name = args.phonemes.display().to_string();
-    let bytes = read(&args.phonemes)?;
+    let params = load_params(
+        args.viseme_targets.as_deref(),
+        args.coarticulation.as_deref(),
+    )?;
+    let Some(phonemes) = &args.phonemes else {
+        let (path, decoded) = audio.as_ref().ok_or_else(|| {
+            CliError::input(
+                "give a timing with --phonemes, or a recording with --audio for the fallback",
+            )
+        })?;
+        eprintln!("mien: note: {FALLBACK_NOTE}");
+        let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
+            .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+        let frames = lipsync_frames::from_fallback(&fallback, &params);
+        return write_stdout(&lipsync_frames::render(
+            &frames,
+            fps,
+            "audio_fallback",
+            args.format,
+        )?);
+    };
+    let maps = load_maps(&args.viseme_map)?;
+    let name = phonemes.display().to_string();
+    let bytes = read(phonemes)?;
+    let is_moho = args.input_format == Some(InputFormat::Moho)
+        || phonemes
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("dat"));
     let options = ImportOptions {
-        file_name: name,
+        file_name: name.clone(),
         format: args.input_format,
         set: args.phoneme_set,
         tier: args.tier.clone(),
-        audio,
-        fps: args.fps,
+        audio: audio.as_ref().map(|(_, a)| AudioInfo {
+            sample_rate_hz: a.sample_rate,
+            duration_s: a.duration_s(),
+        }),
+        fps: args.cue_fps.or(if is_moho { args.fps } else { None }),
     };
     let imported = import(&bytes, &options).map_err(CliError::input)?;
     for note in &imported.notes {
@@ -98,12 +172,73 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
     }
     let mapped = maps.map(&imported);
     report_unknown(&mapped, args.strict)?;
+    if let Some((path, decoded)) = &audio {
+        match check_duration(decoded.duration_s(), imported.track.duration_s(), fps) {
+            Ok(None) => {}
+            Ok(Some(warning)) => eprintln!(
+                "mien: warning: {name} against {}: {warning}",
+                path.display()
+            ),
+            Err(e) => {
+                return Err(CliError::input(format!(
+                    "{name} against {}: {e}",
+                    path.display()
+                )));
+            }
+        }
+    }
     let text = if args.visemes {
         visemes_output(&mapped, args.format)?
-    } else {
+    } else if args.cues {
         cues_output(&imported, args.format)?
+    } else {
+        let motion = SpeechMotion::new(&mapped.track, &params);
+        let envelope = match (&audio, args.loudness_jaw) {
+            (Some((path, decoded)), true) => {
+                let mut envelope =
+                    LoudnessEnvelope::compute(decoded, fps, &AudioFallbackParams::builtin())
+                        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+                envelope.jaw_scaling_enabled = true;
+                Some(envelope)
+            }
+            _ => None,
+        };
+        let frames = lipsync_frames::from_motion(&motion, fps, envelope.as_ref());
+        lipsync_frames::render(&frames, fps, "cues", args.format)?
     };
     write_stdout(&text)
+}
+
+/// Reads coarticulation files, or the built-in ones where none is given.
+fn load_params(
+    targets: Option<&Path>,
+    coarticulation: Option<&Path>,
+) -> Result<CoarticulationParams, CliError> {
+    if targets.is_none() && coarticulation.is_none() {
+        return Ok(CoarticulationParams::builtin());
+    }
+    let read_text = |path: Option<&Path>,
+                     builtin: &'static str,
+                     default_name: &str|
+     -> Result<(String, String), CliError> {
+        match path {
+            None => Ok((default_name.to_owned(), builtin.to_owned())),
+            Some(p) => std::fs::read_to_string(p)
+                .map(|text| (p.display().to_string(), text))
+                .map_err(|e| CliError::input(format!("cannot read {}: {e}", p.display()))),
+        }
+    };
+    let t = read_text(
+        targets,
+        VISEME_TARGETS_RON,
+        "assets/speech/viseme_targets.ron",
+    )?;
+    let c = read_text(
+        coarticulation,
+        COARTICULATION_RON,
+        "assets/speech/coarticulation.ron",
+    )?;
+    CoarticulationParams::from_ron((&t.0, &t.1), (&c.0, &c.1)).map_err(CliError::input)
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, CliError> {
@@ -128,22 +263,13 @@ fn load_maps(files: &[PathBuf]) -> Result<VisemeMaps, CliError> {
     Ok(maps)
 }
 
-/// Reads what TIMIT labels and Polly marks need from a WAV file: its rate and length.
-fn read_audio(path: &Path) -> Result<AudioInfo, CliError> {
-    let reader = hound::WavReader::open(path).map_err(|e| {
-        CliError::input(format!("{}: cannot read as WAV audio: {e}", path.display()))
-    })?;
-    let spec = reader.spec();
-    if spec.sample_rate == 0 {
-        return Err(CliError::input(format!(
-            "{}: the WAV header has a sample rate of 0",
-            path.display()
-        )));
-    }
-    Ok(AudioInfo {
-        sample_rate_hz: spec.sample_rate,
-        duration_s: f64::from(reader.duration()) / f64::from(spec.sample_rate),
-    })
+/// Decodes a recording (any format symphonia reads here) into a mono mix.
+fn read_audio(path: &Path) -> Result<(PathBuf, DecodedAudio), CliError> {
+    let bytes = read(path)?;
+    let hint = path.extension().and_then(|e| e.to_str());
+    let decoded = decode_with_hint(&bytes, hint)
+        .map_err(|e| CliError::input(format!("{}: cannot read as audio: {e}", path.display())))?;
+    Ok((path.to_path_buf(), decoded))
 }
 
 fn report_unknown(mapped: &Mapped, strict: bool) -> Result<(), CliError> {

@@ -3,6 +3,7 @@
 mod error;
 mod eval;
 mod lipsync;
+mod lipsync_frames;
 mod ordered_json;
 mod output_format;
 mod rules_arg;
@@ -27,7 +28,7 @@ struct Cli {
 enum Command {
     // The help text lives on `EvalArgs`.
     Eval(eval::EvalArgs),
-    /// Read a phoneme or mouth-shape timing and print its cues or its timed visemes.
+    // The help text lives on `LipsyncArgs`.
     Lipsync(lipsync::LipsyncArgs),
 }
 
