@@ -1,0 +1,242 @@
+//! Layer mixing: the expression layer modulated over the speech layer, per channel,
+//! with per-layer, per-region dampening.
+
+use std::collections::BTreeMap;
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer};
+
+use crate::{Channel, Frame, Region, Target, Viseme};
+
+/// The text of the built-in mixing rules.
+pub const DEFAULT_MIX_RON: &str = include_str!("../../../assets/mix/default.ron");
+
+/// How one channel combines the two layers.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MixMode {
+    /// The expression layer alone.
+    Expression,
+    /// The speech layer alone.
+    Speech,
+    /// Expression plus speech.
+    Add,
+    /// `speech + expression × (1 − min(1, |speech| / limit))`: speech takes the
+    /// channel over as it moves it further, up to `limit` percent.
+    SpeechOver(f64),
+}
+
+impl MixMode {
+    /// Combines an expression value `e` and a speech value `s`, clamped to -100..100.
+    #[inline]
+    pub fn combine(self, e: f64, s: f64) -> f64 {
+        let v = match self {
+            MixMode::Expression => e,
+            MixMode::Speech => s,
+            MixMode::Add => e + s,
+            MixMode::SpeechOver(limit) => s + e * (1.0 - (s.abs() / limit).min(1.0)),
+        };
+        v.clamp(-100.0, 100.0)
+    }
+}
+
+/// The mixing rule of every channel.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MixRules {
+    modes: [MixMode; Channel::COUNT],
+}
+
+/// A mixing-rules file that could not be read.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{source_name}:{line}:{column}: {message}")]
+pub struct MixFileError {
+    /// The file's name.
+    pub source_name: String,
+    /// The 1-based line.
+    pub line: usize,
+    /// The 1-based column.
+    pub column: usize,
+    /// What was expected.
+    pub message: String,
+}
+
+/// Dampening gains (0..1) per layer and region.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LayerGains {
+    /// The expression layer's gain per region, indexed by [`Region::index`].
+    pub expression: [f64; Region::ALL.len()],
+    /// The speech layer's gain per region.
+    pub speech: [f64; Region::ALL.len()],
+}
+
+impl LayerGains {
+    /// Every gain 1: nothing dampened.
+    pub const NONE: LayerGains = LayerGains {
+        expression: [1.0; Region::ALL.len()],
+        speech: [1.0; Region::ALL.len()],
+    };
+}
+
+impl Default for LayerGains {
+    fn default() -> Self {
+        LayerGains::NONE
+    }
+}
+
+impl MixRules {
+    /// The built-in rules (`assets/mix/default.ron`).
+    pub fn builtin() -> MixRules {
+        // The embedded file is checked by the tests.
+        MixRules::from_ron("assets/mix/default.ron", DEFAULT_MIX_RON).expect("the embedded mixing rules are valid")
+    }
+
+    /// Reads mixing rules from RON `text`; `source_name` names it in errors.
+    pub fn from_ron(source_name: &str, text: &str) -> Result<MixRules, MixFileError> {
+        let raw: RawMixFile = ron::from_str(text).map_err(|e| MixFileError {
+            source_name: source_name.to_owned(),
+            line: e.span.start.line,
+            column: e.span.start.col,
+            message: e.code.to_string(),
+        })?;
+        let mut modes = [raw.default.0; Channel::COUNT];
+        for (key, mode) in raw.channels {
+            if let Some(target) = Target::from_name(&key.0) {
+                for c in target.channels() {
+                    modes[c.index()] = mode.0;
+                }
+            }
+        }
+        Ok(MixRules { modes })
+    }
+
+    /// The rule of `channel`.
+    pub fn mode(&self, channel: Channel) -> MixMode {
+        self.modes[channel.index()]
+    }
+
+    /// Mixes the dampened `expression` over the dampened `speech` into `out`, channel
+    /// by channel. Viseme weights come from the speech layer, their non-silent part
+    /// scaled by the lips' speech gain (the rest goes to `sil`).
+    ///
+    /// The speech layer's contacts are not enforced here: the caller re-applies them
+    /// to `out` (they depend on the speech model's data).
+    pub fn mix(&self, expression: &Frame, speech: &Frame, gains: &LayerGains, out: &mut Frame) {
+        for channel in Channel::ALL {
+            let i = channel.index();
+            let r = channel.region().index();
+            let e = expression.channels[i] * gains.expression[r];
+            let s = speech.channels[i] * gains.speech[r];
+            out.channels[i] = self.modes[i].combine(e, s);
+        }
+        let g = gains.speech[Region::Lips.index()];
+        let mut voiced = 0.0;
+        for v in Viseme::ALL.into_iter().skip(1) {
+            let w = speech.visemes[v.index()] * g;
+            out.visemes[v.index()] = w;
+            voiced += w;
+        }
+        out.visemes[Viseme::Sil.index()] = (1.0 - voiced).max(0.0);
+    }
+}
+
+struct Mode(MixMode);
+
+impl<'de> Deserialize<'de> for Mode {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let mode = MixMode::deserialize(d)?;
+        if let MixMode::SpeechOver(limit) = mode
+            && !(limit > 0.0 && limit <= 100.0)
+        {
+            return Err(de::Error::custom(format!("speech_over's limit {limit} must be in (0, 100]")));
+        }
+        Ok(Mode(mode))
+    }
+}
+
+/// A mixing-rules key: a channel or a side-less action, checked when read.
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+struct Key(String);
+
+impl<'de> Deserialize<'de> for Key {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        if Target::from_name(&name).is_none() {
+            return Err(de::Error::custom(format!("unknown channel `{name}`")));
+        }
+        Ok(Key(name))
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMixFile {
+    #[allow(dead_code)]
+    version: MixVersion,
+    default: Mode,
+    channels: BTreeMap<Key, Mode>,
+}
+
+struct MixVersion;
+
+impl<'de> Deserialize<'de> for MixVersion {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        match u64::deserialize(d)? {
+            1 => Ok(MixVersion),
+            v => Err(de::Error::custom(format!("unsupported version {v}; this build reads version 1"))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_builtin_rules() {
+        let rules = MixRules::builtin();
+        assert_eq!(rules.mode(Channel::OpenCloseJaw), MixMode::Add);
+        assert_eq!(rules.mode(Channel::StretchMouthCornerRight), MixMode::SpeechOver(40.0));
+        assert_eq!(rules.mode(Channel::LowerRaiseMouthCornerLeft), MixMode::Expression);
+        assert_eq!(rules.mode(Channel::SqueezeEyebrowLeft), MixMode::Expression);
+    }
+
+    #[test]
+    fn rounding_beats_a_smile_and_the_smile_persists_otherwise() {
+        let over = MixMode::SpeechOver(40.0);
+        assert_eq!(over.combine(30.0, -60.0), -60.0);
+        assert!((over.combine(30.0, 4.0) - (4.0 + 27.0)).abs() < 1e-12);
+        assert_eq!(MixMode::Add.combine(-80.0, -60.0), -100.0);
+    }
+
+    #[test]
+    fn dampening_scales_each_layer_by_region() {
+        let rules = MixRules::builtin();
+        let mut e = Frame::NEUTRAL;
+        let mut s = Frame::NEUTRAL;
+        e[Channel::OpenCloseJaw] = -20.0;
+        e[Channel::LowerRaiseEyebrowInnerLeft] = 40.0;
+        s[Channel::OpenCloseJaw] = -40.0;
+        s.visemes[Viseme::Aa.index()] = 0.8;
+        s.visemes[Viseme::Sil.index()] = 0.2;
+        let mut gains = LayerGains::NONE;
+        gains.speech[Region::Jaw.index()] = 0.5;
+        gains.speech[Region::Lips.index()] = 0.5;
+        gains.expression[Region::Brows.index()] = 0.25;
+        let mut out = Frame::NEUTRAL;
+        rules.mix(&e, &s, &gains, &mut out);
+        assert_eq!(out[Channel::OpenCloseJaw], -40.0);
+        assert_eq!(out[Channel::LowerRaiseEyebrowInnerLeft], 10.0);
+        assert_eq!(out.viseme(Viseme::Aa), 0.4);
+        assert!((out.viseme(Viseme::Sil) - 0.6).abs() < 1e-12);
+    }
+
+    #[test]
+    fn bad_files_say_where() {
+        let err = MixRules::from_ron("m.ron", "(version: 1, default: expression, channels: {\"Grin\": add})").unwrap_err();
+        assert!(err.message.contains("unknown channel `Grin`"), "{err}");
+        let err = MixRules::from_ron("m.ron", "(version: 1, default: blend, channels: {})").unwrap_err();
+        assert_eq!((err.line, err.column), (1, 23));
+        let err = MixRules::from_ron("m.ron", "(version: 1, default: speech_over(0), channels: {})").unwrap_err();
+        assert!(err.message.contains("limit"), "{err}");
+    }
+}
