@@ -1,0 +1,485 @@
+//! Binding: a face's target names resolved against rig maps, once, into the flat
+//! list of `(input, gain, weight)` the per-frame step runs.
+//!
+//! Which maps drive a face without configuration ([`RigBinding::automatic`]):
+//! the ARKit 52 map always, for whatever ARKit targets the face has; the Oculus
+//! viseme map only when the face has **no ARKit mouth target** (no target that a
+//! jaw, lips or mouth-corner channel drives). A face with ARKit mouth shapes is
+//! driven through the mouth channels, which carry the speech layer and the
+//! expression layer's smile or frown together; its viseme targets, if any, stay
+//! at rest. A user's maps ([`RigBinding::with_maps`]) are all used as given.
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use mien_core::{Channel, Frame, RegionSet, Viseme};
+
+use crate::rig_map::{Input, RigMap};
+use crate::target_name::key;
+use crate::{BindError, Face, WeightBufferError};
+
+/// One input of one map that drives a target.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Drive {
+    /// The map the entry comes from.
+    pub map: String,
+    /// What the entry reads.
+    pub input: Input,
+    /// Its gain.
+    pub gain: f64,
+}
+
+/// What the binding does with one morph target.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TargetStatus {
+    /// Driven by these entries (summed, then clamped to 0..1).
+    Driven(Vec<Drive>),
+    /// Named by the map as a shape mien has no channel for; stays at rest.
+    WithoutChannel {
+        /// The map that knows the name.
+        map: String,
+    },
+    /// Matched by a shipped map that was not chosen for this face; stays at rest.
+    NotChosen {
+        /// The map that would have driven it.
+        map: String,
+    },
+    /// Matched by no map; stays at rest.
+    Unmapped,
+}
+
+/// One morph target of a mesh and what the binding does with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundTarget {
+    /// The target's index in its mesh.
+    pub index: usize,
+    /// The target's name in the face (empty when the face names none).
+    pub name: String,
+    /// Driven, known, not chosen or unmapped.
+    pub status: TargetStatus,
+}
+
+/// One mesh with morph targets and how it is driven.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoundMesh {
+    /// The mesh's index in the face.
+    pub mesh: usize,
+    /// The mesh's name or `mesh <index>`.
+    pub label: String,
+    /// The nodes that show the mesh; each gets its own animation channel.
+    pub nodes: Vec<usize>,
+    /// Where the mesh's weights start in the per-frame buffer, if any target is driven.
+    pub offset: Option<usize>,
+    /// Every morph target of the mesh.
+    pub targets: Vec<BoundTarget>,
+}
+
+/// A map considered for the face, and whether and why it is used.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct MapChoice {
+    /// The map's name.
+    pub name: String,
+    /// Whether it drives the face.
+    pub used: bool,
+    /// Why it is (or is not) used.
+    pub reason: String,
+    /// How many of the face's targets it matches.
+    pub matched: usize,
+}
+
+/// One term of the per-frame sum.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Term {
+    input: Input,
+    gain: f64,
+    weight: usize,
+}
+
+/// A face bound to rig maps: what drives each target, ready for the per-frame step.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigBinding {
+    maps: Vec<MapChoice>,
+    meshes: Vec<BoundMesh>,
+    terms: Vec<Term>,
+    weight_count: usize,
+    mesh_signature: Vec<usize>,
+}
+
+impl RigBinding {
+    /// Binds `face` to the shipped maps by the rule in the module docs.
+    pub fn automatic(face: &Face) -> Result<RigBinding, BindError> {
+        let arkit = RigMap::arkit52();
+        let oculus = RigMap::oculus15();
+        let mouth = arkit_mouth_matches(face, &arkit);
+        let arkit_matched = matches_of(face, &arkit);
+        let (arkit_reason, use_visemes, oculus_reason) = if mouth > 0 {
+            (
+                format!("the face has {mouth} ARKit mouth targets"),
+                false,
+                "not used: the face has ARKit mouth targets, driven through the mouth channels"
+                    .to_owned(),
+            )
+        } else {
+            (
+                if arkit_matched > 0 {
+                    "ARKit targets outside the mouth (eyes, brows, cheeks, nose)".to_owned()
+                } else {
+                    "always tried; no target of the face matches".to_owned()
+                },
+                true,
+                "the face has no ARKit mouth targets".to_owned(),
+            )
+        };
+        RigBinding::bind(
+            face,
+            vec![
+                (arkit, true, arkit_reason),
+                (oculus, use_visemes, oculus_reason),
+            ],
+        )
+    }
+
+    /// Binds `face` to `maps`, all of them used.
+    pub fn with_maps(face: &Face, maps: &[RigMap]) -> Result<RigBinding, BindError> {
+        let maps = maps
+            .iter()
+            .map(|m| (m.clone(), true, "given".to_owned()))
+            .collect();
+        RigBinding::bind(face, maps)
+    }
+
+    /// Resolves every target of every mesh against the maps; unused maps only
+    /// label the targets they would have driven.
+    fn bind(face: &Face, maps: Vec<(RigMap, bool, String)>) -> Result<RigBinding, BindError> {
+        let indexed: Vec<MapIndex> = maps.iter().map(|(m, _, _)| MapIndex::new(m)).collect();
+        let mut matched = vec![0usize; maps.len()];
+        let mut meshes = Vec::new();
+        let mut terms = Vec::new();
+        let mut weight_count = 0;
+        for mesh in face.meshes().iter().filter(|m| m.target_count > 0) {
+            let mut targets = Vec::new();
+            for index in 0..mesh.target_count {
+                let name = mesh.target_names.get(index).cloned().unwrap_or_default();
+                let mut drives = Vec::new();
+                let mut known = None;
+                let mut not_chosen = None;
+                for (m, ((map, used, _), idx)) in maps.iter().zip(&indexed).enumerate() {
+                    if name.is_empty() {
+                        continue;
+                    }
+                    let k = key(&name, &map.prefixes);
+                    let entries = idx.entries.get(&k).map_or(&[][..], Vec::as_slice);
+                    if !entries.is_empty() {
+                        matched[m] += 1;
+                        if *used {
+                            drives.extend(entries.iter().map(|&e| Drive {
+                                map: map.name.clone(),
+                                input: map.entries[e].input,
+                                gain: map.entries[e].gain,
+                            }));
+                        } else {
+                            not_chosen.get_or_insert_with(|| map.name.clone());
+                        }
+                    } else if *used && idx.without_channel.contains(&k) {
+                        known.get_or_insert_with(|| map.name.clone());
+                    }
+                }
+                let status = if !drives.is_empty() {
+                    TargetStatus::Driven(drives)
+                } else if let Some(map) = not_chosen {
+                    TargetStatus::NotChosen { map }
+                } else if let Some(map) = known {
+                    TargetStatus::WithoutChannel { map }
+                } else {
+                    TargetStatus::Unmapped
+                };
+                targets.push(BoundTarget {
+                    index,
+                    name,
+                    status,
+                });
+            }
+            let driven = targets
+                .iter()
+                .any(|t| matches!(t.status, TargetStatus::Driven(_)));
+            let offset = driven.then_some(weight_count);
+            if let Some(offset) = offset {
+                for target in &targets {
+                    if let TargetStatus::Driven(drives) = &target.status {
+                        terms.extend(drives.iter().map(|d| Term {
+                            input: d.input,
+                            gain: d.gain,
+                            weight: offset + target.index,
+                        }));
+                    }
+                }
+                weight_count += mesh.target_count;
+            }
+            meshes.push(BoundMesh {
+                mesh: mesh.index,
+                label: mesh.label(),
+                nodes: face
+                    .nodes()
+                    .iter()
+                    .filter(|n| n.mesh == mesh.index)
+                    .map(|n| n.index)
+                    .collect(),
+                offset,
+                targets,
+            });
+        }
+        let choices: Vec<MapChoice> = maps
+            .iter()
+            .zip(&matched)
+            .map(|((map, used, reason), &matched)| MapChoice {
+                name: map.name.clone(),
+                used: *used,
+                reason: reason.clone(),
+                matched,
+            })
+            .collect();
+        if terms.is_empty() {
+            let names: Vec<&str> = meshes
+                .iter()
+                .flat_map(|m| m.targets.iter().map(|t| t.name.as_str()))
+                .filter(|n| !n.is_empty())
+                .collect();
+            let mut shown = names.iter().take(8).copied().collect::<Vec<_>>().join(", ");
+            if names.is_empty() {
+                shown = "none named".to_owned();
+            } else if names.len() > 8 {
+                shown.push_str(&format!(", … {} in all", names.len()));
+            }
+            return Err(BindError {
+                maps: choices
+                    .iter()
+                    .filter(|c| c.used)
+                    .map(|c| c.name.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                targets: shown,
+            });
+        }
+        Ok(RigBinding {
+            maps: choices,
+            meshes,
+            terms,
+            weight_count,
+            mesh_signature: face.meshes().iter().map(|m| m.target_count).collect(),
+        })
+    }
+
+    /// The maps considered, with whether and why each is used.
+    pub fn maps(&self) -> &[MapChoice] {
+        &self.maps
+    }
+
+    /// Every mesh with morph targets, driven or not.
+    pub fn meshes(&self) -> &[BoundMesh] {
+        &self.meshes
+    }
+
+    /// The meshes that have at least one driven target, in weight-buffer order.
+    pub fn driven_meshes(&self) -> impl Iterator<Item = (&BoundMesh, usize)> {
+        self.meshes.iter().filter_map(|m| m.offset.map(|o| (m, o)))
+    }
+
+    /// The length of the per-frame weight buffer: every target of every driven mesh.
+    pub fn weight_count(&self) -> usize {
+        self.weight_count
+    }
+
+    /// Whether the binding was made for a face with these meshes.
+    pub(crate) fn fits(&self, face: &Face) -> bool {
+        self.mesh_signature.len() == face.meshes().len()
+            && self
+                .mesh_signature
+                .iter()
+                .zip(face.meshes())
+                .all(|(n, m)| *n == m.target_count)
+    }
+
+    /// The per-frame step: writes every driven mesh's target weights (0..1) for
+    /// `frame` into `weights`, which must hold [`weight_count`](Self::weight_count)
+    /// values; does not allocate.
+    pub fn weights(&self, frame: &Frame, weights: &mut [f32]) -> Result<(), WeightBufferError> {
+        if weights.len() != self.weight_count {
+            return Err(WeightBufferError {
+                expected: self.weight_count,
+                given: weights.len(),
+            });
+        }
+        weights.fill(0.0);
+        let mut i = 0;
+        while i < self.terms.len() {
+            let weight = self.terms[i].weight;
+            let mut sum = 0.0f64;
+            while i < self.terms.len() && self.terms[i].weight == weight {
+                sum += self.terms[i].gain * self.terms[i].input.read(frame);
+                i += 1;
+            }
+            weights[weight] = sum.clamp(0.0, 1.0) as f32;
+        }
+        Ok(())
+    }
+
+    /// The channels that drive no target of this face, on either side.
+    pub fn unmapped_channels(&self) -> Vec<Channel> {
+        let used: BTreeSet<Channel> = self
+            .terms
+            .iter()
+            .filter_map(|t| {
+                if let Input::Channel(c, _) = t.input {
+                    Some(c)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        Channel::ALL
+            .into_iter()
+            .filter(|c| !used.contains(c))
+            .collect()
+    }
+
+    /// The visemes that drive no target of this face.
+    pub fn unmapped_visemes(&self) -> Vec<Viseme> {
+        let used: BTreeSet<Viseme> = self
+            .terms
+            .iter()
+            .filter_map(|t| {
+                if let Input::Viseme(v) = t.input {
+                    Some(v)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        Viseme::ALL
+            .into_iter()
+            .filter(|v| !used.contains(v))
+            .collect()
+    }
+
+    /// Whether any target is driven by a channel (rather than only by visemes).
+    pub fn reads_channels(&self) -> bool {
+        self.terms
+            .iter()
+            .any(|t| matches!(t.input, Input::Channel(..)))
+    }
+
+    /// Whether any target is driven by a viseme.
+    pub fn reads_visemes(&self) -> bool {
+        self.terms
+            .iter()
+            .any(|t| matches!(t.input, Input::Viseme(_)))
+    }
+
+    /// What a person should know: targets no map matches, shipped viseme targets
+    /// left at rest, channels that move nothing.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        for mesh in &self.meshes {
+            let unmapped: Vec<&str> = mesh
+                .targets
+                .iter()
+                .filter(|t| t.status == TargetStatus::Unmapped)
+                .map(|t| t.name.as_str())
+                .collect();
+            if !unmapped.is_empty() && unmapped.iter().all(|n| n.is_empty()) {
+                out.push(format!(
+                    "{}: {} unnamed morph targets stay at rest",
+                    mesh.label,
+                    unmapped.len()
+                ));
+            } else if !unmapped.is_empty() {
+                out.push(format!(
+                    "{}: {} targets match no rig map and stay at rest: {}",
+                    mesh.label,
+                    unmapped.len(),
+                    unmapped.join(", ")
+                ));
+            }
+            let not_chosen: Vec<&str> = mesh
+                .targets
+                .iter()
+                .filter(|t| matches!(t.status, TargetStatus::NotChosen { .. }))
+                .map(|t| t.name.as_str())
+                .collect();
+            if !not_chosen.is_empty() {
+                out.push(format!(
+                    "{}: {} viseme targets stay at rest because the face's ARKit mouth targets carry speech: {}",
+                    mesh.label,
+                    not_chosen.len(),
+                    not_chosen.join(", ")
+                ));
+            }
+        }
+        let channels = self.unmapped_channels();
+        if !channels.is_empty() && self.reads_channels() {
+            let names: Vec<&str> = channels.iter().map(|c| c.name()).collect();
+            out.push(format!(
+                "{} channels drive no target of this face: {}",
+                names.len(),
+                names.join(", ")
+            ));
+        } else if !self.reads_channels() {
+            out.push(
+                "no channel drives this face: only the speech layer's visemes move it".to_owned(),
+            );
+        }
+        out
+    }
+}
+
+/// A map's entries by target key (names and aliases), and its known-unmapped keys.
+struct MapIndex {
+    entries: BTreeMap<String, Vec<usize>>,
+    without_channel: BTreeSet<String>,
+}
+
+impl MapIndex {
+    fn new(map: &RigMap) -> MapIndex {
+        let mut entries: BTreeMap<String, Vec<usize>> = BTreeMap::new();
+        for (i, entry) in map.entries.iter().enumerate() {
+            let mut keys: BTreeSet<String> = BTreeSet::new();
+            keys.insert(key(&entry.target, &map.prefixes));
+            keys.extend(entry.aliases.iter().map(|a| key(a, &map.prefixes)));
+            for k in keys {
+                entries.entry(k).or_default().push(i);
+            }
+        }
+        let without_channel = map
+            .without_channel
+            .iter()
+            .map(|n| key(n, &map.prefixes))
+            .collect();
+        MapIndex {
+            entries,
+            without_channel,
+        }
+    }
+}
+
+/// How many of the face's targets `map` matches.
+fn matches_of(face: &Face, map: &RigMap) -> usize {
+    let index = MapIndex::new(map);
+    face.meshes()
+        .iter()
+        .flat_map(|m| &m.target_names)
+        .filter(|n| index.entries.contains_key(&key(n, &map.prefixes)))
+        .count()
+}
+
+/// How many of the face's targets `map` drives from a jaw, lips or mouth-corner channel.
+fn arkit_mouth_matches(face: &Face, map: &RigMap) -> usize {
+    let index = MapIndex::new(map);
+    face.meshes()
+        .iter()
+        .flat_map(|m| &m.target_names)
+        .filter(|n| {
+            index.entries.get(&key(n, &map.prefixes)).is_some_and(|es| {
+                es.iter().any(|&e| matches!(map.entries[e].input, Input::Channel(c, _) if RegionSet::MOUTH.contains(c.region())))
+            })
+        })
+        .count()
+}

@@ -1,0 +1,499 @@
+//! Faces: a glTF file's meshes, their morph targets and target names, and the
+//! nodes that show them, loaded with every byte of the source kept for export.
+
+use std::path::Path;
+
+use gltf::accessor::{DataType, Dimensions};
+use serde_json::Value;
+
+use crate::LoadError;
+use crate::container;
+
+/// The glTF extensions a face may require and mien still reads: none of them
+/// changes how buffers, meshes or morph targets are stored.
+const READABLE_EXTENSIONS: &[&str] = &[
+    "KHR_lights_punctual",
+    "KHR_materials_anisotropy",
+    "KHR_materials_clearcoat",
+    "KHR_materials_dispersion",
+    "KHR_materials_emissive_strength",
+    "KHR_materials_ior",
+    "KHR_materials_iridescence",
+    "KHR_materials_pbrSpecularGlossiness",
+    "KHR_materials_sheen",
+    "KHR_materials_specular",
+    "KHR_materials_transmission",
+    "KHR_materials_unlit",
+    "KHR_materials_variants",
+    "KHR_materials_volume",
+    "KHR_mesh_quantization",
+    "KHR_texture_basisu",
+    "KHR_texture_transform",
+    "EXT_texture_webp",
+    "EXT_texture_avif",
+];
+
+/// The container a face was read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SourceFormat {
+    /// Binary glTF (`.glb`).
+    Glb,
+    /// glTF JSON (`.gltf`), its buffers in data URIs or files beside it.
+    Json,
+}
+
+/// One morph target of one primitive.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MorphTarget {
+    /// The largest vertex displacement of the target, where its positions are
+    /// plain floats (not sparse or quantized); `Some(0.0)` is a target that moves nothing.
+    pub max_displacement: Option<f32>,
+    /// Whether the target also moves normals.
+    pub has_normals: bool,
+}
+
+/// One primitive of a mesh: its vertex count and morph targets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FacePrimitive {
+    /// The number of vertices (the count of its `POSITION` accessor).
+    pub vertex_count: usize,
+    /// The primitive's morph targets, in target order.
+    pub targets: Vec<MorphTarget>,
+}
+
+/// One mesh of a face.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FaceMesh {
+    /// The mesh's index in the file.
+    pub index: usize,
+    /// The mesh's name, where it has one.
+    pub name: Option<String>,
+    /// The number of morph targets every primitive of the mesh has.
+    pub target_count: usize,
+    /// The targets' names from `extras.targetNames` (one per target), or empty
+    /// when the file names none.
+    pub target_names: Vec<String>,
+    /// The mesh's primitives.
+    pub primitives: Vec<FacePrimitive>,
+}
+
+impl FaceMesh {
+    /// The mesh's name, or `mesh <index>` when it has none.
+    pub fn label(&self) -> String {
+        self.name
+            .clone()
+            .unwrap_or_else(|| format!("mesh {}", self.index))
+    }
+}
+
+/// One node that shows a mesh.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FaceNode {
+    /// The node's index in the file.
+    pub index: usize,
+    /// The node's name, where it has one.
+    pub name: Option<String>,
+    /// The index of the node's mesh.
+    pub mesh: usize,
+    /// The index of the node's skin, where it is skinned.
+    pub skin: Option<usize>,
+    /// The node's local translation.
+    pub translation: [f32; 3],
+    /// The node's local rotation, a quaternion `[x, y, z, w]`.
+    pub rotation: [f32; 4],
+    /// The node's local scale.
+    pub scale: [f32; 3],
+}
+
+impl FaceNode {
+    /// The node's name, or `node <index>` when it has none.
+    pub fn label(&self) -> String {
+        self.name
+            .clone()
+            .unwrap_or_else(|| format!("node {}", self.index))
+    }
+}
+
+/// A face loaded from glTF: what mien drives, and the whole source kept intact.
+#[derive(Debug, Clone)]
+pub struct Face {
+    pub(crate) format: SourceFormat,
+    pub(crate) document: serde_json::Map<String, Value>,
+    pub(crate) buffers: Vec<Vec<u8>>,
+    meshes: Vec<FaceMesh>,
+    nodes: Vec<FaceNode>,
+    skin_count: usize,
+    animation_count: usize,
+    warnings: Vec<String>,
+}
+
+impl Face {
+    /// Loads a face from the bytes of a `.glb` or a self-contained `.gltf`; a
+    /// buffer in a separate file is an error (use [`Face::open`] for those).
+    pub fn from_slice(bytes: &[u8]) -> Result<Face, LoadError> {
+        Face::from_slice_with(bytes, |_| {
+            Err("the buffer is a separate file; load the face from its path".to_owned())
+        })
+    }
+
+    /// Loads the face in the file at `path`, reading buffers it names relative to it.
+    pub fn open(path: &Path) -> Result<Face, LoadError> {
+        let bytes = std::fs::read(path)
+            .map_err(|e| LoadError::Io(format!("cannot read {}: {e}", path.display())))?;
+        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Face::from_slice_with(&bytes, |uri| {
+            let relative = percent_decode(uri);
+            if relative.contains("://") || relative.starts_with('/') || relative.contains('\\') {
+                return Err("only data URIs and relative file paths are read".to_owned());
+            }
+            let file = dir.join(&relative);
+            std::fs::read(&file).map_err(|e| format!("cannot read {}: {e}", file.display()))
+        })
+    }
+
+    /// Loads a face from `bytes`, asking `resolve` for the bytes of every buffer
+    /// whose URI is not a data URI.
+    pub fn from_slice_with(
+        bytes: &[u8],
+        mut resolve: impl FnMut(&str) -> Result<Vec<u8>, String>,
+    ) -> Result<Face, LoadError> {
+        let parts = container::read(bytes)?;
+        let format = if parts.bin.is_some() || bytes.starts_with(b"glTF") {
+            SourceFormat::Glb
+        } else {
+            SourceFormat::Json
+        };
+        let value: Value = serde_json::from_slice(parts.json).map_err(|e| {
+            if e.is_eof() {
+                LoadError::Truncated(format!("the JSON ends early ({e})"))
+            } else if format == SourceFormat::Json && e.line() == 1 && e.column() <= 1 {
+                LoadError::NotGltf
+            } else {
+                LoadError::Invalid(format!("the JSON is malformed: {e}"))
+            }
+        })?;
+        let Value::Object(document) = value else {
+            return Err(LoadError::Invalid(
+                "the JSON document is not an object".to_owned(),
+            ));
+        };
+        check_required_extensions(&document)?;
+        let mut root: gltf::json::Root = serde_json::from_value(Value::Object(document.clone()))
+            .map_err(|e| {
+                LoadError::Invalid(format!("the document does not follow glTF 2.0: {e}"))
+            })?;
+        // mien has checked the required extensions itself; the gltf crate knows
+        // none of them without its extension features.
+        root.extensions_required.clear();
+        let gltf = gltf::Document::from_json(root).map_err(|e| {
+            let text = e.to_string();
+            LoadError::Invalid(
+                text.strip_prefix("invalid glTF: ")
+                    .unwrap_or(&text)
+                    .trim_end_matches(';')
+                    .to_owned(),
+            )
+        })?;
+        let buffers = resolve_buffers(&gltf, parts.bin, &mut resolve)?;
+        let mut warnings = Vec::new();
+        let meshes = read_meshes(&gltf, &buffers, &mut warnings)?;
+        if meshes.iter().all(|m| m.target_count == 0) {
+            return Err(LoadError::NoMorphTargets);
+        }
+        let nodes = gltf
+            .nodes()
+            .filter_map(|node| {
+                let mesh = node.mesh()?;
+                let (translation, rotation, scale) = node.transform().decomposed();
+                Some(FaceNode {
+                    index: node.index(),
+                    name: node.name().map(str::to_owned),
+                    mesh: mesh.index(),
+                    skin: node.skin().map(|s| s.index()),
+                    translation,
+                    rotation,
+                    scale,
+                })
+            })
+            .collect();
+        Ok(Face {
+            format,
+            document,
+            buffers,
+            meshes,
+            nodes,
+            skin_count: gltf.skins().len(),
+            animation_count: gltf.animations().len(),
+            warnings,
+        })
+    }
+
+    /// The container the face was read from.
+    pub fn format(&self) -> SourceFormat {
+        self.format
+    }
+
+    /// Every mesh of the file, with or without morph targets, in file order.
+    pub fn meshes(&self) -> &[FaceMesh] {
+        &self.meshes
+    }
+
+    /// Every node that shows a mesh, in file order.
+    pub fn nodes(&self) -> &[FaceNode] {
+        &self.nodes
+    }
+
+    /// The number of skins in the file (kept intact on export).
+    pub fn skin_count(&self) -> usize {
+        self.skin_count
+    }
+
+    /// The number of animations the file already has (kept on export).
+    pub fn animation_count(&self) -> usize {
+        self.animation_count
+    }
+
+    /// What loading noticed but could work around (target names that do not
+    /// match the target count, for instance).
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+}
+
+/// Refuses a file that requires an extension mien cannot read, naming it.
+fn check_required_extensions(document: &serde_json::Map<String, Value>) -> Result<(), LoadError> {
+    let Some(required) = document.get("extensionsRequired") else {
+        return Ok(());
+    };
+    let Value::Array(required) = required else {
+        return Err(LoadError::Invalid(
+            "`extensionsRequired` is not a list".to_owned(),
+        ));
+    };
+    for name in required {
+        let Value::String(name) = name else {
+            return Err(LoadError::Invalid(
+                "`extensionsRequired` holds something other than names".to_owned(),
+            ));
+        };
+        if !READABLE_EXTENSIONS.contains(&name.as_str()) {
+            return Err(LoadError::RequiredExtension(name.clone()));
+        }
+    }
+    Ok(())
+}
+
+/// The bytes of every buffer, cut to its `byteLength`.
+fn resolve_buffers(
+    gltf: &gltf::Document,
+    bin: Option<&[u8]>,
+    resolve: &mut impl FnMut(&str) -> Result<Vec<u8>, String>,
+) -> Result<Vec<Vec<u8>>, LoadError> {
+    let mut buffers = Vec::new();
+    for buffer in gltf.buffers() {
+        let index = buffer.index();
+        let (uri, mut data) = match buffer.source() {
+            gltf::buffer::Source::Bin => {
+                let data = match (index, bin) {
+                    (0, Some(bin)) => bin.to_vec(),
+                    (0, None) => {
+                        return Err(LoadError::Truncated(
+                            "buffer 0 refers to the .glb BIN chunk, which the file lacks"
+                                .to_owned(),
+                        ));
+                    }
+                    _ => {
+                        return Err(LoadError::Invalid(format!(
+                            "buffer {index} has no URI; only buffer 0 may use the BIN chunk"
+                        )));
+                    }
+                };
+                ("BIN chunk".to_owned(), data)
+            }
+            gltf::buffer::Source::Uri(uri) => {
+                let data = if uri.starts_with("data:") {
+                    container::decode_data_uri(uri).ok_or_else(|| LoadError::Buffer {
+                        index,
+                        uri: abbreviate(uri),
+                        reason: "the data URI is not valid base64".to_owned(),
+                    })?
+                } else {
+                    resolve(uri).map_err(|reason| LoadError::Buffer {
+                        index,
+                        uri: uri.to_owned(),
+                        reason,
+                    })?
+                };
+                (abbreviate(uri), data)
+            }
+        };
+        let length = buffer.length();
+        if data.len() < length {
+            return Err(LoadError::Truncated(format!(
+                "buffer {index} ({uri}) should hold {length} bytes but has {}",
+                data.len()
+            )));
+        }
+        data.truncate(length);
+        buffers.push(data);
+    }
+    Ok(buffers)
+}
+
+/// A URI short enough for a message.
+fn abbreviate(uri: &str) -> String {
+    if uri.len() > 40 {
+        let cut = (0..=40)
+            .rev()
+            .find(|i| uri.is_char_boundary(*i))
+            .unwrap_or(0);
+        format!("{}…", &uri[..cut])
+    } else {
+        uri.to_owned()
+    }
+}
+
+/// Decodes `%XX` escapes of a relative URI into a path.
+fn percent_decode(uri: &str) -> String {
+    let bytes = uri.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%'
+            && let Some(hex) = uri.get(i + 1..i + 3)
+            && let Ok(b) = u8::from_str_radix(hex, 16)
+        {
+            out.push(b);
+            i += 3;
+            continue;
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Reads every mesh: target counts, names and displacements.
+fn read_meshes(
+    gltf: &gltf::Document,
+    buffers: &[Vec<u8>],
+    warnings: &mut Vec<String>,
+) -> Result<Vec<FaceMesh>, LoadError> {
+    let mut meshes = Vec::new();
+    for mesh in gltf.meshes() {
+        let mut primitives = Vec::new();
+        for primitive in mesh.primitives() {
+            let vertex_count = primitive
+                .get(&gltf::Semantic::Positions)
+                .map_or(0, |a| a.count());
+            let targets = primitive
+                .morph_targets()
+                .map(|t| MorphTarget {
+                    max_displacement: t.positions().and_then(|a| max_displacement(&a, buffers)),
+                    has_normals: t.normals().is_some(),
+                })
+                .collect();
+            primitives.push(FacePrimitive {
+                vertex_count,
+                targets,
+            });
+        }
+        let target_count = primitives.first().map_or(0, |p| p.targets.len());
+        if primitives.iter().any(|p| p.targets.len() != target_count) {
+            return Err(LoadError::Invalid(format!(
+                "the primitives of mesh {} have different numbers of morph targets",
+                mesh.index()
+            )));
+        }
+        let label = mesh
+            .name()
+            .map_or_else(|| format!("mesh {}", mesh.index()), str::to_owned);
+        let names = target_names(mesh.extras())
+            .or_else(|| mesh.primitives().find_map(|p| target_names(p.extras())))
+            .unwrap_or_default();
+        let target_names = if names.is_empty() || names.len() == target_count {
+            if names.is_empty() && target_count > 0 {
+                warnings.push(format!("{label} has {target_count} morph targets but no `extras.targetNames`; its targets cannot be matched by name"));
+            }
+            names
+        } else {
+            warnings.push(format!(
+                "{label} names {} targets in `extras.targetNames` but has {target_count}; its names are ignored",
+                names.len()
+            ));
+            Vec::new()
+        };
+        meshes.push(FaceMesh {
+            index: mesh.index(),
+            name: mesh.name().map(str::to_owned),
+            target_count,
+            target_names,
+            primitives,
+        });
+    }
+    Ok(meshes)
+}
+
+/// The strings of `extras.targetNames`, where the extras hold such a list.
+fn target_names(extras: &gltf::json::Extras) -> Option<Vec<String>> {
+    let raw = extras.as_ref()?;
+    let value: Value = serde_json::from_str(raw.get()).ok()?;
+    let list = value.get("targetNames")?.as_array()?;
+    list.iter().map(|v| v.as_str().map(str::to_owned)).collect()
+}
+
+/// The largest displacement of a float `VEC3` accessor, read without trusting
+/// any offset; `None` for sparse, quantized or out-of-range data.
+fn max_displacement(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Option<f32> {
+    if accessor.sparse().is_some()
+        || accessor.data_type() != DataType::F32
+        || accessor.dimensions() != Dimensions::Vec3
+    {
+        return None;
+    }
+    let view = accessor.view()?;
+    let buffer = buffers.get(view.buffer().index())?;
+    let view_end = view.offset().checked_add(view.length())?;
+    let view_bytes = buffer.get(view.offset()..view_end)?;
+    let stride = view.stride().unwrap_or(12).max(12);
+    let count = accessor.count();
+    if count == 0 {
+        return Some(0.0);
+    }
+    let last_end = accessor
+        .offset()
+        .checked_add((count - 1).checked_mul(stride)?)?
+        .checked_add(12)?;
+    if last_end > view_bytes.len() {
+        return None;
+    }
+    let mut max = 0.0f32;
+    for i in 0..count {
+        let at = accessor.offset() + i * stride;
+        let v = &view_bytes[at..at + 12];
+        let c = |k: usize| f32::from_le_bytes([v[4 * k], v[4 * k + 1], v[4 * k + 2], v[4 * k + 3]]);
+        let length = (c(0) * c(0) + c(1) * c(1) + c(2) * c(2)).sqrt();
+        if length.is_finite() {
+            max = max.max(length);
+        }
+    }
+    Some(max)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn relative_uris_are_percent_decoded() {
+        assert_eq!(percent_decode("face%20data.bin"), "face data.bin");
+        assert_eq!(percent_decode("a%2"), "a%2");
+    }
+
+    #[test]
+    fn long_uris_are_cut_for_messages() {
+        let long = format!("data:application/octet-stream;base64,{}", "A".repeat(100));
+        assert!(abbreviate(&long).ends_with('…'));
+        assert_eq!(abbreviate("face.bin"), "face.bin");
+    }
+}

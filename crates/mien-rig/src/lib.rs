@@ -1,0 +1,40 @@
+//! Faces for mien: glTF faces and their morph targets, rig maps from channels
+//! and visemes to a face's targets, and baked glTF animations.
+//!
+//! Three steps, each its own value: [`Face`] loads a `.glb` or `.gltf`;
+//! [`RigBinding`] resolves rig maps against the face's target names once; its
+//! [`weights`](RigBinding::weights) turns a [`Frame`](mien_core::Frame) into
+//! morph weights in a caller-owned buffer; [`bake`] writes frames as a glTF
+//! animation appended to the face.
+//!
+//! ```
+//! use mien_core::{Channel, Frame};
+//! use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+//! use mien_rig::{Face, RigBinding, bake};
+//!
+//! let glb = SyntheticFace::new(vec![SyntheticMesh::new("head", &["jawOpen", "mouthSmile_L"])]).to_glb();
+//! let face = Face::from_slice(&glb).unwrap();
+//! let binding = RigBinding::automatic(&face).unwrap();
+//! let mut frame = Frame::NEUTRAL;
+//! frame[Channel::OpenCloseJaw] = -50.0; // the jaw half open
+//! let mut weights = vec![0.0; binding.weight_count()];
+//! binding.weights(&frame, &mut weights).unwrap();
+//! assert_eq!(weights, [0.5, 0.0]);
+//! let baked = bake(&face, &binding, &[Frame::NEUTRAL, frame], 60.0, "greeting").unwrap();
+//! assert!(baked.starts_with(b"glTF"));
+//! ```
+
+mod bake;
+mod binding;
+mod container;
+mod error;
+mod face;
+mod rig_map;
+pub mod synthetic;
+pub mod target_name;
+
+pub use bake::bake;
+pub use binding::{BoundMesh, BoundTarget, Drive, MapChoice, RigBinding, TargetStatus};
+pub use error::{BakeError, BindError, LoadError, MapError, WeightBufferError};
+pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
+pub use rig_map::{ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side};

@@ -1,0 +1,398 @@
+//! Rig maps: data that says which morph target each side of a channel, and each
+//! viseme, drives and with what gain.
+//!
+//! The shipped maps are `assets/rigs/arkit52.ron` (the ARKit 52 blend shapes) and
+//! `assets/rigs/oculus15.ron` (the 15 Oculus visemes); their comments document the
+//! format. A user's map in the same format replaces them.
+
+use std::collections::BTreeSet;
+use std::fmt;
+
+use mien_core::{Channel, Viseme};
+use serde::Deserialize;
+use serde::de::{self, Deserializer};
+
+use crate::MapError;
+
+/// The text of the shipped ARKit 52 map.
+pub const ARKIT52_RON: &str = include_str!("../../../assets/rigs/arkit52.ron");
+/// The text of the shipped Oculus viseme map.
+pub const OCULUS15_RON: &str = include_str!("../../../assets/rigs/oculus15.ron");
+/// The version of the rig-map format this build reads.
+pub const RIG_MAP_VERSION: u32 = 1;
+
+/// Which side of a signed channel an entry reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Side {
+    /// `max(0, value)`: a corner's raise, a lid's close.
+    Positive,
+    /// `max(0, -value)`: a corner's lowering, a lid's widening, the jaw's opening.
+    Negative,
+}
+
+impl fmt::Display for Side {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Side::Positive => "+",
+            Side::Negative => "-",
+        })
+    }
+}
+
+/// What an entry reads from a frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum Input {
+    /// One side of a channel, as a fraction of its full 100 %.
+    Channel(Channel, Side),
+    /// A viseme's weight (0..1).
+    Viseme(Viseme),
+}
+
+impl Input {
+    /// The input's value in `frame`, 0..1 for in-range frames; 0 where the frame
+    /// holds something that is not a finite number.
+    pub fn read(self, frame: &mien_core::Frame) -> f64 {
+        let v = match self {
+            Input::Channel(channel, Side::Positive) => frame.channels[channel.index()] / 100.0,
+            Input::Channel(channel, Side::Negative) => -frame.channels[channel.index()] / 100.0,
+            Input::Viseme(viseme) => frame.visemes[viseme.index()],
+        };
+        if v.is_finite() { v.max(0.0) } else { 0.0 }
+    }
+}
+
+impl fmt::Display for Input {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Input::Channel(channel, side) => write!(f, "{channel}{side}"),
+            Input::Viseme(viseme) => write!(f, "viseme {viseme}"),
+        }
+    }
+}
+
+/// One line of a rig map: `target += gain × input`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MapEntry {
+    /// The target's name as the map spells it (matched by [`crate::target_name::key`]).
+    pub target: String,
+    /// Other names the same target goes by (`I` for `ih`).
+    pub aliases: Vec<String>,
+    /// What the entry reads.
+    pub input: Input,
+    /// The weight the target gets when the input is full (0..1).
+    pub gain: f64,
+}
+
+/// A rig map: entries from channel sides and visemes to target names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RigMap {
+    /// The map's name, shown by `mien rig inspect`.
+    pub name: String,
+    /// Name prefixes a face's targets may carry and the match ignores (`viseme_`).
+    pub prefixes: Vec<String>,
+    /// The entries, in file order.
+    pub entries: Vec<MapEntry>,
+    /// Target names of the map's naming scheme that mien has no channel for;
+    /// such targets stay at rest and are reported as known rather than unknown.
+    pub without_channel: Vec<String>,
+}
+
+impl RigMap {
+    /// The shipped map for faces with ARKit 52 blend shapes.
+    pub fn arkit52() -> RigMap {
+        // The embedded file is checked by the tests; reading it cannot fail.
+        RigMap::from_ron("assets/rigs/arkit52.ron", ARKIT52_RON)
+            .expect("the embedded ARKit map is valid")
+    }
+
+    /// The shipped map for faces with the 15 Oculus viseme targets.
+    pub fn oculus15() -> RigMap {
+        // The embedded file is checked by the tests; reading it cannot fail.
+        RigMap::from_ron("assets/rigs/oculus15.ron", OCULUS15_RON)
+            .expect("the embedded viseme map is valid")
+    }
+
+    /// Reads and validates a rig map from RON `text`; `source_name` names it in errors.
+    pub fn from_ron(source_name: &str, text: &str) -> Result<RigMap, MapError> {
+        let raw = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .from_str::<RawMap>(text)
+            .map_err(|e| MapError {
+                source_name: source_name.to_owned(),
+                line: e.span.start.line,
+                column: e.span.start.col,
+                message: e.code.to_string(),
+            })?;
+        let _ = raw.version;
+        Ok(RigMap {
+            name: raw.name,
+            prefixes: raw.prefixes,
+            entries: raw.entries.0,
+            without_channel: raw.without_channel,
+        })
+    }
+
+    /// Whether any entry reads a channel (rather than a viseme).
+    pub fn reads_channels(&self) -> bool {
+        self.entries
+            .iter()
+            .any(|e| matches!(e.input, Input::Channel(..)))
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMap {
+    version: Version,
+    name: String,
+    #[serde(default)]
+    prefixes: Vec<String>,
+    entries: Entries,
+    #[serde(default)]
+    without_channel: Vec<String>,
+}
+
+/// The `version` field: only 1 is read.
+struct Version;
+
+impl<'de> Deserialize<'de> for Version {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = u64::deserialize(d)?;
+        if v == u64::from(RIG_MAP_VERSION) {
+            Ok(Version)
+        } else {
+            Err(de::Error::custom(format!(
+                "unsupported rig-map version {v}; this build reads version {RIG_MAP_VERSION}"
+            )))
+        }
+    }
+}
+
+/// The entries, checked for repeats as a whole.
+struct Entries(Vec<MapEntry>);
+
+impl<'de> Deserialize<'de> for Entries {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Seq;
+        impl<'de> de::Visitor<'de> for Seq {
+            type Value = Entries;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a list of entries")
+            }
+            fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<Entries, A::Error> {
+                let mut seen = BTreeSet::new();
+                let mut entries = Vec::new();
+                while let Some(entry) = seq.next_element::<Entry>()? {
+                    let entry = entry.0;
+                    if !seen.insert((crate::target_name::key(&entry.target, &[]), entry.input)) {
+                        return Err(de::Error::custom(format!(
+                            "`{}` is driven by {} twice; give one entry with the summed gain",
+                            entry.target, entry.input
+                        )));
+                    }
+                    entries.push(entry);
+                }
+                Ok(Entries(entries))
+            }
+        }
+        d.deserialize_seq(Seq)
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawEntry {
+    target: String,
+    #[serde(default)]
+    aliases: Vec<String>,
+    #[serde(default)]
+    channel: Option<ChannelName>,
+    #[serde(default)]
+    side: Option<Side>,
+    #[serde(default)]
+    viseme: Option<VisemeName>,
+    gain: Gain,
+}
+
+/// One entry, checked: a channel with a side, or a viseme.
+struct Entry(MapEntry);
+
+impl<'de> Deserialize<'de> for Entry {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let raw = RawEntry::deserialize(d)?;
+        if raw.target.trim().is_empty() {
+            return Err(de::Error::custom("an entry's `target` is empty"));
+        }
+        let input = match (raw.channel, raw.side, raw.viseme) {
+            (Some(c), Some(side), None) => Input::Channel(c.0, side),
+            (Some(c), None, None) => {
+                return Err(de::Error::custom(format!(
+                    "entry for `{}`: channel {} needs `side: positive` or `side: negative`",
+                    raw.target, c.0
+                )));
+            }
+            (None, None, Some(v)) => Input::Viseme(v.0),
+            (None, Some(_), Some(_)) => {
+                return Err(de::Error::custom(format!(
+                    "entry for `{}`: a viseme has no `side`",
+                    raw.target
+                )));
+            }
+            (Some(_), _, Some(_)) => {
+                return Err(de::Error::custom(format!(
+                    "entry for `{}`: give either `channel` or `viseme`, not both",
+                    raw.target
+                )));
+            }
+            (None, _, None) => {
+                return Err(de::Error::custom(format!(
+                    "entry for `{}`: give a `channel` (with a `side`) or a `viseme`",
+                    raw.target
+                )));
+            }
+        };
+        Ok(Entry(MapEntry {
+            target: raw.target,
+            aliases: raw.aliases,
+            input,
+            gain: raw.gain.0,
+        }))
+    }
+}
+
+/// A channel by its full name.
+struct ChannelName(Channel);
+
+impl<'de> Deserialize<'de> for ChannelName {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Name;
+        impl de::Visitor<'_> for Name {
+            type Value = ChannelName;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a channel name such as LowerRaiseMouthCornerLeft")
+            }
+            fn visit_str<E: de::Error>(self, name: &str) -> Result<ChannelName, E> {
+                name.parse::<Channel>().map(ChannelName).map_err(|e| {
+                    E::custom(format!(
+                        "{e} (a channel is a full name such as LowerRaiseMouthCornerLeft)"
+                    ))
+                })
+            }
+        }
+        d.deserialize_identifier(Name)
+    }
+}
+
+/// A viseme by its name in the Oculus set.
+struct VisemeName(Viseme);
+
+impl<'de> Deserialize<'de> for VisemeName {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        name.parse::<Viseme>()
+            .map(VisemeName)
+            .map_err(de::Error::custom)
+    }
+}
+
+/// A gain in 0..1.
+struct Gain(f64);
+
+impl<'de> Deserialize<'de> for Gain {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let g = f64::deserialize(d)?;
+        if (0.0..=1.0).contains(&g) {
+            Ok(Gain(g))
+        } else {
+            Err(de::Error::custom(format!("gain {g} is outside 0..1")))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_maps_read() {
+        let arkit = RigMap::arkit52();
+        assert_eq!(arkit.name, "arkit52");
+        assert!(arkit.reads_channels());
+        let jaw = arkit
+            .entries
+            .iter()
+            .find(|e| e.target == "jawOpen")
+            .unwrap();
+        assert_eq!(
+            jaw.input,
+            Input::Channel(Channel::OpenCloseJaw, Side::Negative)
+        );
+        assert_eq!(jaw.gain, 1.0);
+        let oculus = RigMap::oculus15();
+        assert!(!oculus.reads_channels());
+        let visemes: BTreeSet<Viseme> = oculus
+            .entries
+            .iter()
+            .filter_map(|e| {
+                if let Input::Viseme(v) = e.input {
+                    Some(v)
+                } else {
+                    None
+                }
+            })
+            .collect();
+        assert_eq!(visemes.len(), Viseme::COUNT);
+    }
+
+    #[test]
+    fn the_arkit_map_accounts_for_all_52_names() {
+        let arkit = RigMap::arkit52();
+        let mut names: BTreeSet<&str> = arkit.entries.iter().map(|e| e.target.as_str()).collect();
+        names.extend(arkit.without_channel.iter().map(String::as_str));
+        assert_eq!(names.len(), 52, "{names:?}");
+        for driven in arkit.entries.iter().map(|e| e.target.as_str()) {
+            assert!(
+                !arkit.without_channel.iter().any(|w| w == driven),
+                "{driven} is both driven and without a channel"
+            );
+        }
+    }
+
+    fn error(text: &str) -> MapError {
+        RigMap::from_ron("my.ron", text).unwrap_err()
+    }
+
+    #[test]
+    fn faults_name_the_file_line_and_column() {
+        let e = error(
+            "(\n  version: 1,\n  name: \"x\",\n  entries: [(target: \"jawOpen\", channel: OpenJaw, side: negative, gain: 1.0)],\n)",
+        );
+        assert_eq!((e.source_name.as_str(), e.line), ("my.ron", 4), "{e}");
+        assert!(e.message.contains("unknown channel `OpenJaw`"), "{e}");
+        let e = error("(version: 2, name: \"x\", entries: [])");
+        assert!(e.message.contains("version 2"), "{e}");
+        let e = error("(version: 1, name: \"x\", entries: [], colour: 3)");
+        assert!(e.message.contains("colour"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a\", channel: PressLips, gain: 1.0)])",
+        );
+        assert!(e.message.contains("needs `side"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", side: positive, gain: 1.0)])",
+        );
+        assert!(e.message.contains("no `side`"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"AA\", gain: 1.0)])",
+        );
+        assert!(e.message.contains("unknown viseme"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", gain: 1.5)])",
+        );
+        assert!(e.message.contains("outside 0..1"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a_L\", viseme: \"aa\", gain: 0.5), (target: \"aLeft\", viseme: \"aa\", gain: 0.5)])",
+        );
+        assert!(e.message.contains("twice"), "{e}");
+    }
+}
