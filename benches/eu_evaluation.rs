@@ -15,17 +15,24 @@ fn evaluation(c: &mut Criterion) {
             black_box(&eval.frame);
         })
     });
-    let mix = EmotionMix::parse("joy=92.66,sadness=10.83,anger=1.83,disgust=1.09,surprise=79.74", rules.emotions())
-        .expect("a valid mix");
+    let mix = EmotionMix::parse(
+        "joy=92.66,sadness=10.83,anger=1.83,disgust=1.09,surprise=79.74",
+        rules.emotions(),
+    )
+    .expect("a valid mix");
     c.bench_function("eu_evaluate_mix", |b| {
         b.iter(|| {
-            BlendMode::Eu.evaluate(&rules, EmotionState::Mix(black_box(&mix)), &mut eval).expect("a mix blends");
+            BlendMode::Eu
+                .evaluate(&rules, EmotionState::Mix(black_box(&mix)), &mut eval)
+                .expect("a mix blends");
             black_box(&eval.frame);
         })
     });
     c.bench_function("average_blend_mix", |b| {
         b.iter(|| {
-            BlendMode::Average.evaluate(&rules, EmotionState::Mix(black_box(&mix)), &mut eval).expect("a mix blends");
+            BlendMode::Average
+                .evaluate(&rules, EmotionState::Mix(black_box(&mix)), &mut eval)
+                .expect("a mix blends");
             black_box(&eval.frame);
         })
     });

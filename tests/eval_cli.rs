@@ -4,7 +4,10 @@ use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien")).args(args).output().expect("the mien binary runs")
+    Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(args)
+        .output()
+        .expect("the mien binary runs")
 }
 
 fn stdout(out: &Output) -> String {
@@ -22,7 +25,11 @@ fn json(args: &[&str]) -> serde_json::Value {
 }
 
 fn fixture(name: &str) -> String {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/rules").join(name).display().to_string()
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures/rules")
+        .join(name)
+        .display()
+        .to_string()
 }
 
 fn close(v: &serde_json::Value, expected: f64, tol: f64) -> bool {
@@ -39,12 +46,21 @@ fn json_carries_the_worked_example_at_full_precision() {
     assert!(close(&v["actions"]["OpenCloseJaw"], -34.0, 1e-9));
     assert!(close(&v["actions"]["LowerRaiseMouthCorner"], 26.64, 1e-9));
     assert!(close(&v["actions"]["SqueezeEyebrow"], 21.63, 1e-9));
-    assert_eq!(v["channels"]["LowerRaiseMouthCornerLeft"], v["actions"]["LowerRaiseMouthCorner"]);
-    assert_eq!(v["channels"]["SqueezeEyebrowRight"], v["actions"]["SqueezeEyebrow"]);
+    assert_eq!(
+        v["channels"]["LowerRaiseMouthCornerLeft"],
+        v["actions"]["LowerRaiseMouthCorner"]
+    );
+    assert_eq!(
+        v["channels"]["SqueezeEyebrowRight"],
+        v["actions"]["SqueezeEyebrow"]
+    );
     assert_eq!(v["channels"]["RaiseNose"], 0.0);
     let actions = v["actions"].as_object().unwrap();
     assert_eq!(actions.len(), 9);
-    assert!(v.get("fired").is_none(), "rules are listed only with --explain");
+    assert!(
+        v.get("fired").is_none(),
+        "rules are listed only with --explain"
+    );
 }
 
 #[test]
@@ -63,10 +79,17 @@ fn a_mix_goes_through_equation_1() {
 
 #[test]
 fn the_table_is_for_people() {
-    let out = mien(&["eval", "--mix", "joy=92.66,sadness=10.83,anger=1.83,disgust=1.09,surprise=79.74"]);
+    let out = mien(&[
+        "eval",
+        "--mix",
+        "joy=92.66,sadness=10.83,anger=1.83,disgust=1.09,surprise=79.74",
+    ]);
     assert!(out.status.success());
     let text = stdout(&out);
-    assert!(text.contains("point     arousal 63.29  valence 33.45  agency 6.60"), "{text}");
+    assert!(
+        text.contains("point     arousal 63.29  valence 33.45  agency 6.60"),
+        "{text}"
+    );
     assert!(text.contains("LowerRaiseMouthCorner"), "{text}");
     assert!(text.contains("LowerRaiseEyebrowOuterLeft"), "{text}");
     assert!(out.stderr.is_empty());
@@ -74,14 +97,24 @@ fn the_table_is_for_people() {
 
 #[test]
 fn explain_lists_every_fired_rule() {
-    let v = json(&["eval", "--point", "-20,-45.5,-60", "--explain", "--format", "json"]);
+    let v = json(&[
+        "eval",
+        "--point",
+        "-20,-45.5,-60",
+        "--explain",
+        "--format",
+        "json",
+    ]);
     let fired = v["fired"].as_array().unwrap();
     let ids: Vec<&str> = fired.iter().map(|r| r["id"].as_str().unwrap()).collect();
     assert!(ids.contains(&"valence.LowerRaiseMouthCorner.NM"), "{ids:?}");
     assert!(ids.contains(&"agency.OpenCloseJaw.NH"), "{ids:?}");
     // arousal -20 → NL 1; valence -45.5 → NM 0.82, NL 0.18; agency -60 → NM 0.6, NH 0.4: 3 + 6·2 + 3·2 rules.
     assert_eq!(fired.len(), 21);
-    let corner = fired.iter().find(|r| r["id"] == "valence.LowerRaiseMouthCorner.NM").unwrap();
+    let corner = fired
+        .iter()
+        .find(|r| r["id"] == "valence.LowerRaiseMouthCorner.NM")
+        .unwrap();
     assert!(close(&corner["strength"], 0.82, 1e-12));
     assert!(close(&corner["output"], -32.8, 1e-9));
     assert_eq!(corner["inputs"][0]["label"], "NM");
@@ -94,13 +127,23 @@ fn explain_lists_every_fired_rule() {
 
 #[test]
 fn csv_is_one_header_and_one_numeric_row() {
-    let out = mien(&["eval", "--point", "55,33.3,6.18", "--format", "csv", "--explain"]);
+    let out = mien(&[
+        "eval",
+        "--point",
+        "55,33.3,6.18",
+        "--format",
+        "csv",
+        "--explain",
+    ]);
     assert!(out.status.success());
     let text = stdout(&out);
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(lines.len(), 2);
     let header: Vec<&str> = lines[0].split(',').collect();
-    let row: Vec<f64> = lines[1].split(',').map(|v| v.parse().expect("numeric")).collect();
+    let row: Vec<f64> = lines[1]
+        .split(',')
+        .map(|v| v.parse().expect("numeric"))
+        .collect();
     assert_eq!(header.len(), row.len());
     assert_eq!(&header[..3], ["arousal", "valence", "agency"]);
     let at = |name: &str| row[header.iter().position(|h| *h == name).expect(name)];
@@ -108,42 +151,95 @@ fn csv_is_one_header_and_one_numeric_row() {
     assert_eq!(at("arousal.PM"), 0.8);
     assert!((at("OpenCloseJaw") - -34.0).abs() < 1e-9);
     assert_eq!(at("rule:arousal.OpenCloseJaw.PM"), 0.8);
-    assert_eq!(header.iter().filter(|h| h.starts_with("rule:")).count(), 108);
+    assert_eq!(
+        header.iter().filter(|h| h.starts_with("rule:")).count(),
+        108
+    );
 }
 
 #[test]
 fn average_is_the_baseline() {
-    let avg = json(&["eval", "--mix", "surprise=50,anger=50", "--blend", "average", "--format", "json", "--explain"]);
+    let avg = json(&[
+        "eval",
+        "--mix",
+        "surprise=50,anger=50",
+        "--blend",
+        "average",
+        "--format",
+        "json",
+        "--explain",
+    ]);
     let surprise = json(&["eval", "--mix", "surprise=100", "--format", "json"]);
     let anger = json(&["eval", "--mix", "anger=100", "--format", "json"]);
     for (name, value) in avg["actions"].as_object().unwrap() {
-        let mean = (surprise["actions"][name].as_f64().unwrap() + anger["actions"][name].as_f64().unwrap()) / 2.0;
+        let mean = (surprise["actions"][name].as_f64().unwrap()
+            + anger["actions"][name].as_f64().unwrap())
+            / 2.0;
         assert!(close(value, mean, 1e-9), "{name}");
     }
     assert_eq!(avg["weights"]["anger"], 0.5);
     let eu = json(&["eval", "--mix", "surprise=50,anger=50", "--format", "json"]);
     assert_ne!(eu["actions"], avg["actions"]);
-    let neutral = json(&["eval", "--mix", "joy=0", "--blend", "average", "--format", "json"]);
-    assert!(neutral["channels"].as_object().unwrap().values().all(|v| v == 0.0));
+    let neutral = json(&[
+        "eval", "--mix", "joy=0", "--blend", "average", "--format", "json",
+    ]);
+    assert!(
+        neutral["channels"]
+            .as_object()
+            .unwrap()
+            .values()
+            .all(|v| v == 0.0)
+    );
 }
 
 #[test]
 fn a_studys_rule_file_with_an_added_emotion() {
     let rules = fixture("study.ron");
-    let v = json(&["eval", "--mix", "pride=100", "--rules", &rules, "--format", "json", "--explain"]);
+    let v = json(&[
+        "eval",
+        "--mix",
+        "pride=100",
+        "--rules",
+        &rules,
+        "--format",
+        "json",
+        "--explain",
+    ]);
     assert_eq!(v["rules"], "study");
     // pride (20, 30, 40): valence 30 → PL 0.8, PM 0.2 → corner 0.8·20 + 0.2·40 = 24;
     // arousal 20 → PL 1 and agency 40 → >PL = 0.6 → squeeze 40 · 0.6 = 24.
     assert!(close(&v["actions"]["LowerRaiseMouthCorner"], 24.0, 1e-9));
     assert!(close(&v["actions"]["SqueezeEyebrow"], 24.0, 1e-9));
-    let ids: Vec<&str> = v["fired"].as_array().unwrap().iter().map(|r| r["id"].as_str().unwrap()).collect();
-    assert!(ids.contains(&"arousal.PL+agency.>PL.SqueezeEyebrow"), "{ids:?}");
-    let avg = json(&["eval", "--mix", "pride=100", "--rules", &rules, "--blend", "average", "--format", "json"]);
+    let ids: Vec<&str> = v["fired"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["id"].as_str().unwrap())
+        .collect();
+    assert!(
+        ids.contains(&"arousal.PL+agency.>PL.SqueezeEyebrow"),
+        "{ids:?}"
+    );
+    let avg = json(&[
+        "eval",
+        "--mix",
+        "pride=100",
+        "--rules",
+        &rules,
+        "--blend",
+        "average",
+        "--format",
+        "json",
+    ]);
     assert_eq!(avg["actions"]["LowerRaiseMouthCorner"], 30.0);
     assert_eq!(avg["channels"]["SqueezeEyebrowLeft"], 10.0);
     let out = mien(&["eval", "--mix", "anger=100", "--rules", &rules]);
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr(&out).contains("unknown emotion `anger` (known: joy, pride)"), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("unknown emotion `anger` (known: joy, pride)"),
+        "{}",
+        stderr(&out)
+    );
 }
 
 #[test]
@@ -160,18 +256,39 @@ fn bad_input_is_one_line_and_exit_2() {
     .unwrap();
     let broken = broken.display().to_string();
     let cases: Vec<(Vec<&str>, String)> = vec![
-        (vec!["eval", "--mix", "joyy=10"], "unknown emotion `joyy`".into()),
+        (
+            vec!["eval", "--mix", "joyy=10"],
+            "unknown emotion `joyy`".into(),
+        ),
         (vec!["eval", "--mix", "joy=-10"], "percentages ≥ 0".into()),
         (vec!["eval", "--mix", "joy=ten"], "not a number".into()),
         (vec!["eval", "--mix", "joy"], "emotion=percent".into()),
         (vec!["eval", "--point", "1,2"], "three numbers".into()),
-        (vec!["eval", "--point", "1,,3"], "valence `` is not a finite number".into()),
-        (vec!["eval", "--point", "1,2,3", "--blend", "average"], "needs a mix".into()),
+        (
+            vec!["eval", "--point", "1,,3"],
+            "valence `` is not a finite number".into(),
+        ),
+        (
+            vec!["eval", "--point", "1,2,3", "--blend", "average"],
+            "needs a mix".into(),
+        ),
         (vec!["eval"], "--mix".into()),
-        (vec!["eval", "--mix", "joy=1", "--point", "1,2,3"], "cannot be used with".into()),
-        (vec!["eval", "--point", "1,2,3", "--rules", "/no/such/rules.ron"], "cannot read rule file".into()),
-        (vec!["eval", "--point", "1,2,3", "--rules", &broken], format!("{broken}:5:")),
-        (vec!["eval", "--point", "1,2,3", "--format", "xml"], "invalid value 'xml'".into()),
+        (
+            vec!["eval", "--mix", "joy=1", "--point", "1,2,3"],
+            "cannot be used with".into(),
+        ),
+        (
+            vec!["eval", "--point", "1,2,3", "--rules", "/no/such/rules.ron"],
+            "cannot read rule file".into(),
+        ),
+        (
+            vec!["eval", "--point", "1,2,3", "--rules", &broken],
+            format!("{broken}:5:"),
+        ),
+        (
+            vec!["eval", "--point", "1,2,3", "--format", "xml"],
+            "invalid value 'xml'".into(),
+        ),
     ];
     for (args, needle) in cases {
         let out = mien(&args);
@@ -182,7 +299,10 @@ fn bad_input_is_one_line_and_exit_2() {
         assert!(err.starts_with("mien: error: "), "{err}");
         assert!(err.contains(&needle), "{args:?}: `{needle}` not in {err}");
     }
-    assert!(stderr(&mien(&["eval", "--point", "1,2,3", "--rules", &broken])).contains("150 is outside -100..100"));
+    assert!(
+        stderr(&mien(&["eval", "--point", "1,2,3", "--rules", &broken]))
+            .contains("150 is outside -100..100")
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -191,12 +311,22 @@ fn help_explains_the_emotion_space() {
     let out = mien(&["eval", "--help"]);
     assert!(out.status.success());
     let text = stdout(&out);
-    assert!(text.contains("arousal is excitement, valence pleasantness, agency"), "{text}");
+    assert!(
+        text.contains("arousal is excitement, valence pleasantness, agency"),
+        "{text}"
+    );
     assert!(text.contains("Equation 1"), "{text}");
 }
 
 #[test]
 fn output_is_identical_across_runs() {
-    let args = ["eval", "--mix", "fear=40,surprise=70", "--format", "json", "--explain"];
+    let args = [
+        "eval",
+        "--mix",
+        "fear=40,surprise=70",
+        "--format",
+        "json",
+        "--explain",
+    ];
     assert_eq!(mien(&args).stdout, mien(&args).stdout);
 }

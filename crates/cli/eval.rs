@@ -4,8 +4,8 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use mien_core::{
-    Action, BlendMode, Channel, Comparison, Dimension, EmotionMix, EmotionPoint, EmotionState, Evaluation, Label,
-    RuleSet,
+    Action, BlendMode, Channel, Comparison, Dimension, EmotionMix, EmotionPoint, EmotionState,
+    Evaluation, Label, RuleSet,
 };
 use serde::Serialize;
 
@@ -59,16 +59,25 @@ pub fn run(args: EvalArgs) -> Result<(), CliError> {
     let rules = rules_arg::load(args.rules.as_deref())?;
     let blend: BlendMode = args.blend.parse().map_err(CliError::input)?;
     let mix = match &args.mix {
-        Some(text) => Some(EmotionMix::parse(text, rules.emotions()).map_err(|e| CliError::input(format!("--mix: {e}")))?),
+        Some(text) => Some(
+            EmotionMix::parse(text, rules.emotions())
+                .map_err(|e| CliError::input(format!("--mix: {e}")))?,
+        ),
         None => None,
     };
     let state = match (&mix, &args.point) {
         (Some(mix), _) => EmotionState::Mix(mix),
         (None, Some(text)) => EmotionState::Point(parse_point(text)?),
-        (None, None) => return Err(CliError::input("give an emotional state with --mix or --point")),
+        (None, None) => {
+            return Err(CliError::input(
+                "give an emotional state with --mix or --point",
+            ));
+        }
     };
     let mut eval = rules.new_evaluation();
-    blend.evaluate(&rules, state, &mut eval).map_err(|e| CliError::input(format!("--blend {blend}: {e}")))?;
+    blend
+        .evaluate(&rules, state, &mut eval)
+        .map_err(|e| CliError::input(format!("--blend {blend}: {e}")))?;
     let report = Report {
         rules: &rules,
         blend,
@@ -98,7 +107,11 @@ fn parse_point(text: &str) -> Result<EmotionPoint, CliError> {
             .parse::<f64>()
             .ok()
             .filter(|v| v.is_finite())
-            .ok_or_else(|| CliError::input(format!("--point `{text}`: {dimension} `{part}` is not a finite number")))?;
+            .ok_or_else(|| {
+                CliError::input(format!(
+                    "--point `{text}`: {dimension} `{part}` is not a finite number"
+                ))
+            })?;
     }
     Ok(EmotionPoint::new(values[0], values[1], values[2]))
 }
@@ -163,11 +176,18 @@ impl Report<'_> {
 
     /// The mix's normalised weights, as the `average` blend uses them.
     fn average_weights(&self) -> Vec<(&str, f64)> {
-        let Some(mix) = self.mix else { return Vec::new() };
+        let Some(mix) = self.mix else {
+            return Vec::new();
+        };
         let total: f64 = mix.parts.iter().map(|&(_, p)| p).sum();
         mix.parts
             .iter()
-            .map(|&(i, p)| (self.rules.emotions()[i].name.as_str(), if total > 0.0 { p / total } else { 0.0 }))
+            .map(|&(i, p)| {
+                (
+                    self.rules.emotions()[i].name.as_str(),
+                    if total > 0.0 { p / total } else { 0.0 },
+                )
+            })
             .collect()
     }
 
@@ -199,12 +219,26 @@ impl Report<'_> {
                     .map(|&(i, p)| (self.rules.emotions()[i].name.clone(), p))
                     .collect()
             }),
-            point: Dimension::ALL.iter().map(|&d| (d.name(), e.point[d])).collect(),
+            point: Dimension::ALL
+                .iter()
+                .map(|&d| (d.name(), e.point[d]))
+                .collect(),
             memberships: Dimension::ALL
                 .iter()
-                .map(|&d| (d.name(), Label::ALL.iter().map(|&l| (l.name(), e.membership(d, l))).collect()))
+                .map(|&d| {
+                    (
+                        d.name(),
+                        Label::ALL
+                            .iter()
+                            .map(|&l| (l.name(), e.membership(d, l)))
+                            .collect(),
+                    )
+                })
                 .collect(),
-            actions: Action::ALL.iter().map(|&a| (a.name(), e.action(a))).collect(),
+            actions: Action::ALL
+                .iter()
+                .map(|&a| (a.name(), e.action(a)))
+                .collect(),
             channels: e.frame.iter().map(|(c, v)| (c.name(), v)).collect(),
             fired: (self.explain && self.blend == BlendMode::Eu).then(|| self.fired()),
             weights: (self.explain && self.blend == BlendMode::Average)
@@ -242,7 +276,13 @@ impl Report<'_> {
     fn table(&self) -> String {
         let e = self.eval;
         let mut out = String::new();
-        let _ = writeln!(out, "rule set  {} ({} aggregation), blend {}", self.rules.name(), self.rules.aggregation().name(), self.blend);
+        let _ = writeln!(
+            out,
+            "rule set  {} ({} aggregation), blend {}",
+            self.rules.name(),
+            self.rules.aggregation().name(),
+            self.blend
+        );
         if let Some(mix) = self.mix {
             let parts: Vec<String> = mix
                 .parts
@@ -272,7 +312,12 @@ impl Report<'_> {
             let _ = writeln!(out, "  {:<24} {:>8.2}", a.name(), e.action(a));
         }
         let moving: Vec<(Channel, f64)> = e.frame.iter().filter(|(_, v)| *v != 0.0).collect();
-        let _ = writeln!(out, "\nchannels ({} of {} moving; the rest 0)", moving.len(), Channel::COUNT);
+        let _ = writeln!(
+            out,
+            "\nchannels ({} of {} moving; the rest 0)",
+            moving.len(),
+            Channel::COUNT
+        );
         for (c, v) in moving {
             let _ = writeln!(out, "  {:<30} {:>8.2}", c.name(), v);
         }
@@ -280,14 +325,27 @@ impl Report<'_> {
             match self.blend {
                 BlendMode::Eu => {
                     let fired = self.fired();
-                    let _ = writeln!(out, "\nrules fired ({} of {})", fired.len(), self.rules.rules().len());
-                    let _ = writeln!(out, "  {:<44} {:<28} {:>8} {:>8} {:>8}", "id", "memberships", "strength", "nominal", "output");
+                    let _ = writeln!(
+                        out,
+                        "\nrules fired ({} of {})",
+                        fired.len(),
+                        self.rules.rules().len()
+                    );
+                    let _ = writeln!(
+                        out,
+                        "  {:<44} {:<28} {:>8} {:>8} {:>8}",
+                        "id", "memberships", "strength", "nominal", "output"
+                    );
                     for r in fired {
                         let m: Vec<String> = r
                             .inputs
                             .iter()
                             .map(|i| {
-                                let cmp = if i.comparison == "is" { "" } else { i.comparison };
+                                let cmp = if i.comparison == "is" {
+                                    ""
+                                } else {
+                                    i.comparison
+                                };
                                 format!("{} {}{} {:.3}", i.dimension, cmp, i.label, i.membership)
                             })
                             .collect();
@@ -303,7 +361,10 @@ impl Report<'_> {
                     }
                 }
                 BlendMode::Average => {
-                    let _ = writeln!(out, "\naverage of nominal faces (no rule fires at the mixed point)");
+                    let _ = writeln!(
+                        out,
+                        "\naverage of nominal faces (no rule fires at the mixed point)"
+                    );
                     for (name, w) in self.average_weights() {
                         let _ = writeln!(out, "  {name:<12} weight {w:.4}");
                     }
@@ -320,7 +381,10 @@ mod tests {
 
     #[test]
     fn points_parse_with_negatives_and_spaces() {
-        assert_eq!(parse_point("-20, -45.5,-60").unwrap(), EmotionPoint::new(-20.0, -45.5, -60.0));
+        assert_eq!(
+            parse_point("-20, -45.5,-60").unwrap(),
+            EmotionPoint::new(-20.0, -45.5, -60.0)
+        );
         assert!(parse_point("1,2").is_err());
         assert!(parse_point("1,2,x").is_err());
         assert!(parse_point("1,2,NaN").is_err());

@@ -1,12 +1,15 @@
 //! `mien`: perceptually valid faces for game and research characters.
 
+mod check;
 mod error;
 mod eval;
 mod lipsync;
 mod lipsync_frames;
 mod ordered_json;
 mod output_format;
+mod play;
 mod rules_arg;
+mod timeline_arg;
 
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -17,7 +20,11 @@ use crate::error::CliError;
 
 /// The command line.
 #[derive(Debug, Parser)]
-#[command(name = "mien", version, about = "Perceptually valid faces for game and research characters")]
+#[command(
+    name = "mien",
+    version,
+    about = "Perceptually valid faces for game and research characters"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -30,12 +37,17 @@ enum Command {
     Eval(eval::EvalArgs),
     // The help text lives on `LipsyncArgs`.
     Lipsync(lipsync::LipsyncArgs),
+    // The help texts live on the argument structs.
+    Play(play::PlayArgs),
+    Check(check::CheckArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Eval(args) => eval::run(args),
         Command::Lipsync(args) => lipsync::run(args),
+        Command::Play(args) => play::run(args),
+        Command::Check(args) => check::run(args),
     }
 }
 
@@ -89,6 +101,8 @@ pub(crate) fn write_stdout(text: &str) -> Result<(), CliError> {
     match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(CliError::internal(format!("cannot write to standard output: {e}"))),
+        Err(e) => Err(CliError::internal(format!(
+            "cannot write to standard output: {e}"
+        ))),
     }
 }

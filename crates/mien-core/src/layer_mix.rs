@@ -44,6 +44,7 @@ impl MixMode {
 #[derive(Debug, Clone, PartialEq)]
 pub struct MixRules {
     modes: [MixMode; Channel::COUNT],
+    contacts_full_from_gain: f64,
 }
 
 /// A mixing-rules file that could not be read.
@@ -87,17 +88,21 @@ impl MixRules {
     /// The built-in rules (`assets/mix/default.ron`).
     pub fn builtin() -> MixRules {
         // The embedded file is checked by the tests.
-        MixRules::from_ron("assets/mix/default.ron", DEFAULT_MIX_RON).expect("the embedded mixing rules are valid")
+        MixRules::from_ron("assets/mix/default.ron", DEFAULT_MIX_RON)
+            .expect("the embedded mixing rules are valid")
     }
 
     /// Reads mixing rules from RON `text`; `source_name` names it in errors.
     pub fn from_ron(source_name: &str, text: &str) -> Result<MixRules, MixFileError> {
-        let raw: RawMixFile = ron::from_str(text).map_err(|e| MixFileError {
-            source_name: source_name.to_owned(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+        let raw: RawMixFile = ron::Options::default()
+            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+            .from_str(text)
+            .map_err(|e| MixFileError {
+                source_name: source_name.to_owned(),
+                line: e.span.start.line,
+                column: e.span.start.col,
+                message: e.code.to_string(),
+            })?;
         let mut modes = [raw.default.0; Channel::COUNT];
         for (key, mode) in raw.channels {
             if let Some(target) = Target::from_name(&key.0) {
@@ -106,7 +111,17 @@ impl MixRules {
                 }
             }
         }
-        Ok(MixRules { modes })
+        Ok(MixRules {
+            modes,
+            contacts_full_from_gain: raw.contacts_full_from_gain.map_or(0.1, |g| g.0),
+        })
+    }
+
+    /// How strongly the speech contacts are enforced at a lips speech gain of
+    /// `gain`: fully from `contacts_full_from_gain` up, fading to none at 0 (a muted
+    /// voice makes no contact).
+    pub fn contact_scale(&self, gain: f64) -> f64 {
+        (gain / self.contacts_full_from_gain).clamp(0.0, 1.0)
     }
 
     /// The rule of `channel`.
@@ -147,7 +162,9 @@ impl<'de> Deserialize<'de> for Mode {
         if let MixMode::SpeechOver(limit) = mode
             && !(limit > 0.0 && limit <= 100.0)
         {
-            return Err(de::Error::custom(format!("speech_over's limit {limit} must be in (0, 100]")));
+            return Err(de::Error::custom(format!(
+                "speech_over's limit {limit} must be in (0, 100]"
+            )));
         }
         Ok(Mode(mode))
     }
@@ -174,6 +191,24 @@ struct RawMixFile {
     version: MixVersion,
     default: Mode,
     channels: BTreeMap<Key, Mode>,
+    #[serde(default)]
+    contacts_full_from_gain: Option<Gain>,
+}
+
+/// A gain in (0, 1].
+struct Gain(f64);
+
+impl<'de> Deserialize<'de> for Gain {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let g = f64::deserialize(d)?;
+        if g > 0.0 && g <= 1.0 {
+            Ok(Gain(g))
+        } else {
+            Err(de::Error::custom(format!(
+                "a gain in (0, 1] is expected, not {g}"
+            )))
+        }
+    }
 }
 
 struct MixVersion;
@@ -182,7 +217,9 @@ impl<'de> Deserialize<'de> for MixVersion {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         match u64::deserialize(d)? {
             1 => Ok(MixVersion),
-            v => Err(de::Error::custom(format!("unsupported version {v}; this build reads version 1"))),
+            v => Err(de::Error::custom(format!(
+                "unsupported version {v}; this build reads version 1"
+            ))),
         }
     }
 }
@@ -195,8 +232,14 @@ mod tests {
     fn the_builtin_rules() {
         let rules = MixRules::builtin();
         assert_eq!(rules.mode(Channel::OpenCloseJaw), MixMode::Add);
-        assert_eq!(rules.mode(Channel::StretchMouthCornerRight), MixMode::SpeechOver(40.0));
-        assert_eq!(rules.mode(Channel::LowerRaiseMouthCornerLeft), MixMode::Expression);
+        assert_eq!(
+            rules.mode(Channel::StretchMouthCornerRight),
+            MixMode::SpeechOver(40.0)
+        );
+        assert_eq!(
+            rules.mode(Channel::LowerRaiseMouthCornerLeft),
+            MixMode::Expression
+        );
         assert_eq!(rules.mode(Channel::SqueezeEyebrowLeft), MixMode::Expression);
     }
 
@@ -232,11 +275,20 @@ mod tests {
 
     #[test]
     fn bad_files_say_where() {
-        let err = MixRules::from_ron("m.ron", "(version: 1, default: expression, channels: {\"Grin\": add})").unwrap_err();
+        let err = MixRules::from_ron(
+            "m.ron",
+            "(version: 1, default: expression, channels: {\"Grin\": add})",
+        )
+        .unwrap_err();
         assert!(err.message.contains("unknown channel `Grin`"), "{err}");
-        let err = MixRules::from_ron("m.ron", "(version: 1, default: blend, channels: {})").unwrap_err();
+        let err =
+            MixRules::from_ron("m.ron", "(version: 1, default: blend, channels: {})").unwrap_err();
         assert_eq!((err.line, err.column), (1, 23));
-        let err = MixRules::from_ron("m.ron", "(version: 1, default: speech_over(0), channels: {})").unwrap_err();
+        let err = MixRules::from_ron(
+            "m.ron",
+            "(version: 1, default: speech_over(0), channels: {})",
+        )
+        .unwrap_err();
         assert!(err.message.contains("limit"), "{err}");
     }
 }

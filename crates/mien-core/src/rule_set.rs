@@ -148,7 +148,23 @@ impl RuleSet {
     /// `out.point` and `out.memberships` describe the mix's Equation-1 point for
     /// reference; no rule fires.
     pub fn average(&self, mix: &EmotionMix, out: &mut Evaluation) {
-        let point = mix.point(&self.emotions);
+        let mut percents = vec![0.0; self.emotions.len()];
+        for &(index, percent) in &mix.parts {
+            percents[index] += percent;
+        }
+        self.average_percents(&percents, out);
+    }
+
+    /// The `average` blend of strengths given per emotion, in percent, indexed like
+    /// [`RuleSet::emotions`] (missing entries are 0). Does not allocate once `out` is sized.
+    pub fn average_percents(&self, percents: &[f64], out: &mut Evaluation) {
+        let mut point = EmotionPoint::NEUTRAL;
+        for (emotion, &p) in self.emotions.iter().zip(percents) {
+            let e = p / 100.0;
+            point.arousal += e * emotion.point.arousal;
+            point.valence += e * emotion.point.valence;
+            point.agency += e * emotion.point.agency;
+        }
         out.point = point;
         for dimension in Dimension::ALL {
             out.memberships[dimension.index()] =
@@ -157,11 +173,13 @@ impl RuleSet {
         out.strengths.clear();
         out.strengths.resize(self.rules.len(), 0.0);
         let mut face = Face::NEUTRAL;
-        let total: f64 = mix.parts.iter().map(|&(_, p)| p).sum();
+        let total: f64 = percents.iter().take(self.emotions.len()).sum();
         if total > 0.0 {
-            for &(index, percent) in &mix.parts {
-                let weight = percent / total;
-                let nominal = &self.faces[index];
+            for (nominal, &p) in self.faces.iter().zip(percents) {
+                if p == 0.0 {
+                    continue;
+                }
+                let weight = p / total;
                 for (v, n) in face.actions.iter_mut().zip(&nominal.actions) {
                     *v += weight * n;
                 }

@@ -43,7 +43,8 @@ pub use audio::{
 };
 pub use coarticulation::{
     COARTICULATION_RON, CoarticulationError, CoarticulationParams, ContactRule, Contacts, Group,
-    SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth, lower_lip_at_teeth,
+    SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth,
+    lower_lip_at_teeth,
 };
 pub use cue::{Cue, CueOrigin, CueTrack, TrackError};
 pub use error::{ImportError, ImportErrorKind, Location};

@@ -134,6 +134,14 @@ impl SpeechMotion {
         &self.params
     }
 
+    /// Re-applies the contacts of a sample to a frame that other layers have changed
+    /// since (a smile, an open surprised jaw), so the lips still meet on p/b/m and the
+    /// lower lip still reaches the teeth on f/v.
+    pub fn enforce_contacts(&self, contacts: Contacts, frame: &mut Frame) {
+        apply_labiodental(frame, &self.params.labiodental, contacts.labiodental);
+        apply_closure(frame, &self.params.closure, contacts.closure);
+    }
+
     /// Writes the speech channels ([`SPEECH_CHANNELS`]) and the 15 viseme weights at
     /// time `t` into `frame`, leaving its other channels as they are, and returns how
     /// strongly the contacts apply. Before 0 and after the clip the mouth is at rest.
@@ -212,8 +220,7 @@ impl SpeechMotion {
                 _ => {}
             }
         }
-        apply_labiodental(frame, &self.params.labiodental, contacts.labiodental);
-        apply_closure(frame, &self.params.closure, contacts.closure);
+        self.enforce_contacts(contacts, frame);
         for (w, viseme) in [
             (contacts.labiodental, labiodental_viseme),
             (contacts.closure, closure_viseme),
