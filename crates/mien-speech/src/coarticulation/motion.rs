@@ -28,13 +28,12 @@ enum ContactKind {
     Labiodental,
 }
 
-/// A span during which a contact is held, with its viseme.
+/// A span during which a contact is held.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Hold {
     start_s: f64,
     end_s: f64,
     kind: ContactKind,
-    viseme: Viseme,
 }
 
 /// How strongly the articulatory contacts apply at a sampled time (0..1 each).
@@ -103,7 +102,6 @@ impl SpeechMotion {
                 start_s,
                 end_s,
                 kind,
-                viseme: cue.viseme,
             });
         }
         // Widened holds may start before an earlier one; keep them ordered by start.
@@ -137,9 +135,24 @@ impl SpeechMotion {
     /// Re-applies the contacts of a sample to a frame that other layers have changed
     /// since (a smile, an open surprised jaw), so the lips still meet on p/b/m and the
     /// lower lip still reaches the teeth on f/v.
+    /// The viseme weights follow: the contact's viseme (the first of its rule's list)
+    /// takes the contact's share of the weights.
     pub fn enforce_contacts(&self, contacts: Contacts, frame: &mut Frame) {
         apply_labiodental(frame, &self.params.labiodental, contacts.labiodental);
         apply_closure(frame, &self.params.closure, contacts.closure);
+        for (w, rule) in [
+            (contacts.labiodental, &self.params.labiodental),
+            (contacts.closure, &self.params.closure),
+        ] {
+            if let Some(viseme) = rule.visemes.first()
+                && w > 0.0
+            {
+                for v in &mut frame.visemes {
+                    *v *= 1.0 - w;
+                }
+                frame.visemes[viseme.index()] += w;
+            }
+        }
     }
 
     /// Writes the speech channels ([`SPEECH_CHANNELS`]) and the 15 viseme weights at
@@ -191,8 +204,6 @@ impl SpeechMotion {
         }
 
         let mut contacts = Contacts::default();
-        let mut closure_viseme = Viseme::PP;
-        let mut labiodental_viseme = Viseme::FF;
         let ramp = self
             .params
             .closure
@@ -203,36 +214,14 @@ impl SpeechMotion {
             if h.start_s + self.longest_hold_s + ramp < t {
                 break;
             }
-            let rule = match h.kind {
-                ContactKind::Closure => &self.params.closure,
-                ContactKind::Labiodental => &self.params.labiodental,
+            let (rule, weight) = match h.kind {
+                ContactKind::Closure => (&self.params.closure, &mut contacts.closure),
+                ContactKind::Labiodental => (&self.params.labiodental, &mut contacts.labiodental),
             };
-            let w = hold_weight(t, h.start_s, h.end_s, rule.ramp_s);
-            match h.kind {
-                ContactKind::Closure if w > contacts.closure => {
-                    contacts.closure = w;
-                    closure_viseme = h.viseme;
-                }
-                ContactKind::Labiodental if w > contacts.labiodental => {
-                    contacts.labiodental = w;
-                    labiodental_viseme = h.viseme;
-                }
-                _ => {}
-            }
-        }
-        self.enforce_contacts(contacts, frame);
-        for (w, viseme) in [
-            (contacts.labiodental, labiodental_viseme),
-            (contacts.closure, closure_viseme),
-        ] {
-            if w > 0.0 {
-                for v in &mut visemes {
-                    *v *= 1.0 - w;
-                }
-                visemes[viseme.index()] += w;
-            }
+            *weight = weight.max(hold_weight(t, h.start_s, h.end_s, rule.ramp_s));
         }
         frame.visemes = visemes;
+        self.enforce_contacts(contacts, frame);
         contacts
     }
 }
