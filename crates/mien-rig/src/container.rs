@@ -28,8 +28,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<Container<'_>, LoadError> {
     let first = bytes
         .iter()
         .copied()
-        .skip_while(|b| b.is_ascii_whitespace() || *b == 0xEF || *b == 0xBB || *b == 0xBF)
-        .next();
+        .find(|b| !(b.is_ascii_whitespace() || *b == 0xEF || *b == 0xBB || *b == 0xBF));
     match first {
         Some(b'{') => Ok(Container {
             json: bytes,

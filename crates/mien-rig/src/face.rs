@@ -185,6 +185,7 @@ impl Face {
         // mien has checked the required extensions itself; the gltf crate knows
         // none of them without its extension features.
         root.extensions_required.clear();
+        check_position_indices(&root)?;
         let gltf = gltf::Document::from_json(root).map_err(|e| {
             let text = e.to_string();
             LoadError::Invalid(
@@ -278,6 +279,25 @@ fn check_required_extensions(document: &serde_json::Map<String, Value>) -> Resul
         };
         if !READABLE_EXTENSIONS.contains(&name.as_str()) {
             return Err(LoadError::RequiredExtension(name.clone()));
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a `POSITION` attribute that names a missing accessor, which the gltf
+/// crate's validation would index without checking.
+fn check_position_indices(root: &gltf::json::Root) -> Result<(), LoadError> {
+    let semantic = gltf::json::validation::Checked::Valid(gltf::json::mesh::Semantic::Positions);
+    for (m, mesh) in root.meshes.iter().enumerate() {
+        for (p, primitive) in mesh.primitives.iter().enumerate() {
+            if let Some(index) = primitive.attributes.get(&semantic)
+                && index.value() >= root.accessors.len()
+            {
+                return Err(LoadError::Invalid(format!(
+                    "meshes[{m}].primitives[{p}].attributes.POSITION: accessor {} does not exist",
+                    index.value()
+                )));
+            }
         }
     }
     Ok(())

@@ -1,0 +1,191 @@
+//! Baked files: they re-load with the gltf crate and give back the baked
+//! weights, keep the source intact, and come out byte-identical every time.
+
+use mien_core::{Channel, Frame, Viseme};
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+use mien_rig::{BakeError, Face, RigBinding, bake};
+
+/// The head, teeth that share `jawOpen`, and eyes with targets mien does not drive.
+fn spec() -> SyntheticFace {
+    let mut spec = SyntheticFace::new(vec![
+        SyntheticMesh::new("head", &["jawOpen", "mouthSmileLeft", "mouthSmileRight"]),
+        SyntheticMesh::new("teeth", &["jawOpen"]),
+        SyntheticMesh::new("hat", &["flop"]),
+    ]);
+    spec.skinned = true;
+    spec
+}
+
+/// A jaw opening over three frames, then a smile on the left only.
+fn frames() -> Vec<Frame> {
+    [(0.0, 0.0), (-50.0, 0.0), (-100.0, 25.0), (0.0, 100.0)]
+        .iter()
+        .map(|&(jaw, smile)| {
+            let mut f = Frame::NEUTRAL;
+            f[Channel::OpenCloseJaw] = jaw;
+            f[Channel::LowerRaiseMouthCornerLeft] = smile;
+            f.visemes[Viseme::Aa.index()] = 0.5;
+            f
+        })
+        .collect()
+}
+
+/// Reads the float accessor `index` of a re-loaded file.
+fn floats(gltf: &gltf::Gltf, index: usize) -> Vec<f32> {
+    let accessor = gltf.accessors().nth(index).unwrap();
+    let view = accessor.view().unwrap();
+    let blob = gltf.blob.as_ref().unwrap();
+    let start = view.offset() + accessor.offset();
+    blob[start..start + 4 * accessor.count()]
+        .chunks(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect()
+}
+
+#[test]
+fn a_bake_reloads_with_its_weights_for_every_driven_node() {
+    let source = spec().to_glb();
+    let face = Face::from_slice(&source).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let glb = bake(&face, &binding, &frames(), 30.0, "greeting").unwrap();
+    let gltf = gltf::Gltf::from_slice(&glb).expect("the bake is valid glTF for the gltf crate");
+    let animation = gltf.animations().next().unwrap();
+    assert_eq!(animation.name(), Some("greeting"));
+    let channels: Vec<(String, usize)> = animation
+        .channels()
+        .map(|c| {
+            (
+                c.target().node().name().unwrap().to_owned(),
+                c.sampler().output().index(),
+            )
+        })
+        .collect();
+    assert_eq!(channels.len(), 2, "the hat is not driven: {channels:?}");
+    let time = animation.channels().next().unwrap().sampler().input();
+    assert_eq!(
+        floats(&gltf, time.index()),
+        [0.0, (1.0f64 / 30.0) as f32, (2.0f64 / 30.0) as f32, 0.1]
+    );
+    assert_eq!(time.min().unwrap(), serde_json::json!([0.0]));
+    assert_eq!(time.max().unwrap(), serde_json::json!([0.1f32 as f64]));
+    for c in animation.channels() {
+        assert_eq!(
+            c.sampler().interpolation(),
+            gltf::animation::Interpolation::Linear
+        );
+        assert_eq!(
+            c.target().property(),
+            gltf::animation::Property::MorphTargetWeights
+        );
+    }
+    assert_eq!(channels[0].0, "head");
+    assert_eq!(
+        floats(&gltf, channels[0].1),
+        [0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.25, 0.0, 0.0, 1.0, 0.0]
+    );
+    assert_eq!(channels[1].0, "teeth");
+    assert_eq!(floats(&gltf, channels[1].1), [0.0, 0.5, 1.0, 0.0]);
+    // The re-loaded bake is a face mien reads again, skin and all.
+    let again = Face::from_slice(&glb).unwrap();
+    assert_eq!(again.meshes(), face.meshes());
+    assert_eq!(again.skin_count(), 1);
+    assert_eq!(again.animation_count(), 1);
+}
+
+#[test]
+fn the_source_survives_byte_for_byte_and_bakes_are_deterministic() {
+    let source = spec().to_glb();
+    let face = Face::from_slice(&source).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let a = bake(&face, &binding, &frames(), 60.0, "a").unwrap();
+    let b = bake(
+        &Face::from_slice(&source).unwrap(),
+        &binding,
+        &frames(),
+        60.0,
+        "a",
+    )
+    .unwrap();
+    assert_eq!(a, b);
+    let before = gltf::Gltf::from_slice(&source).unwrap();
+    let after = gltf::Gltf::from_slice(&a).unwrap();
+    let old_bin = before.blob.as_ref().unwrap();
+    assert_eq!(
+        &after.blob.as_ref().unwrap()[..old_bin.len()],
+        old_bin.as_slice()
+    );
+    let old: serde_json::Value = serde_json::from_slice(&json_chunk(&source)).unwrap();
+    let new: serde_json::Value = serde_json::from_slice(&json_chunk(&a)).unwrap();
+    for (field, value) in old.as_object().unwrap() {
+        match (field.as_str(), value) {
+            ("buffers", _) => assert_eq!(
+                new["buffers"][0]["byteLength"].as_u64().unwrap() as usize,
+                after.blob.as_ref().unwrap().len()
+            ),
+            (_, serde_json::Value::Array(items)) => assert_eq!(
+                &new[field].as_array().unwrap()[..items.len()],
+                items.as_slice(),
+                "{field}"
+            ),
+            _ => assert_eq!(&new[field], value, "{field}"),
+        }
+    }
+}
+
+#[test]
+fn gltf_sources_become_a_single_glb() {
+    let spec = spec();
+    let face = Face::from_slice(&spec.to_gltf()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let glb = bake(&face, &binding, &frames(), 60.0, "x").unwrap();
+    let gltf = gltf::Gltf::from_slice(&glb).unwrap();
+    assert!(
+        gltf.buffers()
+            .all(|b| matches!(b.source(), gltf::buffer::Source::Bin))
+    );
+    let from_glb = bake(
+        &Face::from_slice(&spec.to_glb()).unwrap(),
+        &binding,
+        &frames(),
+        60.0,
+        "x",
+    )
+    .unwrap();
+    assert_eq!(gltf.blob, gltf::Gltf::from_slice(&from_glb).unwrap().blob);
+}
+
+#[test]
+fn bad_bakes_are_refused() {
+    let face = Face::from_slice(&spec().to_glb()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert_eq!(
+        bake(&face, &binding, &[], 60.0, "x").unwrap_err(),
+        BakeError::NoFrames
+    );
+    for fps in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            bake(&face, &binding, &frames(), fps, "x"),
+            Err(BakeError::FrameRate(_))
+        ));
+    }
+    let other =
+        Face::from_slice(&SyntheticFace::new(vec![SyntheticMesh::new("m", &["jawOpen"])]).to_glb())
+            .unwrap();
+    assert_eq!(
+        bake(&other, &binding, &frames(), 60.0, "x").unwrap_err(),
+        BakeError::ForeignBinding
+    );
+    // At 1e-38 frames per second the fifth frame's time overflows single precision.
+    let five = [Frame::NEUTRAL; 5];
+    assert_eq!(
+        bake(&face, &binding, &five, 1e-38, "x").unwrap_err(),
+        BakeError::TimesCollide(3, 4)
+    );
+    assert!(bake(&face, &binding, &five[..4], 1e-38, "x").is_ok());
+}
+
+/// The JSON chunk of a `.glb`.
+fn json_chunk(glb: &[u8]) -> Vec<u8> {
+    let length = u32::from_le_bytes([glb[12], glb[13], glb[14], glb[15]]) as usize;
+    glb[20..20 + length].to_vec()
+}

@@ -1,0 +1,297 @@
+//! Binding synthetic faces to the shipped maps: exact weights for known frames,
+//! both naming styles, one-sided shapes, shared names across meshes, viseme-only faces.
+
+use mien_core::{Channel, Frame, Viseme};
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+use mien_rig::{Face, Input, RigBinding, RigMap, Side, TargetStatus};
+
+fn face(meshes: Vec<SyntheticMesh>) -> Face {
+    Face::from_slice(&SyntheticFace::new(meshes).to_glb()).expect("the synthetic face loads")
+}
+
+fn weights(binding: &RigBinding, frame: &Frame) -> Vec<f32> {
+    let mut out = vec![f32::NAN; binding.weight_count()];
+    binding.weights(frame, &mut out).expect("the buffer fits");
+    out
+}
+
+const MOUTH: [&str; 6] = [
+    "jawOpen",
+    "mouthSmileLeft",
+    "mouthSmileRight",
+    "mouthFrownLeft",
+    "mouthFrownRight",
+    "eyeBlinkLeft",
+];
+const MOUTH_UNDERSCORE: [&str; 6] = [
+    "JawOpen",
+    "mouthSmile_L",
+    "mouthSmile_R",
+    "MouthFrown_L",
+    "mouthFrown_R",
+    "EyeBlink_L",
+];
+
+#[test]
+fn both_naming_styles_give_the_same_exact_weights() {
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -40.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 30.0;
+    frame[Channel::LowerRaiseMouthCornerRight] = -20.0;
+    frame[Channel::CloseEyelidTopLeft] = 75.0;
+    for names in [MOUTH, MOUTH_UNDERSCORE] {
+        let face = face(vec![SyntheticMesh::new("head", &names)]);
+        let binding = RigBinding::automatic(&face).unwrap();
+        assert_eq!(binding.weight_count(), 6);
+        let expected = [0.4f32, 0.3, 0.0, 0.0, 0.2, 0.75];
+        assert_eq!(weights(&binding, &frame), expected, "{names:?}");
+        assert!(
+            binding.maps()[0].used && !binding.maps()[1].used,
+            "{:?}",
+            binding.maps()
+        );
+    }
+}
+
+#[test]
+fn a_one_sided_smile_moves_only_the_left_corner_target() {
+    let face = face(vec![SyntheticMesh::new("head", &MOUTH)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 100.0;
+    assert_eq!(weights(&binding, &frame), [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+    // Past 100 % the weight clamps to 1; a closed jaw (positive) opens nothing.
+    frame[Channel::LowerRaiseMouthCornerLeft] = 140.0;
+    frame[Channel::OpenCloseJaw] = 30.0;
+    assert_eq!(weights(&binding, &frame), [0.0, 1.0, 0.0, 0.0, 0.0, 0.0]);
+}
+
+#[test]
+fn summed_entries_and_non_finite_values() {
+    let face = face(vec![SyntheticMesh::new(
+        "head",
+        &["browInnerUp", "browDown_L", "cheekPuff"],
+    )]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::LowerRaiseEyebrowInnerLeft] = 100.0;
+    frame[Channel::LowerRaiseEyebrowInnerRight] = 100.0;
+    frame[Channel::LowerRaiseEyebrowMiddleLeft] = 50.0;
+    frame[Channel::SqueezeEyebrowLeft] = 100.0;
+    frame[Channel::PuffCheekLeft] = f64::NAN;
+    frame[Channel::PuffCheekRight] = 60.0;
+    let expected_inner = (0.35f64 * 1.0 + 0.35 * 1.0 + 0.15 * 0.5) as f32;
+    let expected_puff = (0.5f64 * 0.6) as f32;
+    assert_eq!(
+        weights(&binding, &frame),
+        [expected_inner, 0.5, expected_puff]
+    );
+}
+
+#[test]
+fn meshes_sharing_names_each_follow_the_jaw() {
+    let face = face(vec![
+        SyntheticMesh::new("head", &["mouthSmileLeft", "jawOpen"]),
+        SyntheticMesh::new("teeth", &["jawOpen"]),
+        SyntheticMesh::new("props", &["hatTilt"]),
+    ]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let driven: Vec<(&str, usize)> = binding
+        .driven_meshes()
+        .map(|(m, o)| (m.label.as_str(), o))
+        .collect();
+    assert_eq!(driven, [("head", 0), ("teeth", 2)]);
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -62.5;
+    assert_eq!(weights(&binding, &frame), [0.0, 0.625, 0.625]);
+    assert_eq!(
+        binding.meshes()[2].targets[0].status,
+        TargetStatus::Unmapped
+    );
+    let warnings = binding.warnings().join("\n");
+    assert!(
+        warnings.contains("props: 1 targets match no rig map and stay at rest: hatTilt"),
+        "{warnings}"
+    );
+    assert!(
+        warnings.contains("drive no target of this face"),
+        "{warnings}"
+    );
+}
+
+const OCULUS: [&str; 15] = [
+    "viseme_sil",
+    "viseme_PP",
+    "viseme_FF",
+    "viseme_TH",
+    "viseme_DD",
+    "viseme_kk",
+    "viseme_CH",
+    "viseme_SS",
+    "viseme_nn",
+    "viseme_RR",
+    "viseme_aa",
+    "viseme_E",
+    "viseme_I",
+    "viseme_O",
+    "viseme_U",
+];
+
+#[test]
+fn a_viseme_only_face_follows_the_speech_layer() {
+    let face = face(vec![SyntheticMesh::new("avatar", &OCULUS)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(binding.maps()[1].used, "{:?}", binding.maps());
+    assert_eq!(binding.maps()[1].matched, 15);
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Aa.index()] = 0.8;
+    frame.visemes[Viseme::Ih.index()] = 0.25;
+    frame.visemes[Viseme::Ou.index()] = 1.5;
+    frame[Channel::OpenCloseJaw] = -60.0;
+    let mut expected = [0.0f32; 15];
+    expected[10] = 0.8;
+    expected[12] = 0.25;
+    expected[14] = 1.0;
+    assert_eq!(weights(&binding, &frame), expected);
+    assert!(
+        binding
+            .warnings()
+            .iter()
+            .any(|w| w.contains("only the speech layer's visemes"))
+    );
+}
+
+#[test]
+fn visemes_in_any_case_without_prefix() {
+    let face = face(vec![SyntheticMesh::new(
+        "avatar",
+        &["AA", "ih", "Viseme_OH", "u"],
+    )]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    for (v, w) in [
+        (Viseme::Aa, 0.1),
+        (Viseme::Ih, 0.2),
+        (Viseme::Oh, 0.3),
+        (Viseme::Ou, 0.4),
+    ] {
+        frame.visemes[v.index()] = w;
+    }
+    assert_eq!(weights(&binding, &frame), [0.1, 0.2, 0.3, 0.4]);
+}
+
+#[test]
+fn arkit_mouth_targets_win_over_viseme_targets() {
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.extend(["jawOpen", "eyeBlinkRight"]);
+    let face = face(vec![SyntheticMesh::new("head", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(!binding.maps()[1].used);
+    assert!(binding.maps()[1].reason.contains("ARKit mouth targets"));
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Aa.index()] = 1.0;
+    frame[Channel::OpenCloseJaw] = -50.0;
+    let w = weights(&binding, &frame);
+    assert_eq!(&w[..15], &[0.0; 15]);
+    assert_eq!(&w[15..], &[0.5, 0.0]);
+    assert!(matches!(
+        binding.meshes()[0].targets[10].status,
+        TargetStatus::NotChosen { .. }
+    ));
+    assert!(
+        binding
+            .warnings()
+            .iter()
+            .any(|w| w.contains("15 viseme targets stay at rest"))
+    );
+}
+
+#[test]
+fn a_face_with_eye_targets_and_viseme_mouth_uses_both_maps() {
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.push("eyeBlinkLeft");
+    let face = face(vec![SyntheticMesh::new("avatar", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(binding.maps().iter().all(|m| m.used));
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::PP.index()] = 1.0;
+    frame[Channel::CloseEyelidTopLeft] = 100.0;
+    let w = weights(&binding, &frame);
+    assert_eq!((w[1], w[15]), (1.0, 1.0));
+}
+
+#[test]
+fn known_shapes_without_a_channel_stay_at_rest_as_known() {
+    let face = face(vec![SyntheticMesh::new("head", &["tongueOut", "jawOpen"])]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert_eq!(
+        binding.meshes()[0].targets[0].status,
+        TargetStatus::WithoutChannel {
+            map: "arkit52".to_owned()
+        }
+    );
+    assert!(!binding.warnings().iter().any(|w| w.contains("tongueOut")));
+}
+
+#[test]
+fn nothing_that_maps_is_an_error_naming_the_targets() {
+    let face = face(vec![SyntheticMesh::new("blob", &["Key 1", "Key 2"])]);
+    let err = RigBinding::automatic(&face).unwrap_err().to_string();
+    assert!(
+        err.contains("Key 1, Key 2") && err.contains("arkit52"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_user_map_replaces_the_shipped_ones() {
+    let map = RigMap::from_ron(
+        "mine.ron",
+        "(version: 1, name: \"mine\", entries: [(target: \"Key 1\", channel: PressLips, side: positive, gain: 0.5)])",
+    )
+    .unwrap();
+    let face = face(vec![SyntheticMesh::new("blob", &["Key 1", "jawOpen"])]);
+    let binding = RigBinding::with_maps(&face, &[map]).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::PressLips] = 80.0;
+    frame[Channel::OpenCloseJaw] = -100.0;
+    assert_eq!(weights(&binding, &frame), [0.4, 0.0]);
+    let TargetStatus::Driven(drives) = &binding.meshes()[0].targets[0].status else {
+        panic!("driven")
+    };
+    assert_eq!(
+        drives[0].input,
+        Input::Channel(Channel::PressLips, Side::Positive)
+    );
+}
+
+#[test]
+fn a_buffer_of_the_wrong_size_is_refused() {
+    let face = face(vec![SyntheticMesh::new("head", &MOUTH)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let err = binding.weights(&Frame::NEUTRAL, &mut [0.0; 5]).unwrap_err();
+    assert_eq!((err.expected, err.given), (6, 5));
+}
+
+#[test]
+fn gaze_follows_the_characters_own_left() {
+    let face = face(vec![SyntheticMesh::new(
+        "eyes",
+        &[
+            "eyeLookOutLeft",
+            "eyeLookInLeft",
+            "eyeLookInRight",
+            "eyeLookOutRight",
+            "eyeLookUp_L",
+            "eyeLookDown_R",
+        ],
+    )]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    // Both eyes toward the character's left, the left one up, the right one down.
+    frame[Channel::YawEyeballLeft] = 50.0;
+    frame[Channel::YawEyeballRight] = 50.0;
+    frame[Channel::PitchEyeballLeft] = 20.0;
+    frame[Channel::PitchEyeballRight] = -10.0;
+    assert_eq!(weights(&binding, &frame), [0.5, 0.0, 0.5, 0.0, 0.2, 0.1]);
+}

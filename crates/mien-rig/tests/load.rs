@@ -1,0 +1,156 @@
+//! Loading faces: meshes, targets and their names and deltas, nodes, skins, the
+//! three containers, and the errors of bad files.
+
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh, SyntheticTarget};
+use mien_rig::{Face, LoadError, SourceFormat};
+
+fn two_meshes() -> SyntheticFace {
+    SyntheticFace::new(vec![
+        SyntheticMesh::new(
+            "head",
+            &["jawOpen", "mouthSmile_L", "eyeBlinkLeft", "browInnerUp"],
+        ),
+        SyntheticMesh::new("teeth", &["jawOpen"]),
+    ])
+}
+
+#[test]
+fn meshes_targets_names_and_deltas_load() {
+    let mut spec = two_meshes();
+    spec.meshes[1].targets[0].delta = [3.0, 4.0, 0.0];
+    spec.skinned = true;
+    let face = Face::from_slice(&spec.to_glb()).unwrap();
+    assert_eq!(face.format(), SourceFormat::Glb);
+    let [head, teeth] = face.meshes() else {
+        panic!("two meshes")
+    };
+    assert_eq!(head.name.as_deref(), Some("head"));
+    assert_eq!(
+        head.target_names,
+        ["jawOpen", "mouthSmile_L", "eyeBlinkLeft", "browInnerUp"]
+    );
+    assert_eq!(head.primitives[0].vertex_count, 3);
+    let deltas: Vec<Option<f32>> = head.primitives[0]
+        .targets
+        .iter()
+        .map(|t| t.max_displacement)
+        .collect();
+    assert_eq!(
+        deltas,
+        [
+            Some(1.0 / 64.0),
+            Some(2.0 / 64.0),
+            Some(3.0 / 64.0),
+            Some(4.0 / 64.0)
+        ]
+    );
+    assert_eq!(teeth.primitives[0].targets[0].max_displacement, Some(5.0));
+    assert_eq!(face.nodes().len(), 2);
+    assert_eq!(face.nodes()[0].skin, Some(0));
+    assert_eq!(face.nodes()[1].translation, [0.0, 0.0, 0.1]);
+    assert_eq!(face.skin_count(), 1);
+    assert!(face.warnings().is_empty());
+}
+
+#[test]
+fn gltf_json_with_a_data_uri_or_a_buffer_file_loads() {
+    let spec = two_meshes();
+    let face = Face::from_slice(&spec.to_gltf()).unwrap();
+    assert_eq!(face.format(), SourceFormat::Json);
+    assert_eq!(face.meshes()[0].target_count, 4);
+
+    let (json, bin) = spec.to_gltf_with_buffer_file("face data.bin");
+    let err = Face::from_slice(&json).unwrap_err();
+    assert!(matches!(err, LoadError::Buffer { index: 0, .. }), "{err}");
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("load_buffer_file");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("face.gltf"), &json).unwrap();
+    std::fs::write(dir.join("face data.bin"), &bin).unwrap();
+    let face = Face::open(&dir.join("face.gltf").with_file_name("face.gltf"))
+        .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(face.meshes()[1].target_names, ["jawOpen"]);
+    std::fs::write(dir.join("face data.bin"), &bin[..bin.len() - 4]).unwrap();
+    let err = Face::open(&dir.join("face.gltf")).unwrap_err();
+    assert!(matches!(err, LoadError::Truncated(_)), "{err}");
+}
+
+#[test]
+fn unnamed_targets_load_with_a_warning() {
+    let mut spec = two_meshes();
+    spec.meshes[0].named = false;
+    let face = Face::from_slice(&spec.to_glb()).unwrap();
+    assert!(face.meshes()[0].target_names.is_empty());
+    assert!(
+        face.warnings()[0].contains("no `extras.targetNames`"),
+        "{:?}",
+        face.warnings()
+    );
+}
+
+#[test]
+fn a_face_without_morph_targets_is_refused() {
+    let spec = SyntheticFace::new(vec![SyntheticMesh::new("statue", &[])]);
+    assert_eq!(
+        Face::from_slice(&spec.to_glb()).unwrap_err(),
+        LoadError::NoMorphTargets
+    );
+}
+
+#[test]
+fn unsupported_required_extensions_are_named() {
+    for ext in ["EXT_meshopt_compression", "KHR_draco_mesh_compression"] {
+        let mut spec = two_meshes();
+        spec.required_extensions = vec!["KHR_texture_transform".to_owned(), ext.to_owned()];
+        let err = Face::from_slice(&spec.to_glb()).unwrap_err();
+        assert_eq!(err, LoadError::RequiredExtension(ext.to_owned()));
+        assert!(err.to_string().contains(ext));
+    }
+    let mut spec = two_meshes();
+    spec.required_extensions = vec!["KHR_materials_unlit".to_owned()];
+    assert!(Face::from_slice(&spec.to_glb()).is_ok());
+}
+
+#[test]
+fn truncated_and_foreign_files_are_told_apart() {
+    let glb = two_meshes().to_glb();
+    for cut in [3, 8, 20, 100, glb.len() - 1] {
+        let err = Face::from_slice(&glb[..cut]).unwrap_err();
+        assert!(
+            matches!(err, LoadError::Truncated(_) | LoadError::NotGltf),
+            "cut {cut}: {err}"
+        );
+    }
+    assert_eq!(
+        Face::from_slice(b"\x89PNG\r\n\x1a\n").unwrap_err(),
+        LoadError::NotGltf
+    );
+    assert_eq!(Face::from_slice(b"hello").unwrap_err(), LoadError::NotGltf);
+    let json = two_meshes().to_gltf();
+    assert!(matches!(
+        Face::from_slice(&json[..json.len() / 2]).unwrap_err(),
+        LoadError::Truncated(_)
+    ));
+    let err = Face::from_slice(br#"{"asset": {"version": "2.0"}, "meshes": [{"primitives": [{"attributes": {"POSITION": 7}}]}]}"#).unwrap_err();
+    assert!(matches!(err, LoadError::Invalid(_)), "{err}");
+    let err =
+        Face::from_slice(br#"{"asset": {"version": "2.0"}, "nodes": [{"mesh": 4}]}"#).unwrap_err();
+    assert!(matches!(err, LoadError::Invalid(_)), "{err}");
+}
+
+#[test]
+fn names_that_do_not_match_the_target_count_are_ignored_with_a_warning() {
+    let mut spec = two_meshes();
+    spec.meshes[0].targets.push(SyntheticTarget {
+        name: "extra".to_owned(),
+        delta: [0.0, 0.0, 1.0],
+    });
+    let mut glb_json: serde_json::Value = serde_json::from_slice(&spec.to_gltf()).unwrap();
+    glb_json["meshes"][0]["extras"]["targetNames"] = serde_json::json!(["only", "two"]);
+    let face = Face::from_slice(glb_json.to_string().as_bytes()).unwrap();
+    assert!(face.meshes()[0].target_names.is_empty());
+    assert!(
+        face.warnings()[0].contains("names 2 targets"),
+        "{:?}",
+        face.warnings()
+    );
+}
