@@ -8,6 +8,7 @@ mod lipsync_frames;
 mod ordered_json;
 mod output_format;
 mod play;
+mod rig;
 mod rules_arg;
 mod timeline_arg;
 
@@ -40,6 +41,7 @@ enum Command {
     // The help texts live on the argument structs.
     Play(play::PlayArgs),
     Check(check::CheckArgs),
+    Rig(rig::RigArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -48,6 +50,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Lipsync(args) => lipsync::run(args),
         Command::Play(args) => play::run(args),
         Command::Check(args) => check::run(args),
+        Command::Rig(args) => rig::run(args),
     }
 }
 

@@ -1,0 +1,349 @@
+//! `mien rig inspect`: a face's meshes, morph targets and nodes, and which channel
+//! or viseme drives which target under the rig maps mien picks for it.
+
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use mien_rig::{Face, Input, RigBinding, RigMap, TargetStatus};
+use serde_json::{Value, json};
+
+use crate::error::CliError;
+use crate::output_format::OutputFormat;
+
+/// Arguments of `mien rig`.
+#[derive(Debug, clap::Args)]
+#[command(about = "Inspect the faces mien drives: glTF meshes, morph targets and rig maps")]
+pub struct RigArgs {
+    #[command(subcommand)]
+    command: RigCommand,
+}
+
+/// The subcommands of `mien rig`.
+#[derive(Debug, clap::Subcommand)]
+enum RigCommand {
+    Inspect(InspectArgs),
+}
+
+/// Arguments of `mien rig inspect`.
+#[derive(Debug, clap::Args)]
+#[command(
+    about = "Show a face's meshes, morph targets and nodes, and which channels drive which targets",
+    long_about = "Show a face's meshes, morph targets and nodes, and which channels drive which targets.\n\n\
+The face is a .glb or a .gltf (buffers in data URIs or files beside it). Without --map, mien picks its shipped \
+maps: assets/rigs/arkit52.ron for ARKit 52 blend shapes (eyeBlinkLeft, eyeBlink_L, any case) and, when the face \
+has no ARKit mouth targets, assets/rigs/oculus15.ron for the 15 Oculus visemes (viseme_aa, aa, I/O/U).",
+    after_help = "Examples:\n  mien rig inspect my_character.glb\n  mien rig inspect avatar.glb --format json\n  \
+mien rig inspect creature.gltf --map creature_rig.ron"
+)]
+struct InspectArgs {
+    /// The face: a .glb or .gltf file.
+    #[arg(value_name = "FILE")]
+    file: PathBuf,
+
+    /// A rig map in RON (repeatable); replaces the shipped maps.
+    #[arg(long, value_name = "FILE")]
+    map: Vec<PathBuf>,
+
+    /// Output format (table or json).
+    #[arg(long, value_enum, default_value_t)]
+    format: OutputFormat,
+}
+
+/// Runs `mien rig`.
+pub fn run(args: RigArgs) -> Result<(), CliError> {
+    match args.command {
+        RigCommand::Inspect(args) => inspect(args),
+    }
+}
+
+/// Loads the face at `path`; every problem is bad input.
+pub fn load_face(path: &Path) -> Result<Face, CliError> {
+    let face = Face::open(path).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    for w in face.warnings() {
+        eprintln!("mien: warning: {}: {w}", path.display());
+    }
+    Ok(face)
+}
+
+/// Binds `face` to the maps in `maps`, or to the shipped maps when there are none.
+pub fn bind(face: &Face, path: &Path, maps: &[PathBuf]) -> Result<RigBinding, CliError> {
+    let binding = if maps.is_empty() {
+        RigBinding::automatic(face)
+    } else {
+        let mut loaded = Vec::new();
+        for map in maps {
+            let text = std::fs::read_to_string(map).map_err(|e| {
+                CliError::input(format!("cannot read rig map {}: {e}", map.display()))
+            })?;
+            loaded.push(
+                RigMap::from_ron(&map.display().to_string(), &text).map_err(CliError::input)?,
+            );
+        }
+        RigBinding::with_maps(face, &loaded)
+    };
+    binding.map_err(|e| CliError::input(format!("{}: {e}", path.display())))
+}
+
+fn inspect(args: InspectArgs) -> Result<(), CliError> {
+    if args.format == OutputFormat::Csv {
+        return Err(CliError::input(
+            "--format csv: `mien rig inspect` prints a table or JSON",
+        ));
+    }
+    let face = load_face(&args.file)?;
+    let binding = bind(&face, &args.file, &args.map)?;
+    let warnings = binding.warnings();
+    for w in &warnings {
+        eprintln!("mien: warning: {w}");
+    }
+    let text = match args.format {
+        OutputFormat::Json => {
+            let mut text =
+                serde_json::to_string_pretty(&report_json(&args.file, &face, &binding, &warnings))
+                    .map_err(|e| CliError::internal(format!("cannot write JSON: {e}")))?;
+            text.push('\n');
+            text
+        }
+        _ => report_table(&args.file, &face, &binding),
+    };
+    crate::write_stdout(&text)
+}
+
+/// A node's label, by index.
+fn node_label(face: &Face, index: usize) -> String {
+    face.nodes()
+        .iter()
+        .find(|n| n.index == index)
+        .map_or_else(|| format!("node {index}"), |n| n.label())
+}
+
+/// `Channel+ ×gain` or `viseme aa ×gain`.
+fn drive_text(input: Input, gain: f64) -> String {
+    format!("{input} ×{gain}")
+}
+
+/// For every input that drives something: the `mesh/target` it drives, in channel order.
+fn inputs(binding: &RigBinding) -> BTreeMap<Input, Vec<(String, String, f64)>> {
+    let mut out: BTreeMap<Input, Vec<(String, String, f64)>> = BTreeMap::new();
+    for mesh in binding.meshes() {
+        for target in &mesh.targets {
+            if let TargetStatus::Driven(drives) = &target.status {
+                for d in drives {
+                    out.entry(d.input).or_default().push((
+                        mesh.label.clone(),
+                        target.name.clone(),
+                        d.gain,
+                    ));
+                }
+            }
+        }
+    }
+    out
+}
+
+fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "face {}: {} meshes, {} nodes with meshes, {} skins, {} animations",
+        path.display(),
+        face.meshes().len(),
+        face.nodes().len(),
+        face.skin_count(),
+        face.animation_count()
+    );
+    let _ = writeln!(t, "\nrig maps:");
+    for m in binding.maps() {
+        let used = if m.used { "used" } else { "not used" };
+        let _ = writeln!(
+            t,
+            "  {:<10} {:<9} {:>3} targets matched  {}",
+            m.name, used, m.matched, m.reason
+        );
+    }
+    for mesh in binding.meshes() {
+        let source = &face.meshes()[mesh.mesh];
+        let nodes: Vec<String> = mesh
+            .nodes
+            .iter()
+            .map(|&n| {
+                let node = face.nodes().iter().find(|x| x.index == n);
+                let skin = node
+                    .and_then(|x| x.skin)
+                    .map_or(String::new(), |s| format!(", skin {s}"));
+                let at = node.map_or(String::new(), |x| {
+                    let [a, b, c] = x.translation;
+                    format!(" at ({a}, {b}, {c})")
+                });
+                format!("{}{at}{skin}", node_label(face, n))
+            })
+            .collect();
+        let vertices: usize = source.primitives.iter().map(|p| p.vertex_count).sum();
+        let _ = writeln!(
+            t,
+            "\nmesh {} (index {}): {} morph targets, {} primitives, {} vertices; {}",
+            mesh.label,
+            mesh.mesh,
+            source.target_count,
+            source.primitives.len(),
+            vertices,
+            if nodes.is_empty() {
+                "shown by no node".to_owned()
+            } else {
+                format!("nodes: {}", nodes.join("; "))
+            }
+        );
+        let width = mesh
+            .targets
+            .iter()
+            .map(|x| x.name.len())
+            .max()
+            .unwrap_or(0)
+            .max(6);
+        let _ = writeln!(
+            t,
+            "  {:>3}  {:<width$}  {:>9}  driven by",
+            "#", "target", "max delta"
+        );
+        for target in &mesh.targets {
+            let delta = source
+                .primitives
+                .iter()
+                .filter_map(|p| p.targets.get(target.index).and_then(|x| x.max_displacement))
+                .reduce(f32::max)
+                .map_or("-".to_owned(), |d| format!("{d:.4}"));
+            let what = match &target.status {
+                TargetStatus::Driven(drives) => drives
+                    .iter()
+                    .map(|d| drive_text(d.input, d.gain))
+                    .collect::<Vec<_>>()
+                    .join(" + "),
+                TargetStatus::WithoutChannel { map } => {
+                    format!("(at rest: {map} knows it, mien has no channel for it)")
+                }
+                TargetStatus::NotChosen { map } => {
+                    format!("(at rest: {map} not used for this face)")
+                }
+                TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
+            };
+            let name = if target.name.is_empty() {
+                "(unnamed)"
+            } else {
+                target.name.as_str()
+            };
+            let _ = writeln!(
+                t,
+                "  {:>3}  {name:<width$}  {delta:>9}  {what}",
+                target.index
+            );
+        }
+    }
+    let _ = writeln!(t, "\ninputs (channel side or viseme -> mesh/target ×gain):");
+    for (input, targets) in inputs(binding) {
+        let list: Vec<String> = targets
+            .iter()
+            .map(|(m, n, g)| format!("{m}/{n} ×{g}"))
+            .collect();
+        let _ = writeln!(t, "  {:<32} {}", input.to_string(), list.join(", "));
+    }
+    let unmapped = binding.unmapped_channels();
+    if !unmapped.is_empty() {
+        let names: Vec<&str> = unmapped.iter().map(|c| c.name()).collect();
+        let _ = writeln!(
+            t,
+            "\nchannels that drive nothing here: {}",
+            names.join(", ")
+        );
+    }
+    let visemes = binding.unmapped_visemes();
+    if binding.reads_visemes() && !visemes.is_empty() {
+        let names: Vec<&str> = visemes.iter().map(|v| v.name()).collect();
+        let _ = writeln!(t, "visemes that drive nothing here: {}", names.join(", "));
+    }
+    t
+}
+
+/// An input as JSON: `{"channel", "side"}` or `{"viseme"}`.
+fn input_json(input: Input) -> Value {
+    match input {
+        Input::Channel(c, side) => json!({"channel": c.name(), "side": match side {
+            mien_rig::Side::Positive => "positive",
+            mien_rig::Side::Negative => "negative",
+        }}),
+        Input::Viseme(v) => json!({"viseme": v.name()}),
+    }
+}
+
+fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[String]) -> Value {
+    let maps: Vec<Value> = binding
+        .maps()
+        .iter()
+        .map(|m| json!({"name": m.name, "used": m.used, "reason": m.reason, "matched": m.matched}))
+        .collect();
+    let meshes: Vec<Value> = binding
+        .meshes()
+        .iter()
+        .map(|mesh| {
+            let source = &face.meshes()[mesh.mesh];
+            let nodes: Vec<Value> = face
+                .nodes()
+                .iter()
+                .filter(|n| n.mesh == mesh.mesh)
+                .map(|n| {
+                    json!({"index": n.index, "name": n.name, "skin": n.skin, "translation": n.translation,
+                           "rotation": n.rotation, "scale": n.scale})
+                })
+                .collect();
+            let primitives: Vec<Value> = source
+                .primitives
+                .iter()
+                .map(|p| {
+                    json!({"vertices": p.vertex_count,
+                           "max_displacement": p.targets.iter().map(|x| x.max_displacement).collect::<Vec<_>>()})
+                })
+                .collect();
+            let targets: Vec<Value> = mesh
+                .targets
+                .iter()
+                .map(|t| {
+                    let (status, extra) = match &t.status {
+                        TargetStatus::Driven(drives) => (
+                            "driven",
+                            json!(drives.iter().map(|d| {
+                                let mut v = input_json(d.input);
+                                v["gain"] = json!(d.gain);
+                                v["map"] = json!(d.map);
+                                v
+                            }).collect::<Vec<_>>()),
+                        ),
+                        TargetStatus::WithoutChannel { map } => ("without_channel", json!(map)),
+                        TargetStatus::NotChosen { map } => ("not_chosen", json!(map)),
+                        TargetStatus::Unmapped => ("unmapped", Value::Null),
+                    };
+                    let mut v = json!({"index": t.index, "name": t.name, "status": status});
+                    match status {
+                        "driven" => v["drives"] = extra,
+                        "unmapped" => {}
+                        _ => v["map"] = extra,
+                    }
+                    v
+                })
+                .collect();
+            json!({"index": mesh.mesh, "name": source.name, "target_count": source.target_count,
+                   "weights_offset": mesh.offset, "nodes": nodes, "primitives": primitives, "targets": targets})
+        })
+        .collect();
+    json!({
+        "file": path.display().to_string(),
+        "format": match face.format() { mien_rig::SourceFormat::Glb => "glb", mien_rig::SourceFormat::Json => "gltf" },
+        "skins": face.skin_count(),
+        "animations": face.animation_count(),
+        "maps": maps,
+        "meshes": meshes,
+        "weight_count": binding.weight_count(),
+        "unmapped_channels": binding.unmapped_channels().iter().map(|c| c.name()).collect::<Vec<_>>(),
+        "unmapped_visemes": binding.unmapped_visemes().iter().map(|v| v.name()).collect::<Vec<_>>(),
+        "warnings": warnings,
+    })
+}

@@ -1,0 +1,213 @@
+//! End-to-end tests of `mien rig inspect`: the real binary on faces the tests write
+//! (tiny glTF files with known targets, from `mien_rig::synthetic`).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+
+fn mien(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(args)
+        .output()
+        .expect("the mien binary runs")
+}
+
+fn stdout(out: &Output) -> String {
+    String::from_utf8(out.stdout.clone()).expect("UTF-8 output")
+}
+
+fn stderr(out: &Output) -> String {
+    String::from_utf8(out.stderr.clone()).expect("UTF-8 messages")
+}
+
+/// Writes `bytes` as `name` in this test binary's scratch folder and returns its path.
+fn write(name: &str, bytes: &[u8]) -> String {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("rig_cli");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, bytes).unwrap();
+    path.display().to_string()
+}
+
+fn character() -> SyntheticFace {
+    let mut face = SyntheticFace::new(vec![
+        SyntheticMesh::new(
+            "head",
+            &[
+                "jawOpen",
+                "mouthSmile_L",
+                "mouthSmile_R",
+                "eyeBlinkLeft",
+                "tongueOut",
+                "viseme_aa",
+                "hatTilt",
+            ],
+        ),
+        SyntheticMesh::new("teeth", &["jawOpen"]),
+    ]);
+    face.skinned = true;
+    face
+}
+
+#[test]
+fn the_table_shows_meshes_targets_maps_and_inputs() {
+    let path = write("character.glb", &character().to_glb());
+    let out = mien(&["rig", "inspect", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("2 meshes, 2 nodes with meshes, 1 skins, 0 animations"),
+        "{text}"
+    );
+    assert!(
+        text.contains("arkit52    used") && text.contains("the face has 4 ARKit mouth targets"),
+        "{text}"
+    );
+    assert!(text.contains("oculus15   not used"), "{text}");
+    assert!(
+        text.contains("mesh head (index 0): 7 morph targets"),
+        "{text}"
+    );
+    assert!(text.contains("skin 0"), "{text}");
+    assert!(
+        text.contains("mouthSmile_L") && text.contains("LowerRaiseMouthCornerLeft+ ×1"),
+        "{text}"
+    );
+    assert!(
+        text.contains("(at rest: arkit52 knows it, mien has no channel for it)"),
+        "{text}"
+    );
+    assert!(
+        text.contains("(at rest: oculus15 not used for this face)"),
+        "{text}"
+    );
+    assert!(text.contains("(at rest: no map matches it)"), "{text}");
+    assert!(
+        text.contains("OpenCloseJaw-") && text.contains("head/jawOpen ×1, teeth/jawOpen ×1"),
+        "{text}"
+    );
+    let messages = stderr(&out);
+    assert!(
+        messages
+            .contains("mien: warning: head: 1 targets match no rig map and stay at rest: hatTilt"),
+        "{messages}"
+    );
+    assert!(
+        messages.contains("mien: warning: head: 1 viseme targets stay at rest"),
+        "{messages}"
+    );
+}
+
+#[test]
+fn json_has_every_target_with_its_drives() {
+    let path = write("character.gltf", &character().to_gltf());
+    let out = mien(&["rig", "inspect", &path, "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["format"], "gltf");
+    assert_eq!(v["weight_count"], 8);
+    let head = &v["meshes"][0]["targets"];
+    assert_eq!(head[1]["name"], "mouthSmile_L");
+    assert_eq!(head[1]["drives"][0]["channel"], "LowerRaiseMouthCornerLeft");
+    assert_eq!(head[1]["drives"][0]["side"], "positive");
+    assert_eq!(head[1]["drives"][0]["gain"], 1.0);
+    assert_eq!(head[0]["drives"][0]["side"], "negative");
+    assert_eq!(head[4]["status"], "without_channel");
+    assert_eq!(head[5]["status"], "not_chosen");
+    assert_eq!(head[6]["status"], "unmapped");
+    assert_eq!(v["meshes"][1]["weights_offset"], 7);
+    assert_eq!(
+        v["meshes"][0]["primitives"][0]["max_displacement"][1],
+        2.0 / 64.0
+    );
+    assert_eq!(v["maps"][1]["used"], false);
+    assert!(
+        v["unmapped_channels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|c| c == "PressLips")
+    );
+}
+
+#[test]
+fn a_viseme_face_says_why_the_viseme_map_is_used() {
+    let face = SyntheticFace::new(vec![SyntheticMesh::new(
+        "avatar",
+        &["viseme_sil", "viseme_PP", "viseme_I", "viseme_U"],
+    )]);
+    let path = write("avatar.glb", &face.to_glb());
+    let out = mien(&["rig", "inspect", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("oculus15   used") && text.contains("the face has no ARKit mouth targets"),
+        "{text}"
+    );
+    assert!(
+        text.contains("viseme ih ×1") && text.contains("viseme ou ×1"),
+        "{text}"
+    );
+    assert!(stderr(&out).contains("only the speech layer's visemes move it"));
+}
+
+#[test]
+fn a_user_map_replaces_the_shipped_ones() {
+    let face = SyntheticFace::new(vec![SyntheticMesh::new("blob", &["Key 1", "jawOpen"])]);
+    let path = write("blob.glb", &face.to_glb());
+    let map = write(
+        "blob_rig.ron",
+        b"(version: 1, name: \"blob\", entries: [(target: \"key_1\", channel: PressLips, side: positive, gain: 0.5)])",
+    );
+    let out = mien(&["rig", "inspect", &path, "--map", &map, "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["maps"][0]["name"], "blob");
+    assert_eq!(v["meshes"][0]["targets"][0]["drives"][0]["gain"], 0.5);
+    assert_eq!(v["meshes"][0]["targets"][1]["status"], "unmapped");
+
+    let bad = write(
+        "bad_rig.ron",
+        b"(version: 1, name: \"x\",\n entries: [(target: \"a\", chanel: PressLips)])",
+    );
+    let out = mien(&["rig", "inspect", &path, "--map", &bad]);
+    assert_eq!(out.status.code(), Some(2));
+    let message = stderr(&out);
+    assert!(
+        message.starts_with("mien: error: ") && message.contains("bad_rig.ron:2:"),
+        "{message}"
+    );
+}
+
+/// Runs `mien rig inspect` on `bytes` and returns the error line, checking exit 2.
+fn refused(name: &str, bytes: &[u8]) -> String {
+    let path = write(name, bytes);
+    let out = mien(&["rig", "inspect", &path]);
+    let message = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{name}: {message}");
+    assert!(out.stdout.is_empty());
+    assert!(
+        message.starts_with("mien: error: ") && !message.contains("panicked"),
+        "{message}"
+    );
+    assert_eq!(message.lines().count(), 1, "{message}");
+    message
+}
+
+#[test]
+fn bad_faces_are_clear_errors_with_exit_2() {
+    let no_targets = SyntheticFace::new(vec![SyntheticMesh::new("statue", &[])]).to_glb();
+    assert!(refused("statue.glb", &no_targets).contains("no morph targets"));
+    let mut compressed = character();
+    compressed.required_extensions = vec!["EXT_meshopt_compression".to_owned()];
+    assert!(refused("compressed.glb", &compressed.to_glb()).contains("`EXT_meshopt_compression`"));
+    let glb = character().to_glb();
+    assert!(refused("truncated.glb", &glb[..glb.len() / 2]).contains("truncated"));
+    assert!(refused("picture.glb", b"\x89PNG\r\n\x1a\n....").contains("not a glTF file"));
+    let unmatched = SyntheticFace::new(vec![SyntheticMesh::new("blob", &["Key 1"])]).to_glb();
+    assert!(refused("unmatched.glb", &unmatched).contains("no morph target of the face matches"));
+    let out = mien(&["rig", "inspect", "/nonexistent/face.glb"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("cannot read"));
+}
