@@ -38,8 +38,9 @@ pub fn bake(
 
     let mut document = face.document.clone();
     let mut bin = merge_buffers(face, &mut document);
+    let mut views = embed_images(face, &mut document, &mut bin);
 
-    let mut views = Vec::new();
+    let image_views = views.len();
     let mut accessors = Vec::new();
     let time_view = append_floats(&mut bin, &times);
     views.push(time_view);
@@ -72,7 +73,7 @@ pub fn bake(
         .into_iter()
         .enumerate()
         .map(|(view, mut accessor)| {
-            accessor["bufferView"] = json!(view_base + view);
+            accessor["bufferView"] = json!(view_base + image_views + view);
             accessor
         });
     push_all(&mut document, "accessors", accessors.collect());
@@ -175,6 +176,33 @@ fn merge_buffers(face: &Face, document: &mut Map<String, Value>) -> Vec<u8> {
         );
     }
     bin
+}
+
+/// Appends the images the source kept in files to the BIN chunk, pointing each
+/// image at its new buffer view; returns the views, to be appended in order.
+fn embed_images(
+    face: &Face,
+    document: &mut Map<String, Value>,
+    bin: &mut Vec<u8>,
+) -> Vec<(usize, usize)> {
+    let view_base = array_len(document, "bufferViews");
+    let mut views = Vec::new();
+    let Some(Value::Array(images)) = document.get_mut("images") else {
+        return views;
+    };
+    for (index, mime, bytes) in &face.external_images {
+        let Some(Value::Object(image)) = images.get_mut(*index) else {
+            continue;
+        };
+        let offset = bin.len();
+        bin.extend_from_slice(bytes);
+        bin.resize(bin.len().next_multiple_of(4), 0);
+        image.remove("uri");
+        image.insert("bufferView".to_owned(), json!(view_base + views.len()));
+        image.insert("mimeType".to_owned(), json!(mime));
+        views.push((offset, bytes.len()));
+    }
+    views
 }
 
 /// Appends `values` as little-endian floats; returns the view's offset and length.

@@ -120,6 +120,9 @@ pub struct Face {
     pub(crate) format: SourceFormat,
     pub(crate) document: serde_json::Map<String, Value>,
     pub(crate) buffers: Vec<Vec<u8>>,
+    /// Images the source keeps in files beside it: index, MIME type and bytes,
+    /// embedded into the BIN chunk on export so the bake stands alone.
+    pub(crate) external_images: Vec<(usize, &'static str, Vec<u8>)>,
     meshes: Vec<FaceMesh>,
     nodes: Vec<FaceNode>,
     skin_count: usize,
@@ -197,6 +200,7 @@ impl Face {
         })?;
         let buffers = resolve_buffers(&gltf, parts.bin, &mut resolve)?;
         let mut warnings = Vec::new();
+        let external_images = resolve_images(&gltf, &mut resolve, &mut warnings);
         let meshes = read_meshes(&gltf, &buffers, &mut warnings)?;
         if meshes.iter().all(|m| m.target_count == 0) {
             return Err(LoadError::NoMorphTargets);
@@ -221,6 +225,7 @@ impl Face {
             format,
             document,
             buffers,
+            external_images,
             meshes,
             nodes,
             skin_count: gltf.skins().len(),
@@ -358,6 +363,66 @@ fn resolve_buffers(
         buffers.push(data);
     }
     Ok(buffers)
+}
+
+/// The bytes and MIME type of every image kept in a file beside the source; an
+/// image that cannot be read stays a reference by URI, with a warning.
+fn resolve_images(
+    gltf: &gltf::Document,
+    resolve: &mut impl FnMut(&str) -> Result<Vec<u8>, String>,
+    warnings: &mut Vec<String>,
+) -> Vec<(usize, &'static str, Vec<u8>)> {
+    let mut out = Vec::new();
+    for image in gltf.images() {
+        let gltf::image::Source::Uri { uri, mime_type } = image.source() else {
+            continue;
+        };
+        if uri.starts_with("data:") {
+            continue;
+        }
+        match resolve(uri) {
+            Ok(bytes) => match image_mime(&bytes).or(mime_type.and_then(known_mime)) {
+                Some(mime) => out.push((image.index(), mime, bytes)),
+                None => warnings.push(format!(
+                    "image {} (`{uri}`) is of a kind mien does not know; the bake refers to it by its URI",
+                    image.index()
+                )),
+            },
+            Err(reason) => warnings.push(format!(
+                "image {} (`{uri}`) is not embedded ({reason}); the bake refers to it by its URI",
+                image.index()
+            )),
+        }
+    }
+    out
+}
+
+/// The MIME type of image bytes, from their magic number.
+fn image_mime(bytes: &[u8]) -> Option<&'static str> {
+    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+        Some("image/png")
+    } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        Some("image/jpeg")
+    } else if bytes.len() >= 12 && &bytes[..4] == b"RIFF" && &bytes[8..12] == b"WEBP" {
+        Some("image/webp")
+    } else if bytes.starts_with(b"\xABKTX 20\xBB\r\n\x1a\n") {
+        Some("image/ktx2")
+    } else {
+        None
+    }
+}
+
+/// A MIME type glTF images use, as a static string.
+fn known_mime(mime: &str) -> Option<&'static str> {
+    [
+        "image/png",
+        "image/jpeg",
+        "image/webp",
+        "image/ktx2",
+        "image/avif",
+    ]
+    .into_iter()
+    .find(|m| *m == mime)
 }
 
 /// A URI short enough for a message.

@@ -55,6 +55,8 @@ pub struct SyntheticFace {
     pub required_extensions: Vec<String>,
     /// Whether the first mesh is skinned to one joint (to check skins survive).
     pub skinned: bool,
+    /// An image the file refers to by this URI (a texture file beside it).
+    pub image_uri: Option<String>,
 }
 
 impl SyntheticFace {
@@ -171,6 +173,9 @@ impl SyntheticFace {
         document["buffers"] = json!([buffer]);
         document["bufferViews"] = Value::Array(views);
         document["accessors"] = Value::Array(accessors);
+        if let Some(uri) = &self.image_uri {
+            document["images"] = json!([{"uri": uri}]);
+        }
         if !self.required_extensions.is_empty() {
             document["extensionsUsed"] = json!(self.required_extensions);
             document["extensionsRequired"] = json!(self.required_extensions);

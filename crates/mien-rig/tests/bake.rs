@@ -154,6 +154,54 @@ fn gltf_sources_become_a_single_glb() {
     assert_eq!(gltf.blob, gltf::Gltf::from_slice(&from_glb).unwrap().blob);
 }
 
+/// A 1×1 PNG.
+const PNG: [u8; 69] = [
+    137, 80, 78, 71, 13, 10, 26, 10, 0, 0, 0, 13, 73, 72, 68, 82, 0, 0, 0, 1, 0, 0, 0, 1, 8, 2, 0,
+    0, 0, 144, 119, 83, 222, 0, 0, 0, 12, 73, 68, 65, 84, 120, 156, 99, 248, 223, 192, 0, 0, 4, 1,
+    1, 128, 197, 42, 24, 93, 0, 0, 0, 0, 73, 69, 78, 68, 174, 66, 96, 130,
+];
+
+#[test]
+fn textures_beside_a_gltf_are_embedded() {
+    let mut spec = spec();
+    spec.image_uri = Some("skin%20tone.png".to_owned());
+    let (json, bin) = spec.to_gltf_with_buffer_file("face.bin");
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("bake_textures");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("face.gltf"), json).unwrap();
+    std::fs::write(dir.join("face.bin"), bin).unwrap();
+    std::fs::write(dir.join("skin tone.png"), PNG).unwrap();
+    let face = Face::open(&dir.join("face.gltf")).unwrap();
+    assert!(face.warnings().is_empty(), "{:?}", face.warnings());
+    let binding = RigBinding::automatic(&face).unwrap();
+    let glb = bake(&face, &binding, &frames(), 60.0, "x").unwrap();
+    let gltf = gltf::Gltf::from_slice(&glb).unwrap();
+    let image = gltf.images().next().unwrap();
+    let gltf::image::Source::View { view, mime_type } = image.source() else {
+        panic!("embedded")
+    };
+    assert_eq!(mime_type, "image/png");
+    assert_eq!(
+        &gltf.blob.as_ref().unwrap()[view.offset()..view.offset() + view.length()],
+        PNG.as_slice()
+    );
+    // Loaded from bytes alone the image cannot be reached: it stays a URI, with a warning.
+    let (json, _) = spec.to_gltf_with_buffer_file("face.bin");
+    let face = Face::from_slice_with(&json, |uri| {
+        if uri == "face.bin" {
+            Ok(std::fs::read(dir.join("face.bin")).unwrap())
+        } else {
+            Err("unreachable".to_owned())
+        }
+    })
+    .unwrap();
+    assert!(
+        face.warnings()[0].contains("is not embedded"),
+        "{:?}",
+        face.warnings()
+    );
+}
+
 #[test]
 fn bad_bakes_are_refused() {
     let face = Face::from_slice(&spec().to_glb()).unwrap();

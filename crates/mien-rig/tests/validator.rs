@@ -79,6 +79,13 @@ fn validate(files: &[PathBuf]) -> Vec<(u64, Vec<String>)> {
         .collect()
 }
 
+/// A 1×1 PNG.
+const PNG: [u8; 69] = [
+    137, 80, 78, 71, 13, 10, 26, 10, 0, 0, 0, 13, 73, 72, 68, 82, 0, 0, 0, 1, 0, 0, 0, 1, 8, 2, 0,
+    0, 0, 144, 119, 83, 222, 0, 0, 0, 12, 73, 68, 65, 84, 120, 156, 99, 248, 223, 192, 0, 0, 4, 1,
+    1, 128, 197, 42, 24, 93, 0, 0, 0, 0, 73, 69, 78, 68, 174, 66, 96, 130,
+];
+
 /// A minute of speech-like motion: the jaw, a one-sided smile, blinks, visemes.
 fn frames(count: usize) -> Vec<Frame> {
     (0..count)
@@ -131,7 +138,10 @@ fn bakes_pass_the_khronos_validator_wherever_the_source_does() {
             "eyeBlinkLeft",
         ],
     )]);
-    let (json, bin) = arkit.to_gltf_with_buffer_file("arkit.bin");
+    let mut textured = arkit.clone();
+    textured.image_uri = Some("arkit.png".to_owned());
+    let (json, bin) = textured.to_gltf_with_buffer_file("arkit.bin");
+    std::fs::write(dir.join("arkit.png"), PNG).unwrap();
     std::fs::write(dir.join("arkit_external.gltf"), json).unwrap();
     std::fs::write(dir.join("arkit.bin"), bin).unwrap();
     std::fs::write(dir.join("arkit.glb"), arkit.to_glb()).unwrap();
