@@ -15,17 +15,28 @@
 //! }
 //! ```
 
+mod clock;
 mod curve;
 mod document;
+mod engine;
+mod live;
 mod load;
 mod located;
 mod problem;
 mod sampler;
 mod timeline;
+mod voice_build;
 
+pub use clock::{AudioClock, Clock, ManualClock, WallClock};
 pub use curve::Curve;
 pub use document::{Ease, Layer};
+pub use engine::{
+    Command, DEFAULT_CAPACITY, Engine, EngineError, EngineFrame, EngineOptions, EngineStats,
+    MAX_TRACK_POINTS, Mode, RejectedCommand,
+};
+pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
 pub use load::{Loaded, TIMELINE_VERSION};
 pub use problem::{Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
 pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, frame_count};
+pub use voice_build::{BuiltVoice, VoiceError, VoiceFiles, VoiceOptions};

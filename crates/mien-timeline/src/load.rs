@@ -4,16 +4,13 @@
 use std::path::{Path, PathBuf};
 
 use mien_core::{BlendMode, EmotionPoint, MixRules, RegionSet, RuleSet};
-use mien_speech::{
-    AudioInfo, CoarticulationParams, ImportOptions, SpeechMotion, VisemeMaps, check_duration,
-    decode_with_hint, import,
-};
 
 use crate::curve::Curve;
 use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
 use crate::located::{Located, with_numbering};
 use crate::problem::{Problem, TimelineError};
 use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
+use crate::voice_build::{VoiceError, VoiceFiles, VoiceOptions, build_voice};
 
 /// The timeline format's version.
 pub const TIMELINE_VERSION: u64 = 1;
@@ -471,73 +468,46 @@ impl Checker {
         let audio = self.read(&v.audio, "audio file");
         let cues = self.read(&v.cues, "cue file");
         let ((audio_path, audio_bytes), (cue_path, cue_bytes)) = (audio?, cues?);
-        let hint = audio_path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_owned);
-        let decoded = match decode_with_hint(&audio_bytes, hint.as_deref()) {
-            Ok(d) => d,
-            Err(e) => {
-                self.problem(
-                    &v.audio,
-                    format!("`{}` cannot be read as audio: {e}", audio_path.display()),
-                );
-                return None;
-            }
+        let files = VoiceFiles {
+            audio_path: &audio_path,
+            audio: &audio_bytes,
+            cues_path: &cue_path,
+            cues: &cue_bytes,
         };
-        let options = ImportOptions {
-            file_name: cue_path.display().to_string(),
-            format: None,
-            set: None,
+        let options = VoiceOptions {
+            gain,
+            fps,
             tier: v.tier.clone(),
-            audio: Some(AudioInfo {
-                sample_rate_hz: decoded.sample_rate,
-                duration_s: decoded.duration_s(),
-            }),
-            fps: None,
         };
-        let imported = match import(&cue_bytes, &options) {
-            Ok(i) => i,
-            Err(e) => {
-                let position = e.location.as_ref().map(|l| (l.line, l.column.unwrap_or(1)));
+        match build_voice(&files, &options, start_s) {
+            Ok(built) => {
+                self.warnings.extend(built.warnings);
+                Some(built.voice)
+            }
+            Err(VoiceError::Cues { path, source }) => {
+                let position = source
+                    .location
+                    .as_ref()
+                    .map(|l| (l.line, l.column.unwrap_or(1)));
                 self.external.push((
                     v.cues.id,
                     Problem {
-                        file: cue_path.display().to_string(),
+                        file: path.display().to_string(),
                         position,
-                        message: e.kind.to_string(),
+                        message: source.kind.to_string(),
                     },
                 ));
-                return None;
+                None
             }
-        };
-        match check_duration(decoded.duration_s(), imported.track.duration_s(), fps) {
-            Ok(None) => {}
-            Ok(Some(w)) => self.warnings.push(format!("{}: {w}", cue_path.display())),
+            Err(e @ VoiceError::Duration { .. }) => {
+                self.problem(&v.cues, e.to_string());
+                None
+            }
             Err(e) => {
-                self.problem(
-                    &v.cues,
-                    format!(
-                        "`{}` against `{}`: {e}",
-                        cue_path.display(),
-                        audio_path.display()
-                    ),
-                );
-                return None;
+                self.problem(&v.audio, e.to_string());
+                None
             }
         }
-        let mapped = VisemeMaps::builtin().map(&imported);
-        for unknown in &mapped.unknown {
-            self.warnings.push(unknown.to_string());
-        }
-        Some(Voice {
-            start_s,
-            duration_s: decoded.duration_s().max(imported.track.duration_s()),
-            gain,
-            audio: audio_path,
-            cues: cue_path,
-            motion: SpeechMotion::new(&mapped.track, &CoarticulationParams::builtin()),
-        })
     }
 
     fn envelope(&mut self, e: &RawEnvelope) -> Envelope {
