@@ -1,11 +1,14 @@
 //! `mien`: perceptually valid faces for game and research characters.
 
+mod bake;
 mod check;
 mod error;
 mod eval;
+mod face_arg;
 mod lipsync;
 mod lipsync_frames;
 mod ordered_json;
+mod output_folder;
 mod output_format;
 mod play;
 mod rig;
@@ -41,6 +44,7 @@ enum Command {
     // The help texts live on the argument structs.
     Play(play::PlayArgs),
     Check(check::CheckArgs),
+    Bake(bake::BakeArgs),
     Rig(rig::RigArgs),
 }
 
@@ -50,6 +54,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Lipsync(args) => lipsync::run(args),
         Command::Play(args) => play::run(args),
         Command::Check(args) => check::run(args),
+        Command::Bake(args) => bake::run(args),
         Command::Rig(args) => rig::run(args),
     }
 }

@@ -1,0 +1,84 @@
+//! `mien bake`: a timeline's character baked into glTF morph-target animation.
+
+use std::path::PathBuf;
+
+use mien_core::Frame;
+use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
+
+use crate::error::CliError;
+use crate::{face_arg, output_folder, play, timeline_arg};
+
+/// Arguments of `mien bake`.
+#[derive(Debug, clap::Args)]
+#[command(
+    about = "Bake a timeline into glTF animation of a face's morph targets (animation.glb) and channels.csv",
+    long_about = "Bake a timeline into glTF animation of a face's morph-target weights at the timeline's frame rate.\n\n\
+Writes animation.glb (the face with the animation appended, the rest of the asset intact; playable in any glTF \
+viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the output folder. The face is --face, \
+else the character's `face` in the timeline, else the shipped head (assets/faces/head.glb). Faces with ARKit-52 or \
+Oculus-viseme target names need no configuration.",
+    after_help = "Examples:\n  mien bake timelines/greeting.ron --face my_character.glb --out out/greeting\n  \
+mien bake timelines/cutscene.ron --character Ana"
+)]
+pub struct BakeArgs {
+    /// The timeline (RON, or JSON for .json).
+    #[arg(value_name = "TIMELINE")]
+    timeline: PathBuf,
+
+    /// The face (glTF .glb or .gltf).
+    #[arg(long, value_name = "FILE")]
+    face: Option<PathBuf>,
+
+    /// The character to bake (default: the first).
+    #[arg(long, value_name = "NAME")]
+    character: Option<String>,
+
+    /// The output folder (default: out/<timeline stem>/).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    /// Write into an existing folder that mien did not write.
+    #[arg(long)]
+    force: bool,
+}
+
+/// Samples every frame of character `index` at the timeline's frame rate.
+pub fn frames(timeline: &Timeline, index: usize) -> Vec<Frame> {
+    let character = &timeline.characters[index];
+    let mut sampler = Sampler::new(timeline, character);
+    let mut sampled = SampledFrame::default();
+    (0..frame_count(timeline.duration_s, timeline.fps))
+        .map(|i| {
+            sampler.sample(timeline, character, i as f64 / timeline.fps, &mut sampled);
+            sampled.frame
+        })
+        .collect()
+}
+
+/// Runs `mien bake`.
+pub fn run(args: BakeArgs) -> Result<(), CliError> {
+    let timeline = timeline_arg::load(&args.timeline)?;
+    let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
+    let character = &timeline.characters[index];
+    let face = face_arg::load(args.face.as_deref(), character.face.as_deref())?;
+    let out = args.out.clone().unwrap_or_else(|| output_folder::default_for(&args.timeline));
+    let frames = frames(&timeline, index);
+    let glb = mien_rig::bake(&face.face, &face.binding, &frames, timeline.fps, &character.name)
+        .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
+    output_folder::prepare(&out, args.force)?;
+    write(&out.join("animation.glb"), &glb)?;
+    write(&out.join("channels.csv"), play::csv(&timeline, index, timeline.fps).as_bytes())?;
+    eprintln!(
+        "mien: baked {} frames of {} at {} fps onto {} into {}",
+        frames.len(),
+        character.name,
+        timeline.fps,
+        face.path.display(),
+        out.display()
+    );
+    Ok(())
+}
+
+fn write(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
+    std::fs::write(path, bytes).map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
+}

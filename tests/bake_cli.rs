@@ -1,0 +1,136 @@
+//! End-to-end tests of `mien bake`: every example timeline baked onto faces, the
+//! results re-loaded and checked by the Khronos glTF-Validator.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+
+fn mien(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mien")).args(args).output().expect("the mien binary runs")
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("mien-bake-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A small ARKit-named face: a head with mouth and brow targets, and teeth following the jaw.
+fn arkit_face(dir: &Path) -> PathBuf {
+    let face = SyntheticFace::new(vec![
+        SyntheticMesh::new(
+            "head",
+            &["jawOpen", "mouthSmileLeft", "mouthSmileRight", "mouthFunnel", "mouthPucker", "browInnerUp", "eyeBlinkLeft", "eyeBlinkRight"],
+        ),
+        SyntheticMesh::new("teeth", &["jawOpen"]),
+    ]);
+    let path = dir.join("arkit.glb");
+    std::fs::write(&path, face.to_glb()).unwrap();
+    path
+}
+
+/// The validator's error count for `file`, or `None` where it cannot run (outside CI).
+fn validator_errors(file: &Path) -> Option<u64> {
+    let dir = std::env::var_os("MIEN_GLTF_VALIDATOR_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target/gltf-validator"));
+    let available = dir.join("node_modules/gltf-validator/package.json").is_file()
+        && Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
+    if !available {
+        assert!(
+            std::env::var("CI").map_or(true, |v| v != "true"),
+            "the Khronos glTF-Validator is required under CI=true (npm install --prefix target/gltf-validator gltf-validator)"
+        );
+        eprintln!("note: skipping the glTF-Validator check: not installed in {}", dir.display());
+        return None;
+    }
+    let out = Command::new("node")
+        .arg(root().join("crates/mien-rig/tests/validate.cjs"))
+        .arg(file)
+        .env("MIEN_GLTF_VALIDATOR_DIR", &dir)
+        .output()
+        .expect("node runs");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["errors"], 0, "{}: {v}", file.display());
+    v["errors"].as_u64()
+}
+
+#[test]
+fn every_example_timeline_bakes_validates_and_reloads() {
+    let dir = scratch("examples");
+    let mut faces = vec![arkit_face(&dir)];
+    let head = root().join("assets/faces/head.glb");
+    if head.is_file() {
+        faces.push(head);
+    }
+    for face in &faces {
+        for (timeline, characters) in [("greeting", &["Mia"][..]), ("cutscene", &["Ana", "Ben"]), ("dampening", &["Mia"])] {
+            for character in characters {
+                let out_dir = dir.join(format!("{timeline}-{character}-{}", face.file_stem().unwrap().to_string_lossy()));
+                let path = root().join("timelines").join(format!("{timeline}.ron"));
+                let out = mien(&[
+                    "bake",
+                    &path.display().to_string(),
+                    "--face",
+                    &face.display().to_string(),
+                    "--character",
+                    character,
+                    "--out",
+                    &out_dir.display().to_string(),
+                ]);
+                assert!(out.status.success(), "{timeline}/{character}: {}", String::from_utf8_lossy(&out.stderr));
+                let glb = out_dir.join("animation.glb");
+                let gltf = gltf::Gltf::open(&glb).expect("the bake re-loads");
+                let animation = gltf.animations().next().expect("an animation");
+                assert_eq!(animation.name(), Some(*character));
+                let sampler = animation.samplers().next().unwrap();
+                let frames = sampler.input().count();
+                let csv = std::fs::read_to_string(out_dir.join("channels.csv")).unwrap();
+                assert_eq!(csv.lines().count() - 1, frames, "channels.csv has a row per baked frame");
+                assert!(animation.channels().count() >= 1);
+                validator_errors(&glb);
+            }
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bake_folders_bad_faces_and_two_identical_runs() {
+    let dir = scratch("folders");
+    let face = arkit_face(&dir).display().to_string();
+    let greeting = root().join("timelines/greeting.ron").display().to_string();
+    let out_dir = dir.join("out");
+    let o = out_dir.display().to_string();
+    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &o]).status.success());
+    let first = std::fs::read(out_dir.join("animation.glb")).unwrap();
+    // mien wrote that folder: it may replace it; the bytes are the same.
+    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &o]).status.success());
+    assert_eq!(std::fs::read(out_dir.join("animation.glb")).unwrap(), first);
+    // A folder mien did not write is refused without --force.
+    let theirs = dir.join("theirs");
+    std::fs::create_dir_all(&theirs).unwrap();
+    std::fs::write(theirs.join("notes.txt"), "mine").unwrap();
+    let out = mien(&["bake", &greeting, "--face", &face, "--out", &theirs.display().to_string()]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
+    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &theirs.display().to_string(), "--force"]).status.success());
+    assert_eq!(std::fs::read_to_string(theirs.join("notes.txt")).unwrap(), "mine");
+    // Bad faces: not glTF, truncated, missing.
+    let readme = root().join("README.md").display().to_string();
+    let cut = dir.join("cut.glb");
+    std::fs::write(&cut, &std::fs::read(&face).unwrap()[..40]).unwrap();
+    for bad in [readme, cut.display().to_string(), "/no/such/face.glb".to_owned()] {
+        let out = mien(&["bake", &greeting, "--face", &bad, "--out", &dir.join("bad").display().to_string()]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        assert!(String::from_utf8_lossy(&out.stderr).starts_with("mien: error:"));
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
