@@ -61,7 +61,8 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
         "{text}"
     );
     assert!(
-        text.contains("arkit52    used") && text.contains("the face has 4 ARKit mouth targets"),
+        text.contains("arkit52    used")
+            && text.contains("the face has 2 ARKit jaw and lip targets"),
         "{text}"
     );
     assert!(text.contains("oculus15   not used"), "{text}");
@@ -142,7 +143,8 @@ fn a_viseme_face_says_why_the_viseme_map_is_used() {
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);
     assert!(
-        text.contains("oculus15   used") && text.contains("the face has no ARKit mouth targets"),
+        text.contains("oculus15   used")
+            && text.contains("the face has no ARKit jaw or lip targets"),
         "{text}"
     );
     assert!(

@@ -3,19 +3,26 @@
 //!
 //! Which maps drive a face without configuration ([`RigBinding::automatic`]):
 //! the ARKit 52 map always, for whatever ARKit targets the face has; the Oculus
-//! viseme map only when the face has **no ARKit mouth target** (no target that a
-//! jaw, lips or mouth-corner channel drives). A face with ARKit mouth shapes is
-//! driven through the mouth channels, which carry the speech layer and the
+//! viseme map only when the face has **no ARKit mouth target that can speak**: no
+//! target that a jaw or lip channel drives (`jawOpen`, `mouthFunnel`,
+//! `mouthPress…`, …). Corner shapes alone (`mouthSmile…`) do not count: they
+//! cannot form speech, so such a face keeps its viseme targets for the speech
+//! layer and its smile for the expression layer. A face with ARKit jaw or lip
+//! shapes is driven through the mouth channels, which carry the speech layer and the
 //! expression layer's smile or frown together; its viseme targets, if any, stay
 //! at rest. A user's maps ([`RigBinding::with_maps`]) are all used as given.
 
 use std::collections::{BTreeMap, BTreeSet};
 
-use mien_core::{Channel, Frame, RegionSet, Viseme};
+use mien_core::{Channel, Frame, Region, RegionSet, Viseme};
 
 use crate::rig_map::{Input, RigMap};
 use crate::target_name::key;
 use crate::{BindError, Face, WeightBufferError};
+
+/// The regions whose ARKit targets can form speech: with any of them, a face is
+/// driven through the channels and its viseme targets stay at rest.
+const SPEECH_REGIONS: RegionSet = RegionSet::of(&[Region::Jaw, Region::Lips]);
 
 /// One input of one map that drives a target.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,20 +120,20 @@ impl RigBinding {
         let arkit_matched = matches_of(face, &arkit);
         let (arkit_reason, use_visemes, oculus_reason) = if mouth > 0 {
             (
-                format!("the face has {mouth} ARKit mouth targets"),
+                format!("the face has {mouth} ARKit jaw and lip targets"),
                 false,
-                "not used: the face has ARKit mouth targets, driven through the mouth channels"
+                "not used: the face has ARKit jaw and lip targets, driven through the mouth channels"
                     .to_owned(),
             )
         } else {
             (
                 if arkit_matched > 0 {
-                    "ARKit targets outside the mouth (eyes, brows, cheeks, nose)".to_owned()
+                    "ARKit targets without the jaw and lips (eyes, brows, cheeks, nose, mouth corners)".to_owned()
                 } else {
                     "always tried; no target of the face matches".to_owned()
                 },
                 true,
-                "the face has no ARKit mouth targets".to_owned(),
+                "the face has no ARKit jaw or lip targets".to_owned(),
             )
         };
         RigBinding::bind(
@@ -407,7 +414,7 @@ impl RigBinding {
                 .collect();
             if !not_chosen.is_empty() {
                 out.push(format!(
-                    "{}: {} viseme targets stay at rest because the face's ARKit mouth targets carry speech: {}",
+                    "{}: {} viseme targets stay at rest because the face's ARKit jaw and lip targets carry speech: {}",
                     mesh.label,
                     not_chosen.len(),
                     not_chosen.join(", ")
@@ -470,7 +477,8 @@ fn matches_of(face: &Face, map: &RigMap) -> usize {
         .count()
 }
 
-/// How many of the face's targets `map` drives from a jaw, lips or mouth-corner channel.
+/// How many of the face's targets `map` drives from a jaw or lip channel: the
+/// targets that can form speech.
 fn arkit_mouth_matches(face: &Face, map: &RigMap) -> usize {
     let index = MapIndex::new(map);
     face.meshes()
@@ -478,7 +486,7 @@ fn arkit_mouth_matches(face: &Face, map: &RigMap) -> usize {
         .flat_map(|m| &m.target_names)
         .filter(|n| {
             index.entries.get(&key(n, &map.prefixes)).is_some_and(|es| {
-                es.iter().any(|&e| matches!(map.entries[e].input, Input::Channel(c, _) if RegionSet::MOUTH.contains(c.region())))
+                es.iter().any(|&e| matches!(map.entries[e].input, Input::Channel(c, _) if SPEECH_REGIONS.contains(c.region())))
             })
         })
         .count()

@@ -135,7 +135,7 @@ impl Face {
     /// buffer in a separate file is an error (use [`Face::open`] for those).
     pub fn from_slice(bytes: &[u8]) -> Result<Face, LoadError> {
         Face::from_slice_with(bytes, |_| {
-            Err("the buffer is a separate file; load the face from its path".to_owned())
+            Err("it is a separate file; load the face from its path to read it".to_owned())
         })
     }
 

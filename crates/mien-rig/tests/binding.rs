@@ -187,7 +187,11 @@ fn arkit_mouth_targets_win_over_viseme_targets() {
     let face = face(vec![SyntheticMesh::new("head", &names)]);
     let binding = RigBinding::automatic(&face).unwrap();
     assert!(!binding.maps()[1].used);
-    assert!(binding.maps()[1].reason.contains("ARKit mouth targets"));
+    assert!(
+        binding.maps()[1]
+            .reason
+            .contains("ARKit jaw and lip targets")
+    );
     let mut frame = Frame::NEUTRAL;
     frame.visemes[Viseme::Aa.index()] = 1.0;
     frame[Channel::OpenCloseJaw] = -50.0;
@@ -294,4 +298,22 @@ fn gaze_follows_the_characters_own_left() {
     frame[Channel::PitchEyeballLeft] = 20.0;
     frame[Channel::PitchEyeballRight] = -10.0;
     assert_eq!(weights(&binding, &frame), [0.5, 0.0, 0.5, 0.0, 0.2, 0.1]);
+}
+
+#[test]
+fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.extend(["mouthSmileLeft", "mouthSmileRight"]);
+    let face = face(vec![SyntheticMesh::new("avatar", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(
+        binding.maps().iter().all(|m| m.used),
+        "{:?}",
+        binding.maps()
+    );
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Oh.index()] = 0.75;
+    frame[Channel::LowerRaiseMouthCornerRight] = 40.0;
+    let w = weights(&binding, &frame);
+    assert_eq!((w[13], w[15], w[16]), (0.75, 0.0, 0.4));
 }
