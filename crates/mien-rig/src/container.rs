@@ -31,7 +31,7 @@ pub(crate) fn read(bytes: &[u8]) -> Result<Container<'_>, LoadError> {
         .find(|b| !(b.is_ascii_whitespace() || *b == 0xEF || *b == 0xBB || *b == 0xBF));
     match first {
         Some(b'{') => Ok(Container {
-            json: bytes,
+            json: bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes),
             bin: None,
         }),
         Some(_) => Err(LoadError::NotGltf),
@@ -80,7 +80,11 @@ fn read_glb(bytes: &[u8]) -> Result<Container<'_>, LoadError> {
     }
     let mut chunks = chunks.into_iter();
     let json = match chunks.next() {
-        Some((CHUNK_JSON, json)) => json,
+        // Some exporters pad the JSON with NULs rather than spaces.
+        Some((CHUNK_JSON, json)) => {
+            let end = json.iter().rposition(|b| *b != 0).map_or(0, |i| i + 1);
+            &json[..end]
+        }
         Some(_) => {
             return Err(LoadError::Invalid(
                 "the first .glb chunk is not the JSON chunk".to_owned(),
@@ -186,6 +190,9 @@ mod tests {
         assert!(matches!(read(b"PK\x03\x04zip"), Err(LoadError::NotGltf)));
         assert!(matches!(read(b""), Err(LoadError::Truncated(_))));
         assert!(read(b"  {\"asset\":{}}").is_ok());
+        assert_eq!(read(b"\xEF\xBB\xBF{}").unwrap().json, b"{}");
+        let padded_with_nuls = write_glb(b"{}\0\0", &[]);
+        assert_eq!(read(&padded_with_nuls).unwrap().json, b"{}");
     }
 
     #[test]
