@@ -103,12 +103,15 @@ fn the_average_blend_keys_percentages() {
     );
 }
 
+/// Whether an error is the one a case expects.
+type Expected = fn(&LiveError) -> bool;
+
 #[test]
 fn bad_changes_are_refused_and_change_nothing() {
     let mut timeline = live(BlendMode::Eu);
     let untouched = timeline.clone();
     let joy = EmotionTarget::mix([("joy", 50.0)]);
-    let cases: Vec<(f64, EmotionChange, fn(&LiveError) -> bool)> = vec![
+    let cases: Vec<(f64, EmotionChange, Expected)> = vec![
         (f64::NAN, EmotionChange::new(joy.clone(), 0.5), |e| {
             matches!(e, LiveError::Time(_))
         }),
