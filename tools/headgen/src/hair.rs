@@ -1,0 +1,137 @@
+//! A hair cap: a shell over the skull above a hairline, its thickness growing from zero
+//! at the hairline, found by casting rays from the skull centre onto the skin.
+
+use glam::Vec3;
+
+use crate::materials::Material;
+use crate::math::{lerp, smoothstep};
+use crate::model::{Part, Piece, Tag};
+use crate::skull::{HEAD_CENTRE, skull_radius};
+
+/// Longitude steps round the head (a multiple of 4 keeps front, back and sides on grid lines).
+const AROUND: usize = 56;
+/// Latitude rows from the hairline to the crown.
+const ROWS: usize = 14;
+/// Thickness of the cap away from the hairline, cm.
+const THICKNESS: f32 = 0.9;
+/// Extra volume on the crown, cm.
+const CROWN: f32 = 0.5;
+
+/// Hairline elevation (degrees above the skull centre's horizon) against azimuth
+/// (degrees from the front, either side): high over the forehead, over the ears, low at
+/// the nape.
+const HAIRLINE: [(f32, f32); 11] = [
+    (0.0, 36.5),
+    (25.0, 35.5),
+    (45.0, 32.0),
+    (60.0, 24.0),
+    (75.0, 16.0),
+    (90.0, 15.0),
+    (105.0, 16.0),
+    (120.0, 6.0),
+    (140.0, -24.0),
+    (160.0, -42.0),
+    (180.0, -48.0),
+];
+
+/// Hairline elevation at an azimuth, eased between the table's points.
+fn hairline(azimuth_deg: f32) -> f32 {
+    let a = azimuth_deg.abs();
+    for w in HAIRLINE.windows(2) {
+        if a <= w[1].0 {
+            let t = smoothstep(w[0].0, w[1].0, a);
+            return lerp(w[0].1, w[1].1, t);
+        }
+    }
+    HAIRLINE[HAIRLINE.len() - 1].1
+}
+
+/// Distance along `dir` from `origin` to the farthest of `triangles` it crosses.
+fn farthest_hit(
+    origin: Vec3,
+    dir: Vec3,
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+) -> Option<f32> {
+    let mut best: Option<f32> = None;
+    for t in triangles {
+        let [a, b, c] = t.map(|i| positions[i as usize]);
+        let (e1, e2) = (b - a, c - a);
+        let pv = dir.cross(e2);
+        let det = e1.dot(pv);
+        if det.abs() < 1e-9 {
+            continue;
+        }
+        let tv = origin - a;
+        let u = tv.dot(pv) / det;
+        if !(0.0..=1.0).contains(&u) {
+            continue;
+        }
+        let qv = tv.cross(e1);
+        let v = dir.dot(qv) / det;
+        if v < 0.0 || u + v > 1.0 {
+            continue;
+        }
+        let d = e2.dot(qv) / det;
+        if d > 0.0 && best.is_none_or(|b| d > b) {
+            best = Some(d);
+        }
+    }
+    best
+}
+
+/// Builds the cap over the skin given by `positions` and `triangles` (face and skull).
+pub fn build(positions: &[Vec3], triangles: &[[u32; 3]]) -> Piece {
+    let mut p = Piece::new();
+    let dir_at = |az: f32, el: f32| {
+        let (az, el) = (az.to_radians(), el.to_radians());
+        Vec3::new(el.cos() * az.sin(), el.sin(), el.cos() * az.cos())
+    };
+    let shell = |d: Vec3, lift: f32| {
+        let r =
+            farthest_hit(HEAD_CENTRE, d, positions, triangles).unwrap_or_else(|| skull_radius(d));
+        HEAD_CENTRE + d * (r + lift)
+    };
+    let mut rows: Vec<Vec<u32>> = Vec::new();
+    for r in 0..ROWS {
+        let f = r as f32 / ROWS as f32;
+        let row = (0..AROUND)
+            .map(|j| {
+                let az = j as f32 * 360.0 / AROUND as f32;
+                let az = if az > 180.0 { az - 360.0 } else { az };
+                let h = hairline(az);
+                let el = lerp(h, 90.0, f.powf(1.25));
+                let lift = if r == 0 {
+                    -0.08
+                } else {
+                    THICKNESS * smoothstep(0.0, 0.3, f) + CROWN * smoothstep(20.0, 90.0, el)
+                };
+                p.vertex(shell(dir_at(az, el), lift), Tag::plain(Part::Hair))
+            })
+            .collect();
+        rows.push(row);
+    }
+    let up = Vec3::Y;
+    let crown = p.vertex(shell(up, THICKNESS + CROWN), Tag::plain(Part::Hair));
+    for r in 0..ROWS - 1 {
+        for j in 0..AROUND {
+            let j1 = (j + 1) % AROUND;
+            p.quad(
+                [rows[r][j], rows[r][j1], rows[r + 1][j1], rows[r + 1][j]],
+                Material::Hair,
+                HEAD_CENTRE,
+                false,
+            );
+        }
+    }
+    for j in 0..AROUND {
+        let j1 = (j + 1) % AROUND;
+        p.triangle(
+            [rows[ROWS - 1][j], rows[ROWS - 1][j1], crown],
+            Material::Hair,
+            HEAD_CENTRE,
+            false,
+        );
+    }
+    p
+}

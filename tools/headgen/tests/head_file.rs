@@ -1,0 +1,221 @@
+//! Checks the shipped `assets/faces/head.glb` with the `gltf` crate: it loads, names the
+//! 52 ARKit targets on its mesh, is what the generator makes today, and its targets
+//! move what their names say.
+
+use std::path::PathBuf;
+
+/// Path of the shipped head.
+fn shipped() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/faces/head.glb")
+}
+
+/// The ARKit names in Apple's order.
+const ARKIT: [&str; 52] = [
+    "eyeBlinkLeft",
+    "eyeLookDownLeft",
+    "eyeLookInLeft",
+    "eyeLookOutLeft",
+    "eyeLookUpLeft",
+    "eyeSquintLeft",
+    "eyeWideLeft",
+    "eyeBlinkRight",
+    "eyeLookDownRight",
+    "eyeLookInRight",
+    "eyeLookOutRight",
+    "eyeLookUpRight",
+    "eyeSquintRight",
+    "eyeWideRight",
+    "jawForward",
+    "jawLeft",
+    "jawRight",
+    "jawOpen",
+    "mouthClose",
+    "mouthFunnel",
+    "mouthPucker",
+    "mouthLeft",
+    "mouthRight",
+    "mouthSmileLeft",
+    "mouthSmileRight",
+    "mouthFrownLeft",
+    "mouthFrownRight",
+    "mouthDimpleLeft",
+    "mouthDimpleRight",
+    "mouthStretchLeft",
+    "mouthStretchRight",
+    "mouthRollLower",
+    "mouthRollUpper",
+    "mouthShrugLower",
+    "mouthShrugUpper",
+    "mouthPressLeft",
+    "mouthPressRight",
+    "mouthLowerDownLeft",
+    "mouthLowerDownRight",
+    "mouthUpperUpLeft",
+    "mouthUpperUpRight",
+    "browDownLeft",
+    "browDownRight",
+    "browInnerUp",
+    "browOuterUpLeft",
+    "browOuterUpRight",
+    "cheekPuff",
+    "cheekSquintLeft",
+    "cheekSquintRight",
+    "noseSneerLeft",
+    "noseSneerRight",
+    "tongueOut",
+];
+
+/// One primitive read back: material name, positions and per-target position deltas.
+struct Prim {
+    material: String,
+    positions: Vec<[f32; 3]>,
+    deltas: Vec<Vec<[f32; 3]>>,
+}
+
+/// Loads a GLB and returns its target names and primitives.
+fn load(bytes: &[u8]) -> (Vec<String>, Vec<Prim>) {
+    let g = gltf::Gltf::from_slice(bytes).expect("head.glb parses");
+    let blob = g.blob.clone().expect("GLB has a BIN chunk");
+    assert_eq!(g.meshes().count(), 1, "one mesh");
+    let mesh = g.meshes().next().unwrap();
+    let extras: serde_json::Value =
+        serde_json::from_str(mesh.extras().as_ref().expect("mesh extras").get()).unwrap();
+    let names: Vec<String> = extras["targetNames"]
+        .as_array()
+        .expect("targetNames")
+        .iter()
+        .map(|v| v.as_str().unwrap().to_string())
+        .collect();
+    let mut prims = Vec::new();
+    for p in mesh.primitives() {
+        let r = p.reader(|_| Some(&blob[..]));
+        let positions: Vec<[f32; 3]> = r.read_positions().expect("positions").collect();
+        assert_eq!(r.read_normals().expect("normals").count(), positions.len());
+        let deltas: Vec<Vec<[f32; 3]>> = r
+            .read_morph_targets()
+            .map(|(pos, nor, _)| {
+                let d: Vec<[f32; 3]> = pos.expect("POSITION deltas").collect();
+                assert_eq!(nor.expect("NORMAL deltas").count(), d.len());
+                d
+            })
+            .collect();
+        let material = p.material().name().unwrap_or("").to_string();
+        prims.push(Prim {
+            material,
+            positions,
+            deltas,
+        });
+    }
+    (names, prims)
+}
+
+#[test]
+fn loads_with_the_arkit_names_on_every_primitive() {
+    let bytes = std::fs::read(shipped()).expect("assets/faces/head.glb exists");
+    assert!(
+        bytes.len() < 5_000_000,
+        "head.glb stays small ({} bytes)",
+        bytes.len()
+    );
+    let (names, prims) = load(&bytes);
+    assert_eq!(names, ARKIT);
+    let materials: Vec<&str> = prims.iter().map(|p| p.material.as_str()).collect();
+    for m in [
+        "skin",
+        "lips",
+        "brows",
+        "mouth_interior",
+        "teeth",
+        "tongue",
+        "sclera",
+        "iris",
+        "pupil",
+        "hair",
+    ] {
+        assert!(
+            materials.contains(&m),
+            "material {m} present in {materials:?}"
+        );
+    }
+    for p in &prims {
+        assert_eq!(p.deltas.len(), 52, "{} carries all targets", p.material);
+    }
+}
+
+#[test]
+fn generator_reproduces_the_shipped_file() {
+    let out = std::env::temp_dir().join(format!("headgen-test-{}.glb", std::process::id()));
+    let status = std::process::Command::new(env!("CARGO_BIN_EXE_headgen"))
+        .arg(&out)
+        .status()
+        .unwrap();
+    assert!(status.success());
+    let made = std::fs::read(&out).unwrap();
+    let _ = std::fs::remove_file(&out);
+    let shipped = std::fs::read(shipped()).unwrap();
+    assert!(
+        made == shipped,
+        "assets/faces/head.glb is stale: rerun the generator"
+    );
+}
+
+#[test]
+fn targets_move_what_their_names_say() {
+    let bytes = std::fs::read(shipped()).unwrap();
+    let (names, prims) = load(&bytes);
+    let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
+    let lips = prims.iter().find(|p| p.material == "lips").unwrap();
+    // Mouth corners: the lip vertices farthest along +X (character's left) and −X.
+    let by_x = |sign: f32| {
+        (0..lips.positions.len())
+            .max_by(|&a, &b| {
+                (sign * lips.positions[a][0]).total_cmp(&(sign * lips.positions[b][0]))
+            })
+            .unwrap()
+    };
+    let (left, right) = (by_x(1.0), by_x(-1.0));
+    let smile_l = &lips.deltas[idx("mouthSmileLeft")];
+    assert!(smile_l[left][1] > 0.005, "left smile raises the +X corner");
+    assert!(
+        smile_l[right][1].abs() < 1e-4,
+        "left smile leaves the −X corner"
+    );
+    let smile_r = &lips.deltas[idx("mouthSmileRight")];
+    assert!(smile_r[right][1] > 0.005 && smile_r[left][1].abs() < 1e-4);
+    // jawOpen moves nothing outside the mouth above the lips in the middle of the face,
+    // and nothing at all higher than 3 cm above them (the jaw line rises toward the ears).
+    let jaw = idx("jawOpen");
+    let mouth_y = lips.positions[left][1];
+    for p in prims.iter().filter(|p| p.material != "mouth_interior") {
+        for (pos, d) in p.positions.iter().zip(&p.deltas[jaw]) {
+            let above =
+                pos[1] > mouth_y + 0.03 || (pos[1] > mouth_y + 0.005 && pos[0].abs() < 0.03);
+            if above {
+                assert!(
+                    d.iter().all(|c| c.abs() < 1e-6),
+                    "{}: jawOpen moved {pos:?}",
+                    p.material
+                );
+            }
+        }
+    }
+    // Blink closes the +X eye only: skin above the +X eye moves down, the −X side stays.
+    let skin = prims.iter().find(|p| p.material == "skin").unwrap();
+    let blink = &skin.deltas[idx("eyeBlinkLeft")];
+    let down = skin
+        .positions
+        .iter()
+        .zip(blink)
+        .filter(|(p, d)| p[0] > 0.0 && d[1] < -0.002)
+        .count();
+    let wrong = skin
+        .positions
+        .iter()
+        .zip(blink)
+        .filter(|(p, d)| p[0] < 0.0 && d[1] != 0.0)
+        .count();
+    assert!(
+        down > 5 && wrong == 0,
+        "eyeBlinkLeft: {down} lid vertices down, {wrong} on −X"
+    );
+}
