@@ -283,7 +283,9 @@ impl Engine {
     }
 
     /// Waits for the engine to end by itself (after the timeline's last frame has been
-    /// sent, or a [`Command::Stop`]).
+    /// sent, or a [`Command::Stop`]). An endless engine ends only when stopped, and an
+    /// offline one only once its frames have room: keep reading, or use
+    /// [`Engine::shutdown`].
     pub fn join(mut self) -> Result<EngineStats, EngineError> {
         self.wait()
     }
