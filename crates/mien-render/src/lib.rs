@@ -1,0 +1,50 @@
+//! The wgpu renderer for mien faces: headless offscreen rendering of a glTF
+//! face with its morph targets applied on the GPU (or the CPU where the adapter
+//! cannot), in a lit `realistic` style or an illustration-like `drawing` style,
+//! read back as deterministic PNGs.
+//!
+//! A [`Renderer`] owns one device and queue for many frames; a face is loaded
+//! onto it once as a [`FaceScene`] for its [`RigBinding`](mien_rig::RigBinding),
+//! then every frame is a weight buffer (or a [`Frame`](mien_core::Frame)) and a
+//! [`View`]. The camera frames the meshes that carry driven face targets, seen
+//! from the front, the character's left on the image's right.
+//!
+//! ```no_run
+//! use mien_core::{Channel, Frame};
+//! use mien_rig::{Face, RigBinding};
+//! use mien_render::{RenderOptions, Renderer, Style, View};
+//!
+//! let bytes = std::fs::read("assets/faces/head.glb")?;
+//! let face = Face::from_slice(&bytes)?;
+//! let binding = RigBinding::automatic(&face)?;
+//! let renderer = Renderer::new(&RenderOptions::default())?;
+//! let scene = renderer.load_face(&bytes, &binding)?;
+//! let mut frame = Frame::NEUTRAL;
+//! frame[Channel::LowerRaiseMouthCornerLeft] = 80.0;
+//! let image = renderer.render_frame(&scene, &frame, &View::square(Style::Drawing, 512))?;
+//! image.save_png("smile.png".as_ref())?;
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod backend;
+mod camera;
+mod contact_sheet;
+mod error;
+mod geometry;
+mod image;
+mod math;
+mod morph;
+mod pipelines;
+mod renderer;
+mod scene;
+mod style;
+
+pub use backend::{AdapterSummary, BACKEND_ENV, Backend};
+pub use contact_sheet::contact_sheet;
+pub use error::RenderError;
+pub use image::Image;
+pub use math::Bounds;
+pub use pipelines::MorphPath;
+pub use renderer::{MorphChoice, RenderOptions, Renderer};
+pub use scene::FaceScene;
+pub use style::{ParseStyleError, Style, View};

@@ -1,0 +1,70 @@
+//! The per-frame morph step of one primitive: the list of targets with a
+//! non-zero weight for the GPU, or the morphed vertices for the CPU path.
+
+use crate::geometry::Primitive;
+
+/// The bytes of the GPU's active-target list for `weights` (the binding's
+/// buffer): a header `(count, vertex_count)` then `(target, weight)` pairs,
+/// only for targets whose weight is not zero and that move something.
+pub(crate) fn active_list(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>) {
+    out.clear();
+    out.extend_from_slice(&[0; 8]);
+    let mut count = 0u32;
+    for t in 0..primitive.target_count() {
+        let w = primitive.weight(weights, t);
+        if w != 0.0 && w.is_finite() && primitive.target_moves[t] {
+            out.extend_from_slice(&(t as u32).to_le_bytes());
+            out.extend_from_slice(&w.to_le_bytes());
+            count += 1;
+        }
+    }
+    out[0..4].copy_from_slice(&count.to_le_bytes());
+    out[4..8].copy_from_slice(&(primitive.positions.len() as u32).to_le_bytes());
+}
+
+/// The primitive's vertices (position, normal) morphed by `weights`, as the
+/// vertex buffer's bytes; with no weights, the rest shape.
+pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>) {
+    let mut positions = primitive.positions.clone();
+    let mut normals = primitive.normals.clone();
+    for t in 0..primitive.target_count() {
+        let w = primitive.weight(weights, t);
+        if w == 0.0 || !w.is_finite() || !primitive.target_moves[t] {
+            continue;
+        }
+        for (p, d) in positions.iter_mut().zip(&primitive.position_deltas[t]) {
+            for (v, dv) in p.iter_mut().zip(d) {
+                *v += w * dv;
+            }
+        }
+        for (n, d) in normals.iter_mut().zip(&primitive.normal_deltas[t]) {
+            for (v, dv) in n.iter_mut().zip(d) {
+                *v += w * dv;
+            }
+        }
+    }
+    out.clear();
+    for (p, n) in positions.iter().zip(&normals) {
+        for v in p.iter().chain(n) {
+            out.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+}
+
+/// Every target's deltas as the GPU's storage buffer: per target, per vertex,
+/// position xyz then normal xyz.
+pub(crate) fn delta_bytes(primitive: &Primitive) -> Vec<u8> {
+    let mut out = Vec::with_capacity(primitive.target_count() * primitive.positions.len() * 24);
+    for (dp, dn) in primitive
+        .position_deltas
+        .iter()
+        .zip(&primitive.normal_deltas)
+    {
+        for (p, n) in dp.iter().zip(dn) {
+            for v in p.iter().chain(n) {
+                out.extend_from_slice(&v.to_le_bytes());
+            }
+        }
+    }
+    out
+}

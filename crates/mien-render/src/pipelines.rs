@@ -1,0 +1,205 @@
+//! The render pipelines: for each morph path (GPU-summed or CPU-applied), the
+//! surface pass (one-sided, two-sided, blended) and the drawing style's outline.
+
+use crate::backend::{COLOUR_FORMAT, DEPTH_FORMAT};
+use crate::style::GLOBALS_SIZE;
+
+/// The face shader without its morph step.
+const FACE_WGSL: &str = include_str!("shaders/face.wgsl");
+/// The morph step that sums deltas from storage buffers.
+const MORPH_GPU_WGSL: &str = include_str!("shaders/morph_gpu.wgsl");
+/// The morph step for vertices the CPU has already morphed.
+const MORPH_CPU_WGSL: &str = include_str!("shaders/morph_cpu.wgsl");
+
+/// The size of a primitive's material uniform in bytes.
+pub(crate) const MATERIAL_SIZE: u64 = 32;
+/// The stride of a vertex: position and normal, three floats each.
+pub(crate) const VERTEX_STRIDE: u64 = 24;
+
+/// Where a primitive's morph targets are applied.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum MorphPath {
+    /// Summed in the vertex shader from storage buffers, only the non-zero weights.
+    Gpu,
+    /// Applied on the CPU and uploaded as the vertex buffer, for adapters
+    /// without storage buffers in the vertex stage.
+    Cpu,
+}
+
+/// The pipelines of one morph path.
+pub(crate) struct Pipelines {
+    /// The layout of group 1: the material (and, on the GPU path, the deltas and active list).
+    pub primitive_layout: wgpu::BindGroupLayout,
+    /// Opaque, back faces culled.
+    pub one_sided: wgpu::RenderPipeline,
+    /// Opaque, both faces drawn.
+    pub two_sided: wgpu::RenderPipeline,
+    /// Alpha-blended, both faces, no depth writes.
+    pub blended: wgpu::RenderPipeline,
+    /// The drawing style's outline: back faces pushed out, in ink.
+    pub outline: wgpu::RenderPipeline,
+}
+
+/// The layout of group 0: the globals.
+pub(crate) fn globals_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("globals"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(GLOBALS_SIZE as u64),
+            },
+            count: None,
+        }],
+    })
+}
+
+impl Pipelines {
+    /// Builds the pipelines of `path` for `samples` MSAA samples.
+    pub fn new(
+        device: &wgpu::Device,
+        globals: &wgpu::BindGroupLayout,
+        path: MorphPath,
+        samples: u32,
+    ) -> Pipelines {
+        let storage = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::VERTEX,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+            count: None,
+        };
+        let mut entries = vec![wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: false,
+                min_binding_size: wgpu::BufferSize::new(MATERIAL_SIZE),
+            },
+            count: None,
+        }];
+        let morph = match path {
+            MorphPath::Gpu => {
+                entries.extend([storage(1), storage(2)]);
+                MORPH_GPU_WGSL
+            }
+            MorphPath::Cpu => MORPH_CPU_WGSL,
+        };
+        let primitive_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("primitive"),
+            entries: &entries,
+        });
+        let source = format!("{FACE_WGSL}\n{morph}");
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("face"),
+            source: wgpu::ShaderSource::Wgsl(source.into()),
+        });
+        let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("face"),
+            bind_group_layouts: &[Some(globals), Some(&primitive_layout)],
+            immediate_size: 0,
+        });
+        let attributes = [
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x3,
+                offset: 0,
+                shader_location: 0,
+            },
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x3,
+                offset: 12,
+                shader_location: 1,
+            },
+        ];
+        let buffers = [Some(wgpu::VertexBufferLayout {
+            array_stride: VERTEX_STRIDE,
+            step_mode: wgpu::VertexStepMode::Vertex,
+            attributes: &attributes,
+        })];
+        let make = |label: &str,
+                    vertex: &str,
+                    fragment: &str,
+                    cull: Option<wgpu::Face>,
+                    blend: Option<wgpu::BlendState>,
+                    depth_write: bool| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some(vertex),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    buffers: &buffers,
+                },
+                primitive: wgpu::PrimitiveState {
+                    topology: wgpu::PrimitiveTopology::TriangleList,
+                    strip_index_format: None,
+                    front_face: wgpu::FrontFace::Ccw,
+                    cull_mode: cull,
+                    unclipped_depth: false,
+                    polygon_mode: wgpu::PolygonMode::Fill,
+                    conservative: false,
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(depth_write),
+                    depth_compare: Some(wgpu::CompareFunction::LessEqual),
+                    stencil: wgpu::StencilState::default(),
+                    bias: wgpu::DepthBiasState::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    mask: !0,
+                    alpha_to_coverage_enabled: false,
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some(fragment),
+                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOUR_FORMAT,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        Pipelines {
+            one_sided: make(
+                "one-sided",
+                "vs_surface",
+                "fs_surface",
+                Some(wgpu::Face::Back),
+                None,
+                true,
+            ),
+            two_sided: make("two-sided", "vs_surface", "fs_surface", None, None, true),
+            blended: make(
+                "blended",
+                "vs_surface",
+                "fs_surface",
+                None,
+                Some(wgpu::BlendState::ALPHA_BLENDING),
+                false,
+            ),
+            outline: make(
+                "outline",
+                "vs_outline",
+                "fs_outline",
+                Some(wgpu::Face::Front),
+                None,
+                true,
+            ),
+            primitive_layout,
+        }
+    }
+}

@@ -1,0 +1,496 @@
+//! The renderer: one device and queue, created once and reused for every frame,
+//! an offscreen colour and depth target, and readback into an [`Image`].
+
+use std::path::Path;
+use std::sync::{Arc, Mutex};
+
+use mien_core::Frame;
+use mien_rig::RigBinding;
+
+use crate::backend::{self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, Gpu};
+use crate::camera::Camera;
+use crate::geometry::{Blend, Geometry};
+use crate::pipelines::{self, MorphPath, Pipelines};
+use crate::scene::FaceScene;
+use crate::style::{self, GLOBALS_SIZE, Style, View};
+use crate::{Image, RenderError, morph};
+
+/// wgpu's row alignment for texture-to-buffer copies.
+const ROW_ALIGNMENT: u32 = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+
+/// How the renderer is set up.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct RenderOptions {
+    /// The graphics backend.
+    pub backend: Backend,
+    /// MSAA samples per pixel (4 smooths edges; lowered to 1 where the adapter lacks it).
+    pub samples: u32,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        RenderOptions {
+            backend: Backend::Auto,
+            samples: 4,
+        }
+    }
+}
+
+/// Which morph path a face is loaded for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MorphChoice {
+    /// The GPU where the adapter can, else the CPU.
+    #[default]
+    Auto,
+    /// Always the CPU.
+    Cpu,
+    /// Always the GPU; an error where the adapter cannot.
+    Gpu,
+}
+
+/// The offscreen target of one size.
+struct Targets {
+    width: u32,
+    height: u32,
+    /// The multisampled colour target (none with one sample).
+    msaa: Option<wgpu::TextureView>,
+    /// The single-sampled colour texture that is read back.
+    colour: wgpu::Texture,
+    colour_view: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    readback: wgpu::Buffer,
+    padded_row: u32,
+}
+
+/// The renderer: a device, its pipelines and an offscreen target.
+pub struct Renderer {
+    gpu: Gpu,
+    globals: wgpu::Buffer,
+    globals_group: wgpu::BindGroup,
+    gpu_pipelines: Option<Pipelines>,
+    cpu_pipelines: Pipelines,
+    /// The target, held for the whole of a render so frames never interleave.
+    targets: Mutex<Option<Targets>>,
+    /// Errors the device reported outside an error scope.
+    uncaptured: Arc<Mutex<Vec<String>>>,
+}
+
+impl Renderer {
+    /// Opens a device as `options` say and builds the pipelines.
+    pub fn new(options: &RenderOptions) -> Result<Renderer, RenderError> {
+        let gpu = backend::open(options.backend, options.samples.max(1))?;
+        let uncaptured = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&uncaptured);
+        gpu.device
+            .on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+                if let Ok(mut errors) = sink.lock() {
+                    errors.push(e.to_string());
+                }
+            }));
+        let device = &gpu.device;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let globals_layout = pipelines::globals_layout(device);
+        let globals = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("globals"),
+            size: GLOBALS_SIZE as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let globals_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("globals"),
+            layout: &globals_layout,
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: globals.as_entire_binding(),
+            }],
+        });
+        let samples = gpu.summary.samples;
+        let gpu_pipelines = gpu
+            .summary
+            .gpu_morph
+            .then(|| Pipelines::new(device, &globals_layout, MorphPath::Gpu, samples));
+        let cpu_pipelines = Pipelines::new(device, &globals_layout, MorphPath::Cpu, samples);
+        check(scope, "building the pipelines")?;
+        Ok(Renderer {
+            gpu,
+            globals,
+            globals_group,
+            gpu_pipelines,
+            cpu_pipelines,
+            targets: Mutex::new(None),
+            uncaptured,
+        })
+    }
+
+    /// What the renderer runs on.
+    pub fn adapter(&self) -> &AdapterSummary {
+        &self.gpu.summary
+    }
+
+    /// Loads the face in `bytes` (`.glb` or self-contained `.gltf`) for
+    /// `binding`, morphing on the GPU where the adapter can.
+    pub fn load_face(&self, bytes: &[u8], binding: &RigBinding) -> Result<FaceScene, RenderError> {
+        self.load_face_with(bytes, binding, MorphChoice::Auto)
+    }
+
+    /// Loads the face in `bytes` for `binding` on the morph path `choice`.
+    pub fn load_face_with(
+        &self,
+        bytes: &[u8],
+        binding: &RigBinding,
+        choice: MorphChoice,
+    ) -> Result<FaceScene, RenderError> {
+        let geometry = Geometry::read(bytes, binding, &mut |_| {
+            Err("the buffer is a separate file; open the face from its path".to_owned())
+        })?;
+        self.upload(geometry, binding, choice)
+    }
+
+    /// Loads the face in the file at `path` for `binding`, morphing on the GPU where the adapter can.
+    pub fn open_face(&self, path: &Path, binding: &RigBinding) -> Result<FaceScene, RenderError> {
+        let geometry = Geometry::open(path, binding)?;
+        self.upload(geometry, binding, MorphChoice::Auto)
+    }
+
+    /// Puts `geometry` on the device for the morph path `choice`.
+    fn upload(
+        &self,
+        geometry: Geometry,
+        binding: &RigBinding,
+        choice: MorphChoice,
+    ) -> Result<FaceScene, RenderError> {
+        let fits = |g: &Geometry| {
+            g.primitives.iter().all(|p| {
+                (p.target_count() * p.positions.len() * 24) as u64
+                    <= self.gpu.summary.max_storage_binding
+            })
+        };
+        let path = match (choice, &self.gpu_pipelines) {
+            (MorphChoice::Cpu, _) => MorphPath::Cpu,
+            (MorphChoice::Auto, Some(_)) if fits(&geometry) => MorphPath::Gpu,
+            (MorphChoice::Auto, _) => MorphPath::Cpu,
+            (MorphChoice::Gpu, Some(_)) if fits(&geometry) => MorphPath::Gpu,
+            (MorphChoice::Gpu, _) => {
+                return Err(RenderError::GpuMorphUnsupported {
+                    adapter: self.gpu.summary.name.clone(),
+                });
+            }
+        };
+        let pipelines = self.pipelines(path);
+        let scope = self
+            .gpu
+            .device
+            .push_error_scope(wgpu::ErrorFilter::Validation);
+        let scene = FaceScene::upload(&self.gpu.device, pipelines, geometry, binding, path);
+        check(scope, "uploading the face")?;
+        Ok(scene)
+    }
+
+    /// The pipelines of `path` (the CPU ones where the GPU path is not built).
+    fn pipelines(&self, path: MorphPath) -> &Pipelines {
+        match (path, &self.gpu_pipelines) {
+            (MorphPath::Gpu, Some(p)) => p,
+            _ => &self.cpu_pipelines,
+        }
+    }
+
+    /// Renders `scene` with the morph weights `weights` (laid out as the
+    /// scene's binding writes them, [`RigBinding::weights`]).
+    pub fn render(
+        &self,
+        scene: &FaceScene,
+        weights: &[f32],
+        view: &View,
+    ) -> Result<Image, RenderError> {
+        if weights.len() != scene.binding.weight_count() {
+            return Err(RenderError::WeightCount {
+                expected: scene.binding.weight_count(),
+                given: weights.len(),
+            });
+        }
+        self.draw(Some((scene, weights)), view)
+    }
+
+    /// Renders `scene` showing `frame`, through the scene's binding.
+    pub fn render_frame(
+        &self,
+        scene: &FaceScene,
+        frame: &Frame,
+        view: &View,
+    ) -> Result<Image, RenderError> {
+        let mut weights = vec![0.0; scene.binding.weight_count()];
+        scene
+            .binding
+            .weights(frame, &mut weights)
+            .map_err(|e| RenderError::WeightCount {
+                expected: e.expected,
+                given: e.given,
+            })?;
+        self.draw(Some((scene, &weights)), view)
+    }
+
+    /// Clears a frame of `view`'s size and reads it back, drawing nothing: the
+    /// floor under every render's cost.
+    pub fn render_empty(&self, view: &View) -> Result<Image, RenderError> {
+        self.draw(None, view)
+    }
+
+    /// Draws `content` (or nothing) into the target and reads it back.
+    fn draw(
+        &self,
+        content: Option<(&FaceScene, &[f32])>,
+        view: &View,
+    ) -> Result<Image, RenderError> {
+        let max = self.gpu.summary.max_side;
+        if view.width == 0 || view.height == 0 || view.width > max || view.height > max {
+            return Err(RenderError::Size {
+                width: view.width,
+                height: view.height,
+                max,
+            });
+        }
+        let mut guard = self
+            .targets
+            .lock()
+            .map_err(|_| RenderError::Readback("an earlier render panicked".to_owned()))?;
+        let device = &self.gpu.device;
+        let queue = &self.gpu.queue;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        if guard
+            .as_ref()
+            .is_none_or(|t| (t.width, t.height) != (view.width, view.height))
+        {
+            *guard = Some(self.make_targets(view.width, view.height));
+        }
+        let Some(targets) = guard.as_ref() else {
+            return Err(RenderError::Readback("no render target".to_owned()));
+        };
+        let aspect = view.width as f32 / view.height as f32;
+        if let Some((scene, weights)) = content {
+            let camera = Camera::framing(&scene.face_bounds, &scene.scene_bounds, aspect);
+            queue.write_buffer(&self.globals, 0, &style::globals(view, &camera));
+            let mut scratch = Vec::new();
+            for p in &scene.primitives {
+                match (&p.active, scene.path) {
+                    (Some(active), MorphPath::Gpu) => {
+                        morph::active_list(&p.geometry, weights, &mut scratch);
+                        queue.write_buffer(active, 0, &scratch);
+                    }
+                    _ if p.geometry.target_count() > 0 => {
+                        morph::vertices(&p.geometry, weights, &mut scratch);
+                        queue.write_buffer(&p.vertices, 0, &scratch);
+                    }
+                    _ => {}
+                }
+            }
+        }
+        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+            label: Some("frame"),
+        });
+        {
+            let [r, g, b] = view.style.background();
+            let (view_target, resolve) = match &targets.msaa {
+                Some(msaa) => (msaa, Some(&targets.colour_view)),
+                None => (&targets.colour_view, None),
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("face"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: view_target,
+                    depth_slice: None,
+                    resolve_target: resolve,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &targets.depth,
+                    depth_ops: Some(wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(1.0),
+                        store: wgpu::StoreOp::Discard,
+                    }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            if let Some((scene, _)) = content {
+                let pipelines = self.pipelines(scene.path);
+                pass.set_bind_group(0, &self.globals_group, &[]);
+                let opaque =
+                    |p: &&crate::scene::GpuPrimitive| p.geometry.material.blend == Blend::Opaque;
+                let draw = |pass: &mut wgpu::RenderPass, p: &crate::scene::GpuPrimitive| {
+                    pass.set_bind_group(1, &p.bind_group, &[]);
+                    pass.set_vertex_buffer(0, p.vertices.slice(..));
+                    pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
+                    pass.draw_indexed(0..p.index_count, 0, 0..1);
+                };
+                for p in scene.primitives.iter().filter(opaque) {
+                    pass.set_pipeline(if p.geometry.material.double_sided {
+                        &pipelines.two_sided
+                    } else {
+                        &pipelines.one_sided
+                    });
+                    draw(&mut pass, p);
+                }
+                if view.style == Style::Drawing {
+                    pass.set_pipeline(&pipelines.outline);
+                    for p in scene
+                        .primitives
+                        .iter()
+                        .filter(opaque)
+                        .filter(|p| !p.geometry.material.double_sided)
+                    {
+                        draw(&mut pass, p);
+                    }
+                }
+                pass.set_pipeline(&pipelines.blended);
+                for p in scene.primitives.iter().filter(|p| !opaque(p)) {
+                    draw(&mut pass, p);
+                }
+            }
+        }
+        encoder.copy_texture_to_buffer(
+            wgpu::TexelCopyTextureInfo {
+                texture: &targets.colour,
+                mip_level: 0,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            wgpu::TexelCopyBufferInfo {
+                buffer: &targets.readback,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(targets.padded_row),
+                    rows_per_image: Some(view.height),
+                },
+            },
+            wgpu::Extent3d {
+                width: view.width,
+                height: view.height,
+                depth_or_array_layers: 1,
+            },
+        );
+        queue.submit([encoder.finish()]);
+        check(scope, "rendering")?;
+        let image = self.read_back(targets)?;
+        if let Ok(mut errors) = self.uncaptured.lock()
+            && !errors.is_empty()
+        {
+            let message = errors.join("; ");
+            errors.clear();
+            return Err(RenderError::Gpu {
+                during: "rendering",
+                message,
+            });
+        }
+        Ok(image)
+    }
+
+    /// Creates the target textures and readback buffer for one size.
+    fn make_targets(&self, width: u32, height: u32) -> Targets {
+        let device = &self.gpu.device;
+        let samples = self.gpu.summary.samples;
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, samples, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let colour = texture(
+            "colour",
+            COLOUR_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        );
+        let msaa = (samples > 1).then(|| {
+            texture(
+                "colour msaa",
+                COLOUR_FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+            .create_view(&wgpu::TextureViewDescriptor::default())
+        });
+        let depth = texture(
+            "depth",
+            DEPTH_FORMAT,
+            samples,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let padded_row = (width * 4).div_ceil(ROW_ALIGNMENT) * ROW_ALIGNMENT;
+        let readback = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("readback"),
+            size: u64::from(padded_row) * u64::from(height),
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Targets {
+            width,
+            height,
+            colour_view: colour.create_view(&wgpu::TextureViewDescriptor::default()),
+            colour,
+            msaa,
+            depth,
+            readback,
+            padded_row,
+        }
+    }
+
+    /// Maps the readback buffer and copies its rows, dropping the row padding.
+    fn read_back(&self, targets: &Targets) -> Result<Image, RenderError> {
+        let slice = targets.readback.slice(..);
+        let (sender, receiver) = std::sync::mpsc::channel();
+        slice.map_async(wgpu::MapMode::Read, move |result| {
+            // The receiver waits below; a send can only fail if it is gone.
+            let _ = sender.send(result);
+        });
+        self.gpu
+            .device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        receiver
+            .recv()
+            .map_err(|e| RenderError::Readback(e.to_string()))?
+            .map_err(|e| RenderError::Readback(e.to_string()))?;
+        let row = targets.width as usize * 4;
+        let mut pixels = Vec::with_capacity(row * targets.height as usize);
+        {
+            let mapped = slice
+                .get_mapped_range()
+                .map_err(|e| RenderError::Readback(e.to_string()))?;
+            for y in 0..targets.height as usize {
+                let start = y * targets.padded_row as usize;
+                pixels.extend_from_slice(&mapped[start..start + row]);
+            }
+        }
+        targets.readback.unmap();
+        Image::from_rgba(targets.width, targets.height, pixels)
+            .ok_or_else(|| RenderError::Readback("the image has the wrong size".to_owned()))
+    }
+}
+
+/// Turns the error an error scope caught into a [`RenderError`].
+fn check(scope: wgpu::ErrorScopeGuard, during: &'static str) -> Result<(), RenderError> {
+    match pollster::block_on(scope.pop()) {
+        Some(e) => Err(RenderError::Gpu {
+            during,
+            message: e.to_string(),
+        }),
+        None => Ok(()),
+    }
+}

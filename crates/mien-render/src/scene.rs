@@ -1,0 +1,183 @@
+//! A face on the GPU: each primitive's vertex and index buffers, material,
+//! morph deltas and active-target list, with the camera that frames the face.
+
+use mien_rig::RigBinding;
+use wgpu::util::DeviceExt;
+
+use crate::geometry::{Blend, Geometry, Primitive};
+use crate::math::Bounds;
+use crate::morph;
+use crate::pipelines::{MATERIAL_SIZE, MorphPath, Pipelines};
+
+/// One primitive's GPU resources.
+pub(crate) struct GpuPrimitive {
+    /// The CPU-side geometry (the CPU morph path reads it every frame).
+    pub geometry: Primitive,
+    /// Position and normal per vertex (rest shape, or morphed on the CPU path).
+    pub vertices: wgpu::Buffer,
+    /// The triangle list.
+    pub indices: wgpu::Buffer,
+    /// The number of indices.
+    pub index_count: u32,
+    /// The active-target list (GPU path only).
+    pub active: Option<wgpu::Buffer>,
+    /// Group 1: material (and deltas and active list on the GPU path).
+    pub bind_group: wgpu::BindGroup,
+}
+
+/// A face loaded onto the renderer's device, ready to render any frame.
+pub struct FaceScene {
+    pub(crate) primitives: Vec<GpuPrimitive>,
+    pub(crate) binding: RigBinding,
+    pub(crate) path: MorphPath,
+    pub(crate) face_bounds: Bounds,
+    pub(crate) scene_bounds: Bounds,
+}
+
+impl FaceScene {
+    /// Uploads `geometry` for `path` with `pipelines`' layouts.
+    pub(crate) fn upload(
+        device: &wgpu::Device,
+        pipelines: &Pipelines,
+        geometry: Geometry,
+        binding: &RigBinding,
+        path: MorphPath,
+    ) -> FaceScene {
+        let mut primitives = Vec::with_capacity(geometry.primitives.len());
+        let mut scratch = Vec::new();
+        for p in geometry.primitives {
+            morph::vertices(&p, &[], &mut scratch);
+            let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("vertices"),
+                contents: &scratch,
+                usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            });
+            let mut index_bytes: Vec<u8> = p.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+            // Buffers are padded to 4 bytes; u32 indices always are.
+            if index_bytes.is_empty() {
+                index_bytes.extend_from_slice(&[0; 4]);
+            }
+            let indices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("indices"),
+                contents: &index_bytes,
+                usage: wgpu::BufferUsages::INDEX,
+            });
+            let mut material = [0u8; MATERIAL_SIZE as usize];
+            let values = [
+                p.material.base_colour[0],
+                p.material.base_colour[1],
+                p.material.base_colour[2],
+                if p.material.blend == Blend::Opaque {
+                    1.0
+                } else {
+                    p.material.base_colour[3]
+                },
+                p.material.roughness,
+                0.0,
+                0.0,
+                0.0,
+            ];
+            for (chunk, v) in material.chunks_exact_mut(4).zip(values) {
+                chunk.copy_from_slice(&v.to_le_bytes());
+            }
+            let material = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some("material"),
+                contents: &material,
+                usage: wgpu::BufferUsages::UNIFORM,
+            });
+            let (active, bind_group) = match path {
+                MorphPath::Gpu => {
+                    let mut deltas = morph::delta_bytes(&p);
+                    if deltas.is_empty() {
+                        deltas.extend_from_slice(&[0; 16]);
+                    }
+                    let deltas = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                        label: Some("morph deltas"),
+                        contents: &deltas,
+                        usage: wgpu::BufferUsages::STORAGE,
+                    });
+                    let active = device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some("active targets"),
+                        size: (8 + 8 * p.target_count().max(1)) as u64,
+                        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    });
+                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("primitive"),
+                        layout: &pipelines.primitive_layout,
+                        entries: &[
+                            wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: material.as_entire_binding(),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 1,
+                                resource: deltas.as_entire_binding(),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 2,
+                                resource: active.as_entire_binding(),
+                            },
+                        ],
+                    });
+                    (Some(active), bind_group)
+                }
+                MorphPath::Cpu => {
+                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                        label: Some("primitive"),
+                        layout: &pipelines.primitive_layout,
+                        entries: &[wgpu::BindGroupEntry {
+                            binding: 0,
+                            resource: material.as_entire_binding(),
+                        }],
+                    });
+                    (None, bind_group)
+                }
+            };
+            primitives.push(GpuPrimitive {
+                index_count: p.indices.len() as u32,
+                geometry: p,
+                vertices,
+                indices,
+                active,
+                bind_group,
+            });
+        }
+        FaceScene {
+            primitives,
+            binding: binding.clone(),
+            path,
+            face_bounds: geometry.face_bounds,
+            scene_bounds: geometry.scene_bounds,
+        }
+    }
+
+    /// Where this scene's morph targets are applied.
+    pub fn morph_path(&self) -> MorphPath {
+        self.path
+    }
+
+    /// The rig binding the scene was loaded with (its weight layout is what
+    /// [`Renderer::render`](crate::Renderer::render) takes).
+    pub fn binding(&self) -> &RigBinding {
+        &self.binding
+    }
+
+    /// The box the camera frames: the meshes that carry driven face targets, in world space.
+    pub fn face_bounds(&self) -> Bounds {
+        self.face_bounds
+    }
+
+    /// The number of primitives drawn.
+    pub fn primitive_count(&self) -> usize {
+        self.primitives.len()
+    }
+
+    /// The number of vertices drawn.
+    pub fn vertex_count(&self) -> usize {
+        self.primitives
+            .iter()
+            .map(|p| p.geometry.positions.len())
+            .sum()
+    }
+}

@@ -1,0 +1,128 @@
+// The face shader: lit skin-like surfaces (realistic), flat tones (drawing),
+// and the inverted-hull outline of the drawing style. The morph step comes
+// from morph_gpu.wgsl (deltas summed here) or morph_cpu.wgsl (already applied).
+
+struct Globals {
+    view_projection: mat4x4<f32>,
+    eye: vec4<f32>,
+    key_direction: vec4<f32>,
+    key_colour: vec4<f32>,
+    fill_direction: vec4<f32>,
+    fill_colour: vec4<f32>,
+    sky: vec4<f32>,
+    ground: vec4<f32>,
+    ink: vec4<f32>,
+    // x: 0 realistic, 1 drawing; y: tone bands; z: outline width in pixels; w: specular strength
+    style: vec4<f32>,
+    // width, height, 1 / width, 1 / height
+    viewport: vec4<f32>,
+};
+
+struct Material {
+    base_colour: vec4<f32>,
+    // x: roughness
+    params: vec4<f32>,
+};
+
+struct Morphed {
+    position: vec3<f32>,
+    normal: vec3<f32>,
+};
+
+@group(0) @binding(0) var<uniform> globals: Globals;
+@group(1) @binding(0) var<uniform> material: Material;
+
+struct VertexIn {
+    @builtin(vertex_index) index: u32,
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+};
+
+struct VertexOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+};
+
+@vertex
+fn vs_surface(v: VertexIn) -> VertexOut {
+    let m = morph(v.index, v.position, v.normal);
+    var out: VertexOut;
+    out.clip = globals.view_projection * vec4<f32>(m.position, 1.0);
+    out.world = m.position;
+    out.normal = m.normal;
+    return out;
+}
+
+// The outline: back faces pushed out along the normal by a fixed width in pixels.
+@vertex
+fn vs_outline(v: VertexIn) -> VertexOut {
+    let m = morph(v.index, v.position, v.normal);
+    let n = normalize(m.normal);
+    let clip = globals.view_projection * vec4<f32>(m.position, 1.0);
+    let dc = globals.view_projection * vec4<f32>(n, 0.0);
+    // The normal's direction on screen (the derivative of clip.xy / clip.w), in pixels.
+    var dir = (dc.xy * clip.w - clip.xy * dc.w) * globals.viewport.xy;
+    let len = length(dir);
+    dir = select(vec2<f32>(0.0, 0.0), dir / len, len > 1e-12);
+    let offset = dir * globals.style.z * 2.0 * globals.viewport.zw;
+    var out: VertexOut;
+    out.clip = vec4<f32>(clip.xy + offset * clip.w, clip.z, clip.w);
+    out.world = m.position;
+    out.normal = n;
+    return out;
+}
+
+fn realistic(n: vec3<f32>, v: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
+    let key = globals.key_direction.xyz;
+    let fill = globals.fill_direction.xyz;
+    // Wrapped diffuse, wider in red: light scattered under skin reaches past the terminator.
+    let wrap = vec3<f32>(0.45, 0.28, 0.22);
+    let k = clamp((vec3<f32>(dot(n, key)) + wrap) / (1.0 + wrap), vec3<f32>(0.0), vec3<f32>(1.0));
+    let f = clamp((vec3<f32>(dot(n, fill)) + wrap) / (1.0 + wrap), vec3<f32>(0.0), vec3<f32>(1.0));
+    let hemi = mix(globals.ground.rgb, globals.sky.rgb, n.y * 0.5 + 0.5);
+    let diffuse = base * (globals.key_colour.rgb * k * k + globals.fill_colour.rgb * f * f + hemi);
+    let roughness = clamp(material.params.x, 0.05, 1.0);
+    let h = normalize(key + v);
+    let shininess = mix(90.0, 6.0, roughness);
+    let fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
+    let spec = pow(max(dot(n, h), 0.0), shininess) * globals.style.w * (1.15 - roughness) * fresnel
+        * (shininess + 8.0) / 8.0;
+    let rim = pow(1.0 - max(dot(n, v), 0.0), 4.0) * 0.06;
+    let colour = diffuse + globals.key_colour.rgb * spec + globals.sky.rgb * rim;
+    // A gentle shoulder instead of a hard clip.
+    return colour / (1.0 + 0.12 * colour);
+}
+
+fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
+    let key = globals.key_direction.xyz;
+    let light = dot(n, key) * 0.5 + 0.5;
+    let bands = max(globals.style.y, 1.0);
+    // 3 bands: light, mid, shadow.
+    let band = clamp(floor(light * bands + 0.15), 0.0, bands - 1.0) / max(bands - 1.0, 1.0);
+    let tone = mix(0.68, 1.0, band);
+    let lifted = mix(base, vec3<f32>(1.0, 0.97, 0.92), 0.12);
+    return lifted * tone;
+}
+
+@fragment
+fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    var n = normalize(in.normal);
+    if !front {
+        n = -n;
+    }
+    let v = normalize(globals.eye.xyz - in.world);
+    let base = material.base_colour.rgb;
+    var colour: vec3<f32>;
+    if globals.style.x < 0.5 {
+        colour = realistic(n, v, base);
+    } else {
+        colour = drawing(n, base);
+    }
+    return vec4<f32>(colour, material.base_colour.a);
+}
+
+@fragment
+fn fs_outline(in: VertexOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(globals.ink.rgb, 1.0);
+}

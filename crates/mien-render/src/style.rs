@@ -1,0 +1,147 @@
+//! Render styles and what a frame is asked for: the look (lights, colours,
+//! outline width) packed into the shader's globals.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::camera::Camera;
+
+/// How a face is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum Style {
+    /// Lit: a key light from the upper front, a fill, soft ambient, skin-like
+    /// diffuse and a mild specular, on a neutral background.
+    #[default]
+    Realistic,
+    /// An illustration: flat tones in three bands with dark outlines, on paper.
+    Drawing,
+}
+
+impl Style {
+    /// Every style, in a fixed order.
+    pub const ALL: [Style; 2] = [Style::Realistic, Style::Drawing];
+
+    /// The style's name on the command line: `realistic` or `drawing`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Style::Realistic => "realistic",
+            Style::Drawing => "drawing",
+        }
+    }
+
+    /// The background colour, linear RGB.
+    pub(crate) fn background(self) -> [f64; 3] {
+        match self {
+            // sRGB (0.56, 0.57, 0.58): a neutral mid grey.
+            Style::Realistic => [0.2747, 0.2831, 0.2918],
+            // sRGB (0.96, 0.94, 0.89): paper.
+            Style::Drawing => [0.9131, 0.8714, 0.7681],
+        }
+    }
+}
+
+impl fmt::Display for Style {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// The error of parsing a style name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown style `{0}`: expected realistic or drawing")]
+pub struct ParseStyleError(pub String);
+
+impl FromStr for Style {
+    type Err = ParseStyleError;
+
+    fn from_str(s: &str) -> Result<Style, ParseStyleError> {
+        match s {
+            "realistic" => Ok(Style::Realistic),
+            "drawing" => Ok(Style::Drawing),
+            _ => Err(ParseStyleError(s.to_owned())),
+        }
+    }
+}
+
+/// What one frame is rendered as: the style and the image size in pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct View {
+    /// The style.
+    pub style: Style,
+    /// The image width in pixels.
+    pub width: u32,
+    /// The image height in pixels.
+    pub height: u32,
+}
+
+impl View {
+    /// A square image of `size` pixels in `style`.
+    pub fn square(style: Style, size: u32) -> View {
+        View {
+            style,
+            width: size,
+            height: size,
+        }
+    }
+}
+
+/// The size of the shader's globals in bytes.
+pub(crate) const GLOBALS_SIZE: usize = 14 * 16;
+
+/// The shader's globals for `view` seen through `camera`, as bytes.
+pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
+    let unit = |v: [f32; 3]| {
+        let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        [v[0] / l, v[1] / l, v[2] / l]
+    };
+    // The key light comes from the upper front, a little from the image's left;
+    // the fill from the other side, lower and weaker.
+    let key = unit([-0.42, 0.55, 0.72]);
+    let fill = unit([0.65, 0.05, 0.6]);
+    let (style, bands, outline, specular) = match view.style {
+        Style::Realistic => (0.0, 3.0, 0.0, 0.35),
+        Style::Drawing => (
+            1.0,
+            3.0,
+            (view.width.min(view.height) as f32 / 256.0).max(1.0) * 1.3,
+            0.0,
+        ),
+    };
+    let w = view.width as f32;
+    let h = view.height as f32;
+    let vectors: [[f32; 4]; 10] = [
+        [camera.eye[0], camera.eye[1], camera.eye[2], 1.0],
+        [key[0], key[1], key[2], 1.0],
+        [1.55, 1.47, 1.38, 1.0],
+        [fill[0], fill[1], fill[2], 1.0],
+        [0.32, 0.35, 0.42, 1.0],
+        [0.26, 0.27, 0.30, 1.0],
+        [0.13, 0.11, 0.10, 1.0],
+        [0.018, 0.012, 0.010, 1.0],
+        [style, bands, outline, specular],
+        [w, h, 1.0 / w, 1.0 / h],
+    ];
+    let mut out = [0u8; GLOBALS_SIZE];
+    let floats = camera
+        .view_projection
+        .iter()
+        .flatten()
+        .chain(vectors.iter().flatten());
+    for (chunk, value) in out.chunks_exact_mut(4).zip(floats) {
+        chunk.copy_from_slice(&value.to_le_bytes());
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn styles_round_trip_through_their_names() {
+        for style in Style::ALL {
+            assert_eq!(style.name().parse::<Style>(), Ok(style));
+        }
+        assert!("sketch".parse::<Style>().is_err());
+    }
+}
