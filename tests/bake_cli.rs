@@ -7,7 +7,10 @@ use std::process::{Command, Output};
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
 
 fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien")).args(args).output().expect("the mien binary runs")
+    Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(args)
+        .output()
+        .expect("the mien binary runs")
 }
 
 fn root() -> PathBuf {
@@ -26,7 +29,16 @@ fn arkit_face(dir: &Path) -> PathBuf {
     let face = SyntheticFace::new(vec![
         SyntheticMesh::new(
             "head",
-            &["jawOpen", "mouthSmileLeft", "mouthSmileRight", "mouthFunnel", "mouthPucker", "browInnerUp", "eyeBlinkLeft", "eyeBlinkRight"],
+            &[
+                "jawOpen",
+                "mouthSmileLeft",
+                "mouthSmileRight",
+                "mouthFunnel",
+                "mouthPucker",
+                "browInnerUp",
+                "eyeBlinkLeft",
+                "eyeBlinkRight",
+            ],
         ),
         SyntheticMesh::new("teeth", &["jawOpen"]),
     ]);
@@ -40,14 +52,22 @@ fn validator_errors(file: &Path) -> Option<u64> {
     let dir = std::env::var_os("MIEN_GLTF_VALIDATOR_DIR")
         .map(PathBuf::from)
         .unwrap_or_else(|| root().join("target/gltf-validator"));
-    let available = dir.join("node_modules/gltf-validator/package.json").is_file()
-        && Command::new("node").arg("--version").output().is_ok_and(|o| o.status.success());
+    let available = dir
+        .join("node_modules/gltf-validator/package.json")
+        .is_file()
+        && Command::new("node")
+            .arg("--version")
+            .output()
+            .is_ok_and(|o| o.status.success());
     if !available {
         assert!(
             std::env::var("CI").map_or(true, |v| v != "true"),
             "the Khronos glTF-Validator is required under CI=true (npm install --prefix target/gltf-validator gltf-validator)"
         );
-        eprintln!("note: skipping the glTF-Validator check: not installed in {}", dir.display());
+        eprintln!(
+            "note: skipping the glTF-Validator check: not installed in {}",
+            dir.display()
+        );
         return None;
     }
     let out = Command::new("node")
@@ -56,7 +76,11 @@ fn validator_errors(file: &Path) -> Option<u64> {
         .env("MIEN_GLTF_VALIDATOR_DIR", &dir)
         .output()
         .expect("node runs");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["errors"], 0, "{}: {v}", file.display());
     v["errors"].as_u64()
@@ -71,9 +95,16 @@ fn every_example_timeline_bakes_validates_and_reloads() {
         faces.push(head);
     }
     for face in &faces {
-        for (timeline, characters) in [("greeting", &["Mia"][..]), ("cutscene", &["Ana", "Ben"]), ("dampening", &["Mia"])] {
+        for (timeline, characters) in [
+            ("greeting", &["Mia"][..]),
+            ("cutscene", &["Ana", "Ben"]),
+            ("dampening", &["Mia"]),
+        ] {
             for character in characters {
-                let out_dir = dir.join(format!("{timeline}-{character}-{}", face.file_stem().unwrap().to_string_lossy()));
+                let out_dir = dir.join(format!(
+                    "{timeline}-{character}-{}",
+                    face.file_stem().unwrap().to_string_lossy()
+                ));
                 let path = root().join("timelines").join(format!("{timeline}.ron"));
                 let out = mien(&[
                     "bake",
@@ -85,7 +116,11 @@ fn every_example_timeline_bakes_validates_and_reloads() {
                     "--out",
                     &out_dir.display().to_string(),
                 ]);
-                assert!(out.status.success(), "{timeline}/{character}: {}", String::from_utf8_lossy(&out.stderr));
+                assert!(
+                    out.status.success(),
+                    "{timeline}/{character}: {}",
+                    String::from_utf8_lossy(&out.stderr)
+                );
                 let glb = out_dir.join("animation.glb");
                 let gltf = gltf::Gltf::open(&glb).expect("the bake re-loads");
                 let animation = gltf.animations().next().expect("an animation");
@@ -93,7 +128,11 @@ fn every_example_timeline_bakes_validates_and_reloads() {
                 let sampler = animation.samplers().next().unwrap();
                 let frames = sampler.input().count();
                 let csv = std::fs::read_to_string(out_dir.join("channels.csv")).unwrap();
-                assert_eq!(csv.lines().count() - 1, frames, "channels.csv has a row per baked frame");
+                assert_eq!(
+                    csv.lines().count() - 1,
+                    frames,
+                    "channels.csv has a row per baked frame"
+                );
                 assert!(animation.channels().count() >= 1);
                 validator_errors(&glb);
             }
@@ -109,26 +148,67 @@ fn bake_folders_bad_faces_and_two_identical_runs() {
     let greeting = root().join("timelines/greeting.ron").display().to_string();
     let out_dir = dir.join("out");
     let o = out_dir.display().to_string();
-    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &o]).status.success());
+    assert!(
+        mien(&["bake", &greeting, "--face", &face, "--out", &o])
+            .status
+            .success()
+    );
     let first = std::fs::read(out_dir.join("animation.glb")).unwrap();
     // mien wrote that folder: it may replace it; the bytes are the same.
-    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &o]).status.success());
+    assert!(
+        mien(&["bake", &greeting, "--face", &face, "--out", &o])
+            .status
+            .success()
+    );
     assert_eq!(std::fs::read(out_dir.join("animation.glb")).unwrap(), first);
     // A folder mien did not write is refused without --force.
     let theirs = dir.join("theirs");
     std::fs::create_dir_all(&theirs).unwrap();
     std::fs::write(theirs.join("notes.txt"), "mine").unwrap();
-    let out = mien(&["bake", &greeting, "--face", &face, "--out", &theirs.display().to_string()]);
+    let out = mien(&[
+        "bake",
+        &greeting,
+        "--face",
+        &face,
+        "--out",
+        &theirs.display().to_string(),
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
-    assert!(mien(&["bake", &greeting, "--face", &face, "--out", &theirs.display().to_string(), "--force"]).status.success());
-    assert_eq!(std::fs::read_to_string(theirs.join("notes.txt")).unwrap(), "mine");
+    assert!(
+        mien(&[
+            "bake",
+            &greeting,
+            "--face",
+            &face,
+            "--out",
+            &theirs.display().to_string(),
+            "--force"
+        ])
+        .status
+        .success()
+    );
+    assert_eq!(
+        std::fs::read_to_string(theirs.join("notes.txt")).unwrap(),
+        "mine"
+    );
     // Bad faces: not glTF, truncated, missing.
     let readme = root().join("README.md").display().to_string();
     let cut = dir.join("cut.glb");
     std::fs::write(&cut, &std::fs::read(&face).unwrap()[..40]).unwrap();
-    for bad in [readme, cut.display().to_string(), "/no/such/face.glb".to_owned()] {
-        let out = mien(&["bake", &greeting, "--face", &bad, "--out", &dir.join("bad").display().to_string()]);
+    for bad in [
+        readme,
+        cut.display().to_string(),
+        "/no/such/face.glb".to_owned(),
+    ] {
+        let out = mien(&[
+            "bake",
+            &greeting,
+            "--face",
+            &bad,
+            "--out",
+            &dir.join("bad").display().to_string(),
+        ]);
         assert_eq!(out.status.code(), Some(2), "{bad}");
         assert!(String::from_utf8_lossy(&out.stderr).starts_with("mien: error:"));
     }

@@ -61,13 +61,25 @@ pub fn run(args: BakeArgs) -> Result<(), CliError> {
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let character = &timeline.characters[index];
     let face = face_arg::load(args.face.as_deref(), character.face.as_deref())?;
-    let out = args.out.clone().unwrap_or_else(|| output_folder::default_for(&args.timeline));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| output_folder::default_for(&args.timeline));
     let frames = frames(&timeline, index);
-    let glb = mien_rig::bake(&face.face, &face.binding, &frames, timeline.fps, &character.name)
-        .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
+    let glb = mien_rig::bake(
+        &face.face,
+        &face.binding,
+        &frames,
+        timeline.fps,
+        &character.name,
+    )
+    .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
     output_folder::prepare(&out, args.force)?;
     write(&out.join("animation.glb"), &glb)?;
-    write(&out.join("channels.csv"), play::csv(&timeline, index, timeline.fps).as_bytes())?;
+    write(
+        &out.join("channels.csv"),
+        play::csv(&timeline, index, timeline.fps).as_bytes(),
+    )?;
     eprintln!(
         "mien: baked {} frames of {} at {} fps onto {} into {}",
         frames.len(),
@@ -80,5 +92,6 @@ pub fn run(args: BakeArgs) -> Result<(), CliError> {
 }
 
 fn write(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
-    std::fs::write(path, bytes).map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
+    std::fs::write(path, bytes)
+        .map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
 }

@@ -36,13 +36,19 @@ pub fn load(explicit: Option<&Path>, from_timeline: Option<&Path>) -> Result<Bou
         .map(Path::to_path_buf)
         .or_else(|| from_timeline.map(Path::to_path_buf))
         .unwrap_or_else(shipped_head);
-    let face = Face::open(&path).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    let face =
+        Face::open(&path).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
     for w in face.warnings() {
         eprintln!("mien: warning: {}: {w}", path.display());
     }
-    let binding = RigBinding::automatic(&face).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+    let binding = RigBinding::automatic(&face)
+        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
     for w in binding.warnings() {
         eprintln!("mien: warning: {}: {w}", path.display());
     }
-    Ok(BoundFace { path, face, binding })
+    Ok(BoundFace {
+        path,
+        face,
+        binding,
+    })
 }

@@ -9,7 +9,9 @@ pub const MARKER: &str = ".mien-output";
 
 /// The folder a command writes to by default: `out/<input stem>/`.
 pub fn default_for(input: &Path) -> PathBuf {
-    let stem = input.file_stem().map_or_else(|| "output".into(), |s| s.to_string_lossy().into_owned());
+    let stem = input
+        .file_stem()
+        .map_or_else(|| "output".into(), |s| s.to_string_lossy().into_owned());
     PathBuf::from("out").join(stem)
 }
 
@@ -21,7 +23,10 @@ pub fn default_for(input: &Path) -> PathBuf {
 /// in it is touched.
 pub fn prepare(path: &Path, force: bool) -> Result<(), CliError> {
     if path.exists() && !path.is_dir() {
-        return Err(CliError::input(format!("{} exists and is not a folder", path.display())));
+        return Err(CliError::input(format!(
+            "{} exists and is not a folder",
+            path.display()
+        )));
     }
     if path.is_dir() {
         let marked = path.join(MARKER).is_file();
@@ -30,8 +35,9 @@ pub fn prepare(path: &Path, force: bool) -> Result<(), CliError> {
             .next()
             .is_none();
         if marked {
-            std::fs::remove_dir_all(path)
-                .map_err(|e| CliError::internal(format!("cannot replace {}: {e}", path.display())))?;
+            std::fs::remove_dir_all(path).map_err(|e| {
+                CliError::internal(format!("cannot replace {}: {e}", path.display()))
+            })?;
         } else if !empty && !force {
             return Err(CliError::input(format!(
                 "{} exists and mien did not write it (no {MARKER} marker); pass --force to write into it, or choose another --out",
@@ -39,7 +45,8 @@ pub fn prepare(path: &Path, force: bool) -> Result<(), CliError> {
             )));
         }
     }
-    std::fs::create_dir_all(path).map_err(|e| CliError::input(format!("cannot create {}: {e}", path.display())))?;
+    std::fs::create_dir_all(path)
+        .map_err(|e| CliError::input(format!("cannot create {}: {e}", path.display())))?;
     std::fs::write(
         path.join(MARKER),
         "This folder was written by mien; a later run may replace it.\n",
@@ -58,13 +65,26 @@ mod tests {
         prepare(&dir, false).unwrap();
         std::fs::write(dir.join("old.png"), b"x").unwrap();
         prepare(&dir, false).unwrap();
-        assert!(!dir.join("old.png").exists(), "a folder mien wrote is replaced");
+        assert!(
+            !dir.join("old.png").exists(),
+            "a folder mien wrote is replaced"
+        );
         std::fs::remove_file(dir.join(MARKER)).unwrap();
         std::fs::write(dir.join("mine.txt"), b"keep").unwrap();
-        assert!(prepare(&dir, false).is_err(), "a folder mien did not write is refused");
+        assert!(
+            prepare(&dir, false).is_err(),
+            "a folder mien did not write is refused"
+        );
         prepare(&dir, true).unwrap();
-        assert_eq!(std::fs::read(dir.join("mine.txt")).unwrap(), b"keep", "--force touches nothing else");
+        assert_eq!(
+            std::fs::read(dir.join("mine.txt")).unwrap(),
+            b"keep",
+            "--force touches nothing else"
+        );
         std::fs::remove_dir_all(&dir).unwrap();
-        assert_eq!(default_for(Path::new("timelines/greeting.ron")), PathBuf::from("out/greeting"));
+        assert_eq!(
+            default_for(Path::new("timelines/greeting.ron")),
+            PathBuf::from("out/greeting")
+        );
     }
 }
