@@ -20,18 +20,22 @@ const CROWN: f32 = 0.5;
 /// Hairline elevation (degrees above the skull centre's horizon) against azimuth
 /// (degrees from the front, either side): high over the forehead, over the ears, low at
 /// the nape.
-const HAIRLINE: [(f32, f32); 11] = [
-    (0.0, 36.5),
-    (25.0, 35.5),
-    (45.0, 32.0),
-    (60.0, 24.0),
-    (75.0, 16.0),
-    (90.0, 15.0),
-    (105.0, 16.0),
-    (120.0, 6.0),
-    (140.0, -24.0),
-    (160.0, -42.0),
-    (180.0, -48.0),
+const HAIRLINE: [(f32, f32); 15] = [
+    (0.0, 34.0),
+    (20.0, 34.5),
+    (40.0, 31.5),
+    (55.0, 24.0),
+    (68.0, 15.0),
+    (80.0, 10.0),
+    (92.0, 10.0),
+    (102.0, 15.0),
+    (115.0, 14.0),
+    (125.0, 5.0),
+    (135.0, -22.0),
+    (145.0, -42.0),
+    (160.0, -57.0),
+    (172.0, -61.0),
+    (180.0, -62.0),
 ];
 
 /// Hairline elevation at an azimuth, eased between the table's points.
