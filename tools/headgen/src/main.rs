@@ -135,8 +135,14 @@ fn origin(m: &Model) -> Vec3 {
     )
 }
 
+/// Builds the head and writes it to the path given as the first argument, or to
+/// `assets/faces/head.glb`; prints what each primitive holds.
 fn run() -> Result<(), String> {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    let root = here
+        .join("../..")
+        .canonicalize()
+        .map_err(|e| format!("{}: {e}", here.display()))?;
     let src = root.join("assets/faces/source");
     let out = match std::env::args_os().nth(1) {
         Some(p) => PathBuf::from(p),
@@ -189,6 +195,7 @@ fn run() -> Result<(), String> {
     Ok(())
 }
 
+/// Runs the generator, reporting an error on stderr.
 fn main() -> ExitCode {
     match run() {
         Ok(()) => ExitCode::SUCCESS,

@@ -14,7 +14,7 @@ pub fn down(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     let outside = (sp.x_min() - p.x).max(p.x - sp.x_max()).max(0.0);
     let w = v * bump(outside, 1.1);
     let s = s.clamp(0.0, 1.0);
-    Vec3::new(-0.22 * (1.0 - 0.5 * s), -0.40 * (1.0 - 0.4 * s), 0.08) * w
+    Vec3::new(-0.25 * (1.0 - 0.5 * s), -0.48 * (1.0 - 0.45 * s), 0.08) * w
 }
 
 /// `browInnerUp`: both inner brows and the skin between them rise (and draw in a little).
