@@ -219,3 +219,47 @@ fn targets_move_what_their_names_say() {
         "eyeBlinkLeft: {down} lid vertices down, {wrong} on −X"
     );
 }
+
+#[test]
+fn left_and_right_mirror_exactly() {
+    let bytes = std::fs::read(shipped()).unwrap();
+    let (names, prims) = load(&bytes);
+    let mirror = |v: [f32; 3]| [-v[0], v[1], v[2]];
+    let key = |v: [f32; 3]| v.map(|c| if c == 0.0 { 0u32 } else { c.to_bits() });
+    for p in &prims {
+        // Vertices grouped by position (the two sides of the lip cut, or the facets of a
+        // tooth, share positions); every group must have a mirror-image group.
+        let mut at: std::collections::BTreeMap<[u32; 3], Vec<usize>> = Default::default();
+        for (i, v) in p.positions.iter().enumerate() {
+            at.entry(key(*v)).or_default().push(i);
+        }
+        for (k, name) in names.iter().enumerate() {
+            let twin = match name.strip_suffix("Right") {
+                Some(stem) => names
+                    .iter()
+                    .position(|n| *n == format!("{stem}Left"))
+                    .unwrap(),
+                None if name.ends_with("Left") => continue,
+                None => k,
+            };
+            for (pos, group) in &at {
+                let pos = pos.map(f32::from_bits);
+                let other = at
+                    .get(&key(mirror(pos)))
+                    .unwrap_or_else(|| panic!("{}: no mirror twin of {pos:?}", p.material));
+                let mut mine: Vec<[u32; 3]> = group.iter().map(|&i| key(p.deltas[k][i])).collect();
+                let mut theirs: Vec<[u32; 3]> = other
+                    .iter()
+                    .map(|&j| key(mirror(p.deltas[twin][j])))
+                    .collect();
+                mine.sort();
+                theirs.sort();
+                assert_eq!(
+                    mine, theirs,
+                    "{}: {name} at {pos:?} is not the mirror of {}",
+                    p.material, names[twin]
+                );
+            }
+        }
+    }
+}
