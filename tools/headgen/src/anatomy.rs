@@ -107,7 +107,7 @@ impl Anatomy {
         })
     }
 
-    /// Opening half-height of the eye at `x` (lid edge to lid edge), for scaling lid moves.
+    /// Opening height of the left eye at `x` (lid edge to lid edge), for scaling lid moves.
     pub fn eye_gap(&self, x: f32) -> f32 {
         (self.eye.upper.at(x).y - self.eye.lower.at(x).y).max(0.0)
     }

@@ -43,7 +43,6 @@ pub fn eyeball(a: &Anatomy, side: Side) -> Piece {
         let tag = Tag::plain(Part::Eye {
             side,
             layer: layer as u8,
-            edge: 0,
         });
         let mut grid: Vec<Vec<u32>> = Vec::new();
         for &deg in rings.iter() {

@@ -50,8 +50,9 @@ pub enum Part {
     TeethLower { facet: u8 },
     /// The tongue, carried by the jaw.
     Tongue,
-    /// An eyeball; `layer` 0 sclera, 1 iris, 2 pupil, `edge` tells apart coincident rings.
-    Eye { side: Side, layer: u8, edge: u8 },
+    /// An eyeball; `layer` 0 pupil, 1 iris, 2 sclera (coincident rings where two layers
+    /// meet belong to different layers).
+    Eye { side: Side, layer: u8 },
 }
 
 /// Which lip a vertex on (or behind) the lip cut belongs to.
@@ -113,10 +114,9 @@ impl Tag {
                 side: side.flip(),
                 inner,
             },
-            Part::Eye { side, layer, edge } => Part::Eye {
+            Part::Eye { side, layer } => Part::Eye {
                 side: side.flip(),
                 layer,
-                edge,
             },
             p => p,
         };

@@ -6,7 +6,7 @@ use glam::{Quat, Vec3};
 use crate::anatomy::Anatomy;
 use crate::materials::Material;
 use crate::math::bump;
-use crate::model::{Lip, Part, Piece, Tag};
+use crate::model::{Lid, Lip, Part, Piece, Tag};
 use crate::shapes::ellipsoid;
 
 /// Rings of the cavity behind the lip cut: (x scale, lift away from the cut toward the
@@ -74,7 +74,7 @@ pub fn cavity(a: &Anatomy, rim: &[(Vec3, Tag)]) -> Piece {
             ring: BAG_RINGS.len() as u8,
         },
         lip: Lip::None,
-        lid: crate::model::Lid::None,
+        lid: Lid::None,
         anchor: mid,
     };
     let back = p.vertex(Vec3::new(0.0, mid.y, mid.z - BAG_DEPTH), back_tag);
@@ -98,8 +98,9 @@ fn notch(x: f32) -> f32 {
     0.07 * bump(d, 0.14)
 }
 
-/// One arched slab of teeth. `upper` chooses the row: its biting edge is at `edge_y`
-/// offsets from the lip cut and it extends `height` away from the cut.
+/// One arched slab of teeth following the lip cut's curve. The upper row's biting edge is
+/// 3 mm below the lip line; the lower row sits behind it, its edge 1 mm higher (overbite);
+/// each row reaches about 1 cm away from the lip line into the gum.
 fn teeth_row(a: &Anatomy, upper: bool) -> Piece {
     let (front_back, thick, edge, height) = if upper {
         (TEETH_BEHIND_LIPS, 0.32, -0.30, 1.05)

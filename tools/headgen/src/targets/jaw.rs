@@ -4,7 +4,7 @@
 use glam::{Quat, Vec3};
 
 use crate::anatomy::Anatomy;
-use crate::model::{Lip, Tag};
+use crate::model::{Lip, Part, Tag};
 use crate::targets::regions::{jaw_lens, jaw_weight, lip_weight};
 
 /// Jaw rotation at `jawOpen` = 1, radians about the hinge's X axis.
@@ -43,7 +43,7 @@ const CLOSE_UPPER_SHARE: f32 = 0.3;
 /// back most of the jaw's motion of the lip cut and the upper lip comes down the rest,
 /// so `jawOpen` = `mouthClose` gives closed lips over an open jaw.
 pub fn close(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    let x = if matches!(t.part, crate::model::Part::MouthBag { .. }) {
+    let x = if matches!(t.part, Part::MouthBag { .. }) {
         t.anchor.x
     } else {
         p.x
