@@ -11,6 +11,7 @@ mod ordered_json;
 mod output_folder;
 mod output_format;
 mod play;
+mod render;
 mod rig;
 mod rules_arg;
 mod timeline_arg;
@@ -45,6 +46,7 @@ enum Command {
     Play(play::PlayArgs),
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
+    Render(render::RenderArgs),
     Rig(rig::RigArgs),
 }
 
@@ -55,6 +57,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Play(args) => play::run(args),
         Command::Check(args) => check::run(args),
         Command::Bake(args) => bake::run(args),
+        Command::Render(args) => render::run(args),
         Command::Rig(args) => rig::run(args),
     }
 }
