@@ -1,0 +1,123 @@
+//! End-to-end tests of `mien render`: a short timeline rendered small, the output
+//! folder checked, and bad faces and foreign folders refused.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn mien(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(args)
+        .output()
+        .expect("the mien binary runs")
+}
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("mien-render-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A third of a second: a smile arriving, at 30 fps (11 frames).
+const SHORT: &str = r#"(
+    version: 1,
+    fps: 30,
+    duration_s: 0.3333333333333333,
+    characters: [(name: "Mia", tracks: [(keys: [(time_s: 0.0, mix: {"joy": 10}), (time_s: 0.3, mix: {"joy": 100}, ease: smooth)])])],
+)"#;
+
+#[test]
+fn a_short_timeline_renders_its_folder() {
+    let dir = scratch("short");
+    let timeline = dir.join("short.ron");
+    std::fs::write(&timeline, SHORT).unwrap();
+    let out_dir = dir.join("out");
+    let args = [
+        "render",
+        &timeline.display().to_string(),
+        "--size",
+        "64",
+        "--style",
+        "drawing",
+        "--out",
+        &out_dir.display().to_string(),
+    ]
+    .map(str::to_owned);
+    let args: Vec<&str> = args.iter().map(String::as_str).collect();
+    let out = mien(&args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let frames: Vec<_> = std::fs::read_dir(out_dir.join("frames")).unwrap().collect();
+    assert_eq!(frames.len(), 11);
+    for name in [
+        "frames/000000.png",
+        "frames/000010.png",
+        "contact.png",
+        "animation.glb",
+        "channels.csv",
+        ".mien-output",
+    ] {
+        assert!(out_dir.join(name).is_file(), "{name}");
+    }
+    let png = std::fs::read(out_dir.join("frames/000010.png")).unwrap();
+    assert_eq!(&png[1..4], b"PNG");
+    let first = std::fs::read(out_dir.join("frames/000000.png")).unwrap();
+    assert_ne!(first, png, "the smile changes the picture");
+    let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok();
+    assert_eq!(out_dir.join("preview.mp4").is_file(), has_ffmpeg);
+    // mien wrote the folder: a second run replaces it and gives the same bytes.
+    let again = mien(&args);
+    assert!(again.status.success());
+    assert_eq!(
+        std::fs::read(out_dir.join("frames/000010.png")).unwrap(),
+        png,
+        "deterministic frames"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_faces_and_foreign_folders_are_refused() {
+    let dir = scratch("refused");
+    let timeline = dir.join("short.ron");
+    std::fs::write(&timeline, SHORT).unwrap();
+    let t = timeline.display().to_string();
+    let readme = root().join("README.md").display().to_string();
+    let out = mien(&[
+        "render",
+        &t,
+        "--face",
+        &readme,
+        "--out",
+        &dir.join("a").display().to_string(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("mien: error:"));
+    let theirs = dir.join("theirs");
+    std::fs::create_dir_all(&theirs).unwrap();
+    std::fs::write(theirs.join("keep.txt"), "mine").unwrap();
+    let out = mien(&[
+        "render",
+        &t,
+        "--size",
+        "32",
+        "--out",
+        &theirs.display().to_string(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--force"));
+    assert_eq!(
+        std::fs::read_to_string(theirs.join("keep.txt")).unwrap(),
+        "mine"
+    );
+    let out = mien(&["render", &t, "--size", "8"]);
+    assert_eq!(out.status.code(), Some(2), "a size below 16 is refused");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
