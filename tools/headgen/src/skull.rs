@@ -8,16 +8,23 @@ use crate::math::{lerp, smoothstep};
 use crate::model::{Part, Piece, Side, Tag};
 use crate::shapes::ellipsoid;
 
-/// Centre of the skull ellipsoid, in the canonical mesh's centimetres.
+/// Centre of the skull, in the canonical mesh's centimetres.
 pub const HEAD_CENTRE: Vec3 = Vec3::new(0.0, 1.5, -4.0);
-/// Semi-axes of the skull ellipsoid (half breadth, half height, half length), cm.
+/// Semi-axes of the skull (half breadth, half height, half length), cm.
 pub const HEAD_RADII: Vec3 = Vec3::new(7.9, 10.8, 10.0);
 /// Rings between the face oval and the pole at the back of the head.
 const RINGS: usize = 14;
 
-/// Distance from the skull centre to the ellipsoid along the unit direction `d`.
+/// Exponent of the skull's superellipsoid: above 2 rounds out the crown and the back
+/// (an ellipsoid looks pointed on top from the front).
+const SKULL_EXPONENT: f32 = 2.5;
+
+/// Distance from the skull centre to the skull surface (a superellipsoid with semi-axes
+/// `HEAD_RADII`) along the unit direction `d`.
 pub fn skull_radius(d: Vec3) -> f32 {
-    1.0 / (d / HEAD_RADII).length()
+    let q = (d / HEAD_RADII).abs();
+    let p = SKULL_EXPONENT;
+    1.0 / (q.x.powf(p) + q.y.powf(p) + q.z.powf(p)).powf(1.0 / p)
 }
 
 /// Spherical interpolation between unit vectors.
@@ -32,7 +39,7 @@ fn slerp(a: Vec3, b: Vec3, t: f32) -> Vec3 {
 
 /// Adds the skull fill to the face piece: rings that run from the face oval (the
 /// mask's open border, `oval` in order) round the back of the head to one pole, their
-/// radius easing from the mask's border onto the skull ellipsoid.
+/// radius easing from the mask's border onto the skull surface.
 pub fn close_head(face: &mut Piece, oval: &[u32]) {
     let pole_dir = Vec3::new(0.0, 0.1, -1.0).normalize();
     let n = oval.len();
