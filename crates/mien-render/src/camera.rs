@@ -42,6 +42,23 @@ impl Camera {
     }
 }
 
+impl Camera {
+    /// Where the world point `p` lands in an image of `width` × `height`
+    /// pixels: column and row (row 0 at the top).
+    pub(crate) fn pixel_of(&self, p: [f32; 3], width: u32, height: u32) -> [f32; 2] {
+        let m = &self.view_projection;
+        let mut c = [0.0f32; 4];
+        for (r, value) in c.iter_mut().enumerate() {
+            *value = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
+        }
+        let w = if c[3].abs() > 1e-12 { c[3] } else { 1e-12 };
+        [
+            (c[0] / w * 0.5 + 0.5) * width as f32,
+            (0.5 - c[1] / w * 0.5) * height as f32,
+        ]
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

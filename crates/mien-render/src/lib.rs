@@ -46,5 +46,5 @@ pub use image::Image;
 pub use math::Bounds;
 pub use pipelines::MorphPath;
 pub use renderer::{MorphChoice, RenderOptions, Renderer};
-pub use scene::FaceScene;
+pub use scene::{FaceScene, PixelRect};
 pub use style::{ParseStyleError, Style, View};

@@ -4,10 +4,12 @@
 use mien_rig::RigBinding;
 use wgpu::util::DeviceExt;
 
-use crate::geometry::{Blend, Geometry, Primitive};
+use crate::camera::Camera;
+use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::math::Bounds;
 use crate::morph;
 use crate::pipelines::{MATERIAL_SIZE, MorphPath, Pipelines};
+use crate::style::View;
 
 /// One primitive's GPU resources.
 pub(crate) struct GpuPrimitive {
@@ -32,6 +34,20 @@ pub struct FaceScene {
     pub(crate) path: MorphPath,
     pub(crate) face_bounds: Bounds,
     pub(crate) scene_bounds: Bounds,
+    pub(crate) expression_bounds: Bounds,
+}
+
+/// A rectangle in image pixels: columns `left..right`, rows `top..bottom` (row 0 at the top).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PixelRect {
+    /// The leftmost column.
+    pub left: f32,
+    /// The top row.
+    pub top: f32,
+    /// The column past the right edge.
+    pub right: f32,
+    /// The row past the bottom edge.
+    pub bottom: f32,
 }
 
 impl FaceScene {
@@ -43,6 +59,7 @@ impl FaceScene {
         binding: &RigBinding,
         path: MorphPath,
     ) -> FaceScene {
+        let expression_bounds = expression_bounds(&geometry);
         let mut primitives = Vec::with_capacity(geometry.primitives.len());
         let mut scratch = Vec::new();
         for p in geometry.primitives {
@@ -149,7 +166,44 @@ impl FaceScene {
             path,
             face_bounds: geometry.face_bounds,
             scene_bounds: geometry.scene_bounds,
+            expression_bounds,
         }
+    }
+
+    /// The box of every vertex a driven target moves, at rest and at full
+    /// weight: the part of the face that expressions and speech move.
+    pub fn expression_bounds(&self) -> Bounds {
+        self.expression_bounds
+    }
+
+    /// Where `bounds` appears in an image of `view`: the rectangle around its projected corners.
+    pub fn pixel_rect(&self, bounds: &Bounds, view: &View) -> PixelRect {
+        let camera = Camera::framing(
+            &self.face_bounds,
+            &self.scene_bounds,
+            view.width as f32 / view.height as f32,
+        );
+        let mut rect = PixelRect {
+            left: f32::INFINITY,
+            top: f32::INFINITY,
+            right: f32::NEG_INFINITY,
+            bottom: f32::NEG_INFINITY,
+        };
+        for corner in 0..8 {
+            let pick = |k: usize| {
+                if corner >> k & 1 == 0 {
+                    bounds.min[k]
+                } else {
+                    bounds.max[k]
+                }
+            };
+            let [x, y] = camera.pixel_of([pick(0), pick(1), pick(2)], view.width, view.height);
+            rect.left = rect.left.min(x);
+            rect.right = rect.right.max(x);
+            rect.top = rect.top.min(y);
+            rect.bottom = rect.bottom.max(y);
+        }
+        rect
     }
 
     /// Where this scene's morph targets are applied.
@@ -179,5 +233,29 @@ impl FaceScene {
             .iter()
             .map(|p| p.geometry.positions.len())
             .sum()
+    }
+}
+
+/// The box of every vertex a driven target moves, at rest and at full weight;
+/// the face box where no target moves anything.
+fn expression_bounds(geometry: &Geometry) -> Bounds {
+    let mut bounds = Bounds::EMPTY;
+    for p in &geometry.primitives {
+        if !matches!(p.weights, WeightSource::Binding { .. }) {
+            continue;
+        }
+        for deltas in &p.position_deltas {
+            for (rest, d) in p.positions.iter().zip(deltas) {
+                if *d != [0.0; 3] {
+                    bounds.grow(*rest);
+                    bounds.grow([rest[0] + d[0], rest[1] + d[1], rest[2] + d[2]]);
+                }
+            }
+        }
+    }
+    if bounds.is_empty() {
+        geometry.face_bounds
+    } else {
+        bounds
     }
 }

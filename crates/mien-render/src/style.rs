@@ -85,6 +85,11 @@ impl View {
     }
 }
 
+/// The drawing style's outline width in pixels: 2 at 256 pixels, growing with the image.
+fn outline_width(view: &View) -> f32 {
+    (view.width.min(view.height) as f32 / 128.0).max(1.5)
+}
+
 /// The size of the shader's globals in bytes.
 pub(crate) const GLOBALS_SIZE: usize = 14 * 16;
 
@@ -100,12 +105,7 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
     let fill = unit([0.65, 0.05, 0.6]);
     let (style, bands, outline, specular) = match view.style {
         Style::Realistic => (0.0, 3.0, 0.0, 0.35),
-        Style::Drawing => (
-            1.0,
-            3.0,
-            (view.width.min(view.height) as f32 / 256.0).max(1.0) * 1.3,
-            0.0,
-        ),
+        Style::Drawing => (1.0, 3.0, outline_width(view), 0.0),
     };
     let w = view.width as f32;
     let h = view.height as f32;

@@ -1,0 +1,424 @@
+//! The renderer on the shipped head at 256×256: golden images (neutral, jaw
+//! open, left smile, drawing) compared with a tolerance, and the properties
+//! behind them — the jaw moves only the lower face, a left smile lifts the
+//! image-right mouth corner only, drawings have outlines, renders are
+//! deterministic, and the CPU morph path agrees with the GPU's.
+//!
+//! All tests share one device, on the GL backend (Mesa's llvmpipe where there is
+//! no GPU) unless `MIEN_RENDER_BACKEND` names another.
+//!
+//! After an intended change of the look, regenerate the goldens with
+//!
+//! ```text
+//! MIEN_UPDATE_GOLDEN=1 cargo test -p mien-render --test render
+//! ```
+//!
+//! and look at every image in `crates/mien-render/tests/golden/` before committing
+//! them. On a mismatch the actual image and a diff (differing pixels in red) are
+//! written to `target/tmp/mien-render-golden/`.
+
+use std::path::{Path, PathBuf};
+use std::sync::LazyLock;
+
+use mien_core::{Channel, Frame};
+use mien_render::{
+    Backend, FaceScene, Image, MorphChoice, MorphPath, RenderError, RenderOptions, Renderer, Style,
+    View,
+};
+use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+use mien_rig::{Face, RigBinding};
+
+/// The image side in the tests: small, so the whole binary stays fast on llvmpipe.
+const SIZE: u32 = 256;
+/// A pixel differs from its golden when a channel differs by more than this.
+const CHANNEL_TOLERANCE: u8 = 12;
+/// A render matches its golden when at most this fraction of its pixels differ.
+const MAX_DIFFERING: f64 = 0.005;
+
+/// The one renderer of this test binary.
+static RENDERER: LazyLock<Renderer> = LazyLock::new(|| {
+    let backend = Backend::from_env_or(Backend::Gl).expect("MIEN_RENDER_BACKEND names a backend");
+    Renderer::new(&RenderOptions {
+        backend,
+        samples: 4,
+    })
+    .expect("a graphics adapter (Mesa's llvmpipe through GL/EGL on a machine without a GPU)")
+});
+
+/// The shipped head, loaded once.
+struct Head {
+    bytes: Vec<u8>,
+    binding: RigBinding,
+    scene: FaceScene,
+}
+
+static HEAD: LazyLock<Head> = LazyLock::new(|| {
+    let bytes = std::fs::read(head_path()).expect("the shipped head assets/faces/head.glb");
+    let face = Face::from_slice(&bytes).expect("the head loads");
+    let binding = RigBinding::automatic(&face).expect("the head binds");
+    let scene = RENDERER
+        .load_face(&bytes, &binding)
+        .expect("the head renders");
+    Head {
+        bytes,
+        binding,
+        scene,
+    }
+});
+
+fn head_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/faces/head.glb")
+}
+
+fn jaw_open() -> Frame {
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -80.0;
+    frame
+}
+
+fn left_smile() -> Frame {
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 80.0;
+    frame
+}
+
+fn render(frame: &Frame, style: Style) -> Image {
+    RENDERER
+        .render_frame(&HEAD.scene, frame, &View::square(style, SIZE))
+        .expect("the frame renders")
+}
+
+fn channel_diff(a: [u8; 4], b: [u8; 4]) -> u8 {
+    (0..4).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0)
+}
+
+/// The pixels where `a` and `b` differ beyond the tolerance, as (x, y).
+fn differing(a: &Image, b: &Image) -> Vec<(u32, u32)> {
+    assert_eq!((a.width(), a.height()), (b.width(), b.height()));
+    let mut out = Vec::new();
+    for y in 0..a.height() {
+        for x in 0..a.width() {
+            if channel_diff(a.pixel(x, y).unwrap(), b.pixel(x, y).unwrap()) > CHANNEL_TOLERANCE {
+                out.push((x, y));
+            }
+        }
+    }
+    out
+}
+
+/// Compares `image` with the golden `name`, or writes it under `MIEN_UPDATE_GOLDEN=1`.
+fn check_golden(name: &str, image: &Image) {
+    let golden_path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/golden")
+        .join(format!("{name}.png"));
+    if std::env::var_os("MIEN_UPDATE_GOLDEN").is_some_and(|v| v == "1") {
+        image.save_png(&golden_path).expect("the golden is written");
+        return;
+    }
+    let golden = std::fs::read(&golden_path)
+        .map_err(|e| e.to_string())
+        .and_then(|bytes| Image::from_png(&bytes).map_err(|e| e.to_string()))
+        .unwrap_or_else(|e| {
+            panic!(
+                "cannot read {} ({e}); regenerate with MIEN_UPDATE_GOLDEN=1",
+                golden_path.display()
+            )
+        });
+    let different = differing(image, &golden);
+    let fraction = different.len() as f64 / f64::from(image.width() * image.height());
+    if fraction > MAX_DIFFERING {
+        let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("mien-render-golden");
+        std::fs::create_dir_all(&out).expect("the output folder is made");
+        image
+            .save_png(&out.join(format!("{name}.actual.png")))
+            .expect("the actual image is written");
+        let mut diff = golden.clone();
+        for y in 0..diff.height() {
+            for x in 0..diff.width() {
+                let p = diff.pixel(x, y).unwrap();
+                diff.set_pixel(x, y, [p[0] / 3, p[1] / 3, p[2] / 3, 255]);
+            }
+        }
+        for &(x, y) in &different {
+            diff.set_pixel(x, y, [255, 0, 0, 255]);
+        }
+        diff.save_png(&out.join(format!("{name}.diff.png")))
+            .expect("the diff image is written");
+        panic!(
+            "{name}: {:.2}% of pixels differ from {} by more than {CHANNEL_TOLERANCE} (at most {:.2}% may); \
+             see {}",
+            fraction * 100.0,
+            golden_path.display(),
+            MAX_DIFFERING * 100.0,
+            out.display()
+        );
+    }
+}
+
+#[test]
+fn neutral_matches_its_golden() {
+    check_golden("neutral", &render(&Frame::NEUTRAL, Style::Realistic));
+}
+
+#[test]
+fn jaw_open_matches_its_golden() {
+    check_golden("jaw_open", &render(&jaw_open(), Style::Realistic));
+}
+
+#[test]
+fn left_smile_matches_its_golden() {
+    check_golden("left_smile", &render(&left_smile(), Style::Realistic));
+}
+
+#[test]
+fn drawing_matches_its_golden() {
+    check_golden("drawing_neutral", &render(&Frame::NEUTRAL, Style::Drawing));
+}
+
+#[test]
+fn drawing_left_smile_matches_its_golden() {
+    check_golden("drawing_left_smile", &render(&left_smile(), Style::Drawing));
+}
+
+#[test]
+fn jaw_open_changes_only_the_lower_half_of_the_face() {
+    let view = View::square(Style::Realistic, SIZE);
+    let face = HEAD
+        .scene
+        .pixel_rect(&HEAD.scene.expression_bounds(), &view);
+    let middle = (face.top + face.bottom) / 2.0;
+    let changed = differing(
+        &render(&Frame::NEUTRAL, Style::Realistic),
+        &render(&jaw_open(), Style::Realistic),
+    );
+    assert!(
+        changed.len() > 300,
+        "the open jaw changes {} pixels",
+        changed.len()
+    );
+    let above: Vec<_> = changed
+        .iter()
+        .filter(|(_, y)| (*y as f32) < middle)
+        .collect();
+    assert!(
+        above.is_empty(),
+        "{} changed pixels lie above the middle of the face (row {middle:.1}), e.g. {:?}",
+        above.len(),
+        &above[..above.len().min(5)]
+    );
+}
+
+/// Whether a pixel of the realistic style shows the lips: red well above green,
+/// brighter than hair and the mouth interior.
+fn is_lip(p: [u8; 4]) -> bool {
+    let [r, g, b, _] = p.map(f32::from);
+    r > 120.0 && g < 0.66 * r && b < 0.75 * r
+}
+
+/// The pixels of the lips in `image` within `columns` and `rows`.
+fn lip_pixels(image: &Image, columns: (u32, u32), rows: (u32, u32)) -> Vec<(u32, u32)> {
+    let mut out = Vec::new();
+    for y in rows.0..rows.1 {
+        for x in columns.0..columns.1 {
+            if image.pixel(x, y).is_some_and(is_lip) {
+                out.push((x, y));
+            }
+        }
+    }
+    out
+}
+
+fn centroid_row(pixels: &[(u32, u32)]) -> f64 {
+    pixels.iter().map(|(_, y)| f64::from(*y)).sum::<f64>() / pixels.len().max(1) as f64
+}
+
+#[test]
+fn left_smile_lifts_the_image_right_mouth_corner_only() {
+    let neutral = render(&Frame::NEUTRAL, Style::Realistic);
+    let smile = render(&left_smile(), Style::Realistic);
+    // The lips of the neutral face, found in the lower half of the image.
+    let lips = lip_pixels(&neutral, (0, SIZE), (SIZE / 2, SIZE));
+    assert!(lips.len() > 100, "the lips show ({} pixels)", lips.len());
+    let left = lips.iter().map(|p| p.0).min().unwrap();
+    let right = lips.iter().map(|p| p.0).max().unwrap();
+    let top = lips.iter().map(|p| p.1).min().unwrap();
+    let bottom = lips.iter().map(|p| p.1).max().unwrap();
+    let width = right - left;
+    let height = bottom - top;
+    let rows = (top - height, bottom + height);
+    // Windows around each corner: the outer quarter of the mouth and a little beyond.
+    let right_window = (right - width / 4, right + width / 8 + 2);
+    let left_window = (left - width / 8 - 2, left + width / 4);
+    let before = centroid_row(&lip_pixels(&neutral, right_window, rows));
+    let after = centroid_row(&lip_pixels(&smile, right_window, rows));
+    assert!(
+        after < before - 1.0,
+        "the image-right corner (the character's left) rises: lip rows {before:.2} → {after:.2}"
+    );
+    let before = centroid_row(&lip_pixels(&neutral, left_window, rows));
+    let after = centroid_row(&lip_pixels(&smile, left_window, rows));
+    assert!(
+        (after - before).abs() < 0.35,
+        "the image-left corner stays: lip rows {before:.2} → {after:.2}"
+    );
+    let changed = differing(&neutral, &smile)
+        .into_iter()
+        .filter(|(x, y)| (left_window.0..left_window.1).contains(x) && (rows.0..rows.1).contains(y))
+        .count();
+    let area = (left_window.1 - left_window.0) * (rows.1 - rows.0);
+    assert!(
+        changed * 50 <= area as usize,
+        "{changed} of {area} pixels change around the image-left corner"
+    );
+}
+
+fn luma(p: [u8; 4]) -> f32 {
+    0.2126 * f32::from(p[0]) + 0.7152 * f32::from(p[1]) + 0.0722 * f32::from(p[2])
+}
+
+/// The fraction of rows whose outermost figure pixels (from the left and from
+/// the right) are, within three pixels, dark ink. Rows count from `from` (a
+/// fraction of the figure's height) down to the figure's last tenth; the top
+/// and bottom tenths, where the silhouette runs along the rows, do not count.
+fn inked_silhouette(image: &Image, from: f64) -> f64 {
+    let background = image.pixel(0, 0).unwrap();
+    let is_figure = |x: u32, y: u32| {
+        let p = image.pixel(x, y).unwrap();
+        (0..3)
+            .map(|k| u32::from(p[k].abs_diff(background[k])))
+            .sum::<u32>()
+            > 40
+    };
+    let figure_rows: Vec<u32> = (0..image.height())
+        .filter(|&y| (0..image.width()).any(|x| is_figure(x, y)))
+        .collect();
+    let (Some(&top), Some(&bottom)) = (figure_rows.first(), figure_rows.last()) else {
+        return 0.0;
+    };
+    let height = f64::from(bottom - top);
+    let first_row = top + (height * from.max(0.1)) as u32;
+    let last_row = bottom - (height * 0.1) as u32;
+    let (mut sides, mut inked) = (0, 0);
+    for y in first_row..last_row {
+        let first = (0..image.width()).find(|&x| is_figure(x, y));
+        let last = (0..image.width()).rev().find(|&x| is_figure(x, y));
+        for (edge, inward) in [(first, 1i64), (last, -1)] {
+            let Some(edge) = edge else { continue };
+            sides += 1;
+            let dark = (0..3).any(|k| {
+                let x = i64::from(edge) + inward * k;
+                (0..i64::from(image.width())).contains(&x)
+                    && luma(image.pixel(x as u32, y).unwrap()) < 90.0
+            });
+            inked += usize::from(dark);
+        }
+    }
+    inked as f64 / sides.max(1) as f64
+}
+
+#[test]
+fn the_drawing_has_outlines_along_the_silhouette() {
+    let drawing = render(&Frame::NEUTRAL, Style::Drawing);
+    let realistic = render(&Frame::NEUTRAL, Style::Realistic);
+    let inked = inked_silhouette(&drawing, 0.1);
+    assert!(
+        inked > 0.97,
+        "{:.1}% of the silhouette is inked",
+        inked * 100.0
+    );
+    // Below the hair the realistic style's silhouette is skin against grey.
+    let plain = inked_silhouette(&realistic, 0.5);
+    assert!(
+        plain < 0.2,
+        "the realistic style has no outline ({:.1}%)",
+        plain * 100.0
+    );
+}
+
+#[test]
+fn renders_are_deterministic() {
+    let frame = {
+        let mut f = left_smile();
+        f[Channel::OpenCloseJaw] = -30.0;
+        f
+    };
+    for style in Style::ALL {
+        let a = render(&frame, style).to_png().unwrap();
+        let b = render(&frame, style).to_png().unwrap();
+        assert!(a == b, "two {style} renders give the same PNG bytes");
+    }
+}
+
+#[test]
+fn the_cpu_morph_path_agrees_with_the_gpu_path() {
+    if RENDERER.adapter().gpu_morph {
+        assert_eq!(HEAD.scene.morph_path(), MorphPath::Gpu);
+    }
+    let cpu = RENDERER
+        .load_face_with(&HEAD.bytes, &HEAD.binding, MorphChoice::Cpu)
+        .unwrap();
+    assert_eq!(cpu.morph_path(), MorphPath::Cpu);
+    let mut frame = left_smile();
+    frame[Channel::OpenCloseJaw] = -60.0;
+    frame[Channel::LowerRaiseEyebrowInnerRight] = 50.0;
+    let view = View::square(Style::Realistic, SIZE);
+    let on_gpu = RENDERER.render_frame(&HEAD.scene, &frame, &view).unwrap();
+    let on_cpu = RENDERER.render_frame(&cpu, &frame, &view).unwrap();
+    let changed = differing(&on_gpu, &on_cpu).len();
+    assert!(
+        changed <= 20,
+        "{changed} pixels differ between the morph paths"
+    );
+    assert!(
+        differing(&on_cpu, &render(&Frame::NEUTRAL, Style::Realistic)).len() > 300,
+        "the CPU path morphs"
+    );
+}
+
+#[test]
+fn bad_requests_are_errors() {
+    let view = View::square(Style::Realistic, SIZE);
+    let short = vec![0.0; HEAD.binding.weight_count() - 1];
+    assert!(matches!(
+        RENDERER.render(&HEAD.scene, &short, &view),
+        Err(RenderError::WeightCount { .. })
+    ));
+    assert!(matches!(
+        RENDERER.render_frame(
+            &HEAD.scene,
+            &Frame::NEUTRAL,
+            &View::square(Style::Drawing, 0)
+        ),
+        Err(RenderError::Size { .. })
+    ));
+    let other = SyntheticFace::new(vec![SyntheticMesh::new("head", &["jawOpen"])]).to_glb();
+    let other_binding = RigBinding::automatic(&Face::from_slice(&other).unwrap()).unwrap();
+    assert!(matches!(
+        RENDERER.load_face(&HEAD.bytes, &other_binding),
+        Err(RenderError::BindingMismatch(_))
+    ));
+    assert!(matches!(
+        RENDERER.load_face(b"not a face", &other_binding),
+        Err(RenderError::Geometry(_))
+    ));
+}
+
+#[test]
+fn a_face_without_normals_or_indices_renders() {
+    let glb = SyntheticFace::new(vec![SyntheticMesh::new(
+        "head",
+        &["jawOpen", "mouthSmileLeft"],
+    )])
+    .to_glb();
+    let binding = RigBinding::automatic(&Face::from_slice(&glb).unwrap()).unwrap();
+    let scene = RENDERER.load_face(&glb, &binding).unwrap();
+    let view = View::square(Style::Drawing, 64);
+    let rest = RENDERER.render(&scene, &[0.0, 0.0], &view).unwrap();
+    let empty = RENDERER.render_empty(&view).unwrap();
+    assert!(
+        differing(&rest, &empty).len() > 500,
+        "the triangle is drawn"
+    );
+    let moved = RENDERER.render(&scene, &[1.0, 0.0], &view).unwrap();
+    assert!(!differing(&rest, &moved).is_empty(), "its target moves it");
+}
