@@ -296,16 +296,17 @@ impl<'de> Deserialize<'de> for VisemeName {
     }
 }
 
-/// A gain in 0..1.
+/// A gain in 0..4 (a channel's percentages reach a full target before 100 %
+/// where the model's largest values stay well below it).
 struct Gain(f64);
 
 impl<'de> Deserialize<'de> for Gain {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let g = f64::deserialize(d)?;
-        if (0.0..=1.0).contains(&g) {
+        if (0.0..=4.0).contains(&g) {
             Ok(Gain(g))
         } else {
-            Err(de::Error::custom(format!("gain {g} is outside 0..1")))
+            Err(de::Error::custom(format!("gain {g} is outside 0..4")))
         }
     }
 }
@@ -328,7 +329,7 @@ mod tests {
             jaw.input,
             Input::Channel(Channel::OpenCloseJaw, Side::Negative)
         );
-        assert_eq!(jaw.gain, 1.0);
+        assert_eq!(jaw.gain, 1.5);
         let oculus = RigMap::oculus15();
         assert!(!oculus.reads_channels());
         let visemes: BTreeSet<Viseme> = oculus
@@ -387,9 +388,9 @@ mod tests {
         );
         assert!(e.message.contains("unknown viseme"), "{e}");
         let e = error(
-            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", gain: 1.5)])",
+            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", gain: 4.5)])",
         );
-        assert!(e.message.contains("outside 0..1"), "{e}");
+        assert!(e.message.contains("outside 0..4"), "{e}");
         let e = error(
             "(version: 1, name: \"x\", entries: [(target: \"a_L\", viseme: \"aa\", gain: 0.5), (target: \"aLeft\", viseme: \"aa\", gain: 0.5)])",
         );

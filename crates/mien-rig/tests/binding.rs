@@ -43,7 +43,7 @@ fn both_naming_styles_give_the_same_exact_weights() {
         let face = face(vec![SyntheticMesh::new("head", &names)]);
         let binding = RigBinding::automatic(&face).unwrap();
         assert_eq!(binding.weight_count(), 6);
-        let expected = [0.4f32, 0.3, 0.0, 0.0, 0.2, 0.75];
+        let expected = [0.6f32, 0.6, 0.0, 0.0, 0.4, 0.75];
         assert_eq!(weights(&binding, &frame), expected, "{names:?}");
         assert!(
             binding.maps()[0].used && !binding.maps()[1].used,
@@ -74,17 +74,17 @@ fn summed_entries_and_non_finite_values() {
     )]);
     let binding = RigBinding::automatic(&face).unwrap();
     let mut frame = Frame::NEUTRAL;
-    frame[Channel::LowerRaiseEyebrowInnerLeft] = 100.0;
-    frame[Channel::LowerRaiseEyebrowInnerRight] = 100.0;
+    frame[Channel::LowerRaiseEyebrowInnerLeft] = 40.0;
+    frame[Channel::LowerRaiseEyebrowInnerRight] = 40.0;
     frame[Channel::LowerRaiseEyebrowMiddleLeft] = 50.0;
-    frame[Channel::SqueezeEyebrowLeft] = 100.0;
+    frame[Channel::SqueezeEyebrowLeft] = 30.0;
     frame[Channel::PuffCheekLeft] = f64::NAN;
     frame[Channel::PuffCheekRight] = 60.0;
-    let expected_inner = (0.35f64 * 1.0 + 0.35 * 1.0 + 0.15 * 0.5) as f32;
+    let expected_inner = (0.7f64 * 0.4 + 0.7 * 0.4 + 0.3 * 0.5) as f32;
     let expected_puff = (0.5f64 * 0.6) as f32;
     assert_eq!(
         weights(&binding, &frame),
-        [expected_inner, 0.5, expected_puff]
+        [expected_inner, (1.0f64 * 0.3) as f32, expected_puff]
     );
 }
 
@@ -102,8 +102,8 @@ fn meshes_sharing_names_each_follow_the_jaw() {
         .collect();
     assert_eq!(driven, [("head", 0), ("teeth", 2)]);
     let mut frame = Frame::NEUTRAL;
-    frame[Channel::OpenCloseJaw] = -62.5;
-    assert_eq!(weights(&binding, &frame), [0.0, 0.625, 0.625]);
+    frame[Channel::OpenCloseJaw] = -50.0;
+    assert_eq!(weights(&binding, &frame), [0.0, 0.75, 0.75]);
     assert_eq!(
         binding.meshes()[2].targets[0].status,
         TargetStatus::Unmapped
@@ -197,7 +197,7 @@ fn arkit_mouth_targets_win_over_viseme_targets() {
     frame[Channel::OpenCloseJaw] = -50.0;
     let w = weights(&binding, &frame);
     assert_eq!(&w[..15], &[0.0; 15]);
-    assert_eq!(&w[15..], &[0.5, 0.0]);
+    assert_eq!(&w[15..], &[0.75, 0.0]);
     assert!(matches!(
         binding.meshes()[0].targets[10].status,
         TargetStatus::NotChosen { .. }
@@ -315,5 +315,5 @@ fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
     frame.visemes[Viseme::Oh.index()] = 0.75;
     frame[Channel::LowerRaiseMouthCornerRight] = 40.0;
     let w = weights(&binding, &frame);
-    assert_eq!((w[13], w[15], w[16]), (0.75, 0.0, 0.4));
+    assert_eq!((w[13], w[15], w[16]), (0.75, 0.0, 0.8));
 }
