@@ -112,6 +112,8 @@ pub(crate) struct Gpu {
 
 /// The colour format of the offscreen target: sRGB, so the shader works in linear light.
 pub(crate) const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The format of the drawing style's edge target: normal x and y, distance, material.
+pub(crate) const EDGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 /// The depth format.
 pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
@@ -164,12 +166,15 @@ fn open_adapter(adapter: &wgpu::Adapter, samples: u32) -> Result<Gpu, RenderErro
             .flags
             .sample_count_supported(n)
     };
-    let samples =
-        if samples > 1 && supports(COLOUR_FORMAT, samples) && supports(DEPTH_FORMAT, samples) {
-            samples
-        } else {
-            1
-        };
+    let samples = if samples > 1
+        && supports(COLOUR_FORMAT, samples)
+        && supports(EDGE_FORMAT, samples)
+        && supports(DEPTH_FORMAT, samples)
+    {
+        samples
+    } else {
+        1
+    };
     let descriptor = wgpu::DeviceDescriptor {
         label: Some("mien-render"),
         required_features: wgpu::Features::empty(),

@@ -37,6 +37,9 @@ pub(crate) struct Material {
     pub blend: Blend,
     /// Whether both faces are drawn.
     pub double_sided: bool,
+    /// The material's identity (its index in the file plus one; 0 for the
+    /// default material): the drawing style inks where it changes.
+    pub id: u32,
 }
 
 impl Default for Material {
@@ -46,6 +49,7 @@ impl Default for Material {
             roughness: 0.6,
             blend: Blend::Opaque,
             double_sided: false,
+            id: 0,
         }
     }
 }
@@ -446,6 +450,7 @@ fn read_material(material: &gltf::Material) -> Material {
             _ => Blend::Opaque,
         },
         double_sided: material.double_sided(),
+        id: material.index().map_or(0, |i| i as u32 + 1),
     }
 }
 

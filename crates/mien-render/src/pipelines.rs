@@ -1,7 +1,7 @@
 //! The render pipelines: for each morph path (GPU-summed or CPU-applied), the
 //! surface pass (one-sided, two-sided, blended) and the drawing style's outline.
 
-use crate::backend::{COLOUR_FORMAT, DEPTH_FORMAT};
+use crate::backend::{COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT};
 use crate::style::GLOBALS_SIZE;
 
 /// The face shader without its morph step.
@@ -10,6 +10,11 @@ const FACE_WGSL: &str = include_str!("shaders/face.wgsl");
 const MORPH_GPU_WGSL: &str = include_str!("shaders/morph_gpu.wgsl");
 /// The morph step for vertices the CPU has already morphed.
 const MORPH_CPU_WGSL: &str = include_str!("shaders/morph_cpu.wgsl");
+/// The drawing style's edge-line pass.
+const EDGES_WGSL: &str = include_str!("shaders/edges.wgsl");
+
+/// The size of the edge pass's uniform in bytes.
+pub(crate) const EDGE_PARAMS_SIZE: u64 = 32;
 
 /// The size of a primitive's material uniform in bytes.
 pub(crate) const MATERIAL_SIZE: u64 = 32;
@@ -128,7 +133,8 @@ impl Pipelines {
                     fragment: &str,
                     cull: Option<wgpu::Face>,
                     blend: Option<wgpu::BlendState>,
-                    depth_write: bool| {
+                    depth_write: bool,
+                    writes_edges: bool| {
             device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
                 label: Some(label),
                 layout: Some(&layout),
@@ -163,11 +169,22 @@ impl Pipelines {
                     module: &module,
                     entry_point: Some(fragment),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOUR_FORMAT,
-                        blend,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
+                    targets: &[
+                        Some(wgpu::ColorTargetState {
+                            format: COLOUR_FORMAT,
+                            blend,
+                            write_mask: wgpu::ColorWrites::ALL,
+                        }),
+                        Some(wgpu::ColorTargetState {
+                            format: EDGE_FORMAT,
+                            blend: None,
+                            write_mask: if writes_edges {
+                                wgpu::ColorWrites::ALL
+                            } else {
+                                wgpu::ColorWrites::empty()
+                            },
+                        }),
+                    ],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -181,14 +198,24 @@ impl Pipelines {
                 Some(wgpu::Face::Back),
                 None,
                 true,
+                true,
             ),
-            two_sided: make("two-sided", "vs_surface", "fs_surface", None, None, true),
+            two_sided: make(
+                "two-sided",
+                "vs_surface",
+                "fs_surface",
+                None,
+                None,
+                true,
+                true,
+            ),
             blended: make(
                 "blended",
                 "vs_surface",
                 "fs_surface",
                 None,
                 Some(wgpu::BlendState::ALPHA_BLENDING),
+                false,
                 false,
             ),
             outline: make(
@@ -198,8 +225,86 @@ impl Pipelines {
                 Some(wgpu::Face::Front),
                 None,
                 true,
+                false,
             ),
             primitive_layout,
         }
+    }
+}
+
+/// The drawing style's edge pass: reads the resolved colour and edge targets,
+/// writes the colour with ink along material changes, folds and depth jumps.
+pub(crate) struct EdgePass {
+    /// The layout of its one bind group.
+    pub layout: wgpu::BindGroupLayout,
+    /// The full-screen pipeline.
+    pub pipeline: wgpu::RenderPipeline,
+}
+
+impl EdgePass {
+    /// Builds the edge pass.
+    pub fn new(device: &wgpu::Device) -> EdgePass {
+        let texture = |binding| wgpu::BindGroupLayoutEntry {
+            binding,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        };
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("edges"),
+            entries: &[
+                texture(0),
+                texture(1),
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: wgpu::BufferSize::new(EDGE_PARAMS_SIZE),
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some("edges"),
+            source: wgpu::ShaderSource::Wgsl(EDGES_WGSL.into()),
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("edges"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("edges"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs_fullscreen"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState::default(),
+            depth_stencil: None,
+            multisample: wgpu::MultisampleState::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs_edges"),
+                compilation_options: wgpu::PipelineCompilationOptions::default(),
+                targets: &[Some(wgpu::ColorTargetState {
+                    format: COLOUR_FORMAT,
+                    blend: None,
+                    write_mask: wgpu::ColorWrites::ALL,
+                })],
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        EdgePass { layout, pipeline }
     }
 }

@@ -7,10 +7,12 @@ use std::sync::{Arc, Mutex};
 use mien_core::Frame;
 use mien_rig::RigBinding;
 
-use crate::backend::{self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, Gpu};
+use crate::backend::{
+    self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT, Gpu,
+};
 use crate::camera::Camera;
 use crate::geometry::{Blend, Geometry};
-use crate::pipelines::{self, MorphPath, Pipelines};
+use crate::pipelines::{self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines};
 use crate::scene::FaceScene;
 use crate::style::{self, GLOBALS_SIZE, Style, View};
 use crate::{Image, RenderError, morph};
@@ -54,9 +56,18 @@ struct Targets {
     height: u32,
     /// The multisampled colour target (none with one sample).
     msaa: Option<wgpu::TextureView>,
-    /// The single-sampled colour texture that is read back.
+    /// The single-sampled colour texture (read back in the realistic style).
     colour: wgpu::Texture,
     colour_view: wgpu::TextureView,
+    /// The multisampled edge target (none with one sample).
+    msaa_edges: Option<wgpu::TextureView>,
+    /// The single-sampled edge target the edge pass reads.
+    edges_view: wgpu::TextureView,
+    /// The drawing style's image: the colour with edge lines (read back in the drawing style).
+    inked: wgpu::Texture,
+    inked_view: wgpu::TextureView,
+    /// The edge pass's inputs.
+    edge_group: wgpu::BindGroup,
     depth: wgpu::TextureView,
     readback: wgpu::Buffer,
     padded_row: u32,
@@ -69,6 +80,8 @@ pub struct Renderer {
     globals_group: wgpu::BindGroup,
     gpu_pipelines: Option<Pipelines>,
     cpu_pipelines: Pipelines,
+    edge_pass: EdgePass,
+    edge_params: wgpu::Buffer,
     /// The target, held for the whole of a render so frames never interleave.
     targets: Mutex<Option<Targets>>,
     /// Errors the device reported outside an error scope.
@@ -110,6 +123,13 @@ impl Renderer {
             .gpu_morph
             .then(|| Pipelines::new(device, &globals_layout, MorphPath::Gpu, samples));
         let cpu_pipelines = Pipelines::new(device, &globals_layout, MorphPath::Cpu, samples);
+        let edge_pass = EdgePass::new(device);
+        let edge_params = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("edge parameters"),
+            size: EDGE_PARAMS_SIZE,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
         check(scope, "building the pipelines")?;
         Ok(Renderer {
             gpu,
@@ -117,6 +137,8 @@ impl Renderer {
             globals_group,
             gpu_pipelines,
             cpu_pipelines,
+            edge_pass,
+            edge_params,
             targets: Mutex::new(None),
             uncaptured,
         })
@@ -293,17 +315,32 @@ impl Renderer {
                 Some(msaa) => (msaa, Some(&targets.colour_view)),
                 None => (&targets.colour_view, None),
             };
+            let (edges_target, edges_resolve) = match &targets.msaa_edges {
+                Some(msaa) => (msaa, Some(&targets.edges_view)),
+                None => (&targets.edges_view, None),
+            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("face"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: view_target,
-                    depth_slice: None,
-                    resolve_target: resolve,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
+                color_attachments: &[
+                    Some(wgpu::RenderPassColorAttachment {
+                        view: view_target,
+                        depth_slice: None,
+                        resolve_target: resolve,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    }),
+                    Some(wgpu::RenderPassColorAttachment {
+                        view: edges_target,
+                        depth_slice: None,
+                        resolve_target: edges_resolve,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    }),
+                ],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &targets.depth,
                     depth_ops: Some(wgpu::Operations {
@@ -352,9 +389,36 @@ impl Renderer {
                 }
             }
         }
+        let inked = content.is_some() && view.style == Style::Drawing;
+        if inked {
+            queue.write_buffer(&self.edge_params, 0, &edge_params(view));
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("edges"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &targets.inked_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.edge_pass.pipeline);
+            pass.set_bind_group(0, &targets.edge_group, &[]);
+            pass.draw(0..3, 0..1);
+        }
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &targets.colour,
+                texture: if inked {
+                    &targets.inked
+                } else {
+                    &targets.colour
+                },
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,
@@ -414,8 +478,52 @@ impl Renderer {
             "colour",
             COLOUR_FORMAT,
             1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::TEXTURE_BINDING,
+        );
+        let colour_view = colour.create_view(&wgpu::TextureViewDescriptor::default());
+        let edges_view = texture(
+            "edges",
+            EDGE_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let msaa_edges = (samples > 1).then(|| {
+            texture(
+                "edges msaa",
+                EDGE_FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+            .create_view(&wgpu::TextureViewDescriptor::default())
+        });
+        let inked = texture(
+            "inked",
+            COLOUR_FORMAT,
+            1,
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         );
+        let inked_view = inked.create_view(&wgpu::TextureViewDescriptor::default());
+        let edge_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("edges"),
+            layout: &self.edge_pass.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::TextureView(&colour_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&edges_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: self.edge_params.as_entire_binding(),
+                },
+            ],
+        });
         let msaa = (samples > 1).then(|| {
             texture(
                 "colour msaa",
@@ -442,9 +550,14 @@ impl Renderer {
         Targets {
             width,
             height,
-            colour_view: colour.create_view(&wgpu::TextureViewDescriptor::default()),
+            colour_view,
             colour,
             msaa,
+            msaa_edges,
+            edges_view,
+            inked,
+            inked_view,
+            edge_group,
             depth,
             readback,
             padded_row,
@@ -482,6 +595,20 @@ impl Renderer {
         Image::from_rgba(targets.width, targets.height, pixels)
             .ok_or_else(|| RenderError::Readback("the image has the wrong size".to_owned()))
     }
+}
+
+/// The edge pass's uniform for `view`: the ink, the line's reach in pixels and
+/// the thresholds of a depth jump (relative) and a fold (normal change).
+fn edge_params(view: &View) -> [u8; EDGE_PARAMS_SIZE as usize] {
+    let reach = (view.width.min(view.height) as f32 / 384.0)
+        .round()
+        .max(1.0);
+    let values = [0.018f32, 0.012, 0.010, 1.0, reach, 0.025, 0.55, 0.0];
+    let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
+    for (chunk, v) in out.chunks_exact_mut(4).zip(values) {
+        chunk.copy_from_slice(&v.to_le_bytes());
+    }
+    out
 }
 
 /// Turns the error an error scope caught into a [`RenderError`].

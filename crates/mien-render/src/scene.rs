@@ -90,7 +90,7 @@ impl FaceScene {
                     p.material.base_colour[3]
                 },
                 p.material.roughness,
-                0.0,
+                p.material.id as f32,
                 0.0,
                 0.0,
             ];

@@ -20,8 +20,15 @@ struct Globals {
 
 struct Material {
     base_colour: vec4<f32>,
-    // x: roughness
+    // x: roughness; y: the material's identity (for the drawing's edge lines)
     params: vec4<f32>,
+};
+
+// The colour, and for the drawing's edge pass: the normal's x and y, the
+// distance from the eye and the material's identity.
+struct SurfaceOut {
+    @location(0) colour: vec4<f32>,
+    @location(1) edges: vec4<f32>,
 };
 
 struct Morphed {
@@ -106,7 +113,7 @@ fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
 }
 
 @fragment
-fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
     var n = normalize(in.normal);
     if !front {
         n = -n;
@@ -119,10 +126,17 @@ fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0)
     } else {
         colour = drawing(n, base);
     }
-    return vec4<f32>(colour, material.base_colour.a);
+    var out: SurfaceOut;
+    out.colour = vec4<f32>(colour, material.base_colour.a);
+    out.edges = vec4<f32>(n.x, n.y, length(globals.eye.xyz - in.world), material.params.y);
+    return out;
 }
 
 @fragment
-fn fs_outline(in: VertexOut) -> @location(0) vec4<f32> {
-    return vec4<f32>(globals.ink.rgb, 1.0);
+fn fs_outline(in: VertexOut) -> SurfaceOut {
+    var out: SurfaceOut;
+    out.colour = vec4<f32>(globals.ink.rgb, 1.0);
+    // Not written (the pipeline masks it): the outline is no surface.
+    out.edges = vec4<f32>(0.0);
+    return out;
 }

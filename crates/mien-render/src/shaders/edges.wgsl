@@ -1,0 +1,67 @@
+// The drawing style's edge lines: ink where the material changes (lips, eyes,
+// brows, hairline), where the surface folds (the lips' seam) and where depth
+// jumps (an ear against the head), found in the surface pass's edge target.
+
+struct EdgeParams {
+    // rgb: ink (linear); a: unused
+    ink: vec4<f32>,
+    // x: the line's reach in pixels; y: depth-jump threshold (relative); z: crease threshold
+    params: vec4<f32>,
+};
+
+@group(0) @binding(0) var colour_in: texture_2d<f32>;
+@group(0) @binding(1) var edges_in: texture_2d<f32>;
+@group(0) @binding(2) var<uniform> edge_params: EdgeParams;
+
+@vertex
+fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
+    // One triangle that covers the screen.
+    let x = f32((index << 1u) & 2u) * 2.0 - 1.0;
+    let y = f32(index & 2u) * 2.0 - 1.0;
+    return vec4<f32>(x, y, 0.0, 1.0);
+}
+
+fn edge_at(centre: vec4<f32>, at: vec2<i32>, size: vec2<i32>) -> f32 {
+    let p = clamp(at, vec2<i32>(0, 0), size - vec2<i32>(1, 1));
+    let other = textureLoad(edges_in, p, 0);
+    // Background pixels have material 0; the silhouette is the outline pass's.
+    if centre.w < 0.5 || other.w < 0.5 {
+        return 0.0;
+    }
+    var ink = 0.0;
+    let material_step = abs(other.w - centre.w);
+    if material_step > 0.2 {
+        ink = max(ink, smoothstep(0.2, 0.6, material_step));
+    }
+    let near = max(min(centre.z, other.z), 1e-6);
+    let depth_jump = abs(other.z - centre.z) / near;
+    ink = max(ink, smoothstep(edge_params.params.y, edge_params.params.y * 2.0, depth_jump));
+    let crease = length(other.xy - centre.xy);
+    ink = max(ink, 0.8 * smoothstep(edge_params.params.z, edge_params.params.z * 1.5, crease));
+    return ink;
+}
+
+@fragment
+fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let size = vec2<i32>(textureDimensions(colour_in));
+    let p = vec2<i32>(position.xy);
+    let colour = textureLoad(colour_in, p, 0);
+    let centre = textureLoad(edges_in, p, 0);
+    let r = i32(edge_params.params.x);
+    // Near the silhouette (background or the outline within reach) the outline
+    // pass draws the line; multisampled coverage there would read as edges.
+    for (var dy = -r - 1; dy <= r + 1; dy = dy + 1) {
+        for (var dx = -r - 1; dx <= r + 1; dx = dx + 1) {
+            let q = clamp(p + vec2<i32>(dx, dy), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
+            if textureLoad(edges_in, q, 0).w < 0.5 {
+                return vec4<f32>(colour.rgb, 1.0);
+            }
+        }
+    }
+    var ink = 0.0;
+    ink = max(ink, edge_at(centre, p + vec2<i32>(r, 0), size));
+    ink = max(ink, edge_at(centre, p + vec2<i32>(0, r), size));
+    ink = max(ink, edge_at(centre, p - vec2<i32>(r, 0), size) * 0.5);
+    ink = max(ink, edge_at(centre, p - vec2<i32>(0, r), size) * 0.5);
+    return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
+}
