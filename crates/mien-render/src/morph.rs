@@ -68,3 +68,53 @@ pub(crate) fn delta_bytes(primitive: &Primitive) -> Vec<u8> {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{Material, WeightSource};
+
+    /// A two-vertex primitive with three targets, the second of which moves nothing.
+    fn primitive() -> Primitive {
+        Primitive {
+            positions: vec![[0.0; 3], [1.0, 0.0, 0.0]],
+            normals: vec![[0.0, 0.0, 1.0]; 2],
+            indices: vec![],
+            position_deltas: vec![
+                vec![[0.0, 1.0, 0.0], [0.0; 3]],
+                vec![[0.0; 3]; 2],
+                vec![[0.0; 3], [0.0, 0.0, 2.0]],
+            ],
+            normal_deltas: vec![vec![[0.0; 3]; 2]; 3],
+            target_moves: vec![true, false, true],
+            material: Material::default(),
+            weights: WeightSource::Binding { offset: 1 },
+        }
+    }
+
+    fn words(bytes: &[u8]) -> Vec<u32> {
+        bytes
+            .chunks_exact(4)
+            .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect()
+    }
+
+    #[test]
+    fn the_active_list_holds_only_non_zero_weights_of_moving_targets() {
+        let mut out = Vec::new();
+        // The mesh's weights start at 1: targets 0, 1, 2 read 0.0, 0.7, 0.25.
+        active_list(&primitive(), &[9.0, 0.0, 0.7, 0.25], &mut out);
+        assert_eq!(words(&out), [1, 2, 2, 0.25f32.to_bits()]);
+    }
+
+    #[test]
+    fn cpu_morphing_sums_weighted_deltas() {
+        let mut out = Vec::new();
+        vertices(&primitive(), &[0.0, 0.5, 0.0, 0.25], &mut out);
+        let floats: Vec<f32> = words(&out).into_iter().map(f32::from_bits).collect();
+        assert_eq!(
+            floats,
+            [0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.5, 0.0, 0.0, 1.0]
+        );
+    }
+}

@@ -31,10 +31,8 @@ pub enum MorphPath {
     Cpu,
 }
 
-/// The pipelines of one morph path.
+/// The pipelines of one morph path and style.
 pub(crate) struct Pipelines {
-    /// The layout of group 1: the material (and, on the GPU path, the deltas and active list).
-    pub primitive_layout: wgpu::BindGroupLayout,
     /// Opaque, back faces culled.
     pub one_sided: wgpu::RenderPipeline,
     /// Opaque, both faces drawn.
@@ -62,45 +60,53 @@ pub(crate) fn globals_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     })
 }
 
+/// The layout of group 1 on `path`: the material (and, on the GPU path, the
+/// deltas and the active-target list).
+pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::BindGroupLayout {
+    let storage = |binding| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    };
+    let mut entries = vec![wgpu::BindGroupLayoutEntry {
+        binding: 0,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: wgpu::BufferSize::new(MATERIAL_SIZE),
+        },
+        count: None,
+    }];
+    if path == MorphPath::Gpu {
+        entries.extend([storage(1), storage(2)]);
+    }
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("primitive"),
+        entries: &entries,
+    })
+}
+
 impl Pipelines {
-    /// Builds the pipelines of `path` for `samples` MSAA samples.
+    /// Builds the pipelines of `path` for `samples` MSAA samples; with `edges`
+    /// (the drawing style) they also write the edge target.
     pub fn new(
         device: &wgpu::Device,
         globals: &wgpu::BindGroupLayout,
+        primitive_layout: &wgpu::BindGroupLayout,
         path: MorphPath,
         samples: u32,
+        edges: bool,
     ) -> Pipelines {
-        let storage = |binding| wgpu::BindGroupLayoutEntry {
-            binding,
-            visibility: wgpu::ShaderStages::VERTEX,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Storage { read_only: true },
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        };
-        let mut entries = vec![wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: wgpu::BufferSize::new(MATERIAL_SIZE),
-            },
-            count: None,
-        }];
         let morph = match path {
-            MorphPath::Gpu => {
-                entries.extend([storage(1), storage(2)]);
-                MORPH_GPU_WGSL
-            }
+            MorphPath::Gpu => MORPH_GPU_WGSL,
             MorphPath::Cpu => MORPH_CPU_WGSL,
         };
-        let primitive_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("primitive"),
-            entries: &entries,
-        });
         let source = format!("{FACE_WGSL}\n{morph}");
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("face"),
@@ -108,7 +114,7 @@ impl Pipelines {
         });
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("face"),
-            bind_group_layouts: &[Some(globals), Some(&primitive_layout)],
+            bind_group_layouts: &[Some(globals), Some(primitive_layout)],
             immediate_size: 0,
         });
         let attributes = [
@@ -128,6 +134,29 @@ impl Pipelines {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         })];
+        let targets = |blend, writes_edges| {
+            [
+                Some(wgpu::ColorTargetState {
+                    format: COLOUR_FORMAT,
+                    blend,
+                    write_mask: wgpu::ColorWrites::ALL,
+                }),
+                Some(wgpu::ColorTargetState {
+                    format: EDGE_FORMAT,
+                    blend: None,
+                    write_mask: if writes_edges {
+                        wgpu::ColorWrites::ALL
+                    } else {
+                        wgpu::ColorWrites::empty()
+                    },
+                }),
+            ]
+        };
+        let (surface, outline) = if edges {
+            ("fs_surface_edges", "fs_outline_edges")
+        } else {
+            ("fs_surface", "fs_outline")
+        };
         let make = |label: &str,
                     vertex: &str,
                     fragment: &str,
@@ -169,22 +198,7 @@ impl Pipelines {
                     module: &module,
                     entry_point: Some(fragment),
                     compilation_options: wgpu::PipelineCompilationOptions::default(),
-                    targets: &[
-                        Some(wgpu::ColorTargetState {
-                            format: COLOUR_FORMAT,
-                            blend,
-                            write_mask: wgpu::ColorWrites::ALL,
-                        }),
-                        Some(wgpu::ColorTargetState {
-                            format: EDGE_FORMAT,
-                            blend: None,
-                            write_mask: if writes_edges {
-                                wgpu::ColorWrites::ALL
-                            } else {
-                                wgpu::ColorWrites::empty()
-                            },
-                        }),
-                    ],
+                    targets: &targets(blend, writes_edges)[..if edges { 2 } else { 1 }],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -194,25 +208,17 @@ impl Pipelines {
             one_sided: make(
                 "one-sided",
                 "vs_surface",
-                "fs_surface",
+                surface,
                 Some(wgpu::Face::Back),
                 None,
                 true,
                 true,
             ),
-            two_sided: make(
-                "two-sided",
-                "vs_surface",
-                "fs_surface",
-                None,
-                None,
-                true,
-                true,
-            ),
+            two_sided: make("two-sided", "vs_surface", surface, None, None, true, true),
             blended: make(
                 "blended",
                 "vs_surface",
-                "fs_surface",
+                surface,
                 None,
                 Some(wgpu::BlendState::ALPHA_BLENDING),
                 false,
@@ -221,13 +227,12 @@ impl Pipelines {
             outline: make(
                 "outline",
                 "vs_outline",
-                "fs_outline",
+                outline,
                 Some(wgpu::Face::Front),
                 None,
                 true,
                 false,
             ),
-            primitive_layout,
         }
     }
 }

@@ -73,17 +73,29 @@ struct Targets {
     padded_row: u32,
 }
 
+/// What renders hold in turn: the target of the last size and the pipelines
+/// each morph path and style has needed (built on first use).
+#[derive(Default)]
+struct FrameState {
+    targets: Option<Targets>,
+    pipelines: Vec<((MorphPath, Style), Pipelines)>,
+}
+
 /// The renderer: a device, its pipelines and an offscreen target.
 pub struct Renderer {
     gpu: Gpu,
     globals: wgpu::Buffer,
     globals_group: wgpu::BindGroup,
-    gpu_pipelines: Option<Pipelines>,
-    cpu_pipelines: Pipelines,
+    globals_layout: wgpu::BindGroupLayout,
+    /// Group 1's layout on the GPU morph path, where the adapter has it.
+    gpu_layout: Option<wgpu::BindGroupLayout>,
+    /// Group 1's layout on the CPU morph path.
+    cpu_layout: wgpu::BindGroupLayout,
     edge_pass: EdgePass,
     edge_params: wgpu::Buffer,
-    /// The target, held for the whole of a render so frames never interleave.
-    targets: Mutex<Option<Targets>>,
+    /// The target and the pipelines built so far, held for the whole of a
+    /// render so frames never interleave.
+    state: Mutex<FrameState>,
     /// Errors the device reported outside an error scope.
     uncaptured: Arc<Mutex<Vec<String>>>,
 }
@@ -117,12 +129,11 @@ impl Renderer {
                 resource: globals.as_entire_binding(),
             }],
         });
-        let samples = gpu.summary.samples;
-        let gpu_pipelines = gpu
+        let gpu_layout = gpu
             .summary
             .gpu_morph
-            .then(|| Pipelines::new(device, &globals_layout, MorphPath::Gpu, samples));
-        let cpu_pipelines = Pipelines::new(device, &globals_layout, MorphPath::Cpu, samples);
+            .then(|| pipelines::primitive_layout(device, MorphPath::Gpu));
+        let cpu_layout = pipelines::primitive_layout(device, MorphPath::Cpu);
         let edge_pass = EdgePass::new(device);
         let edge_params = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("edge parameters"),
@@ -135,11 +146,12 @@ impl Renderer {
             gpu,
             globals,
             globals_group,
-            gpu_pipelines,
-            cpu_pipelines,
+            globals_layout,
+            gpu_layout,
+            cpu_layout,
             edge_pass,
             edge_params,
-            targets: Mutex::new(None),
+            state: Mutex::new(FrameState::default()),
             uncaptured,
         })
     }
@@ -187,7 +199,7 @@ impl Renderer {
                     <= self.gpu.summary.max_storage_binding
             })
         };
-        let path = match (choice, &self.gpu_pipelines) {
+        let path = match (choice, &self.gpu_layout) {
             (MorphChoice::Cpu, _) => MorphPath::Cpu,
             (MorphChoice::Auto, Some(_)) if fits(&geometry) => MorphPath::Gpu,
             (MorphChoice::Auto, _) => MorphPath::Cpu,
@@ -198,22 +210,17 @@ impl Renderer {
                 });
             }
         };
-        let pipelines = self.pipelines(path);
+        let layout = match (path, &self.gpu_layout) {
+            (MorphPath::Gpu, Some(layout)) => layout,
+            _ => &self.cpu_layout,
+        };
         let scope = self
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
-        let scene = FaceScene::upload(&self.gpu.device, pipelines, geometry, binding, path);
+        let scene = FaceScene::upload(&self.gpu.device, layout, geometry, binding, path);
         check(scope, "uploading the face")?;
         Ok(scene)
-    }
-
-    /// The pipelines of `path` (the CPU ones where the GPU path is not built).
-    fn pipelines(&self, path: MorphPath) -> &Pipelines {
-        match (path, &self.gpu_pipelines) {
-            (MorphPath::Gpu, Some(p)) => p,
-            _ => &self.cpu_pipelines,
-        }
     }
 
     /// Renders `scene` with the morph weights `weights` (laid out as the
@@ -272,19 +279,39 @@ impl Renderer {
             });
         }
         let mut guard = self
-            .targets
+            .state
             .lock()
             .map_err(|_| RenderError::Readback("an earlier render panicked".to_owned()))?;
+        let state = &mut *guard;
         let device = &self.gpu.device;
         let queue = &self.gpu.queue;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        if guard
+        if state
+            .targets
             .as_ref()
             .is_none_or(|t| (t.width, t.height) != (view.width, view.height))
         {
-            *guard = Some(self.make_targets(view.width, view.height));
+            state.targets = Some(self.make_targets(view.width, view.height));
         }
-        let Some(targets) = guard.as_ref() else {
+        if let Some((scene, _)) = content {
+            let key = (scene.path, view.style);
+            if !state.pipelines.iter().any(|(k, _)| *k == key) {
+                let layout = match (scene.path, &self.gpu_layout) {
+                    (MorphPath::Gpu, Some(layout)) => layout,
+                    _ => &self.cpu_layout,
+                };
+                let pipelines = Pipelines::new(
+                    device,
+                    &self.globals_layout,
+                    layout,
+                    scene.path,
+                    self.gpu.summary.samples,
+                    view.style == Style::Drawing,
+                );
+                state.pipelines.push((key, pipelines));
+            }
+        }
+        let Some(targets) = state.targets.as_ref() else {
             return Err(RenderError::Readback("no render target".to_owned()));
         };
         let aspect = view.width as f32 / view.height as f32;
@@ -319,6 +346,7 @@ impl Renderer {
                 Some(msaa) => (msaa, Some(&targets.edges_view)),
                 None => (&targets.edges_view, None),
             };
+            let drawing = view.style == Style::Drawing;
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("face"),
                 color_attachments: &[
@@ -340,7 +368,7 @@ impl Renderer {
                             store: wgpu::StoreOp::Store,
                         },
                     }),
-                ],
+                ][..if drawing { 2 } else { 1 }],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &targets.depth,
                     depth_ops: Some(wgpu::Operations {
@@ -353,8 +381,13 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            if let Some((scene, _)) = content {
-                let pipelines = self.pipelines(scene.path);
+            let key = content.map(|(scene, _)| (scene.path, view.style));
+            let pipelines = state
+                .pipelines
+                .iter()
+                .find(|(k, _)| Some(*k) == key)
+                .map(|(_, p)| p);
+            if let (Some((scene, _)), Some(pipelines)) = (content, pipelines) {
                 pass.set_bind_group(0, &self.globals_group, &[]);
                 let opaque =
                     |p: &&crate::scene::GpuPrimitive| p.geometry.material.blend == Blend::Opaque;
@@ -372,7 +405,7 @@ impl Renderer {
                     });
                     draw(&mut pass, p);
                 }
-                if view.style == Style::Drawing {
+                if drawing {
                     pass.set_pipeline(&pipelines.outline);
                     for p in scene
                         .primitives

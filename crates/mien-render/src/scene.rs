@@ -8,7 +8,7 @@ use crate::camera::Camera;
 use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::math::Bounds;
 use crate::morph;
-use crate::pipelines::{MATERIAL_SIZE, MorphPath, Pipelines};
+use crate::pipelines::{MATERIAL_SIZE, MorphPath};
 use crate::style::View;
 
 /// One primitive's GPU resources.
@@ -51,10 +51,10 @@ pub struct PixelRect {
 }
 
 impl FaceScene {
-    /// Uploads `geometry` for `path` with `pipelines`' layouts.
+    /// Uploads `geometry` for `path`, its bind groups made with `layout`.
     pub(crate) fn upload(
         device: &wgpu::Device,
-        pipelines: &Pipelines,
+        layout: &wgpu::BindGroupLayout,
         geometry: Geometry,
         binding: &RigBinding,
         path: MorphPath,
@@ -121,7 +121,7 @@ impl FaceScene {
                     });
                     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("primitive"),
-                        layout: &pipelines.primitive_layout,
+                        layout,
                         entries: &[
                             wgpu::BindGroupEntry {
                                 binding: 0,
@@ -142,7 +142,7 @@ impl FaceScene {
                 MorphPath::Cpu => {
                     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("primitive"),
-                        layout: &pipelines.primitive_layout,
+                        layout,
                         entries: &[wgpu::BindGroupEntry {
                             binding: 0,
                             resource: material.as_entire_binding(),

@@ -112,8 +112,7 @@ fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
     return lifted * tone;
 }
 
-@fragment
-fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
+fn shade(in: VertexOut, front: bool) -> vec4<f32> {
     var n = normalize(in.normal);
     if !front {
         n = -n;
@@ -126,14 +125,33 @@ fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
     } else {
         colour = drawing(n, base);
     }
+    return vec4<f32>(colour, material.base_colour.a);
+}
+
+@fragment
+fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return shade(in, front);
+}
+
+@fragment
+fn fs_surface_edges(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
+    var n = normalize(in.normal);
+    if !front {
+        n = -n;
+    }
     var out: SurfaceOut;
-    out.colour = vec4<f32>(colour, material.base_colour.a);
+    out.colour = shade(in, front);
     out.edges = vec4<f32>(n.x, n.y, length(globals.eye.xyz - in.world), material.params.y);
     return out;
 }
 
 @fragment
-fn fs_outline(in: VertexOut) -> SurfaceOut {
+fn fs_outline(in: VertexOut) -> @location(0) vec4<f32> {
+    return vec4<f32>(globals.ink.rgb, 1.0);
+}
+
+@fragment
+fn fs_outline_edges(in: VertexOut) -> SurfaceOut {
     var out: SurfaceOut;
     out.colour = vec4<f32>(globals.ink.rgb, 1.0);
     // Not written (the pipeline masks it): the outline is no surface.
