@@ -422,3 +422,21 @@ fn a_face_without_normals_or_indices_renders() {
     let moved = RENDERER.render(&scene, &[1.0, 0.0], &view).unwrap();
     assert!(!differing(&rest, &moved).is_empty(), "its target moves it");
 }
+
+/// On Linux no Metal adapter exists: the error says what to install instead.
+#[cfg(target_os = "linux")]
+#[test]
+fn a_missing_adapter_names_what_to_install() {
+    let error = Renderer::new(&RenderOptions {
+        backend: Backend::Metal,
+        samples: 1,
+    })
+    .err()
+    .expect("no Metal adapter on Linux");
+    assert!(matches!(error, RenderError::NoAdapter { .. }), "{error}");
+    let message = error.to_string();
+    assert!(
+        message.contains("mesa-vulkan-drivers") && message.contains("libegl1"),
+        "{message}"
+    );
+}
