@@ -31,7 +31,8 @@ fn edge_at(centre: vec4<f32>, at: vec2<i32>, size: vec2<i32>) -> f32 {
     var ink = 0.0;
     let material_step = abs(other.w - centre.w);
     if material_step > 0.2 {
-        ink = max(ink, smoothstep(0.2, 0.6, material_step));
+        // Softer than the silhouette, so small features (eyes) stay open.
+        ink = max(ink, 0.7 * smoothstep(0.2, 0.6, material_step));
     }
     let near = max(min(centre.z, other.z), 1e-6);
     let depth_jump = abs(other.z - centre.z) / near;
@@ -59,9 +60,9 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         }
     }
     var ink = 0.0;
+    // One side of each edge only, so a line is `r` pixels wide.
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, 0), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(0, r), size));
-    ink = max(ink, edge_at(centre, p - vec2<i32>(r, 0), size) * 0.5);
-    ink = max(ink, edge_at(centre, p - vec2<i32>(0, r), size) * 0.5);
+    ink = max(ink, edge_at(centre, p + vec2<i32>(r, r), size) * 0.7);
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
 }
