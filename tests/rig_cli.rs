@@ -72,7 +72,7 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
     );
     assert!(text.contains("skin 0"), "{text}");
     assert!(
-        text.contains("mouthSmile_L") && text.contains("LowerRaiseMouthCornerLeft+ ×1"),
+        text.contains("mouthSmile_L") && text.contains("LowerRaiseMouthCornerLeft+ ×2"),
         "{text}"
     );
     assert!(
@@ -112,7 +112,7 @@ fn json_has_every_target_with_its_drives() {
     assert_eq!(head[1]["name"], "mouthSmile_L");
     assert_eq!(head[1]["drives"][0]["channel"], "LowerRaiseMouthCornerLeft");
     assert_eq!(head[1]["drives"][0]["side"], "positive");
-    assert_eq!(head[1]["drives"][0]["gain"], 1.0);
+    assert_eq!(head[1]["drives"][0]["gain"], 2.0);
     assert_eq!(head[0]["drives"][0]["side"], "negative");
     assert_eq!(head[4]["status"], "without_channel");
     assert_eq!(head[5]["status"], "not_chosen");
