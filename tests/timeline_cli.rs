@@ -275,3 +275,20 @@ fn malformed_timelines_report_every_problem_with_line_and_column() {
     assert_eq!(out.status.code(), Some(2));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_json_timeline_plays_like_its_ron_twin() {
+    let dir = scratch("json-twin");
+    let json = r#"{"version": 1, "fps": 30, "duration_s": 1.0, "characters": [{"name": "A", "tracks": [{"keys": [
+        {"time_s": 0.0, "mix": {"joy": 20}}, {"time_s": 1.0, "point": {"arousal": 40, "valence": -30, "agency": 10}, "ease": "smooth"}]}]}]}"#;
+    let ron = r#"(version: 1, fps: 30, duration_s: 1.0, characters: [(name: "A", tracks: [(keys: [
+        (time_s: 0.0, mix: {"joy": 20}), (time_s: 1.0, point: (arousal: 40, valence: -30, agency: 10), ease: smooth)])])])"#;
+    let a = write(&dir, "twin.json", json);
+    let b = write(&dir, "twin.ron", ron);
+    let (out_a, out_b) = (mien(&["play", &a]), mien(&["play", &b]));
+    assert!(out_a.status.success(), "{}", stderr(&out_a));
+    assert!(out_b.status.success(), "{}", stderr(&out_b));
+    assert_eq!(out_a.stdout, out_b.stdout);
+    assert_eq!(String::from_utf8(out_a.stdout).unwrap().lines().count(), 32);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
