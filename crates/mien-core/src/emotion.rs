@@ -59,7 +59,7 @@ pub enum MixError {
 impl EmotionMix {
     /// Reads `joy=92.66,sadness=10.83` against `emotions` (names match exactly).
     pub fn parse(text: &str, emotions: &[Emotion]) -> Result<EmotionMix, MixError> {
-        let mut parts = Vec::new();
+        let mut named = Vec::new();
         for part in text.split(',').map(str::trim) {
             if part.is_empty() {
                 continue;
@@ -68,6 +68,23 @@ impl EmotionMix {
                 .split_once('=')
                 .ok_or_else(|| MixError::Syntax(part.to_owned()))?;
             let (name, value) = (name.trim(), value.trim());
+            let percent: f64 = value.parse().map_err(|_| MixError::NotANumber {
+                name: name.to_owned(),
+                value: value.to_owned(),
+            })?;
+            named.push((name, percent));
+        }
+        EmotionMix::from_named(named, emotions)
+    }
+
+    /// A mix from `(emotion name, percent)` pairs, checked against `emotions`:
+    /// known names, each once, percentages ≥ 0, at least one.
+    pub fn from_named<'a>(
+        parts: impl IntoIterator<Item = (&'a str, f64)>,
+        emotions: &[Emotion],
+    ) -> Result<EmotionMix, MixError> {
+        let mut mix = EmotionMix::default();
+        for (name, percent) in parts {
             let index = emotions
                 .iter()
                 .position(|e| e.name == name)
@@ -79,25 +96,21 @@ impl EmotionMix {
                         .collect::<Vec<_>>()
                         .join(", "),
                 })?;
-            let percent: f64 = value.parse().map_err(|_| MixError::NotANumber {
-                name: name.to_owned(),
-                value: value.to_owned(),
-            })?;
             if !(percent.is_finite() && percent >= 0.0) {
                 return Err(MixError::Negative {
                     name: name.to_owned(),
                     value: percent,
                 });
             }
-            if parts.iter().any(|&(i, _)| i == index) {
+            if mix.parts.iter().any(|&(i, _)| i == index) {
                 return Err(MixError::Duplicate(name.to_owned()));
             }
-            parts.push((index, percent));
+            mix.parts.push((index, percent));
         }
-        if parts.is_empty() {
+        if mix.parts.is_empty() {
             return Err(MixError::Empty);
         }
-        Ok(EmotionMix { parts })
+        Ok(mix)
     }
 
     /// Equation 1: `d_j = Σ e_i · v_ij`, with `e_i` the strength as a fraction.
@@ -105,14 +118,29 @@ impl EmotionMix {
     pub fn point(&self, emotions: &[Emotion]) -> EmotionPoint {
         let mut point = EmotionPoint::NEUTRAL;
         for &(index, percent) in &self.parts {
-            let e = percent / 100.0;
-            let v = emotions[index].point;
-            point.arousal += e * v.arousal;
-            point.valence += e * v.valence;
-            point.agency += e * v.agency;
+            add_scaled(&mut point, percent, emotions[index].point);
         }
         point
     }
+}
+
+/// Equation 1 for strengths given per emotion, in percent, indexed like `emotions`
+/// (missing entries are 0).
+pub fn point_of_percents(emotions: &[Emotion], percents: &[f64]) -> EmotionPoint {
+    let mut point = EmotionPoint::NEUTRAL;
+    for (emotion, &percent) in emotions.iter().zip(percents) {
+        add_scaled(&mut point, percent, emotion.point);
+    }
+    point
+}
+
+/// Adds `percent / 100` times the emotion's coordinates `v` to `point`.
+#[inline]
+fn add_scaled(point: &mut EmotionPoint, percent: f64, v: EmotionPoint) {
+    let e = percent / 100.0;
+    point.arousal += e * v.arousal;
+    point.valence += e * v.valence;
+    point.agency += e * v.agency;
 }
 
 #[cfg(test)]

@@ -35,7 +35,7 @@ pub use aggregation::Aggregation;
 pub use blend::{BlendError, BlendMode, EmotionState};
 pub use channel::{Channel, ChannelInfo, UnknownChannel};
 pub use dimension::{Dimension, EmotionPoint};
-pub use emotion::{Emotion, EmotionMix, MixError};
+pub use emotion::{Emotion, EmotionMix, MixError, point_of_percents};
 pub use evaluation::Evaluation;
 pub use frame::Frame;
 pub use label::{Comparison, Label};

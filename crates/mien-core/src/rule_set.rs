@@ -1,6 +1,7 @@
 //! Rule sets: emotions, membership sets, rules and aggregation, and their evaluation.
 
 use crate::aggregation::Accumulator;
+use crate::emotion::point_of_percents;
 use crate::{
     Action, Aggregation, Channel, Dimension, Emotion, EmotionMix, EmotionPoint, Evaluation, Frame,
     MembershipSet, Rule, Target,
@@ -158,13 +159,7 @@ impl RuleSet {
     /// The `average` blend of strengths given per emotion, in percent, indexed like
     /// [`RuleSet::emotions`] (missing entries are 0). Does not allocate once `out` is sized.
     pub fn average_percents(&self, percents: &[f64], out: &mut Evaluation) {
-        let mut point = EmotionPoint::NEUTRAL;
-        for (emotion, &p) in self.emotions.iter().zip(percents) {
-            let e = p / 100.0;
-            point.arousal += e * emotion.point.arousal;
-            point.valence += e * emotion.point.valence;
-            point.agency += e * emotion.point.agency;
-        }
+        let point = point_of_percents(&self.emotions, percents);
         out.point = point;
         for dimension in Dimension::ALL {
             out.memberships[dimension.index()] =

@@ -56,7 +56,10 @@ impl EmotionTarget {
                 Err(LiveError::Blend(BlendError::AverageOfPoint))
             }
             (EmotionTarget::Mix(parts), _) => {
-                let mix = resolve_mix(parts, rules)?;
+                let mix = EmotionMix::from_named(
+                    parts.iter().map(|(n, p)| (n.as_str(), *p)),
+                    rules.emotions(),
+                )?;
                 match blend {
                     BlendMode::Eu => {
                         let p = mix.point(rules.emotions());
@@ -73,39 +76,6 @@ impl EmotionTarget {
             }
         }
     }
-}
-
-/// Names into rule-set indices, with the checks of [`EmotionMix::parse`].
-fn resolve_mix(parts: &[(String, f64)], rules: &RuleSet) -> Result<EmotionMix, MixError> {
-    let emotions = rules.emotions();
-    let mut mix = EmotionMix::default();
-    for (name, percent) in parts {
-        let index = emotions
-            .iter()
-            .position(|e| e.name == *name)
-            .ok_or_else(|| MixError::UnknownEmotion {
-                name: name.clone(),
-                known: emotions
-                    .iter()
-                    .map(|e| e.name.as_str())
-                    .collect::<Vec<_>>()
-                    .join(", "),
-            })?;
-        if !(percent.is_finite() && *percent >= 0.0) {
-            return Err(MixError::Negative {
-                name: name.clone(),
-                value: *percent,
-            });
-        }
-        if mix.parts.iter().any(|&(i, _)| i == index) {
-            return Err(MixError::Duplicate(name.clone()));
-        }
-        mix.parts.push((index, *percent));
-    }
-    if mix.parts.is_empty() {
-        return Err(MixError::Empty);
-    }
-    Ok(mix)
 }
 
 /// A change of one emotion track: to `target` over `transition_s`, eased by `ease`.

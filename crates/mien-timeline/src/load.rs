@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use mien_core::{BlendMode, EmotionPoint, MixRules, RegionSet, RuleSet};
+use mien_core::{BlendMode, MixRules, RegionSet, RuleSet, point_of_percents};
 
 use crate::curve::Curve;
 use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
@@ -421,13 +421,7 @@ impl Checker {
                             valid = false;
                         }
                     }
-                    let mut point = EmotionPoint::NEUTRAL;
-                    for (emotion, p) in rules.emotions().iter().zip(&percents) {
-                        point.arousal += p / 100.0 * emotion.point.arousal;
-                        point.valence += p / 100.0 * emotion.point.valence;
-                        point.agency += p / 100.0 * emotion.point.agency;
-                    }
-                    point
+                    point_of_percents(rules.emotions(), &percents)
                 }
             };
             if !valid {
