@@ -1,13 +1,50 @@
-//! The camera: a portrait of the meshes that carry face targets, seen from the
-//! front (looking along −Z at a face that looks toward +Z), so the character's
-//! left is on the image's right.
+//! The camera: a portrait of the head whose meshes carry face targets, seen
+//! from the front (looking along −Z at a face that looks toward +Z), so the
+//! character's left is on the image's right.
 
-use crate::math::{self, Bounds, Mat4};
+use crate::math::{self, Bounds, Mat4, Vec3};
 
 /// The vertical field of view, a portrait lens (about 85 mm on full frame).
 const FOV_Y: f32 = 0.28;
-/// The margin around the face box, as a fraction of its half size.
+/// The margin around the portrait box, as a fraction of its half size.
 const MARGIN: f32 = 0.08;
+/// How far above the expression box the portrait looks for the top of the
+/// head (forehead, crown, hair), in expression-box sizes.
+const HEAD_ABOVE: f32 = 1.0;
+/// How far either side of the expression box's centre the portrait looks for
+/// the sides of the head (temples, ears, hair), in expression-box sizes.
+const HEAD_HALF_WIDTH: f32 = 0.8;
+/// The room left below the chin, as a fraction of the portrait's height.
+const BELOW_CHIN: f32 = 0.04;
+
+/// The box a portrait frames: the expression box (every vertex a driven
+/// target moves, at rest and at full weight, so an open jaw stays in the
+/// picture) grown by the scene's points at the head's height — from the
+/// bottom of the expression box up to [`HEAD_ABOVE`] box sizes above it, and
+/// within [`HEAD_HALF_WIDTH`] box sizes either side of its centre — so the
+/// whole head's width and the top of its hair are inside, while a neck, a
+/// body or shoulders below the chin are not; then a little room below the
+/// chin. `fallback` is framed where the expression box is empty or flat.
+pub(crate) fn portrait(
+    expression: &Bounds,
+    points: impl IntoIterator<Item = Vec3>,
+    fallback: &Bounds,
+) -> Bounds {
+    let size = (expression.max[1] - expression.min[1]).max(expression.max[0] - expression.min[0]);
+    if expression.is_empty() || !(size > 1e-6) || !size.is_finite() {
+        return *fallback;
+    }
+    let centre_x = expression.centre()[0];
+    let (bottom, top) = (expression.min[1], expression.max[1] + HEAD_ABOVE * size);
+    let mut portrait = *expression;
+    for p in points {
+        if (bottom..=top).contains(&p[1]) && (p[0] - centre_x).abs() <= HEAD_HALF_WIDTH * size {
+            portrait.grow(p);
+        }
+    }
+    portrait.min[1] -= BELOW_CHIN * (portrait.max[1] - portrait.min[1]);
+    portrait
+}
 
 /// Where the camera is and how it projects.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,7 +56,7 @@ pub(crate) struct Camera {
 }
 
 impl Camera {
-    /// A camera that frames `face` with a small margin in an image of `aspect`
+    /// A camera that frames `face` (a [`portrait`] box) with a small margin in an image of `aspect`
     /// (width / height), with depth range covering `scene`.
     pub fn framing(face: &Bounds, scene: &Bounds, aspect: f32) -> Camera {
         let centre = face.centre();
@@ -71,6 +108,42 @@ mod tests {
             *value = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
         }
         [c[0] / c[3], c[1] / c[3], c[2] / c[3]]
+    }
+
+    #[test]
+    fn a_portrait_holds_the_head_but_not_the_neck_or_what_is_far_off() {
+        // A face 0.12 high and 0.1 wide, on a head with ears, a crown and hair
+        // above it, a neck below, and a hand far to the side.
+        let expression = Bounds {
+            min: [-0.05, 1.5, 0.0],
+            max: [0.05, 1.62, 0.1],
+        };
+        let points = [
+            [0.085, 1.58, -0.02], // the left ear
+            [-0.085, 1.58, -0.02],
+            [0.0, 1.72, -0.03],  // the crown
+            [0.0, 1.735, -0.03], // the hair on it
+            [0.0, 1.3, -0.05],   // the neck
+            [0.6, 1.6, 0.0],     // a hand beside the head
+            [0.0, 2.0, 0.0],     // a lamp far above
+        ];
+        let fallback = Bounds {
+            min: [-1.0; 3],
+            max: [1.0; 3],
+        };
+        let p = portrait(&expression, points, &fallback);
+        assert_eq!(p.max[1], 1.735, "the top of the hair");
+        assert_eq!([p.min[0], p.max[0]], [-0.085, 0.085], "ear to ear");
+        assert!(
+            p.min[1] < 1.5 && p.min[1] > 1.48,
+            "just below the chin: {p:?}"
+        );
+        let flat = Bounds {
+            min: [0.0; 3],
+            max: [0.0; 3],
+        };
+        assert_eq!(portrait(&flat, points, &fallback), fallback);
+        assert_eq!(portrait(&Bounds::EMPTY, points, &fallback), fallback);
     }
 
     #[test]

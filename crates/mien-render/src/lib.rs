@@ -6,8 +6,9 @@
 //! A [`Renderer`] owns one device and queue for many frames; a face is loaded
 //! onto it once as a [`FaceScene`] for its [`RigBinding`](mien_rig::RigBinding),
 //! then every frame is a weight buffer (or a [`Frame`](mien_core::Frame)) and a
-//! [`View`]. The camera frames the meshes that carry driven face targets, seen
-//! from the front, the character's left on the image's right.
+//! [`View`]. The camera frames a portrait of the head whose meshes carry the
+//! driven face targets (not the neck or a body below it), seen from the front,
+//! the character's left on the image's right.
 //!
 //! ```no_run
 //! use mien_core::{Channel, Frame};

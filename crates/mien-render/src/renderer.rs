@@ -316,7 +316,7 @@ impl Renderer {
         };
         let aspect = view.width as f32 / view.height as f32;
         if let Some((scene, weights)) = content {
-            let camera = Camera::framing(&scene.face_bounds, &scene.scene_bounds, aspect);
+            let camera = Camera::framing(&scene.portrait_bounds, &scene.scene_bounds, aspect);
             queue.write_buffer(&self.globals, 0, &style::globals(view, &camera));
             let mut scratch = Vec::new();
             for p in &scene.primitives {

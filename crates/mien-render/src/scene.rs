@@ -4,7 +4,7 @@
 use mien_rig::RigBinding;
 use wgpu::util::DeviceExt;
 
-use crate::camera::Camera;
+use crate::camera::{self, Camera};
 use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::math::Bounds;
 use crate::morph;
@@ -35,6 +35,7 @@ pub struct FaceScene {
     pub(crate) face_bounds: Bounds,
     pub(crate) scene_bounds: Bounds,
     pub(crate) expression_bounds: Bounds,
+    pub(crate) portrait_bounds: Bounds,
 }
 
 /// A rectangle in image pixels: columns `left..right`, rows `top..bottom` (row 0 at the top).
@@ -60,6 +61,14 @@ impl FaceScene {
         path: MorphPath,
     ) -> FaceScene {
         let expression_bounds = expression_bounds(&geometry);
+        let portrait_bounds = camera::portrait(
+            &expression_bounds,
+            geometry
+                .primitives
+                .iter()
+                .flat_map(|p| p.positions.iter().copied()),
+            &geometry.face_bounds,
+        );
         let mut primitives = Vec::with_capacity(geometry.primitives.len());
         let mut scratch = Vec::new();
         for p in geometry.primitives {
@@ -167,6 +176,7 @@ impl FaceScene {
             face_bounds: geometry.face_bounds,
             scene_bounds: geometry.scene_bounds,
             expression_bounds,
+            portrait_bounds,
         }
     }
 
@@ -179,7 +189,7 @@ impl FaceScene {
     /// Where `bounds` appears in an image of `view`: the rectangle around its projected corners.
     pub fn pixel_rect(&self, bounds: &Bounds, view: &View) -> PixelRect {
         let camera = Camera::framing(
-            &self.face_bounds,
+            &self.portrait_bounds,
             &self.scene_bounds,
             view.width as f32 / view.height as f32,
         );
@@ -217,9 +227,18 @@ impl FaceScene {
         &self.binding
     }
 
-    /// The box the camera frames: the meshes that carry driven face targets, in world space.
+    /// The box of the meshes that carry driven face targets, in world space
+    /// (for a head mesh with a neck, the neck too).
     pub fn face_bounds(&self) -> Bounds {
         self.face_bounds
+    }
+
+    /// The box the camera frames, a portrait: the [expression
+    /// box](Self::expression_bounds) grown to the whole head's width and the
+    /// top of its hair (whatever of the scene lies at the head's height near
+    /// the face), with a little room below the chin; not the neck or a body.
+    pub fn portrait_bounds(&self) -> Bounds {
+        self.portrait_bounds
     }
 
     /// The number of primitives drawn.

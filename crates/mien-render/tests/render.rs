@@ -209,10 +209,11 @@ fn jaw_open_changes_only_the_lower_half_of_the_face() {
 }
 
 /// Whether a pixel of the realistic style shows the lips: red well above green,
-/// brighter than hair and the mouth interior.
+/// brighter than hair and the mouth interior, and pink (blue about as strong as
+/// green) rather than the orange of skin in shade.
 fn is_lip(p: [u8; 4]) -> bool {
     let [r, g, b, _] = p.map(f32::from);
-    r > 120.0 && g < 0.66 * r && b < 0.75 * r
+    r > 120.0 && g < 0.63 * r && b < 0.75 * r && b > 0.85 * g
 }
 
 /// The pixels of the lips in `image` within `columns` and `rows`.
