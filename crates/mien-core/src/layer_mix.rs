@@ -188,7 +188,7 @@ impl<'de> Deserialize<'de> for Key {
 #[serde(deny_unknown_fields)]
 struct RawMixFile {
     #[allow(dead_code)]
-    version: MixVersion,
+    version: crate::FormatVersion,
     default: Mode,
     channels: BTreeMap<Key, Mode>,
     #[serde(default)]
@@ -207,19 +207,6 @@ impl<'de> Deserialize<'de> for Gain {
             Err(de::Error::custom(format!(
                 "a gain in (0, 1] is expected, not {g}"
             )))
-        }
-    }
-}
-
-struct MixVersion;
-
-impl<'de> Deserialize<'de> for MixVersion {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        match u64::deserialize(d)? {
-            1 => Ok(MixVersion),
-            v => Err(de::Error::custom(format!(
-                "unsupported version {v}; this build reads version 1"
-            ))),
         }
     }
 }

@@ -11,6 +11,7 @@ use std::fmt;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
+use crate::FormatVersion;
 use crate::membership::{Magnitude, Shape};
 use crate::{
     Aggregation, Comparison, Dimension, Emotion, EmotionPoint, Face, Label, MembershipSet, Rule,
@@ -21,7 +22,7 @@ use crate::{
 pub const ARYA2009_RON: &str = include_str!("../../../assets/rules/arya2009.ron");
 
 /// The version of the rule-file format this build reads.
-pub const RULE_FILE_VERSION: u32 = 1;
+pub const RULE_FILE_VERSION: u64 = crate::FORMAT_VERSION;
 
 /// A rule file that could not be read, with where and why.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
@@ -89,7 +90,7 @@ fn register_rule(id: &str) -> Result<(), String> {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawRuleFile {
-    version: Version,
+    version: FormatVersion,
     #[serde(default)]
     name: Option<String>,
     #[serde(default)]
@@ -124,22 +125,6 @@ impl RawRuleFile {
             self.aggregation,
             faces,
         )
-    }
-}
-
-/// The `version` field: only 1 is read.
-struct Version;
-
-impl<'de> Deserialize<'de> for Version {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let v = u64::deserialize(d)?;
-        if v == u64::from(RULE_FILE_VERSION) {
-            Ok(Version)
-        } else {
-            Err(de::Error::custom(format!(
-                "unsupported rule-file version {v}; this build reads version {RULE_FILE_VERSION}"
-            )))
-        }
     }
 }
 

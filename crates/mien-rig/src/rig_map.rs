@@ -144,29 +144,13 @@ impl RigMap {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawMap {
-    version: Version,
+    version: mien_core::FormatVersion,
     name: String,
     #[serde(default)]
     prefixes: Vec<String>,
     entries: Entries,
     #[serde(default)]
     without_channel: Vec<String>,
-}
-
-/// The `version` field: only 1 is read.
-struct Version;
-
-impl<'de> Deserialize<'de> for Version {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let v = u64::deserialize(d)?;
-        if v == u64::from(RIG_MAP_VERSION) {
-            Ok(Version)
-        } else {
-            Err(de::Error::custom(format!(
-                "unsupported rig-map version {v}; this build reads version {RIG_MAP_VERSION}"
-            )))
-        }
-    }
 }
 
 /// The entries, checked for repeats as a whole.

@@ -29,7 +29,7 @@ pub struct AudioParamsError {
 #[serde(deny_unknown_fields)]
 pub struct AudioFallbackParams {
     /// The format's version; always 1.
-    version: Version,
+    version: mien_core::FormatVersion,
     /// Length of the analysis window centred on each frame, in seconds.
     pub window_s: Positive,
     /// When the mouth may open at all.
@@ -209,23 +209,6 @@ impl AudioFallbackParams {
             });
         }
         Ok(params)
-    }
-}
-
-/// The `version` field: only 1 is read.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Version;
-
-impl<'de> Deserialize<'de> for Version {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        let v = u64::deserialize(d)?;
-        if v == u64::from(AUDIO_FALLBACK_VERSION) {
-            Ok(Version)
-        } else {
-            Err(de::Error::custom(format!(
-                "unsupported audio fallback version {v}; this build reads version {AUDIO_FALLBACK_VERSION}"
-            )))
-        }
     }
 }
 

@@ -2,7 +2,7 @@
 
 use std::collections::BTreeMap;
 
-use mien_core::{Channel, RegionSet, Target, Viseme};
+use mien_core::{Channel, FormatVersion, RegionSet, Target, Viseme};
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
 
@@ -223,20 +223,6 @@ fn parse<T: for<'de> Deserialize<'de>>(name: &str, text: &str) -> Result<T, Coar
         })
 }
 
-/// The `version` field: only 1 is read.
-struct Version;
-
-impl<'de> Deserialize<'de> for Version {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        match u64::deserialize(d)? {
-            1 => Ok(Version),
-            v => Err(de::Error::custom(format!(
-                "unsupported version {v}; this build reads version 1"
-            ))),
-        }
-    }
-}
-
 /// A viseme spelled by its name.
 #[derive(PartialEq, Eq, PartialOrd, Ord)]
 struct VisemeKey(Viseme);
@@ -310,7 +296,7 @@ impl<'de> Deserialize<'de> for TargetValues {
 #[serde(deny_unknown_fields)]
 struct TargetsFile {
     #[allow(dead_code)]
-    version: Version,
+    version: FormatVersion,
     targets: BTreeMap<VisemeKey, TargetValues>,
 }
 
@@ -374,7 +360,7 @@ struct LabiodentalEntry {
 #[serde(deny_unknown_fields)]
 struct DominanceFile {
     #[allow(dead_code)]
-    version: Version,
+    version: FormatVersion,
     #[serde(deserialize_with = "checked")]
     default: VisemeDominance,
     visemes: BTreeMap<VisemeKey, CheckedDominance>,
