@@ -31,7 +31,7 @@ pub(crate) fn portrait(
     fallback: &Bounds,
 ) -> Bounds {
     let size = (expression.max[1] - expression.min[1]).max(expression.max[0] - expression.min[0]);
-    if expression.is_empty() || !(size > 1e-6) || !size.is_finite() {
+    if expression.is_empty() || size.is_nan() || size <= 1e-6 || !size.is_finite() {
         return *fallback;
     }
     let centre_x = expression.centre()[0];
