@@ -75,8 +75,8 @@ pub fn run(args: BakeArgs) -> Result<(), CliError> {
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
     output_folder::prepare(&out, args.force)?;
-    write(&out.join("animation.glb"), &glb)?;
-    write(
+    output_folder::write(&out.join("animation.glb"), &glb)?;
+    output_folder::write(
         &out.join("channels.csv"),
         play::csv(&timeline, index, timeline.fps).as_bytes(),
     )?;
@@ -89,9 +89,4 @@ pub fn run(args: BakeArgs) -> Result<(), CliError> {
         out.display()
     );
     Ok(())
-}
-
-fn write(path: &std::path::Path, bytes: &[u8]) -> Result<(), CliError> {
-    std::fs::write(path, bytes)
-        .map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
 }

@@ -54,6 +54,12 @@ pub fn prepare(path: &Path, force: bool) -> Result<(), CliError> {
     .map_err(|e| CliError::input(format!("cannot write into {}: {e}", path.display())))
 }
 
+/// Writes one output file of a folder [`prepare`] made ready.
+pub fn write(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    std::fs::write(path, bytes)
+        .map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

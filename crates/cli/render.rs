@@ -153,8 +153,8 @@ pub fn run(args: RenderArgs) -> Result<(), CliError> {
         &character.name,
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
-    write(&out.join("animation.glb"), &glb)?;
-    write(
+    output_folder::write(&out.join("animation.glb"), &glb)?;
+    output_folder::write(
         &out.join("channels.csv"),
         play::csv(&timeline, index, timeline.fps).as_bytes(),
     )?;
@@ -169,11 +169,6 @@ pub fn run(args: RenderArgs) -> Result<(), CliError> {
         out.join("contact.png").display()
     );
     Ok(())
-}
-
-fn write(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    std::fs::write(path, bytes)
-        .map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
 }
 
 /// Encodes `preview.mp4` from the frames with every voice of the timeline, when ffmpeg is on the PATH.
