@@ -107,20 +107,12 @@ pub fn build(obj: &ObjMesh, lm: &Landmarks) -> Result<Face, String> {
             }
         }
     }
-    // Brows: the band between each brow's upper and lower contour.
-    let mut brows: Vec<BTreeSet<u32>> = Vec::new();
-    for side in ["subject_left", "subject_right"] {
-        let up = lm.get(&format!("{side}_brow_upper"))?;
-        let lo = lm.get(&format!("{side}_brow_lower"))?;
-        brows.push(up.iter().chain(lo).copied().collect());
-    }
+    // The brows are their own strips over the skin (see `brows.rs`).
     let materials = triangles
         .iter()
         .map(|t| {
             if t.iter().all(|i| lip_set.contains(i)) {
                 Material::Lips
-            } else if brows.iter().any(|b| t.iter().all(|i| b.contains(i))) {
-                Material::Brows
             } else {
                 Material::Skin
             }

@@ -8,6 +8,7 @@
 
 mod anatomy;
 mod arkit;
+mod brows;
 mod eyes;
 mod face;
 mod glb;
@@ -84,6 +85,8 @@ fn build_model(src: &Path) -> Result<(Model, Anatomy), String> {
     skull::close_head(&mut piece, lm.get("face_oval")?);
     let mut m = Model::default();
     m.add("face", piece, Shading::Smooth);
+    let brows = brows::build(&a, &m.positions, &m.surfaces[0].triangles);
+    m.add("brows", brows, Shading::Smooth);
     let hair = hair::build(&m.positions, &m.surfaces[0].triangles);
     m.add("hair", hair, Shading::Smooth);
     m.add("neck", skull::neck(), Shading::Smooth);

@@ -62,7 +62,7 @@ pub fn smile(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
 
 /// `mouthFrownLeft`: the left corner is pulled down.
 pub fn frown(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    Vec3::new(0.12, -0.50, -0.05) * around_corner(a, p, t, 2.3, 1.8, 1.3, 2.3)
+    Vec3::new(0.15, -0.90, -0.08) * around_corner(a, p, t, 2.5, 2.0, 1.4, 2.6)
 }
 
 /// `mouthDimpleLeft`: the left corner is pulled back and a little out.

@@ -47,10 +47,10 @@ pub fn wide(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
         a,
         p,
         t,
-        |x| Vec3::new(0.0, 0.30 * lid_open(a, x), 0.0),
-        1.1,
-        |x| Vec3::new(0.0, -0.06 * lid_open(a, x), 0.0),
-        0.6,
+        |x| Vec3::new(0.0, 0.55 * lid_open(a, x), 0.0),
+        1.3,
+        |x| Vec3::new(0.0, -0.12 * lid_open(a, x), 0.0),
+        0.7,
     )
 }
 
@@ -61,10 +61,10 @@ pub fn squint(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
         a,
         p,
         t,
-        |x| lid_gap(a, x) * 0.12,
+        |x| lid_gap(a, x) * 0.16,
         0.7,
-        |x| -lid_gap(a, x) * 0.38,
-        1.0,
+        |x| -lid_gap(a, x) * 0.52,
+        1.1,
     );
     let mut extra = Vec3::ZERO;
     if let Some(LidZone::Lower(dist)) = lid_zone(a, p, t) {
