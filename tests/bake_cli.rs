@@ -1,28 +1,14 @@
 //! End-to-end tests of `mien bake`: every example timeline baked onto faces, the
 //! results re-loaded and checked by the Khronos glTF-Validator.
 
+mod support;
+
+use support::{mien, root, scratch};
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
-
-fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien"))
-        .args(args)
-        .output()
-        .expect("the mien binary runs")
-}
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mien-bake-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// A small ARKit-named face: a head with mouth and brow targets, and teeth following the jaw.
 fn arkit_face(dir: &Path) -> PathBuf {

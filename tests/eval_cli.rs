@@ -1,22 +1,10 @@
 //! End-to-end tests of `mien eval`: the real binary on real arguments and files.
 
+mod support;
+
+use support::{mien, stderr, stdout};
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien"))
-        .args(args)
-        .output()
-        .expect("the mien binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).expect("UTF-8 output")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).expect("UTF-8 messages")
-}
 
 fn json(args: &[&str]) -> serde_json::Value {
     let out = mien(args);

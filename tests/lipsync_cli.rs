@@ -1,7 +1,10 @@
 //! End-to-end tests of `mien lipsync`: the real binary on files of every format.
 
+mod support;
+
+use support::{mien, stderr, stdout};
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 fn fixture(name: &str) -> String {
     let path: PathBuf = [
@@ -14,21 +17,6 @@ fn fixture(name: &str) -> String {
     .iter()
     .collect();
     path.display().to_string()
-}
-
-fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien"))
-        .args(args)
-        .output()
-        .expect("the mien binary runs")
-}
-
-fn stdout(output: &Output) -> String {
-    String::from_utf8(output.stdout.clone()).expect("stdout is UTF-8")
-}
-
-fn stderr(output: &Output) -> String {
-    String::from_utf8(output.stderr.clone()).expect("stderr is UTF-8")
 }
 
 /// Runs `mien lipsync --phonemes FILE --visemes --format json EXTRA…` and returns the

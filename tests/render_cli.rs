@@ -1,26 +1,11 @@
 //! End-to-end tests of `mien render`: a short timeline rendered small, the output
 //! folder checked, and bad faces and foreign folders refused.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod support;
 
-fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien"))
-        .args(args)
-        .output()
-        .expect("the mien binary runs")
-}
+use support::{mien, root, scratch};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("mien-render-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use std::process::Command;
 
 /// A third of a second: a smile arriving, at 30 fps (11 frames).
 const SHORT: &str = r#"(

@@ -1,25 +1,13 @@
 //! End-to-end tests of `mien rig inspect`: the real binary on faces the tests write
 //! (tiny glTF files with known targets, from `mien_rig::synthetic`).
 
+mod support;
+
+use support::{mien, stderr, stdout};
+
 use std::path::PathBuf;
-use std::process::{Command, Output};
 
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
-
-fn mien(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_mien"))
-        .args(args)
-        .output()
-        .expect("the mien binary runs")
-}
-
-fn stdout(out: &Output) -> String {
-    String::from_utf8(out.stdout.clone()).expect("UTF-8 output")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8(out.stderr.clone()).expect("UTF-8 messages")
-}
 
 /// Writes `bytes` as `name` in this test binary's scratch folder and returns its path.
 fn write(name: &str, bytes: &[u8]) -> String {
