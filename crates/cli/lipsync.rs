@@ -269,6 +269,13 @@ fn read_audio(path: &Path) -> Result<(PathBuf, DecodedAudio), CliError> {
     let hint = path.extension().and_then(|e| e.to_str());
     let decoded = decode_with_hint(&bytes, hint)
         .map_err(|e| CliError::input(format!("{}: cannot read as audio: {e}", path.display())))?;
+    eprintln!(
+        "mien: note: {}: {} s at {} Hz, {} channel(s) mixed to mono",
+        path.display(),
+        decoded.duration_s(),
+        decoded.sample_rate,
+        decoded.channels_in_source
+    );
     Ok((path.to_path_buf(), decoded))
 }
 
