@@ -38,15 +38,13 @@ struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 enum Command {
-    // The help text lives on `EvalArgs`.
+    // Each command's help text lives on its argument struct; the main job comes first.
+    Render(render::RenderArgs),
     Eval(eval::EvalArgs),
-    // The help text lives on `LipsyncArgs`.
     Lipsync(lipsync::LipsyncArgs),
-    // The help texts live on the argument structs.
     Play(play::PlayArgs),
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
-    Render(render::RenderArgs),
     Rig(rig::RigArgs),
 }
 
