@@ -66,12 +66,14 @@ impl Timeline {
         };
         let timeline = checker.check(raw, source);
         if checker.located.is_empty() && checker.external.is_empty() {
-            let mut timeline = timeline.expect("a timeline without problems is built");
-            timeline.source = Some(source.to_path_buf());
-            return Ok(Loaded {
-                timeline,
-                warnings: checker.warnings,
-            });
+            // A check that noted no problem has built the timeline.
+            if let Some(mut timeline) = timeline {
+                timeline.source = Some(source.to_path_buf());
+                return Ok(Loaded {
+                    timeline,
+                    warnings: checker.warnings,
+                });
+            }
         }
         let mut problems: Vec<(usize, Problem)> = checker
             .located
@@ -93,6 +95,16 @@ impl Timeline {
             .collect();
         problems.extend(checker.external);
         problems.sort_by_key(|(id, _)| *id);
+        if problems.is_empty() {
+            problems.push((
+                0,
+                Problem {
+                    file: name.to_owned(),
+                    position: None,
+                    message: "the timeline could not be built from its files".to_owned(),
+                },
+            ));
+        }
         Err(TimelineError {
             problems: problems.into_iter().map(|(_, p)| p).collect(),
         })
