@@ -49,11 +49,26 @@ fn csv_frames_of_a_demo_line() {
         &voice("en_greeting.TextGrid"),
         "--audio",
         &voice("en_greeting.wav"),
+        "--format",
+        "table",
     ]);
     let table = String::from_utf8(out.stdout).unwrap();
     assert!(
         table.starts_with("222 frames at 60 fps (from the cues)"),
         "{table}"
+    );
+    // Frames default to CSV (`mien lipsync … > mouth.csv`).
+    let default = ok(&[
+        "lipsync",
+        "--phonemes",
+        &voice("en_greeting.TextGrid"),
+        "--audio",
+        &voice("en_greeting.wav"),
+    ]);
+    assert!(
+        String::from_utf8(default.stdout.clone())
+            .unwrap()
+            .starts_with("time,OpenCloseJaw,")
     );
 
     let out = ok(&[
@@ -65,6 +80,7 @@ fn csv_frames_of_a_demo_line() {
         "--format",
         "csv",
     ]);
+    assert_eq!(out.stdout, default.stdout);
     let (header, rows) = csv(&out);
     assert_eq!(header[0], "time");
     assert_eq!(header.last().unwrap(), "LipAperture");

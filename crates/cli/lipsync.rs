@@ -53,7 +53,7 @@ pub struct LipsyncArgs {
     #[arg(long, value_name = "AUDIO")]
     audio: Option<PathBuf>,
 
-    /// Frames per second of the output (frame i at i / fps). A Moho .dat file, which has no
+    /// Frames per second of the output (frame i at i / fps; default 60). A Moho .dat file, which has no
     /// rate of its own, is read at this rate too (24 when not given), unless --cue-fps says otherwise.
     #[arg(long, value_name = "FPS", value_parser = parse_fps)]
     fps: Option<f64>,
@@ -67,9 +67,9 @@ pub struct LipsyncArgs {
     #[arg(long, requires = "audio")]
     loudness_jaw: bool,
 
-    /// The output format.
-    #[arg(long, value_enum, default_value_t = OutputFormat::Table)]
-    format: OutputFormat,
+    /// The output format (default: csv for frames, table for --visemes and --cues).
+    #[arg(long, value_enum)]
+    format: Option<OutputFormat>,
 
     /// The input format, instead of detecting it: textgrid, timit, gentle, rhubarb-tsv,
     /// rhubarb-xml, rhubarb-json, polly, papagayo, moho or mien.
@@ -145,7 +145,7 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
             &frames,
             fps,
             "audio_fallback",
-            args.format,
+            args.format.unwrap_or(OutputFormat::Csv),
         )?);
     };
     let maps = load_maps(&args.viseme_map)?;
@@ -188,9 +188,9 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
         }
     }
     let text = if args.visemes {
-        visemes_output(&mapped, args.format)?
+        visemes_output(&mapped, args.format.unwrap_or(OutputFormat::Table))?
     } else if args.cues {
-        cues_output(&imported, args.format)?
+        cues_output(&imported, args.format.unwrap_or(OutputFormat::Table))?
     } else {
         let motion = SpeechMotion::new(&mapped.track, &params);
         let envelope = match (&audio, args.loudness_jaw) {
@@ -204,7 +204,12 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
             _ => None,
         };
         let frames = lipsync_frames::from_motion(&motion, fps, envelope.as_ref());
-        lipsync_frames::render(&frames, fps, "cues", args.format)?
+        lipsync_frames::render(
+            &frames,
+            fps,
+            "cues",
+            args.format.unwrap_or(OutputFormat::Csv),
+        )?
     };
     write_stdout(&text)
 }
