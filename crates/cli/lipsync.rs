@@ -151,10 +151,6 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
     let maps = load_maps(&args.viseme_map)?;
     let name = phonemes.display().to_string();
     let bytes = read(phonemes)?;
-    let is_moho = args.input_format == Some(InputFormat::Moho)
-        || phonemes
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("dat"));
     let options = ImportOptions {
         file_name: name.clone(),
         format: args.input_format,
@@ -164,7 +160,8 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
             sample_rate_hz: a.sample_rate,
             duration_s: a.duration_s(),
         }),
-        fps: args.cue_fps.or(if is_moho { args.fps } else { None }),
+        fps: args.cue_fps,
+        default_fps: args.fps,
     };
     let imported = import(&bytes, &options).map_err(CliError::input)?;
     for note in &imported.notes {

@@ -30,9 +30,12 @@ pub struct ImportOptions {
     pub tier: Option<String>,
     /// The recording, where known.
     pub audio: Option<AudioInfo>,
-    /// Frames per second of a Moho switch file (default 24) or, overriding the
-    /// file's own rate, of a Papagayo project.
+    /// Frames per second of a Moho switch file or, overriding the file's own
+    /// rate, of a Papagayo project.
     pub fps: Option<f64>,
+    /// The frame rate of a file that states none (a Moho switch file) when `fps`
+    /// is not given: usually the animation's own rate (24 when neither is given).
+    pub default_fps: Option<f64>,
 }
 
 impl ImportOptions {

@@ -31,8 +31,8 @@ pub struct VoiceFiles<'a> {
 pub struct VoiceOptions {
     /// The mouth gain (0..1) of the clip's speech layer.
     pub gain: f64,
-    /// The frame rate whose one-frame tolerance the cue track's end must keep to the
-    /// recording's.
+    /// The timeline's frame rate: the cue track's end must keep within one frame of
+    /// the recording's, and a Moho switch file's frames count at this rate.
     pub fps: f64,
     /// The TextGrid tier (or Papagayo voice) to read, instead of choosing one.
     pub tier: Option<String>,
@@ -123,6 +123,8 @@ pub(crate) fn build_voice(
             duration_s: decoded.duration_s(),
         }),
         fps: None,
+        // A Moho switch file counts frames of the animation: the timeline's rate.
+        default_fps: Some(options.fps),
     };
     let imported = import(files.cues, &import_options).map_err(|source| VoiceError::Cues {
         path: files.cues_path.to_path_buf(),

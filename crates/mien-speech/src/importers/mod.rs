@@ -59,7 +59,7 @@ pub(crate) fn parse(
         InputFormat::RhubarbJson => rhubarb_json::parse(bytes),
         InputFormat::Polly => polly::parse(bytes, options.audio.map(|a| a.duration_s)),
         InputFormat::Papagayo => papagayo::parse(bytes, options.tier.as_deref(), options.fps),
-        InputFormat::Moho => moho::parse(bytes, options.fps),
+        InputFormat::Moho => moho::parse(bytes, options.fps.or(options.default_fps)),
         InputFormat::Native => native::parse(bytes),
     }
 }
