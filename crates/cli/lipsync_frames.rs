@@ -36,10 +36,7 @@ pub fn from_motion(
             let mut frame = Frame::NEUTRAL;
             motion.sample(t, &mut frame);
             if let Some(envelope) = envelope {
-                let jaw = &mut frame[Channel::OpenCloseJaw];
-                if *jaw < 0.0 {
-                    *jaw *= envelope.jaw_gain(t);
-                }
+                envelope.scale_jaw(t, &mut frame);
             }
             frame
         })

@@ -2,7 +2,8 @@
 //! speech layer, dampening and the mix, into a caller-owned frame.
 
 use mien_core::{
-    BlendMode, Channel, EmotionPoint, Evaluation, Frame, LayerGains, Region, lip_aperture,
+    BlendMode, Channel, EmotionPoint, Evaluation, Frame, LayerGains, Region, RegionSet, Viseme,
+    lip_aperture,
 };
 use mien_speech::Contacts;
 
@@ -98,27 +99,28 @@ impl Sampler {
             }
         }
         // The expression layer: each channel from the last track covering its region.
-        self.expression = Frame::NEUTRAL;
-        for channel in Channel::ALL {
-            let region = channel.region();
-            if let Some(i) = character
+        let owners = Region::ALL.map(|region| {
+            character
                 .tracks
                 .iter()
-                .rposition(|track| track.regions.contains(region))
-            {
+                .rposition(|t| t.regions.contains(region))
+        });
+        self.expression = Frame::NEUTRAL;
+        for channel in Channel::ALL {
+            if let Some(i) = owners[channel.region().index()] {
                 self.expression.channels[channel.index()] =
                     self.evaluations[i].frame.channels[channel.index()];
             }
         }
         // The speech layer: the voice clip playing at t.
         self.speech = Frame::NEUTRAL;
-        self.speech.visemes[0] = 1.0;
+        self.speech.visemes[Viseme::Sil.index()] = 1.0;
         let mut contacts = Contacts::default();
         let mut gains = LayerGains::NONE;
         let voice = character.voices.iter().rev().find(|v| v.start_s <= t);
         if let Some(voice) = voice {
             contacts = voice.motion.sample(t - voice.start_s, &mut self.speech);
-            for region in [Region::Jaw, Region::Lips, Region::MouthCorners] {
+            for region in RegionSet::MOUTH.iter() {
                 gains.speech[region.index()] = voice.gain;
             }
         }

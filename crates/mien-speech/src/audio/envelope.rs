@@ -86,6 +86,15 @@ impl LoudnessEnvelope {
         self.values.get(i).copied().unwrap_or(0.0)
     }
 
+    /// Scales the jaw's opening in `frame` by [`LoudnessEnvelope::jaw_gain`] at `t_s`
+    /// (a closing jaw is left alone, so closures stay closed).
+    pub fn scale_jaw(&self, t_s: f64, frame: &mut mien_core::Frame) {
+        let jaw = &mut frame[mien_core::Channel::OpenCloseJaw];
+        if *jaw < 0.0 {
+            *jaw *= self.jaw_gain(t_s);
+        }
+    }
+
     /// The factor for jaw activity at `t_s`: 1 when scaling is off, otherwise from
     /// `min_jaw_gain` (silence) to 1 (reference loudness).
     pub fn jaw_gain(&self, t_s: f64) -> f64 {

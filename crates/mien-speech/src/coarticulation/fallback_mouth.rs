@@ -1,7 +1,7 @@
 //! Mouth frames from the audio-only fallback: its jaw opening and coarse viseme
 //! class turned into the same speech channels coarticulation writes.
 
-use mien_core::{Channel, Frame};
+use mien_core::{Channel, Frame, Viseme};
 
 use super::guarantees::apply_closure;
 use super::params::{CoarticulationParams, SPEECH_CHANNELS};
@@ -10,7 +10,10 @@ use crate::FallbackFrame;
 /// How far a fully open fallback jaw (`jaw_open = 1`) opens `OpenCloseJaw` (percent):
 /// the widest vowel target's opening, so both paths share one scale.
 fn full_jaw_open(params: &CoarticulationParams) -> f64 {
-    params.targets.iter().map(|t| -t[0]).fold(0.0, f64::max)
+    Viseme::ALL
+        .iter()
+        .map(|&v| -params.target(v, Channel::OpenCloseJaw))
+        .fold(0.0, f64::max)
 }
 
 /// Writes the speech channels and viseme weights of one fallback frame into `frame`.
@@ -28,7 +31,7 @@ pub fn fallback_mouth(fallback: &FallbackFrame, params: &CoarticulationParams, f
     if fallback.lip_open <= 0.0 && fallback.jaw_open > 0.0 {
         apply_closure(frame, &params.closure, 1.0);
     }
-    frame.visemes = [0.0; mien_core::Viseme::COUNT];
+    frame.visemes = [0.0; Viseme::COUNT];
     frame.visemes[fallback.viseme.index()] = 1.0;
 }
 
