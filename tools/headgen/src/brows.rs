@@ -10,6 +10,7 @@ use crate::anatomy::Anatomy;
 use crate::materials::Material;
 use crate::math::{lerp, mirror, smoothstep};
 use crate::model::{Part, Piece, Tag};
+use crate::raycast;
 use crate::skull::HEAD_CENTRE;
 
 /// Steps along each brow, inner end to tail.
@@ -102,27 +103,10 @@ fn arch(u: f32) -> f32 {
 fn on_skin(p: Vec3, positions: &[Vec3], triangles: &[[u32; 3]]) -> Vec3 {
     let origin = Vec3::new(p.x, p.y, 50.0);
     let dir = Vec3::NEG_Z;
+    // The nearest crossing; the first of equals.
     let mut best: Option<(f32, Vec3)> = None;
-    for t in triangles {
-        let [a, b, c] = t.map(|i| positions[i as usize]);
-        let (e1, e2) = (b - a, c - a);
-        let pv = dir.cross(e2);
-        let det = e1.dot(pv);
-        if det.abs() < 1e-9 {
-            continue;
-        }
-        let tv = origin - a;
-        let u = tv.dot(pv) / det;
-        if !(0.0..=1.0).contains(&u) {
-            continue;
-        }
-        let qv = tv.cross(e1);
-        let v = dir.dot(qv) / det;
-        if v < 0.0 || u + v > 1.0 {
-            continue;
-        }
-        let d = e2.dot(qv) / det;
-        if d > 0.0 && best.is_none_or(|(b, _)| d < b) {
+    for (d, e1, e2) in raycast::hits(origin, dir, positions, triangles) {
+        if best.is_none_or(|(b, _)| d < b) {
             let n = e1.cross(e2).normalize_or_zero();
             best = Some((d, if n.z < 0.0 { -n } else { n }));
         }

@@ -6,6 +6,7 @@ use glam::Vec3;
 use crate::materials::Material;
 use crate::math::{lerp, smoothstep};
 use crate::model::{Part, Piece, Tag};
+use crate::raycast;
 use crate::skull::{HEAD_CENTRE, skull_radius};
 
 /// Longitude steps round the head (a multiple of 4 keeps front, back and sides on grid lines).
@@ -57,31 +58,16 @@ fn farthest_hit(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
 ) -> Option<f32> {
-    let mut best: Option<f32> = None;
-    for t in triangles {
-        let [a, b, c] = t.map(|i| positions[i as usize]);
-        let (e1, e2) = (b - a, c - a);
-        let pv = dir.cross(e2);
-        let det = e1.dot(pv);
-        if det.abs() < 1e-9 {
-            continue;
-        }
-        let tv = origin - a;
-        let u = tv.dot(pv) / det;
-        if !(0.0..=1.0).contains(&u) {
-            continue;
-        }
-        let qv = tv.cross(e1);
-        let v = dir.dot(qv) / det;
-        if v < 0.0 || u + v > 1.0 {
-            continue;
-        }
-        let d = e2.dot(qv) / det;
-        if d > 0.0 && best.is_none_or(|b| d > b) {
-            best = Some(d);
-        }
-    }
-    best
+    // The farthest crossing; the first of equals.
+    raycast::hits(origin, dir, positions, triangles)
+        .map(|(d, _, _)| d)
+        .fold(None, |best: Option<f32>, d| {
+            if best.is_none_or(|b| d > b) {
+                Some(d)
+            } else {
+                best
+            }
+        })
 }
 
 /// Builds the cap over the skin given by `positions` and `triangles` (face and skull).

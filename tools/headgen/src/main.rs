@@ -19,6 +19,7 @@ mod math;
 mod model;
 mod mouth;
 mod obj;
+mod raycast;
 mod shapes;
 mod skull;
 mod targets;
