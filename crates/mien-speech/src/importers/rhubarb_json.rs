@@ -67,7 +67,7 @@ mod tests {
 
     pub(crate) const HI: &str = r#"{
   "metadata": {
-    "soundFile": "C:\\Users\\Daniel\\Desktop\\av\\hi\\hi.wav",
+    "soundFile": "C:\\Users\\player\\Desktop\\av\\hi\\hi.wav",
     "duration": 0.47
   },
   "mouthCues": [

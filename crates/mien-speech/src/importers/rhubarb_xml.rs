@@ -112,7 +112,7 @@ mod tests {
     const HI: &str = r#"<?xml version="1.0" encoding="utf-8"?>
 <rhubarbResult>
   <metadata>
-    <soundFile>C:\Users\Daniel\Desktop\av\hi\hi.wav</soundFile>
+    <soundFile>C:\Users\player\Desktop\av\hi\hi.wav</soundFile>
     <duration>0.47</duration>
   </metadata>
   <mouthCues>
