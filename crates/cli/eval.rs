@@ -139,7 +139,7 @@ struct FiredRule<'a> {
 #[derive(Serialize)]
 struct FiredInput {
     dimension: &'static str,
-    comparison: &'static str,
+    comparison: Comparison,
     label: &'static str,
     membership: f64,
 }
@@ -158,11 +158,7 @@ impl Report<'_> {
                     .iter()
                     .map(|i| FiredInput {
                         dimension: i.dimension.name(),
-                        comparison: match i.comparison {
-                            Comparison::Is => "is",
-                            Comparison::Below => "<",
-                            Comparison::Above => ">",
-                        },
+                        comparison: i.comparison,
                         label: i.label.name(),
                         membership: i.membership(&self.eval.memberships),
                     })
@@ -341,11 +337,7 @@ impl Report<'_> {
                             .inputs
                             .iter()
                             .map(|i| {
-                                let cmp = if i.comparison == "is" {
-                                    ""
-                                } else {
-                                    i.comparison
-                                };
+                                let cmp = i.comparison.symbol();
                                 format!("{} {}{} {:.3}", i.dimension, cmp, i.label, i.membership)
                             })
                             .collect();
