@@ -187,8 +187,9 @@ impl<'de> Deserialize<'de> for Key {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawMixFile {
-    #[allow(dead_code)]
-    version: crate::FormatVersion,
+    /// Checked while read; nothing else needs it.
+    #[serde(rename = "version")]
+    _version: crate::FormatVersion,
     default: Mode,
     channels: BTreeMap<Key, Mode>,
     #[serde(default)]

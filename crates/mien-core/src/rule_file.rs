@@ -90,7 +90,9 @@ fn register_rule(id: &str) -> Result<(), String> {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawRuleFile {
-    version: FormatVersion,
+    /// Checked while read; nothing else needs it.
+    #[serde(rename = "version")]
+    _version: FormatVersion,
     #[serde(default)]
     name: Option<String>,
     #[serde(default)]
@@ -107,7 +109,6 @@ struct RawRuleFile {
 
 impl RawRuleFile {
     fn into_rule_set(self) -> RuleSet {
-        let _ = self.version;
         let by_dim = &self.memberships_by_dimension;
         let memberships = [&by_dim.arousal, &by_dim.valence, &by_dim.agency]
             .map(|own| own.as_ref().map_or(self.memberships.0, |s| s.0));

@@ -124,7 +124,6 @@ impl RigMap {
                 column: e.span.start.col,
                 message: e.code.to_string(),
             })?;
-        let _ = raw.version;
         Ok(RigMap {
             name: raw.name,
             prefixes: raw.prefixes,
@@ -144,7 +143,9 @@ impl RigMap {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawMap {
-    version: mien_core::FormatVersion,
+    /// Checked while read; nothing else needs it.
+    #[serde(rename = "version")]
+    _version: mien_core::FormatVersion,
     name: String,
     #[serde(default)]
     prefixes: Vec<String>,

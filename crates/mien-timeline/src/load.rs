@@ -64,7 +64,7 @@ impl Timeline {
             external: Vec::new(),
             warnings: Vec::new(),
         };
-        let timeline = checker.check(raw, source);
+        let timeline = checker.check(raw);
         if checker.located.is_empty() && checker.external.is_empty() {
             // A check that noted no problem has built the timeline.
             if let Some(mut timeline) = timeline {
@@ -163,8 +163,7 @@ impl Checker {
         }
     }
 
-    fn check(&mut self, raw: RawTimeline, source: &Path) -> Option<Timeline> {
-        let _ = source;
+    fn check(&mut self, raw: RawTimeline) -> Option<Timeline> {
         if raw.version.value != TIMELINE_VERSION {
             self.problem(
                 &raw.version,

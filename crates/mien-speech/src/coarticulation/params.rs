@@ -295,8 +295,9 @@ impl<'de> Deserialize<'de> for TargetValues {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TargetsFile {
-    #[allow(dead_code)]
-    version: FormatVersion,
+    /// Checked while read; nothing else needs it.
+    #[serde(rename = "version")]
+    _version: FormatVersion,
     targets: BTreeMap<VisemeKey, TargetValues>,
 }
 
@@ -359,8 +360,9 @@ struct LabiodentalEntry {
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
 struct DominanceFile {
-    #[allow(dead_code)]
-    version: FormatVersion,
+    /// Checked while read; nothing else needs it.
+    #[serde(rename = "version")]
+    _version: FormatVersion,
     #[serde(deserialize_with = "checked")]
     default: VisemeDominance,
     visemes: BTreeMap<VisemeKey, CheckedDominance>,
