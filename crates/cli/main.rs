@@ -98,9 +98,21 @@ fn report_usage_error(err: clap::Error) -> ExitCode {
                 .collect();
             let first = message.join(" ");
             let first = first.strip_prefix("error: ").unwrap_or(&first);
-            eprintln!("mien: error: {first} (see `mien --help`)");
+            eprintln!("mien: error: {first} (see `{}`)", help_command());
             ExitCode::from(2)
         }
+    }
+}
+
+/// The help to point a usage error at: the subcommand's, when one was named.
+fn help_command() -> String {
+    use clap::CommandFactory;
+    let named = std::env::args()
+        .nth(1)
+        .filter(|a| Cli::command().find_subcommand(a).is_some());
+    match named {
+        Some(sub) => format!("mien {sub} --help"),
+        None => "mien --help".to_owned(),
     }
 }
 
