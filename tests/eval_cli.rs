@@ -267,7 +267,7 @@ fn bad_input_is_one_line_and_exit_2() {
         ),
         (
             vec!["eval", "--point", "1,2,3", "--rules", "/no/such/rules.ron"],
-            "cannot read rule file".into(),
+            "cannot read the rule file".into(),
         ),
         (
             vec!["eval", "--point", "1,2,3", "--rules", &broken],

@@ -78,12 +78,15 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
     );
     let messages = stderr(&out);
     assert!(
-        messages
-            .contains("mien: warning: head: 1 targets match no rig map and stay at rest: hatTilt"),
+        messages.contains(&format!(
+            "mien: warning: {path}: head: 1 targets match no rig map and stay at rest: hatTilt"
+        )),
         "{messages}"
     );
     assert!(
-        messages.contains("mien: warning: head: 1 viseme targets stay at rest"),
+        messages.contains(&format!(
+            "mien: warning: {path}: head: 1 viseme targets stay at rest"
+        )),
         "{messages}"
     );
 }

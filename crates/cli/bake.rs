@@ -5,8 +5,12 @@ use std::path::PathBuf;
 use mien_core::Frame;
 use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
 
+use mien_files::{FileAccess, shown};
+
 use crate::error::CliError;
-use crate::{face_arg, output_folder, play, timeline_arg};
+use crate::face_arg::{self, BoundFace};
+use crate::output_folder::{self, OutputFolder};
+use crate::{play, timeline_arg};
 
 /// Arguments of `mien bake`.
 #[derive(Debug, clap::Args)]
@@ -15,7 +19,7 @@ use crate::{face_arg, output_folder, play, timeline_arg};
     long_about = "Bake a timeline into glTF animation of a face's morph-target weights at the timeline's frame rate.\n\n\
 Writes animation.glb (the face with the animation appended, the rest of the asset intact; playable in any glTF \
 viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the output folder. The face is --face, \
-else the character's `face` in the timeline, else the shipped head (assets/faces/head.glb). Faces with ARKit-52 or \
+else the character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with ARKit-52 or \
 Oculus-viseme target names need no configuration.",
     after_help = "Examples:\n  mien bake timelines/greeting.ron --face my_character.glb --out out/greeting\n  \
 mien bake timelines/cutscene.ron --character Ana"
@@ -55,38 +59,52 @@ pub fn frames(timeline: &Timeline, index: usize) -> Vec<Frame> {
         .collect()
 }
 
-/// Runs `mien bake`.
-pub fn run(args: BakeArgs) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline)?;
-    let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
+/// Writes `animation.glb` (the face with `frames` baked onto it) and `channels.csv` into `out`.
+pub fn write_outputs(
+    out: &mut OutputFolder,
+    timeline: &Timeline,
+    index: usize,
+    face: &BoundFace,
+    frames: &[Frame],
+) -> Result<(), CliError> {
     let character = &timeline.characters[index];
-    let face = face_arg::load(args.face.as_deref(), character.face.as_deref())?;
-    let out = args
-        .out
-        .clone()
-        .unwrap_or_else(|| output_folder::default_for(&args.timeline));
-    let frames = frames(&timeline, index);
+    out.claim("animation.glb")?;
+    out.claim("channels.csv")?;
     let glb = mien_rig::bake(
         &face.face,
         &face.binding,
-        &frames,
+        frames,
         timeline.fps,
         &character.name,
     )
-    .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
-    output_folder::prepare(&out, args.force)?;
-    output_folder::write(&out.join("animation.glb"), &glb)?;
-    output_folder::write(
-        &out.join("channels.csv"),
-        play::csv(&timeline, index, timeline.fps).as_bytes(),
-    )?;
+    .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
+    out.write("animation.glb", &glb)?;
+    out.write_with("channels.csv", |w| {
+        play::write_csv(w, timeline, index, timeline.fps)
+    })
+}
+
+/// Runs `mien bake`.
+pub fn run(args: BakeArgs, access: &FileAccess) -> Result<(), CliError> {
+    let timeline = timeline_arg::load(&args.timeline, access)?;
+    let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
+    let character = &timeline.characters[index];
+    let face = face_arg::load(args.face.as_deref(), character.face.as_deref(), &[], access)?;
+    let out_path = args
+        .out
+        .clone()
+        .unwrap_or_else(|| output_folder::default_for(&args.timeline));
+    let mut out = OutputFolder::open(&out_path, "bake", args.force, access)?;
+    let frames = frames(&timeline, index);
+    write_outputs(&mut out, &timeline, index, &face, &frames)?;
+    out.commit()?;
     eprintln!(
         "mien: baked {} frames of {} at {} fps onto {} into {}",
         frames.len(),
         character.name,
         timeline.fps,
-        face.path.display(),
-        out.display()
+        face.source.label(),
+        shown(&out_path)
     );
     Ok(())
 }

@@ -2,8 +2,10 @@
 
 use std::path::PathBuf;
 
+use mien_files::{FileAccess, shown};
+
 use crate::error::CliError;
-use crate::{timeline_arg, write_stdout};
+use crate::{face_arg, timeline_arg, write_stdout};
 
 /// Arguments of `mien check`.
 #[derive(Debug, clap::Args)]
@@ -18,19 +20,30 @@ pub struct CheckArgs {
 }
 
 /// Runs `mien check`.
-pub fn run(args: CheckArgs) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline)?;
+pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
+    let timeline = timeline_arg::load(&args.timeline, access)?;
+    // Every character's face, as bake and render would load and bind it.
+    let mut faces = Vec::new();
+    for c in &timeline.characters {
+        let face = face_arg::load(None, c.face.as_deref(), &[], access).map_err(|e| {
+            CliError::input(format!(
+                "character {}: {e}",
+                mien_core::quote_token(&c.name)
+            ))
+        })?;
+        faces.push(face.source.label());
+    }
     let mut text = format!(
         "{}: ok: {:.3} s, {} frames at {} fps, blend {}\n",
-        args.timeline.display(),
+        shown(&args.timeline),
         timeline.duration_s,
         timeline.frame_count(),
         timeline.fps,
         timeline.blend
     );
-    for c in &timeline.characters {
+    for (c, face) in timeline.characters.iter().zip(&faces) {
         text.push_str(&format!(
-            "  {}: {} track(s), {} voice clip(s), {} dampening envelope(s)\n",
+            "  {}: {} track(s), {} voice clip(s), {} dampening envelope(s), face {face}\n",
             c.name,
             c.tracks.len(),
             c.voices.len(),

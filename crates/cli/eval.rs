@@ -55,8 +55,8 @@ pub struct EvalArgs {
 }
 
 /// Runs `mien eval`.
-pub fn run(args: EvalArgs) -> Result<(), CliError> {
-    let rules = rules_arg::load(args.rules.as_deref())?;
+pub fn run(args: EvalArgs, access: &mien_files::FileAccess) -> Result<(), CliError> {
+    let rules = rules_arg::load(args.rules.as_deref(), access)?;
     let blend: BlendMode = args.blend.parse().map_err(CliError::input)?;
     let mix = match &args.mix {
         Some(text) => Some(

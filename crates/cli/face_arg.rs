@@ -1,54 +1,118 @@
-//! The face a command drives: `--face`, the timeline character's own, or the shipped head.
+//! The face a command drives: `--face`, the timeline character's own, or the shipped
+//! head, which is embedded in the binary so that mien needs no source tree.
 
 use std::path::{Path, PathBuf};
 
-use mien_rig::{Face, RigBinding};
+use mien_files::{FileAccess, shown};
+use mien_rig::{Face, RigBinding, RigMap};
 
 use crate::error::CliError;
+use crate::input_file;
 
-/// The shipped head, relative to the repository root.
-pub const SHIPPED_HEAD: &str = "assets/faces/head.glb";
+/// The shipped head (`assets/faces/head.glb`), embedded.
+pub const SHIPPED_HEAD_GLB: &[u8] = include_bytes!("../../assets/faces/head.glb");
+
+/// How the shipped head is named in messages.
+pub const SHIPPED_HEAD_NAME: &str = "the shipped head (assets/faces/head.glb)";
+
+/// Where a face came from.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FaceSource {
+    /// The head embedded in the binary.
+    Shipped,
+    /// A file.
+    File(PathBuf),
+}
+
+impl FaceSource {
+    /// The face's name in messages.
+    pub fn label(&self) -> String {
+        match self {
+            FaceSource::Shipped => SHIPPED_HEAD_NAME.to_owned(),
+            FaceSource::File(path) => shown(path),
+        }
+    }
+}
 
 /// A loaded face and its binding to the rig maps.
 pub struct BoundFace {
     /// Where the face came from.
-    pub path: PathBuf,
+    pub source: FaceSource,
     /// The face.
     pub face: Face,
     /// Its binding.
     pub binding: RigBinding,
 }
 
-/// The shipped head: beside the current folder (a checkout) or in the source tree mien was built from.
-fn shipped_head() -> PathBuf {
-    let local = PathBuf::from(SHIPPED_HEAD);
-    if local.is_file() {
-        local
-    } else {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join(SHIPPED_HEAD)
-    }
-}
-
-/// Loads `explicit`, else `from_timeline`, else the shipped head, and binds it; the
-/// binding's warnings go to standard error.
-pub fn load(explicit: Option<&Path>, from_timeline: Option<&Path>) -> Result<BoundFace, CliError> {
-    let path = explicit
-        .map(Path::to_path_buf)
-        .or_else(|| from_timeline.map(Path::to_path_buf))
-        .unwrap_or_else(shipped_head);
-    let face =
-        Face::open(&path).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
-    for w in face.warnings() {
-        eprintln!("mien: warning: {}: {w}", path.display());
-    }
-    let binding = RigBinding::automatic(&face)
-        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
-    for w in binding.warnings() {
-        eprintln!("mien: warning: {}: {w}", path.display());
-    }
+/// Loads `explicit`, else `from_timeline`, else the shipped head, and binds it to the
+/// rig maps `maps` (the shipped ones when there are none); warnings go to standard error.
+pub fn load(
+    explicit: Option<&Path>,
+    from_timeline: Option<&Path>,
+    maps: &[PathBuf],
+    access: &FileAccess,
+) -> Result<BoundFace, CliError> {
+    let source = explicit
+        .or(from_timeline)
+        .map_or(FaceSource::Shipped, |p| FaceSource::File(p.to_path_buf()));
+    let face = load_face(&source, access)?;
+    let binding = bind(&face, &source, maps, access)?;
     Ok(BoundFace {
-        path,
+        source,
         face,
         binding,
     })
+}
+
+/// Loads the face of `source`; every problem is bad input.
+pub fn load_face(source: &FaceSource, access: &FileAccess) -> Result<Face, CliError> {
+    let face = match source {
+        FaceSource::Shipped => Face::from_slice(SHIPPED_HEAD_GLB),
+        FaceSource::File(path) => Face::open_with(path, access),
+    }
+    .map_err(|e| CliError::input(format!("{}: {e}", source.label())))?;
+    for w in face.warnings() {
+        eprintln!("mien: warning: {}: {w}", source.label());
+    }
+    Ok(face)
+}
+
+/// Binds `face` to the maps in `maps`, or to the shipped maps when there are none.
+pub fn bind(
+    face: &Face,
+    source: &FaceSource,
+    maps: &[PathBuf],
+    access: &FileAccess,
+) -> Result<RigBinding, CliError> {
+    let binding = if maps.is_empty() {
+        RigBinding::automatic(face)
+    } else {
+        let mut loaded = Vec::new();
+        for map in maps {
+            let text = input_file::read_text(access, map, "the rig map")?;
+            loaded.push(RigMap::from_ron(&shown(map), &text).map_err(CliError::input)?);
+        }
+        RigBinding::with_maps(face, &loaded)
+    };
+    let binding = binding.map_err(|e| CliError::input(format!("{}: {e}", source.label())))?;
+    for w in binding.warnings() {
+        eprintln!("mien: warning: {}: {w}", source.label());
+    }
+    Ok(binding)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_head_is_the_shipped_file() {
+        let on_disk =
+            std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/faces/head.glb"))
+                .unwrap();
+        assert_eq!(SHIPPED_HEAD_GLB, on_disk.as_slice());
+        let bound = load(None, None, &[], &FileAccess::unrestricted()).unwrap();
+        assert_eq!(bound.source, FaceSource::Shipped);
+        assert!(bound.binding.weight_count() > 0);
+    }
 }

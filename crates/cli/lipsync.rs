@@ -12,7 +12,11 @@ use mien_speech::{
     import,
 };
 
+use mien_core::limits;
+use mien_files::{FileAccess, shown};
+
 use crate::error::CliError;
+use crate::input_file;
 use crate::lipsync_frames;
 use crate::output_format::OutputFormat;
 use crate::write_stdout;
@@ -55,12 +59,12 @@ pub struct LipsyncArgs {
 
     /// Frames per second of the output (frame i at i / fps; default 60). A Moho .dat file, which has no
     /// rate of its own, is read at this rate too (24 when not given), unless --cue-fps says otherwise.
-    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
+    #[arg(long, value_name = "FPS", value_parser = crate::fps_arg::parse)]
     fps: Option<f64>,
 
     /// The frame rate of a Moho .dat or Papagayo .pgo file's frame numbers, instead of the
     /// file's own (.pgo) or --fps (.dat).
-    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
+    #[arg(long, value_name = "FPS", value_parser = crate::fps_arg::parse)]
     cue_fps: Option<f64>,
 
     /// Scale the jaw's opening by the recording's loudness (needs --audio; off by default).
@@ -113,23 +117,21 @@ fn parse_symbol_set(s: &str) -> Result<SymbolSet, String> {
         .map_err(|e: mien_speech::UnknownSymbolSet| e.to_string())
 }
 
-fn parse_fps(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(fps) if fps.is_finite() && fps > 0.0 => Ok(fps),
-        _ => Err(format!("`{s}` is not a frame rate (expected a number > 0)")),
-    }
-}
-
 /// The default output frame rate.
 const DEFAULT_FPS: f64 = 60.0;
 
 /// Runs `mien lipsync`.
-pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
+pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
     let fps = args.fps.unwrap_or(DEFAULT_FPS);
-    let audio = args.audio.as_deref().map(read_audio).transpose()?;
+    let audio = args
+        .audio
+        .as_deref()
+        .map(|p| read_audio(p, access))
+        .transpose()?;
     let params = load_params(
         args.viseme_targets.as_deref(),
         args.coarticulation.as_deref(),
+        access,
     )?;
     let Some(phonemes) = &args.phonemes else {
         let (path, decoded) = audio.as_ref().ok_or_else(|| {
@@ -139,7 +141,7 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
         })?;
         eprintln!("mien: note: {FALLBACK_NOTE}");
         let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
-            .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+            .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
         let frames = lipsync_frames::from_fallback(&fallback, &params);
         return write_stdout(&lipsync_frames::render(
             &frames,
@@ -148,9 +150,9 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
             args.format.unwrap_or(OutputFormat::Csv),
         )?);
     };
-    let maps = load_maps(&args.viseme_map)?;
-    let name = phonemes.display().to_string();
-    let bytes = read(phonemes)?;
+    let maps = load_maps(&args.viseme_map, access)?;
+    let name = shown(phonemes);
+    let bytes = input_file::read_bytes(access, phonemes, limits::MAX_TEXT_BYTES, "the cue file")?;
     let options = ImportOptions {
         file_name: name.clone(),
         format: args.input_format,
@@ -172,14 +174,13 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
     if let Some((path, decoded)) = &audio {
         match check_duration(decoded.duration_s(), imported.track.duration_s(), fps) {
             Ok(None) => {}
-            Ok(Some(warning)) => eprintln!(
-                "mien: warning: {name} against {}: {warning}",
-                path.display()
-            ),
+            Ok(Some(warning)) => {
+                eprintln!("mien: warning: {name} against {}: {warning}", shown(path))
+            }
             Err(e) => {
                 return Err(CliError::input(format!(
                     "{name} against {}: {e}",
-                    path.display()
+                    shown(path)
                 )));
             }
         }
@@ -194,7 +195,7 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
             (Some((path, decoded)), true) => {
                 let mut envelope =
                     LoudnessEnvelope::compute(decoded, fps, &AudioFallbackParams::builtin())
-                        .map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
+                        .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
                 envelope.jaw_scaling_enabled = true;
                 Some(envelope)
             }
@@ -215,6 +216,7 @@ pub fn run(args: LipsyncArgs) -> Result<(), CliError> {
 fn load_params(
     targets: Option<&Path>,
     coarticulation: Option<&Path>,
+    access: &FileAccess,
 ) -> Result<CoarticulationParams, CliError> {
     if targets.is_none() && coarticulation.is_none() {
         return Ok(CoarticulationParams::builtin());
@@ -225,9 +227,8 @@ fn load_params(
      -> Result<(String, String), CliError> {
         match path {
             None => Ok((default_name.to_owned(), builtin.to_owned())),
-            Some(p) => std::fs::read_to_string(p)
-                .map(|text| (p.display().to_string(), text))
-                .map_err(|e| CliError::input(format!("cannot read {}: {e}", p.display()))),
+            Some(p) => input_file::read_text(access, p, "the coarticulation file")
+                .map(|text| (shown(p), text)),
         }
     };
     let t = read_text(
@@ -243,22 +244,15 @@ fn load_params(
     CoarticulationParams::from_ron((&t.0, &t.1), (&c.0, &c.1)).map_err(CliError::input)
 }
 
-fn read(path: &Path) -> Result<Vec<u8>, CliError> {
-    std::fs::read(path).map_err(|e| CliError::input(format!("cannot read {}: {e}", path.display())))
-}
-
-fn load_maps(files: &[PathBuf]) -> Result<VisemeMaps, CliError> {
+fn load_maps(files: &[PathBuf], access: &FileAccess) -> Result<VisemeMaps, CliError> {
     let mut maps = VisemeMaps::builtin().clone();
     for file in files {
-        let bytes = read(file)?;
+        let bytes = input_file::read_bytes(access, file, limits::MAX_TEXT_BYTES, "the viseme map")?;
         let text = String::from_utf8(bytes).map_err(|_| {
-            CliError::input(format!(
-                "{}: a viseme map must be UTF-8 text",
-                file.display()
-            ))
+            CliError::input(format!("{}: a viseme map must be UTF-8 text", shown(file)))
         })?;
         maps = maps
-            .with_map_file(&text, &file.display().to_string())
+            .with_map_file(&text, &shown(file))
             .map_err(CliError::input)?
             .0;
     }
@@ -266,15 +260,15 @@ fn load_maps(files: &[PathBuf]) -> Result<VisemeMaps, CliError> {
 }
 
 /// Decodes a recording (any format symphonia reads here) into a mono mix.
-fn read_audio(path: &Path) -> Result<(PathBuf, DecodedAudio), CliError> {
-    let bytes = read(path)?;
+fn read_audio(path: &Path, access: &FileAccess) -> Result<(PathBuf, DecodedAudio), CliError> {
+    let bytes = input_file::read_bytes(access, path, limits::MAX_BINARY_BYTES, "the recording")?;
     let hint = path.extension().and_then(|e| e.to_str());
     let decoded = decode_with_hint(&bytes, hint)
-        .map_err(|e| CliError::input(format!("{}: cannot read as audio: {e}", path.display())))?;
+        .map_err(|e| CliError::input(format!("{}: cannot read as audio: {e}", shown(path))))?;
     eprintln!(
-        "mien: note: {}: {} s at {} Hz, {} channel(s) mixed to mono",
-        path.display(),
-        decoded.duration_s(),
+        "mien: note: {}: {} at {} Hz, {} channel(s) mixed to mono",
+        shown(path),
+        mien_core::seconds(decoded.duration_s()),
         decoded.sample_rate,
         decoded.channels_in_source
     );

@@ -1,10 +1,13 @@
 //! `mien`: perceptually valid faces for game and research characters.
 
+mod atomic_file;
 mod bake;
 mod check;
 mod error;
 mod eval;
 mod face_arg;
+mod fps_arg;
+mod input_file;
 mod lipsync;
 mod lipsync_frames;
 mod ordered_json;
@@ -16,10 +19,12 @@ mod rig;
 mod rules_arg;
 mod timeline_arg;
 
-use std::io::Write as _;
+use std::io::Write;
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
+use mien_files::{FileAccess, Sandbox};
 
 use crate::error::CliError;
 
@@ -33,7 +38,16 @@ use crate::error::CliError;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+
+    /// Read and write nothing outside DIR (paths are resolved and links followed before
+    /// the check): for timelines and files that come from someone else.
+    #[arg(long, value_name = "DIR", global = true)]
+    sandbox: Option<PathBuf>,
 }
+
+/// The exit codes, shown in every command's help.
+const EXIT_CODES: &str = "Exit codes: 0 success (warnings allowed); 1 the run failed (mien itself or the machine: \
+a full disk, no graphics adapter); 2 bad input or usage (a file, a value or an argument; the message names it).";
 
 /// The subcommands.
 #[derive(Debug, Subcommand)]
@@ -49,19 +63,40 @@ enum Command {
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
+    let access = match &cli.sandbox {
+        None => FileAccess::unrestricted(),
+        Some(dir) => FileAccess::sandboxed(
+            Sandbox::new(dir).map_err(|e| CliError::input(format!("--sandbox: {e}")))?,
+        ),
+    };
     match cli.command {
-        Command::Eval(args) => eval::run(args),
-        Command::Lipsync(args) => lipsync::run(args),
-        Command::Play(args) => play::run(args),
-        Command::Check(args) => check::run(args),
-        Command::Bake(args) => bake::run(args),
-        Command::Render(args) => render::run(args),
-        Command::Rig(args) => rig::run(args),
+        Command::Eval(args) => eval::run(args, &access),
+        Command::Lipsync(args) => lipsync::run(args, &access),
+        Command::Play(args) => play::run(args, &access),
+        Command::Check(args) => check::run(args, &access),
+        Command::Bake(args) => bake::run(args, &access),
+        Command::Render(args) => render::run(args, &access),
+        Command::Rig(args) => rig::run(args, &access),
     }
 }
 
+/// The command line's definition, with the exit codes in every command's help.
+fn command() -> clap::Command {
+    fn with_exit_codes(c: clap::Command) -> clap::Command {
+        let text = match c.get_after_help() {
+            Some(help) => format!("{help}\n\n{EXIT_CODES}"),
+            None => EXIT_CODES.to_owned(),
+        };
+        c.after_help(text).mut_subcommands(with_exit_codes)
+    }
+    with_exit_codes(Cli::command())
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m))
+    {
         Ok(cli) => cli,
         Err(err) => return report_usage_error(err),
     };
@@ -106,7 +141,6 @@ fn report_usage_error(err: clap::Error) -> ExitCode {
 
 /// The help to point a usage error at: the subcommand's, when one was named.
 fn help_command() -> String {
-    use clap::CommandFactory;
     let named = std::env::args()
         .nth(1)
         .filter(|a| Cli::command().find_subcommand(a).is_some());
@@ -118,8 +152,15 @@ fn help_command() -> String {
 
 /// Writes `text` to standard output; a closed pipe is not an error.
 pub(crate) fn write_stdout(text: &str) -> Result<(), CliError> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+    write_stdout_with(|out| out.write_all(text.as_bytes()))
+}
+
+/// Streams to standard output through a buffer; a closed pipe is not an error.
+pub(crate) fn write_stdout_with(
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), CliError> {
+    let mut out = std::io::BufWriter::with_capacity(1 << 16, std::io::stdout().lock());
+    match fill(&mut out).and_then(|()| out.flush()) {
         Ok(()) => Ok(()),
         Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
         Err(e) => Err(CliError::internal(format!(

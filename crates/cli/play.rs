@@ -3,14 +3,15 @@
 //! the strength of every rule.
 
 use std::fmt::Write as _;
-use std::io::Write as _;
-use std::path::{Path, PathBuf};
+use std::io::Write;
+use std::path::PathBuf;
 
-use mien_core::{Channel, Viseme};
+use mien_core::{Channel, Viseme, limits};
+use mien_files::{FileAccess, shown};
 use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
 
 use crate::error::CliError;
-use crate::{timeline_arg, write_stdout};
+use crate::{atomic_file, timeline_arg, write_stdout_with};
 
 /// The output formats of `mien play`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -51,7 +52,7 @@ pub struct PlayArgs {
     force: bool,
 
     /// Frames per second, instead of the timeline's.
-    #[arg(long, value_name = "FPS", value_parser = parse_fps)]
+    #[arg(long, value_name = "FPS", value_parser = crate::fps_arg::parse)]
     fps: Option<f64>,
 
     /// The character to play (default: the first).
@@ -59,90 +60,103 @@ pub struct PlayArgs {
     character: Option<String>,
 }
 
-fn parse_fps(s: &str) -> Result<f64, String> {
-    match s.parse::<f64>() {
-        Ok(fps) if fps.is_finite() && fps > 0.0 && fps <= 1000.0 => Ok(fps),
-        _ => Err(format!(
-            "`{s}` is not a frame rate (expected a number in (0, 1000])"
-        )),
-    }
-}
-
 /// Runs `mien play`.
-pub fn run(args: PlayArgs) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline)?;
+pub fn run(args: PlayArgs, access: &FileAccess) -> Result<(), CliError> {
+    let timeline = timeline_arg::load(&args.timeline, access)?;
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let fps = args.fps.unwrap_or(timeline.fps);
-    let text = match args.format {
-        PlayFormat::Csv => csv(&timeline, index, fps),
-        PlayFormat::Json => json(&timeline, index, fps)?,
-    };
-    match &args.out {
-        None => write_stdout(&text),
-        Some(path) => write_file(path, &text, args.force),
-    }
-}
-
-/// Writes `text` to `path`, refusing to replace a file without `force`.
-pub fn write_file(path: &Path, text: &str, force: bool) -> Result<(), CliError> {
-    if path.exists() && !force {
+    let frames = frame_count(timeline.duration_s, fps);
+    if frames > limits::MAX_FRAMES as usize {
         return Err(CliError::input(format!(
-            "{} exists; mien does not overwrite it without --force",
-            path.display()
+            "{} frames at {fps} fps is over the limit of {} frames a run may produce",
+            frames,
+            limits::MAX_FRAMES
         )));
     }
-    let mut file = std::fs::File::create(path)
-        .map_err(|e| CliError::input(format!("cannot create {}: {e}", path.display())))?;
-    file.write_all(text.as_bytes())
-        .map_err(|e| CliError::internal(format!("cannot write {}: {e}", path.display())))
+    let write = |w: &mut dyn Write| -> std::io::Result<()> {
+        match args.format {
+            PlayFormat::Csv => write_csv(w, &timeline, index, fps),
+            PlayFormat::Json => write_json(w, &timeline, index, fps),
+        }
+    };
+    match &args.out {
+        None => write_stdout_with(write),
+        Some(path) => {
+            access.check_write(path).map_err(CliError::input)?;
+            if std::fs::symlink_metadata(path).is_ok() && !args.force {
+                return Err(CliError::input(format!(
+                    "{} exists; mien does not overwrite it without --force",
+                    shown(path)
+                )));
+            }
+            atomic_file::write_with(path, |w| {
+                write(w)
+                    .map_err(|e| CliError::internal(format!("cannot write {}: {e}", shown(path))))
+            })
+        }
+    }
 }
 
-/// Every frame of one character as CSV (as `mien bake` also writes it).
-pub fn csv(timeline: &Timeline, index: usize, fps: f64) -> String {
+/// Every frame of one character as CSV (as `mien bake` also writes it), streamed row by row.
+pub fn write_csv(
+    w: &mut dyn Write,
+    timeline: &Timeline,
+    index: usize,
+    fps: f64,
+) -> std::io::Result<()> {
     let character = &timeline.characters[index];
-    let mut text = String::from("time");
+    let mut row = String::from("time");
     for c in Channel::ALL {
-        let _ = write!(text, ",{c}");
+        let _ = write!(row, ",{c}");
     }
-    text.push_str(",LipAperture");
+    row.push_str(",LipAperture");
     for v in Viseme::ALL {
-        let _ = write!(text, ",viseme.{v}");
+        let _ = write!(row, ",viseme.{v}");
     }
     for track in &character.tracks {
         for d in ["arousal", "valence", "agency"] {
-            let _ = write!(text, ",track.{}.{d}", track.name);
+            let _ = write!(row, ",track.{}.{d}", track.name);
         }
         for rule in timeline.rules.rules() {
-            let _ = write!(text, ",track.{}.rule:{}", track.name, rule.id());
+            let _ = write!(row, ",track.{}.rule:{}", track.name, rule.id());
         }
     }
-    text.push('\n');
+    row.push('\n');
+    w.write_all(row.as_bytes())?;
     let mut sampler = Sampler::new(timeline, character);
     let mut frame = SampledFrame::default();
     for i in 0..frame_count(timeline.duration_s, fps) {
         let t = i as f64 / fps;
         sampler.sample(timeline, character, t, &mut frame);
-        let _ = write!(text, "{t}");
+        row.clear();
+        let _ = write!(row, "{t}");
         for v in frame.frame.channels {
-            let _ = write!(text, ",{v}");
+            let _ = write!(row, ",{v}");
         }
-        let _ = write!(text, ",{}", frame.lip_aperture);
+        let _ = write!(row, ",{}", frame.lip_aperture);
         for v in frame.frame.visemes {
-            let _ = write!(text, ",{v}");
+            let _ = write!(row, ",{v}");
         }
         for eval in sampler.evaluations() {
             let p = eval.point;
-            let _ = write!(text, ",{},{},{}", p.arousal, p.valence, p.agency);
+            let _ = write!(row, ",{},{},{}", p.arousal, p.valence, p.agency);
             for s in &eval.strengths {
-                let _ = write!(text, ",{s}");
+                let _ = write!(row, ",{s}");
             }
         }
-        text.push('\n');
+        row.push('\n');
+        w.write_all(row.as_bytes())?;
     }
-    text
+    Ok(())
 }
 
-fn json(timeline: &Timeline, index: usize, fps: f64) -> Result<String, CliError> {
+/// Every frame of one character as one JSON document, streamed frame by frame.
+fn write_json(
+    w: &mut dyn Write,
+    timeline: &Timeline,
+    index: usize,
+    fps: f64,
+) -> std::io::Result<()> {
     use crate::ordered_json::OrderedMap;
     #[derive(serde::Serialize)]
     struct Track<'a> {
@@ -159,23 +173,25 @@ fn json(timeline: &Timeline, index: usize, fps: f64) -> Result<String, CliError>
         visemes: OrderedMap<f64>,
         tracks: Vec<Track<'a>>,
     }
-    #[derive(serde::Serialize)]
-    struct Doc<'a> {
-        version: u32,
-        character: &'a str,
-        fps: f64,
-        duration_s: f64,
-        blend: &'static str,
-        frames: Vec<Frame<'a>>,
-    }
     let character = &timeline.characters[index];
+    w.write_all(b"{\"version\":1,\"character\":")?;
+    serde_json::to_writer(&mut *w, &character.name)?;
+    w.write_all(b",\"fps\":")?;
+    serde_json::to_writer(&mut *w, &fps)?;
+    w.write_all(b",\"duration_s\":")?;
+    serde_json::to_writer(&mut *w, &timeline.duration_s)?;
+    w.write_all(b",\"blend\":")?;
+    serde_json::to_writer(&mut *w, timeline.blend.name())?;
+    w.write_all(b",\"frames\":[")?;
     let mut sampler = Sampler::new(timeline, character);
     let mut sampled = SampledFrame::default();
-    let mut frames = Vec::new();
     for i in 0..frame_count(timeline.duration_s, fps) {
         let t = i as f64 / fps;
         sampler.sample(timeline, character, t, &mut sampled);
-        frames.push(Frame {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        let frame = Frame {
             time: t,
             channels: sampled.frame.iter().map(|(c, v)| (c.name(), v)).collect(),
             lip_aperture: sampled.lip_aperture,
@@ -205,17 +221,8 @@ fn json(timeline: &Timeline, index: usize, fps: f64) -> Result<String, CliError>
                         .collect(),
                 })
                 .collect(),
-        });
+        };
+        serde_json::to_writer(&mut *w, &frame)?;
     }
-    let doc = Doc {
-        version: 1,
-        character: &character.name,
-        fps,
-        duration_s: timeline.duration_s,
-        blend: timeline.blend.name(),
-        frames,
-    };
-    let mut text = serde_json::to_string(&doc).map_err(CliError::internal)?;
-    text.push('\n');
-    Ok(text)
+    w.write_all(b"]}\n")
 }

@@ -4,7 +4,7 @@
 //! The timeline engine runs on its own thread and streams frames over its bounded
 //! channel (offline: lossless) to the renderer on this one.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::Command;
 use std::sync::Arc;
 
@@ -13,8 +13,12 @@ use mien_core::Frame;
 use mien_render::{Image, RenderOptions, Renderer, Style, View, contact_sheet};
 use mien_timeline::{Engine, EngineOptions, ManualClock, Mode, Timeline};
 
+use mien_files::{FileAccess, shown};
+
 use crate::error::CliError;
-use crate::{face_arg, output_folder, play, timeline_arg};
+use crate::face_arg::{self, FaceSource, SHIPPED_HEAD_GLB};
+use crate::output_folder::{self, OutputFolder};
+use crate::{bake, timeline_arg};
 
 /// How many frames the contact sheet shows, at most.
 const CONTACT_FRAMES: usize = 12;
@@ -70,26 +74,32 @@ fn parse_style(s: &str) -> Result<Style, String> {
 }
 
 /// Runs `mien render`.
-pub fn run(args: RenderArgs) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline)?;
+pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
+    let timeline = timeline_arg::load(&args.timeline, access)?;
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let character = timeline.characters[index].clone();
-    let face = face_arg::load(args.face.as_deref(), character.face.as_deref())?;
+    let face = face_arg::load(args.face.as_deref(), character.face.as_deref(), &[], access)?;
     let renderer =
         Renderer::new(&RenderOptions::default()).map_err(|e| CliError::internal(e.to_string()))?;
-    let scene = renderer
-        .open_face(&face.path, &face.binding)
-        .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
-    let out = args
+    let scene = match &face.source {
+        FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
+        FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
+    }
+    .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
+    let out_path = args
         .out
         .clone()
         .unwrap_or_else(|| output_folder::default_for(&args.timeline));
-    output_folder::prepare(&out, args.force)?;
-    let frames_dir = out.join("frames");
-    std::fs::create_dir_all(&frames_dir)
-        .map_err(|e| CliError::input(format!("cannot create {}: {e}", frames_dir.display())))?;
-
+    let mut out = OutputFolder::open(&out_path, "render", args.force, access)?;
     let count = timeline.frame_count();
+    for rel in ["contact.png", "preview.mp4"]
+        .into_iter()
+        .map(str::to_owned)
+        .chain((0..count).map(frame_name))
+    {
+        out.claim(&rel)?;
+    }
+
     let contact_indices: Vec<usize> = (0..CONTACT_FRAMES.min(count))
         .map(|k| {
             if CONTACT_FRAMES.min(count) <= 1 {
@@ -119,10 +129,10 @@ pub fn run(args: RenderArgs) -> Result<(), CliError> {
         let image = renderer
             .render_frame(&scene, &frame, &view)
             .map_err(|e| CliError::internal(e.to_string()))?;
-        let path = frames_dir.join(format!("{i:06}.png"));
-        image
-            .save_png(&path)
-            .map_err(|e| CliError::internal(format!("{}: {e}", path.display())))?;
+        let png = image
+            .to_png()
+            .map_err(|e| CliError::internal(e.to_string()))?;
+        out.write(&frame_name(i), &png)?;
         if contact_indices.contains(&i) {
             sheet.push(image);
         }
@@ -142,41 +152,41 @@ pub fn run(args: RenderArgs) -> Result<(), CliError> {
     }
     let contact =
         contact_sheet(&sheet, CONTACT_COLUMNS).map_err(|e| CliError::internal(e.to_string()))?;
-    contact
-        .save_png(&out.join("contact.png"))
+    let contact_png = contact
+        .to_png()
         .map_err(|e| CliError::internal(e.to_string()))?;
-    let glb = mien_rig::bake(
-        &face.face,
-        &face.binding,
-        &frames,
-        timeline.fps,
-        &character.name,
-    )
-    .map_err(|e| CliError::input(format!("{}: {e}", face.path.display())))?;
-    output_folder::write(&out.join("animation.glb"), &glb)?;
-    output_folder::write(
-        &out.join("channels.csv"),
-        play::csv(&timeline, index, timeline.fps).as_bytes(),
-    )?;
-    preview(&timeline, &out)?;
+    out.write("contact.png", &contact_png)?;
+    bake::write_outputs(&mut out, &timeline, index, &face, &frames)?;
+    preview(&timeline, &mut out)?;
+    out.commit()?;
     eprintln!(
         "mien: rendered {count} frames of {} ({} style, {}×{}) into {}; look at {}",
         character.name,
         args.style,
         args.size,
         args.size,
-        out.display(),
-        out.join("contact.png").display()
+        shown(&out_path),
+        shown(&out_path.join("contact.png"))
     );
     Ok(())
 }
 
+/// The printf pattern of the frames' paths, as ffmpeg reads them.
+fn frame_pattern() -> String {
+    "frames/%06d.png".to_owned()
+}
+
+/// The output path of frame `i`.
+fn frame_name(i: usize) -> String {
+    format!("frames/{i:06}.png")
+}
+
 /// Encodes `preview.mp4` from the frames with every voice of the timeline, when ffmpeg is on the PATH.
-fn preview(timeline: &Timeline, out: &Path) -> Result<(), CliError> {
+fn preview(timeline: &Timeline, out: &mut OutputFolder) -> Result<(), CliError> {
     if Command::new("ffmpeg").arg("-version").output().is_err() {
         eprintln!(
             "mien: note: ffmpeg is not on the PATH, so there is no preview.mp4 (the frames are in {})",
-            out.join("frames").display()
+            shown(&out.root().join("frames"))
         );
         return Ok(());
     }
@@ -185,7 +195,7 @@ fn preview(timeline: &Timeline, out: &Path) -> Result<(), CliError> {
     cmd.args(["-hide_banner", "-loglevel", "error", "-y", "-framerate"])
         .arg(timeline.fps.to_string())
         .arg("-i")
-        .arg(out.join("frames").join("%06d.png"));
+        .arg(out.staged_path_of(&frame_pattern()));
     for v in &voices {
         cmd.arg("-i").arg(&v.audio);
     }
@@ -215,7 +225,7 @@ fn preview(timeline: &Timeline, out: &Path) -> Result<(), CliError> {
     }
     cmd.args(["-c:v", "libx264", "-pix_fmt", "yuv420p", "-t"])
         .arg(timeline.duration_s.to_string())
-        .arg(out.join("preview.mp4"));
+        .arg(out.external("preview.mp4")?);
     let result = cmd
         .output()
         .map_err(|e| CliError::internal(format!("ffmpeg: {e}")))?;
@@ -225,5 +235,5 @@ fn preview(timeline: &Timeline, out: &Path) -> Result<(), CliError> {
             String::from_utf8_lossy(&result.stderr).trim()
         )));
     }
-    Ok(())
+    out.adopt("preview.mp4")
 }

@@ -5,10 +5,12 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use mien_rig::{Face, Input, RigBinding, RigMap, TargetStatus};
+use mien_files::FileAccess;
+use mien_rig::{Face, Input, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
+use crate::face_arg::{self, FaceSource};
 use crate::output_format::OutputFormat;
 
 /// Arguments of `mien rig`.
@@ -51,52 +53,22 @@ struct InspectArgs {
 }
 
 /// Runs `mien rig`.
-pub fn run(args: RigArgs) -> Result<(), CliError> {
+pub fn run(args: RigArgs, access: &FileAccess) -> Result<(), CliError> {
     match args.command {
-        RigCommand::Inspect(args) => inspect(args),
+        RigCommand::Inspect(args) => inspect(args, access),
     }
 }
 
-/// Loads the face at `path`; every problem is bad input.
-pub fn load_face(path: &Path) -> Result<Face, CliError> {
-    let face = Face::open(path).map_err(|e| CliError::input(format!("{}: {e}", path.display())))?;
-    for w in face.warnings() {
-        eprintln!("mien: warning: {}: {w}", path.display());
-    }
-    Ok(face)
-}
-
-/// Binds `face` to the maps in `maps`, or to the shipped maps when there are none.
-pub fn bind(face: &Face, path: &Path, maps: &[PathBuf]) -> Result<RigBinding, CliError> {
-    let binding = if maps.is_empty() {
-        RigBinding::automatic(face)
-    } else {
-        let mut loaded = Vec::new();
-        for map in maps {
-            let text = std::fs::read_to_string(map).map_err(|e| {
-                CliError::input(format!("cannot read rig map {}: {e}", map.display()))
-            })?;
-            loaded.push(
-                RigMap::from_ron(&map.display().to_string(), &text).map_err(CliError::input)?,
-            );
-        }
-        RigBinding::with_maps(face, &loaded)
-    };
-    binding.map_err(|e| CliError::input(format!("{}: {e}", path.display())))
-}
-
-fn inspect(args: InspectArgs) -> Result<(), CliError> {
+fn inspect(args: InspectArgs, access: &FileAccess) -> Result<(), CliError> {
     if args.format == OutputFormat::Csv {
         return Err(CliError::input(
             "--format csv: `mien rig inspect` prints a table or JSON",
         ));
     }
-    let face = load_face(&args.file)?;
-    let binding = bind(&face, &args.file, &args.map)?;
+    let source = FaceSource::File(args.file.clone());
+    let face = face_arg::load_face(&source, access)?;
+    let binding = face_arg::bind(&face, &source, &args.map, access)?;
     let warnings = binding.warnings();
-    for w in &warnings {
-        eprintln!("mien: warning: {w}");
-    }
     let text = match args.format {
         OutputFormat::Json => {
             let mut text =

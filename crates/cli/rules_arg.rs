@@ -3,15 +3,16 @@
 use std::path::Path;
 
 use mien_core::RuleSet;
+use mien_files::{FileAccess, shown};
 
 use crate::error::CliError;
+use crate::input_file;
 
 /// The rule set at `path`, or the embedded default when there is none.
-pub fn load(path: Option<&Path>) -> Result<RuleSet, CliError> {
+pub fn load(path: Option<&Path>, access: &FileAccess) -> Result<RuleSet, CliError> {
     let Some(path) = path else {
         return Ok(RuleSet::arya2009());
     };
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| CliError::input(format!("cannot read rule file {}: {e}", path.display())))?;
-    RuleSet::from_ron(&path.display().to_string(), &text).map_err(CliError::input)
+    let text = input_file::read_text(access, path, "the rule file")?;
+    RuleSet::from_ron(&shown(path), &text).map_err(CliError::input)
 }

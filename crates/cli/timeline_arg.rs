@@ -2,12 +2,14 @@
 
 use std::path::Path;
 
+use mien_files::FileAccess;
 use mien_timeline::{Timeline, TimelineError};
 
 use crate::error::CliError;
 
 /// Loads the timeline at `path`, printing its warnings; every problem becomes one error line.
-pub fn load(path: &Path) -> Result<Timeline, CliError> {
+pub fn load(path: &Path, access: &FileAccess) -> Result<Timeline, CliError> {
+    access.check_read(path).map_err(CliError::input)?;
     match Timeline::load(path) {
         Ok(loaded) => {
             for w in &loaded.warnings {

@@ -49,11 +49,14 @@ impl FileAccess {
         let open_path = self.check_read(path)?;
         let io = |e: std::io::Error| {
             if e.kind() == std::io::ErrorKind::NotFound {
-                FileError::NotFound { path: shown(path) }
+                FileError::NotFound {
+                    path: shown(path),
+                    what: what.to_owned(),
+                }
             } else {
                 FileError::Io {
                     path: shown(path),
-                    message: e.to_string(),
+                    message: format!("cannot read {what}: {e}"),
                 }
             }
         };
@@ -62,6 +65,7 @@ impl FileAccess {
         if let Some(kind) = special_kind(&meta) {
             return Err(FileError::NotAFile {
                 path: shown(path),
+                what: what.to_owned(),
                 kind,
             });
         }
@@ -70,6 +74,7 @@ impl FileAccess {
         if let Some(kind) = special_kind(&meta) {
             return Err(FileError::NotAFile {
                 path: shown(path),
+                what: what.to_owned(),
                 kind,
             });
         }
@@ -99,6 +104,53 @@ impl FileAccess {
             Err(e) => String::from_utf8_lossy(e.as_bytes()).into_owned(),
         })
     }
+}
+
+impl FileAccess {
+    /// Reads the file that `uri` names relative to the file `beside` (as glTF buffers and
+    /// images are named): percent-decoded, a relative path of plain names only — no
+    /// scheme, no absolute path, no backslash — and read as [`FileAccess::read`] does.
+    pub fn read_beside(
+        &self,
+        beside: &Path,
+        uri: &str,
+        limit: u64,
+        what: &str,
+    ) -> Result<Vec<u8>, FileError> {
+        let relative = percent_decode(uri);
+        let refused = |why: &str| FileError::Io {
+            path: mien_core::quote_token(uri),
+            message: format!("{why}; only data URIs and relative file paths are read"),
+        };
+        if relative.contains("://") || relative.contains(':') && relative.len() > 1 {
+            return Err(refused("a URI with a scheme"));
+        }
+        if relative.starts_with('/') || relative.contains('\\') {
+            return Err(refused("an absolute path"));
+        }
+        let dir = beside.parent().map(Path::to_path_buf).unwrap_or_default();
+        self.read(&dir.join(relative), limit, what)
+    }
+}
+
+/// `uri` with its `%XX` escapes decoded (invalid UTF-8 replaced).
+fn percent_decode(uri: &str) -> String {
+    let bytes = uri.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        if bytes[i] == b'%'
+            && let Some(hex) = uri.get(i + 1..i + 3)
+            && let Ok(b) = u8::from_str_radix(hex, 16)
+        {
+            out.push(b);
+            i += 3;
+            continue;
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
 }
 
 /// What a non-regular file is, in words; `None` for a regular file.
@@ -138,11 +190,11 @@ mod tests {
         std::fs::write(&file, b"hello").unwrap();
         let access = FileAccess::unrestricted();
         assert_eq!(access.read(&file, 5, "a test").unwrap(), b"hello");
-        let err = access.read(&file, 4, "a test file").unwrap_err();
+        let err = access.read(&file, 4, "the test file").unwrap_err();
         assert_eq!(
             err.to_string(),
             format!(
-                "{}: the file is 5 bytes, over the limit of 4 bytes for a test file",
+                "{}: cannot read the test file: it is 5 bytes, over the limit of 4 bytes",
                 file.display()
             )
         );
@@ -178,6 +230,25 @@ mod tests {
         if made.is_ok_and(|s| s.success()) {
             let err = access.read(&fifo, 100, "x").unwrap_err();
             assert!(err.to_string().contains("FIFO"), "{err}");
+        }
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn files_beside_another_are_relative_plain_paths() {
+        let dir = std::env::temp_dir().join(format!("mien-files-beside-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("a b.bin"), b"buf").unwrap();
+        let face = dir.join("face.gltf");
+        let access = FileAccess::unrestricted();
+        assert_eq!(
+            access.read_beside(&face, "a%20b.bin", 10, "x").unwrap(),
+            b"buf"
+        );
+        assert_eq!(percent_decode("face%20data.bin"), "face data.bin");
+        assert_eq!(percent_decode("a%2"), "a%2");
+        for bad in ["/etc/passwd", "http://x/a.bin", "c:\\a.bin", "file:a.bin"] {
+            assert!(access.read_beside(&face, bad, 10, "x").is_err(), "{bad}");
         }
         std::fs::remove_dir_all(&dir).unwrap();
     }

@@ -4,16 +4,22 @@
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 pub enum FileError {
     /// The path names nothing.
-    #[error("{path}: no such file")]
+    #[error("{path}: cannot read {what}: no such file")]
     NotFound {
         /// The path, as shown.
         path: String,
+        /// What kind of file was expected ("the timeline").
+        what: String,
     },
     /// The path names something other than a regular file.
-    #[error("{path}: is {kind}, not a regular file (mien reads only regular files)")]
+    #[error(
+        "{path}: cannot read {what}: it is {kind}, not a regular file (mien reads only regular files)"
+    )]
     NotAFile {
         /// The path, as shown.
         path: String,
+        /// What kind of file was expected.
+        what: String,
         /// What it is: "a folder", "a FIFO (named pipe)", "a device", "a socket".
         kind: &'static str,
     },
@@ -24,7 +30,7 @@ pub enum FileError {
         path: String,
     },
     /// The file is larger than files of its kind may be.
-    #[error("{path}: the file is {size} bytes, over the limit of {limit} bytes for {what}")]
+    #[error("{path}: cannot read {what}: it is {size} bytes, over the limit of {limit} bytes")]
     TooLarge {
         /// The path, as shown.
         path: String,
@@ -32,7 +38,7 @@ pub enum FileError {
         size: u64,
         /// The limit in bytes.
         limit: u64,
-        /// What kind of file it is ("a timeline", "a face").
+        /// What kind of file it is ("a timeline", "the face").
         what: String,
     },
     /// The path leaves the sandbox (after links are followed).

@@ -9,6 +9,8 @@
 use std::path::Path;
 
 use gltf::mesh::Mode;
+use mien_core::limits;
+use mien_files::FileAccess;
 use mien_rig::RigBinding;
 
 use crate::RenderError;
@@ -177,17 +179,19 @@ impl Geometry {
         })
     }
 
-    /// Reads the face in the file at `path`, its buffers relative to it.
-    pub fn open(path: &Path, binding: &RigBinding) -> Result<Geometry, RenderError> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| RenderError::Io(format!("cannot read {}: {e}", path.display())))?;
-        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    /// Reads the face in the file at `path` through `access`, its buffers relative to it.
+    pub fn open(
+        path: &Path,
+        binding: &RigBinding,
+        access: &FileAccess,
+    ) -> Result<Geometry, RenderError> {
+        let bytes = access
+            .read(path, limits::MAX_BINARY_BYTES, "the face")
+            .map_err(|e| RenderError::Io(e.to_string()))?;
         Geometry::read(&bytes, binding, &mut |uri| {
-            if uri.contains("://") || uri.starts_with('/') || uri.contains('\\') {
-                return Err("only data URIs and relative file paths are read".to_owned());
-            }
-            let file = dir.join(uri);
-            std::fs::read(&file).map_err(|e| format!("cannot read {}: {e}", file.display()))
+            access
+                .read_beside(path, uri, limits::MAX_BINARY_BYTES, "the glTF buffer")
+                .map_err(|e| e.to_string())
         })
     }
 }

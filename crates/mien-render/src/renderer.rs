@@ -5,6 +5,7 @@ use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 use mien_core::Frame;
+use mien_files::FileAccess;
 use mien_rig::RigBinding;
 
 use crate::backend::{
@@ -182,7 +183,18 @@ impl Renderer {
 
     /// Loads the face in the file at `path` for `binding`, morphing on the GPU where the adapter can.
     pub fn open_face(&self, path: &Path, binding: &RigBinding) -> Result<FaceScene, RenderError> {
-        let geometry = Geometry::open(path, binding)?;
+        self.open_face_with(path, binding, &FileAccess::unrestricted())
+    }
+
+    /// Loads the face at `path` through `access` (bounded regular files, inside its
+    /// sandbox if any), morphing on the GPU where the adapter can.
+    pub fn open_face_with(
+        &self,
+        path: &Path,
+        binding: &RigBinding,
+        access: &FileAccess,
+    ) -> Result<FaceScene, RenderError> {
+        let geometry = Geometry::open(path, binding, access)?;
         self.upload(geometry, binding, MorphChoice::Auto)
     }
 

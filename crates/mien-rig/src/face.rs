@@ -3,6 +3,9 @@
 
 use std::path::Path;
 
+use mien_core::limits;
+use mien_files::FileAccess;
+
 use gltf::accessor::{DataType, Dimensions};
 use serde_json::Value;
 
@@ -141,16 +144,19 @@ impl Face {
 
     /// Loads the face in the file at `path`, reading buffers it names relative to it.
     pub fn open(path: &Path) -> Result<Face, LoadError> {
-        let bytes = std::fs::read(path)
-            .map_err(|e| LoadError::Io(format!("cannot read {}: {e}", path.display())))?;
-        let dir = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        Face::open_with(path, &FileAccess::unrestricted())
+    }
+
+    /// Loads the face at `path` through `access` (regular files of bounded size, inside
+    /// its sandbox if any), and the buffers it names relative to it the same way.
+    pub fn open_with(path: &Path, access: &FileAccess) -> Result<Face, LoadError> {
+        let bytes = access
+            .read(path, limits::MAX_BINARY_BYTES, "the face")
+            .map_err(|e| LoadError::Io(e.to_string()))?;
         Face::from_slice_with(&bytes, |uri| {
-            let relative = percent_decode(uri);
-            if relative.contains("://") || relative.starts_with('/') || relative.contains('\\') {
-                return Err("only data URIs and relative file paths are read".to_owned());
-            }
-            let file = dir.join(&relative);
-            std::fs::read(&file).map_err(|e| format!("cannot read {}: {e}", file.display()))
+            access
+                .read_beside(path, uri, limits::MAX_BINARY_BYTES, "the glTF buffer")
+                .map_err(|e| e.to_string())
         })
     }
 
@@ -438,26 +444,6 @@ fn abbreviate(uri: &str) -> String {
     }
 }
 
-/// Decodes `%XX` escapes of a relative URI into a path.
-fn percent_decode(uri: &str) -> String {
-    let bytes = uri.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        if bytes[i] == b'%'
-            && let Some(hex) = uri.get(i + 1..i + 3)
-            && let Ok(b) = u8::from_str_radix(hex, 16)
-        {
-            out.push(b);
-            i += 3;
-            continue;
-        }
-        out.push(bytes[i]);
-        i += 1;
-    }
-    String::from_utf8_lossy(&out).into_owned()
-}
-
 /// Reads every mesh: target counts, names and displacements.
 fn read_meshes(
     gltf: &gltf::Document,
@@ -568,12 +554,6 @@ fn max_displacement(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Optio
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn relative_uris_are_percent_decoded() {
-        assert_eq!(percent_decode("face%20data.bin"), "face data.bin");
-        assert_eq!(percent_decode("a%2"), "a%2");
-    }
 
     #[test]
     fn long_uris_are_cut_for_messages() {
