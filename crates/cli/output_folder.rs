@@ -140,6 +140,8 @@ pub struct OutputFolder {
     manifest: Manifest,
     /// The folder did not exist before this run (so a failed run removes it).
     created_root: bool,
+    /// The manifest's bytes before this run, put back when the run fails.
+    previous_manifest: Option<Vec<u8>>,
     staging: PathBuf,
     /// The staged files: relative path → (size, hash).
     staged: BTreeMap<String, (u64, String)>,
@@ -209,16 +211,25 @@ impl OutputFolder {
         if let Some(old) = manifest.staging.take() {
             let _ = std::fs::remove_dir_all(path.join(old));
         }
-        let staging = path.join(format!("{STAGING_PREFIX}{}", std::process::id()));
+        let staging_name = format!("{STAGING_PREFIX}{}", std::process::id());
+        let staging = path.join(&staging_name);
+        let previous_manifest = std::fs::read(path.join(MARKER)).ok();
         let folder = OutputFolder {
             root: path.to_path_buf(),
             command,
             manifest,
             created_root,
+            previous_manifest,
             staging,
             staged: BTreeMap::new(),
             committed: false,
         };
+        // The manifest names the staging folder before it exists, so that the next run
+        // removes what a run killed now would leave.
+        let mut marked = folder.manifest.clone();
+        marked.staging = Some(staging_name);
+        marked.written_by = written_by();
+        marked.write(path)?;
         if folder.staging.exists() {
             return Err(CliError::internal(format!(
                 "{} exists; another mien may be writing this folder",
@@ -413,6 +424,10 @@ impl Drop for OutputFolder {
             return;
         }
         let _ = std::fs::remove_dir_all(&self.staging);
+        let _ = match &self.previous_manifest {
+            Some(bytes) => atomic_file::replace(&self.root.join(MARKER), bytes),
+            None => std::fs::remove_file(self.root.join(MARKER)).map_err(CliError::internal),
+        };
         if self.created_root {
             let _ = std::fs::remove_dir(&self.root);
         }
