@@ -1,5 +1,8 @@
 //! The cue track: timed symbols of one set covering a clip from 0 to its end.
 
+use mien_core::{quote_token, seconds};
+
+use crate::bounds::{check_count, check_time};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::symbol_set::SymbolSet;
 
@@ -197,6 +200,8 @@ pub(crate) fn assemble(
     segments: Vec<Segment>,
     clip_end_s: Option<f64>,
 ) -> ParseResult<AssembledTrack> {
+    // Gaps double the count at most; the entries themselves were counted as read.
+    check_count(segments.len(), None, "entries")?;
     let mut cues = Vec::with_capacity(segments.len() + 2);
     let mut origins = Vec::with_capacity(segments.len() + 2);
     let mut previous_end = 0.0_f64;
@@ -204,16 +209,11 @@ pub(crate) fn assemble(
         let location = Some(segment.location());
         let what = describe(&segment.origin);
         for (name, time) in [("start", segment.start_s), ("end", segment.end_s)] {
-            if !time.is_finite() {
-                return Err(ParseError::timing(
-                    location,
-                    format!("{what}: its {name} time is not a finite number"),
-                ));
-            }
+            check_time(time, location, &format!("the {name} of {what}"))?;
             if time < 0.0 {
                 return Err(ParseError::timing(
                     location,
-                    format!("{what}: its {name} time {time} s is negative"),
+                    format!("{what}: its {name} time {} is negative", seconds(time)),
                 ));
             }
         }
@@ -221,8 +221,9 @@ pub(crate) fn assemble(
             return Err(ParseError::timing(
                 location,
                 format!(
-                    "{what} runs backwards: it ends at {} s, before its start {} s",
-                    segment.end_s, segment.start_s
+                    "{what} runs backwards: it ends at {}, before its start {}",
+                    seconds(segment.end_s),
+                    seconds(segment.start_s)
                 ),
             ));
         }
@@ -231,7 +232,9 @@ pub(crate) fn assemble(
             return Err(ParseError::timing(
                 location,
                 format!(
-                    "{what} starts at {start} s, before the previous entry ends ({previous_end} s): entries overlap or are out of order"
+                    "{what} starts at {}, before the previous entry ends ({}): entries overlap or are out of order",
+                    seconds(start),
+                    seconds(previous_end)
                 ),
             ));
         }
@@ -247,10 +250,11 @@ pub(crate) fn assemble(
         previous_end = end;
     }
     if let Some(clip_end) = clip_end_s {
-        if !clip_end.is_finite() || clip_end < 0.0 {
+        check_time(clip_end, None, "the clip's end")?;
+        if clip_end < 0.0 {
             return Err(ParseError::timing(
                 None,
-                format!("the clip's end {clip_end} s is not a non-negative number"),
+                format!("the clip's end {} is negative", seconds(clip_end)),
             ));
         }
         if previous_end > clip_end + TIME_EPSILON_S {
@@ -262,7 +266,11 @@ pub(crate) fn assemble(
                 .map(|o| Location::line(o.line));
             return Err(ParseError::timing(
                 location,
-                format!("an entry ends at {previous_end} s, after the clip's end {clip_end} s"),
+                format!(
+                    "an entry ends at {}, after the clip's end {}",
+                    seconds(previous_end),
+                    seconds(clip_end)
+                ),
             ));
         }
         if clip_end > previous_end + TIME_EPSILON_S {
@@ -278,7 +286,12 @@ pub(crate) fn assemble(
 /// "interval 3 of `phones`" or "mouth cue 3".
 pub(crate) fn describe(origin: &CueOrigin) -> String {
     match &origin.tier {
-        Some(tier) => format!("{} {} of `{}`", origin.entry, origin.index, tier),
+        Some(tier) => format!(
+            "{} {} of `{}`",
+            origin.entry,
+            origin.index,
+            quote_token(tier)
+        ),
         None => format!("{} {}", origin.entry, origin.index),
     }
 }

@@ -56,6 +56,9 @@ pub enum ImportErrorKind {
     /// The format could not be told from the file's name and content.
     #[error("{0}")]
     UnknownFormat(String),
+    /// A time, count, rate or nesting depth past one of [`mien_core::limits`].
+    #[error("{0}")]
+    Limit(String),
 }
 
 /// An error reading one input file: the file, where in it, and what was wrong.
@@ -92,6 +95,14 @@ impl ParseError {
     pub fn syntax(location: Location, message: impl Into<String>) -> ParseError {
         ParseError {
             location: Some(location),
+            kind: ImportErrorKind::Syntax(message.into()),
+        }
+    }
+
+    /// A syntax error at `location`, where one applies.
+    pub fn syntax_or_whole(location: Option<Location>, message: impl Into<String>) -> ParseError {
+        ParseError {
+            location,
             kind: ImportErrorKind::Syntax(message.into()),
         }
     }

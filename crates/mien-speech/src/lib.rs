@@ -20,6 +20,7 @@
 //! Pure and I/O-free: the caller reads the files and passes their bytes.
 
 mod audio;
+mod bounds;
 mod coarticulation;
 mod cue;
 mod detect;
@@ -46,6 +47,7 @@ pub use coarticulation::{
     SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth,
     lower_lip_at_teeth,
 };
+pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use cue::{Cue, CueOrigin, CueTrack, TrackError};
 pub use error::{ImportError, ImportErrorKind, Location};
 pub use format::{InputFormat, UnknownInputFormat};

@@ -1,5 +1,8 @@
 //! TIMIT `.phn` phone labels: `start end label` per line, in sample offsets.
 
+use mien_core::quote_token;
+
+use crate::bounds::{check_count, check_sample_rate, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::import::DEFAULT_TIMIT_RATE_HZ;
@@ -10,7 +13,11 @@ use crate::text::{Fallback, decode};
 /// Reads a `.phn` file at `sample_rate_hz` (16 kHz, TIMIT's rate, when not given).
 pub(crate) fn parse(bytes: &[u8], sample_rate_hz: Option<u32>) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
-    let rate = f64::from(sample_rate_hz.unwrap_or(DEFAULT_TIMIT_RATE_HZ).max(1));
+    let rate = f64::from(check_sample_rate(
+        sample_rate_hz.unwrap_or(DEFAULT_TIMIT_RATE_HZ),
+        None,
+        "the sample rate to read TIMIT offsets at",
+    )?);
     let mut segments = Vec::new();
     for (i, line) in text.lines().enumerate() {
         let number = i + 1;
@@ -41,15 +48,26 @@ pub(crate) fn parse(bytes: &[u8], sample_rate_hz: Option<u32>) -> ParseResult<Pa
             field.parse::<u64>().map_err(|_| {
                 ParseError::syntax(
                     Location::at(number, column),
-                    format!("`{field}` is not a sample offset (expected a whole number ≥ 0 for the {what})"),
+                    format!(
+                        "`{}` is not a sample offset (expected a whole number ≥ 0 for the {what})",
+                        quote_token(field)
+                    ),
+                )
+            })
+            .and_then(|offset| {
+                check_time(
+                    offset as f64 / rate,
+                    Some(Location::at(number, column)),
+                    &format!("the {what} of phone {} (sample {offset})", segments.len() + 1),
                 )
             })
         };
-        let start = sample(fields[0], "start")?;
-        let end = sample(fields[1], "end")?;
+        let start_s = sample(fields[0], "start")?;
+        let end_s = sample(fields[1], "end")?;
+        check_count(segments.len() + 1, Some(Location::at(number, 1)), "phones")?;
         segments.push(Segment {
-            start_s: start as f64 / rate,
-            end_s: end as f64 / rate,
+            start_s,
+            end_s,
             symbol: fields[2].0.to_owned(),
             origin: CueOrigin {
                 line: number,
@@ -71,6 +89,7 @@ pub(crate) fn parse(bytes: &[u8], sample_rate_hz: Option<u32>) -> ParseResult<Pa
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::error::ImportErrorKind;
 
     #[test]
     fn reads_samples_at_the_rate() {
@@ -89,5 +108,19 @@ mod tests {
         assert_eq!(e.location, Some(Location::at(1, 1)));
         assert!(parse(b"-5 3050 h#\n", None).is_err());
         assert!(parse(b"\xff\xfe\xfd", None).is_err());
+    }
+
+    #[test]
+    fn offsets_past_a_day_are_refused_before_anything_is_built() {
+        let e = parse(b"0 99999999999 h#\n", None).unwrap_err();
+        assert_eq!(e.location, Some(Location::at(1, 3)));
+        assert!(matches!(e.kind, ImportErrorKind::Limit(_)), "{:?}", e.kind);
+        assert_eq!(
+            e.kind.to_string(),
+            "the end of phone 1 (sample 99999999999) is at 6250000 s, past the limit of 24 hours (86400 s) for any time"
+        );
+        let e = parse(b"0 16000 h#\n", Some(10_000_000)).unwrap_err();
+        assert!(e.kind.to_string().contains("768000 Hz"), "{}", e.kind);
+        assert!(parse(b"0 16000 h#\n", Some(0)).is_err());
     }
 }
