@@ -2,6 +2,9 @@
 //! lines with 1-based frames. Each shape holds from its frame until the next line's;
 //! the last line's shape is shown for its one frame, which ends the clip.
 
+use mien_core::quote_token;
+
+use crate::bounds::{check_count, check_fps, check_frame};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::import::DEFAULT_MOHO_FPS;
@@ -19,14 +22,17 @@ const SETS: &[SymbolSet] = &[
 /// Reads a switch file at `fps` frames per second (24 when not given).
 pub(crate) fn parse(bytes: &[u8], fps: Option<f64>) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
-    let fps = fps.unwrap_or(DEFAULT_MOHO_FPS);
+    let fps = check_fps(fps.unwrap_or(DEFAULT_MOHO_FPS), None, "the frame rate")?;
     let mut lines = text.lines().enumerate();
     match lines.next() {
         Some((_, header)) if header.trim() == "MohoSwitch1" => {}
         Some((_, header)) => {
             return Err(ParseError::syntax(
                 Location::line(1),
-                format!("the header is `{}`, expected `MohoSwitch1`", header.trim()),
+                format!(
+                    "the header is `{}`, expected `MohoSwitch1`",
+                    quote_token(header.trim())
+                ),
             ));
         }
         None => {
@@ -42,11 +48,11 @@ pub(crate) fn parse(bytes: &[u8], fps: Option<f64>) -> ParseResult<Parsed> {
         if line.trim().is_empty() {
             continue;
         }
-        let fields: Vec<&str> = line.split_whitespace().collect();
-        let [frame, shape] = fields.as_slice() else {
+        let mut fields = line.split_whitespace();
+        let (Some(frame), Some(shape), None) = (fields.next(), fields.next(), fields.next()) else {
             return Err(ParseError::syntax(
                 Location::at(number, 1),
-                format!("expected `frame shape`, found `{}`", line.trim()),
+                "expected `frame shape` (a frame number and a mouth shape)",
             ));
         };
         let frame = frame
@@ -56,9 +62,20 @@ pub(crate) fn parse(bytes: &[u8], fps: Option<f64>) -> ParseResult<Parsed> {
             .ok_or_else(|| {
                 ParseError::syntax(
                     Location::at(number, 1),
-                    format!("`{frame}` is not a frame number (expected a whole number ≥ 1)"),
+                    format!(
+                        "`{}` is not a frame number (expected a whole number ≥ 1)",
+                        quote_token(frame)
+                    ),
                 )
             })?;
+        // The frame's end, one frame later, must lie within the limit too.
+        check_frame(
+            frame as f64,
+            fps,
+            Some(Location::at(number, 1)),
+            &format!("switch {} of line {number}", switches.len() + 1),
+        )?;
+        check_count(switches.len() + 1, Some(Location::at(number, 1)), "switches")?;
         if let Some(&(previous, _, _)) = switches.last()
             && frame < previous
         {
@@ -134,5 +151,20 @@ mod tests {
         );
         assert!(parse(b"MohoSwitch1\n1\n", None).is_err());
         assert!(parse(b"", None).is_err());
+    }
+
+    #[test]
+    fn frames_past_a_day_and_rates_past_the_limit_are_refused() {
+        let e = parse(b"MohoSwitch1\n1 X\n999999999 D\n", None).unwrap_err();
+        assert_eq!(e.location, Some(Location::at(3, 1)));
+        assert_eq!(
+            e.kind.to_string(),
+            "switch 2 of line 3 (frame 999999999 at 24 fps) is at 41666666.625 s, past the limit of 24 hours (86400 s) for any time"
+        );
+        // The largest frame number does not overflow on its way to the check.
+        let e = parse(b"MohoSwitch1\n18446744073709551615 X\n", None).unwrap_err();
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        assert!(parse(b"MohoSwitch1\n1 X\n", Some(5000.0)).is_err());
+        assert!(parse(b"MohoSwitch1\n1 X\n", Some(1e-300)).is_err());
     }
 }

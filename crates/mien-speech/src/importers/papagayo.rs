@@ -3,6 +3,9 @@
 //! `frame name` (frames count from 0). A phoneme lasts until the next one in its word
 //! or until the word's last frame; time between words is silence.
 
+use mien_core::quote_token;
+
+use crate::bounds::{check_count, check_fps, check_frame};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{ImportErrorKind, Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint};
@@ -41,7 +44,7 @@ impl<'a> Lines<'a> {
         let value = line.parse::<i64>().map_err(|_| {
             ParseError::syntax(
                 Location::at(number, 1),
-                format!("`{line}` is not a whole number ({what})"),
+                format!("`{}` is not a whole number ({what})", quote_token(line)),
             )
         })?;
         Ok((value, number))
@@ -52,7 +55,7 @@ fn whole(field: &str, number: usize, column: usize, what: &str) -> ParseResult<i
     field.parse::<i64>().map_err(|_| {
         ParseError::syntax(
             Location::at(number, column),
-            format!("`{field}` is not a whole number ({what})"),
+            format!("`{}` is not a whole number ({what})", quote_token(field)),
         )
     })
 }
@@ -69,18 +72,23 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
     if header != "lipsync version 1" {
         return Err(ParseError::syntax(
             Location::line(1),
-            format!("the header is `{header}`, expected `lipsync version 1`"),
+            format!(
+                "the header is `{}`, expected `lipsync version 1`",
+                quote_token(header)
+            ),
         ));
     }
     lines.next("the sound file's path")?;
     let (file_fps, fps_line) = lines.int("the frame rate")?;
-    if file_fps <= 0 {
-        return Err(ParseError::syntax(
-            Location::at(fps_line, 1),
-            format!("frame rate {file_fps} must be positive"),
-        ));
-    }
-    let fps = fps.unwrap_or(file_fps as f64);
+    let file_fps = check_fps(
+        file_fps as f64,
+        Some(Location::at(fps_line, 1)),
+        "the project's frame rate",
+    )?;
+    let fps = match fps {
+        Some(fps) => check_fps(fps, None, "the frame rate given for the project")?,
+        None => file_fps,
+    };
     let (length, length_line) = lines.int("the length in frames")?;
     if length < 0 {
         return Err(ParseError::timing(
@@ -88,6 +96,12 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
             format!("the length {length} frames is negative"),
         ));
     }
+    check_frame(
+        length as f64,
+        fps,
+        Some(Location::at(length_line, 1)),
+        "the project's length",
+    )?;
     let (voices, _) = lines.int("the number of voices")?;
     let mut chosen: Option<Vec<Segment>> = None;
     let mut names = Vec::new();
@@ -105,16 +119,28 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
             let (words, _) = lines.int("the number of words")?;
             for _ in 0..words.max(0) {
                 let (line, number) = lines.next("a word line `text start end phonemes`")?;
-                let fields: Vec<&str> = line.split_whitespace().collect();
+                let fields: Vec<&str> = line.split_whitespace().take(5).collect();
                 let [word, start, end, count] = fields.as_slice() else {
                     return Err(ParseError::syntax(
                         Location::at(number, 1),
-                        format!("expected a word line `text start end phonemes`, found `{line}`"),
+                        format!(
+                            "expected a word line `text start end phonemes`, found {} field(s)",
+                            if fields.len() > 4 { "more than 4".to_owned() } else { fields.len().to_string() }
+                        ),
                     ));
                 };
+                let word = quote_token(word);
                 let start = whole(start, number, 1, "the word's first frame")?;
                 let end = whole(end, number, 1, "the word's last frame")?;
                 let count = whole(count, number, 1, "the word's number of phonemes")?;
+                for (frame, what) in [(start, "first"), (end, "last")] {
+                    check_frame(
+                        frame as f64 + 1.0,
+                        fps,
+                        Some(Location::line(number)),
+                        &format!("the {what} frame of word `{word}`"),
+                    )?;
+                }
                 if end < start {
                     return Err(ParseError::timing(
                         Some(Location::line(number)),
@@ -127,11 +153,13 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
                 let mut phonemes = Vec::new();
                 for _ in 0..count.max(0) {
                     let (line, number) = lines.next("a phoneme line `frame phoneme`")?;
-                    let fields: Vec<&str> = line.split_whitespace().collect();
-                    let [frame, phoneme] = fields.as_slice() else {
+                    let mut fields = line.split_whitespace();
+                    let (Some(frame), Some(phoneme), None) =
+                        (fields.next(), fields.next(), fields.next())
+                    else {
                         return Err(ParseError::syntax(
                             Location::at(number, 1),
-                            format!("expected a phoneme line `frame phoneme`, found `{line}`"),
+                            "expected a phoneme line `frame phoneme` (a frame number and a phoneme)",
                         ));
                     };
                     let frame = whole(frame, number, 1, "the phoneme's frame")?;
@@ -139,10 +167,16 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
                         return Err(ParseError::timing(
                             Some(Location::line(number)),
                             format!(
-                                "phoneme `{phoneme}` at frame {frame} is outside its word `{word}` (frames {start}–{end})"
+                                "phoneme `{}` at frame {frame} is outside its word `{word}` (frames {start}–{end})",
+                                quote_token(phoneme)
                             ),
                         ));
                     }
+                    check_count(
+                        segments.len() + phonemes.len() + 1,
+                        Some(Location::line(number)),
+                        "phonemes in one voice",
+                    )?;
                     phonemes.push((frame, phoneme.to_string(), number));
                 }
                 for (i, (frame, phoneme, number)) in phonemes.iter().enumerate() {
@@ -173,10 +207,11 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
         (Some(segments), _) => segments,
         (None, Some(voice)) => {
             return Err(ParseError::whole(ImportErrorKind::MissingTier(format!(
-                "no voice named `{voice}` (voices: {})",
+                "no voice named `{}` (voices: {})",
+                quote_token(voice),
                 names
                     .iter()
-                    .map(|n| format!("`{n}`"))
+                    .map(|n| format!("`{}`", quote_token(n)))
                     .collect::<Vec<_>>()
                     .join(", ")
             ))));
@@ -191,7 +226,7 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
         notes.push(format!(
             "reading the first of {} voices, `{}`; choose another with --tier",
             names.len(),
-            names[0]
+            quote_token(&names[0])
         ));
     }
     Ok(Parsed {
@@ -255,5 +290,34 @@ mod tests {
         )
         .unwrap_err();
         assert!(e.kind.to_string().contains("outside"));
+    }
+
+    #[test]
+    fn rates_and_frames_past_the_limits_are_refused() {
+        let e = parse(PROJECT.replacen("\n24\n", "\n1000000\n", 1).as_bytes(), None, None)
+            .unwrap_err();
+        assert_eq!(e.location, Some(Location::at(3, 1)));
+        assert_eq!(
+            e.kind.to_string(),
+            "the project's frame rate 1000000 fps is past the limit of 1000 fps"
+        );
+        assert!(parse(PROJECT.as_bytes(), None, Some(1e6)).is_err());
+        let e = parse(
+            PROJECT.replacen("\n48\n", "\n9223372036854775807\n", 1).as_bytes(),
+            None,
+            None,
+        )
+        .unwrap_err();
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        let e = parse(
+            PROJECT
+                .replace("world 20 30 3", "world 20 9223372036854775807 3")
+                .as_bytes(),
+            None,
+            None,
+        )
+        .unwrap_err();
+        assert_eq!(e.location, Some(Location::line(22)));
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
     }
 }

@@ -1,6 +1,9 @@
 //! Rhubarb Lip Sync's TSV output: `start<TAB>shape` per line; the last line is the
 //! clip's end (its shape is not shown).
 
+use mien_core::{quote_token, seconds};
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint};
@@ -38,9 +41,15 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             .ok_or_else(|| {
                 ParseError::syntax(
                     Location::at(number, 1),
-                    format!("`{time_text}` is not a time in seconds"),
+                    format!("`{}` is not a time in seconds", quote_token(time_text)),
                 )
             })?;
+        let value = check_time(
+            value,
+            Some(Location::at(number, 1)),
+            &format!("the time of line {number}"),
+        )?;
+        check_count(marks.len() + 1, Some(Location::at(number, 1)), "lines")?;
         let shape = shape.trim();
         if shape.is_empty() || shape.contains('\t') {
             return Err(ParseError::syntax(
@@ -54,7 +63,9 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             return Err(ParseError::timing(
                 Some(Location::at(number, 1)),
                 format!(
-                    "time {value} s is before the previous line's {previous} s: lines are out of order"
+                    "time {} is before the previous line's {}: lines are out of order",
+                    seconds(value),
+                    seconds(previous)
                 ),
             ));
         }
@@ -120,5 +131,20 @@ mod tests {
         );
         assert!(parse(b"0.2\t\n").is_err());
         assert!(parse(b"").is_err());
+    }
+
+    #[test]
+    fn times_past_a_day_are_refused() {
+        let e = parse(b"0.00\tX\n1e9\tD\n").unwrap_err();
+        assert_eq!(e.location, Some(Location::at(2, 1)));
+        assert_eq!(
+            e.kind.to_string(),
+            "the time of line 2 is at 1000000000 s, past the limit of 24 hours (86400 s) for any time"
+        );
+        let e = parse(b"0.00\tX\n\x1b[2J99999999999999999999999\tD\n").unwrap_err();
+        assert_eq!(
+            e.kind.to_string(),
+            "`\\u{1b}[2J9999999999999999…` is not a time in seconds"
+        );
     }
 }
