@@ -31,6 +31,8 @@ mod importers;
 mod ipa;
 mod map_file;
 mod maps;
+mod nesting;
+mod quoted;
 mod symbol_set;
 mod text;
 mod viseme_track;

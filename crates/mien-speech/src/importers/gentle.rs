@@ -8,7 +8,7 @@ use serde_json::value::RawValue;
 
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
-use crate::importers::{Parsed, SetHint, json_error, parse_located};
+use crate::importers::{Parsed, SetHint, parse_document, parse_located};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
@@ -17,12 +17,14 @@ use crate::text::{Fallback, decode};
 const ROUNDING_S: f64 = 0.005;
 
 #[derive(Deserialize)]
+#[serde(expecting = "a Gentle JSON object with `words`")]
 struct Document<'a> {
     #[serde(borrow)]
     words: Vec<&'a RawValue>,
 }
 
 #[derive(Deserialize)]
+#[serde(expecting = "a word object")]
 struct Word {
     #[serde(default)]
     case: Option<String>,
@@ -37,6 +39,7 @@ struct Word {
 }
 
 #[derive(Deserialize)]
+#[serde(expecting = "a phone object with `duration` and `phone`")]
 struct Phone {
     duration: f64,
     phone: String,
@@ -54,7 +57,7 @@ fn phone_symbol(phone: &str) -> String {
 /// Reads Gentle's JSON.
 pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
-    let document: Document = serde_json::from_str(&text).map_err(|e| json_error(&e))?;
+    let document: Document = parse_document(&text)?;
     let mut segments = Vec::new();
     let mut skipped = Vec::new();
     for raw in &document.words {

@@ -64,14 +64,11 @@ pub(crate) fn parse(
     }
 }
 
-/// Converts a serde_json error into a located syntax error.
+/// Converts a serde_json error into a located syntax error, its quotes of the input
+/// escaped and cut.
 pub(crate) fn json_error(err: &serde_json::Error) -> crate::error::ParseError {
-    let message = err.to_string();
-    // serde_json appends " at line L column C"; the location carries that.
-    let message = match message.rfind(" at line ") {
-        Some(i) => message[..i].to_owned(),
-        None => message,
-    };
+    let full = err.to_string();
+    let message = crate::quoted::tidy(crate::quoted::without_position(&full));
     let location = crate::error::Location::at(err.line().max(1), err.column().max(1));
     match err.classify() {
         serde_json::error::Category::Eof => crate::error::ParseError::syntax(
@@ -80,6 +77,12 @@ pub(crate) fn json_error(err: &serde_json::Error) -> crate::error::ParseError {
         ),
         _ => crate::error::ParseError::syntax(location, message),
     }
+}
+
+/// Parses `text` as a whole JSON document of type `T`, after checking its nesting.
+pub(crate) fn parse_document<'a, T: serde::Deserialize<'a>>(text: &'a str) -> ParseResult<T> {
+    crate::nesting::check_json(text)?;
+    serde_json::from_str(text).map_err(|e| json_error(&e))
 }
 
 /// Parses the JSON value `raw`, a slice of `text`, as `T`, reporting errors at

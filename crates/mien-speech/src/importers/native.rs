@@ -6,12 +6,13 @@ use serde_json::value::RawValue;
 
 use crate::cue::{CueOrigin, CueTrack, Segment};
 use crate::error::{Location, ParseError, ParseResult};
-use crate::importers::{Parsed, SetHint, json_error, parse_located};
+use crate::importers::{Parsed, SetHint, parse_document, parse_located};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a mien cue-track object with `version`, `set` and `cues`")]
 struct Document<'a> {
     version: u32,
     set: SymbolSet,
@@ -21,6 +22,7 @@ struct Document<'a> {
 
 #[derive(Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a cue object with `start_s`, `end_s` and `symbol`")]
 struct NativeCue {
     start_s: f64,
     end_s: f64,
@@ -62,7 +64,7 @@ pub fn to_json(track: &CueTrack) -> String {
 /// Reads the native form.
 pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
-    let document: Document = serde_json::from_str(&text).map_err(|e| json_error(&e))?;
+    let document: Document = parse_document(&text)?;
     if document.version != 1 {
         let at = text
             .find("\"version\"")

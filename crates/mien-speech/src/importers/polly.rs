@@ -7,11 +7,12 @@ use serde::Deserialize;
 
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
-use crate::importers::{Parsed, SetHint, json_error};
+use crate::importers::{Parsed, SetHint, parse_document};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
 #[derive(Deserialize)]
+#[serde(expecting = "a speech mark object with `time`, `type` and `value`")]
 struct Mark {
     time: f64,
     #[serde(rename = "type")]
@@ -29,8 +30,7 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
         if line.trim().is_empty() {
             continue;
         }
-        let mark: Mark = serde_json::from_str(line).map_err(|e| {
-            let mut err = json_error(&e);
+        let mark: Mark = parse_document(line).map_err(|mut err| {
             if let Some(location) = err.location.as_mut() {
                 location.line = number;
             }

@@ -6,11 +6,12 @@ use serde_json::value::RawValue;
 
 use crate::cue::{CueOrigin, Segment};
 use crate::error::ParseResult;
-use crate::importers::{Parsed, SetHint, json_error, parse_located};
+use crate::importers::{Parsed, SetHint, parse_document, parse_located};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
 #[derive(Deserialize)]
+#[serde(expecting = "a Rhubarb JSON object with `mouthCues`")]
 struct Document<'a> {
     #[serde(default)]
     metadata: Option<Metadata>,
@@ -19,12 +20,14 @@ struct Document<'a> {
 }
 
 #[derive(Deserialize)]
+#[serde(expecting = "a `metadata` object")]
 struct Metadata {
     #[serde(default)]
     duration: Option<f64>,
 }
 
 #[derive(Deserialize)]
+#[serde(expecting = "a mouth cue object with `start`, `end` and `value`")]
 struct MouthCue {
     start: f64,
     end: f64,
@@ -34,7 +37,7 @@ struct MouthCue {
 /// Reads Rhubarb's JSON.
 pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
-    let document: Document = serde_json::from_str(&text).map_err(|e| json_error(&e))?;
+    let document: Document = parse_document(&text)?;
     let mut segments = Vec::with_capacity(document.mouth_cues.len());
     for (i, raw) in document.mouth_cues.iter().enumerate() {
         let (cue, location): (MouthCue, _) = parse_located(&text, raw)?;

@@ -1,9 +1,14 @@
 //! Rhubarb Lip Sync's XML output: `<rhubarbResult>` with `<metadata><duration>` and
 //! `<mouthCues>` of `<mouthCue start end>SHAPE</mouthCue>`; `<soundFile>` is ignored.
 
+use mien_core::quote_token;
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint};
+use crate::nesting::check_xml;
+use crate::quoted::{tidy, without_position};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
@@ -20,11 +25,13 @@ fn child<'a, 'input>(
 /// Reads Rhubarb's XML.
 pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
+    check_xml(&text)?;
     let document = roxmltree::Document::parse(&text).map_err(|err| {
         let pos = err.pos();
+        let message = err.to_string();
         ParseError::syntax(
             Location::at(pos.row as usize, pos.col as usize),
-            format!("not well-formed XML: {err}"),
+            format!("not well-formed XML: {}", tidy(without_position(&message))),
         )
     })?;
     let at = |node: roxmltree::Node| {
@@ -37,7 +44,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             at(root),
             format!(
                 "the root element is <{}>, expected <rhubarbResult>",
-                root.tag_name().name()
+                quote_token(root.tag_name().name())
             ),
         ));
     }
@@ -55,9 +62,13 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             .ok_or_else(|| {
                 ParseError::syntax(
                     at(node),
-                    format!("`{trimmed}` is not a time in seconds ({what})"),
+                    format!(
+                        "`{}` is not a time in seconds ({what})",
+                        quote_token(trimmed)
+                    ),
                 )
             })
+            .and_then(|t| check_time(t, Some(at(node)), &format!("the {what}")))
     };
     let clip_end_s = match child(root, "metadata").and_then(|m| child(m, "duration")) {
         Some(node) => Some(number(node, node.text().unwrap_or(""), "<duration>")?),
@@ -72,7 +83,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
                 at(node),
                 format!(
                     "<{}> inside <mouthCues>, expected <mouthCue>",
-                    node.tag_name().name()
+                    quote_token(node.tag_name().name())
                 ),
             ));
         }
@@ -81,6 +92,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
                 ParseError::syntax(at(node), format!("<mouthCue> has no `{name}` attribute"))
             })
         };
+        check_count(segments.len() + 1, Some(at(node)), "mouth cues")?;
         let start = number(node, attribute("start")?, "start")?;
         let end = number(node, attribute("end")?, "end")?;
         let location = at(node);
@@ -143,5 +155,37 @@ mod tests {
         assert!(parse(b"<other/>").is_err());
         assert!(parse(HI.replace(" start=\"0.05\"", "").as_bytes()).is_err());
         assert!(parse(&HI.as_bytes()[..200]).is_err());
+    }
+
+    #[test]
+    fn deep_nesting_is_a_clean_error() {
+        for depth in [10_000, 20_000] {
+            let deep = format!(
+                "<rhubarbResult>{}{}</rhubarbResult>",
+                "<a>".repeat(depth),
+                "</a>".repeat(depth)
+            );
+            let e = parse(deep.as_bytes()).unwrap_err();
+            assert_eq!(e.location, Some(Location::at(1, 16 + 3 * 63)));
+            assert_eq!(
+                e.kind.to_string(),
+                "XML elements nested more than 64 levels deep, past the limit of 64"
+            );
+        }
+    }
+
+    #[test]
+    fn times_past_a_day_and_hostile_names_are_refused_cleanly() {
+        let e = parse(HI.replace("end=\"0.27\"", "end=\"1e9\"").as_bytes()).unwrap_err();
+        assert_eq!(e.location, Some(Location::at(9, 5)));
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        let long = "x".repeat(500);
+        let e = parse(HI.replace("end=\"0.27\"", &format!("end=\"{long}\"")).as_bytes())
+            .unwrap_err();
+        assert!(e.kind.to_string().len() < 80, "{}", e.kind);
+        let e = parse(HI.replace("</mouthCues>", &format!("</m{long}>")).as_bytes()).unwrap_err();
+        assert!(!e.kind.to_string().contains(&long[..21]), "{}", e.kind);
+        let e = parse(format!("<r{long}/>").as_bytes()).unwrap_err();
+        assert!(e.kind.to_string().contains("…"), "{}", e.kind);
     }
 }
