@@ -6,6 +6,9 @@
 use serde::Deserialize;
 use serde_json::value::RawValue;
 
+use mien_core::quote_token;
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint, parse_document, parse_located};
@@ -15,6 +18,9 @@ use crate::text::{Fallback, decode};
 /// Phone times are rounded to 10 ms by Gentle; a last phone ending within half
 /// of that of its word's end ends with the word.
 const ROUNDING_S: f64 = 0.005;
+
+/// How many of the words Gentle did not align the note names.
+const SKIPPED_SHOWN: usize = 10;
 
 #[derive(Deserialize)]
 #[serde(expecting = "a Gentle JSON object with `words`")]
@@ -62,7 +68,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let mut skipped = Vec::new();
     for raw in &document.words {
         let (word, location): (Word, Location) = parse_located(&text, raw)?;
-        let name = word.word.clone().unwrap_or_default();
+        let name = quote_token(word.word.as_deref().unwrap_or_default());
         let aligned = word.case.as_deref().is_none_or(|c| c == "success");
         let (Some(start), Some(end), Some(phones), true) =
             (word.start, word.end, word.phones, aligned)
@@ -70,7 +76,11 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             skipped.push(name);
             continue;
         };
-        let mut at = start;
+        let word_time = |t: f64, which: &str| {
+            check_time(t, Some(location), &format!("the {which} of word `{name}`"))
+        };
+        let mut at = word_time(start, "start")?;
+        let end = word_time(end, "end")?;
         let count = phones.len();
         for (i, phone) in phones.into_iter().enumerate() {
             if !(phone.duration.is_finite() && phone.duration >= 0.0) {
@@ -83,7 +93,12 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
                     ),
                 ));
             }
-            let mut phone_end = at + phone.duration;
+            let mut phone_end = check_time(
+                at + phone.duration,
+                Some(location),
+                &format!("the end of phone {} of word `{name}`", i + 1),
+            )?;
+            check_count(segments.len() + 1, Some(location), "phones")?;
             if i + 1 == count && (phone_end - end).abs() <= ROUNDING_S {
                 phone_end = end;
             }
@@ -105,10 +120,12 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let notes = if skipped.is_empty() {
         Vec::new()
     } else {
+        let shown = skipped.len().min(SKIPPED_SHOWN);
+        let more = if skipped.len() > shown { " …" } else { "" };
         vec![format!(
-            "skipped {} word(s) Gentle did not align: {}",
+            "skipped {} word(s) Gentle did not align: {}{more}",
             skipped.len(),
-            skipped.join(" ")
+            skipped[..shown].join(" ")
         )]
     };
     Ok(Parsed {
@@ -156,5 +173,21 @@ mod tests {
             .is_err()
         );
         assert!(parse(b"{\"words\": 3}").is_err());
+    }
+
+    #[test]
+    fn times_past_a_day_are_refused() {
+        let e = parse(THE.replace("\"start\": 0.34", "\"start\": 1e9").as_bytes()).unwrap_err();
+        assert_eq!(e.location.map(|l| l.line), Some(2));
+        assert_eq!(
+            e.kind.to_string(),
+            "the start of word `the` is at 1000000000 s, past the limit of 24 hours (86400 s) for any time"
+        );
+        let e = parse(THE.replace("0.17", "86400").as_bytes()).unwrap_err();
+        assert!(e.kind.to_string().contains("phone 1 of word `the`"), "{}", e.kind);
+        let many: Vec<String> = (0..30).map(|i| format!("{{\"word\": \"w{i}\"}}")).collect();
+        let parsed = parse(format!("{{\"words\": [{}]}}", many.join(",")).as_bytes()).unwrap();
+        assert!(parsed.notes[0].starts_with("skipped 30 word(s)"), "{}", parsed.notes[0]);
+        assert!(parsed.notes[0].ends_with("w9 …"), "{}", parsed.notes[0]);
     }
 }

@@ -4,6 +4,9 @@
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
+use mien_core::limits::MAX_CUES;
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, CueTrack, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint, parse_document, parse_located};
@@ -74,12 +77,14 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             format!("version {} is not supported (expected 1)", document.version),
         ));
     }
-    let mut segments = Vec::with_capacity(document.cues.len());
+    let mut segments = Vec::with_capacity(document.cues.len().min(MAX_CUES));
     for (i, raw) in document.cues.iter().enumerate() {
         let (cue, location): (NativeCue, _) = parse_located(&text, raw)?;
+        check_count(i + 1, Some(location), "cues")?;
+        let what = |end: &str| format!("the {end} of cue {}", i + 1);
         segments.push(Segment {
-            start_s: cue.start_s,
-            end_s: cue.end_s,
+            start_s: check_time(cue.start_s, Some(location), &what("start"))?,
+            end_s: check_time(cue.end_s, Some(location), &what("end"))?,
             symbol: cue.symbol,
             origin: CueOrigin {
                 line: location.line,
@@ -130,5 +135,17 @@ mod tests {
         assert!(parse(br#"{"version": 1, "set": "klingon", "cues": []}"#).is_err());
         let e = parse(b"{\"version\": 1, \"set\": \"ipa\", \"cues\": [\n {\"start_s\": 0, \"end_s\": 1, \"sym\": \"a\"}]}").unwrap_err();
         assert_eq!(e.location.map(|l| l.line), Some(2));
+    }
+
+    #[test]
+    fn times_past_a_day_and_hostile_fields() {
+        let e = parse(b"{\"version\": 1, \"set\": \"ipa\", \"cues\": [\n {\"start_s\": 0, \"end_s\": 1e9, \"symbol\": \"a\"}]}").unwrap_err();
+        assert_eq!(e.location, Some(Location::at(2, 2)));
+        assert!(e.kind.to_string().contains("the end of cue 1 is at 1000000000 s"), "{}", e.kind);
+        let e = parse("{\"version\": 1, \"set\": \"ipa\", \"cues\": [], \"\\u001b[31mxxxxxxxxxxxxxxxxxxxxxxxxxxxx\": 1}".as_bytes()).unwrap_err();
+        let message = e.kind.to_string();
+        assert!(!message.contains('\u{1b}') && message.contains("\\u{1b}[31m"), "{message}");
+        assert!(!message.contains(&"x".repeat(20)), "{message}");
+        assert!(!message.contains("struct"), "{message}");
     }
 }

@@ -5,6 +5,9 @@
 
 use serde::Deserialize;
 
+use mien_core::{quote_token, seconds};
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
 use crate::importers::{Parsed, SetHint, parse_document};
@@ -64,7 +67,13 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
                 "a viseme mark's `value` must be a string",
             ));
         };
-        visemes.push((mark.time / 1000.0, value, number));
+        let time = check_time(
+            mark.time / 1000.0,
+            Some(Location::line(number)),
+            &format!("viseme mark {}", visemes.len() + 1),
+        )?;
+        check_count(visemes.len() + 1, Some(Location::line(number)), "viseme marks")?;
+        visemes.push((time, value, number));
     }
     let mut notes = Vec::new();
     let mut segments = Vec::with_capacity(visemes.len());
@@ -75,7 +84,9 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
         );
         if i + 1 == visemes.len() && value != "sil" && audio_end_s.is_none() {
             notes.push(format!(
-                "the last viseme mark (`{value}` at {time} s, line {line}) has no duration; it lasts until the audio's end when --audio is given"
+                "the last viseme mark (`{}` at {}, line {line}) has no duration; it lasts until the audio's end when --audio is given",
+                quote_token(value),
+                seconds(*time)
             ));
         }
         segments.push(Segment {
@@ -143,5 +154,16 @@ mod tests {
         assert!(e.kind.to_string().contains("out of order"));
         assert!(parse(b"{\"time\":-5,\"type\":\"viseme\",\"value\":\"p\"}", None).is_err());
         assert!(parse(b"{\"time\":5,\"type\":\"viseme\",\"value\":\"p\"", None).is_err());
+    }
+
+    #[test]
+    fn limits_and_nesting() {
+        let e = parse(MARY.replace("\"time\":521", "\"time\":1e12").as_bytes(), None).unwrap_err();
+        assert_eq!(e.location, Some(Location::line(10)));
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        let deep = format!("{{\"time\":1,\"type\":\"x\",\"value\":{}}}", "[".repeat(5000));
+        let e = parse(format!("{MARY}{deep}\n").as_bytes(), None).unwrap_err();
+        assert_eq!(e.location.map(|l| l.line), Some(11));
+        assert!(e.kind.to_string().contains("limit of 64"), "{}", e.kind);
     }
 }

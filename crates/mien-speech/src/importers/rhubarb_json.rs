@@ -4,6 +4,9 @@
 use serde::Deserialize;
 use serde_json::value::RawValue;
 
+use mien_core::limits::MAX_CUES;
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::ParseResult;
 use crate::importers::{Parsed, SetHint, parse_document, parse_located};
@@ -38,12 +41,14 @@ struct MouthCue {
 pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
     let text = decode(bytes, Fallback::None)?;
     let document: Document = parse_document(&text)?;
-    let mut segments = Vec::with_capacity(document.mouth_cues.len());
+    let mut segments = Vec::with_capacity(document.mouth_cues.len().min(MAX_CUES));
     for (i, raw) in document.mouth_cues.iter().enumerate() {
         let (cue, location): (MouthCue, _) = parse_located(&text, raw)?;
+        check_count(i + 1, Some(location), "mouth cues")?;
+        let what = |end: &str| format!("the {end} of mouth cue {}", i + 1);
         segments.push(Segment {
-            start_s: cue.start,
-            end_s: cue.end,
+            start_s: check_time(cue.start, Some(location), &what("start"))?,
+            end_s: check_time(cue.end, Some(location), &what("end"))?,
             symbol: cue.value,
             origin: CueOrigin {
                 line: location.line,
@@ -54,7 +59,10 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
             column: location.column,
         });
     }
-    let clip_end_s = document.metadata.and_then(|m| m.duration);
+    let clip_end_s = match document.metadata.and_then(|m| m.duration) {
+        Some(duration) => Some(check_time(duration, None, "the `metadata.duration`")?),
+        None => None,
+    };
     Ok(Parsed {
         segments,
         clip_end_s,
@@ -100,5 +108,25 @@ mod tests {
         let e = parse(b"{\"metadata\": {}}").unwrap_err();
         assert!(e.kind.to_string().contains("mouthCues"));
         assert_eq!(e.location, Some(Location::at(1, 16)));
+    }
+
+    #[test]
+    fn limits_nesting_and_type_names() {
+        let e = parse(HI.replace("\"end\": 0.27", "\"end\": 1e9").as_bytes()).unwrap_err();
+        assert_eq!(e.location.map(|l| l.line), Some(8));
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        let e = parse(HI.replace("0.47\n", "1e300\n").as_bytes()).unwrap_err();
+        assert!(e.kind.to_string().contains("metadata.duration"), "{}", e.kind);
+        let deep = format!("{{\"mouthCues\": {}{}}}", "[".repeat(20_000), "]".repeat(20_000));
+        let e = parse(deep.as_bytes()).unwrap_err();
+        assert_eq!(
+            e.kind.to_string(),
+            "JSON arrays and objects nested more than 64 levels deep, past the limit of 64"
+        );
+        let e = parse(b"\"hi\"").unwrap_err();
+        assert!(!e.kind.to_string().contains("struct"), "{}", e.kind);
+        assert!(e.kind.to_string().contains("mouthCues"), "{}", e.kind);
+        let e = parse(HI.replace("\"value\": \"D\"", "\"value\": 5").as_bytes()).unwrap_err();
+        assert!(!e.kind.to_string().contains("String"), "{}", e.kind);
     }
 }
