@@ -8,10 +8,16 @@
 //! format are one grammar. Strings are in double quotes, a doubled quote being one
 //! quote. The binary and the "chronological" formats are refused.
 
+use mien_core::{escape_control, quote_token, seconds};
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{ImportErrorKind, Location, ParseError, ParseResult};
 use crate::importers::{PHONEMIC, Parsed, SetHint};
 use crate::text::{Fallback, decode};
+
+/// How many tiers a message lists by name.
+const TIERS_LISTED: usize = 10;
 
 /// Tier names chosen as the phone tier, in order, compared without case.
 const PHONE_TIER_NAMES: [&str; 4] = ["phones", "phone", "phonemes", "phn"];
@@ -158,14 +164,20 @@ impl<'a> Reader<'a> {
             if word.len() > 40 {
                 return Err(ParseError::syntax(
                     location,
-                    format!("found long text `{word}…` while looking for a number ({what})"),
+                    format!(
+                        "found long text `{}` while looking for a number ({what})",
+                        quote_token(&word)
+                    ),
                 ));
             }
         }
         if !word.is_ascii() {
             return Err(ParseError::syntax(
                 location,
-                format!("found strange text `{word}` while looking for a number ({what})"),
+                format!(
+                    "found strange text `{}` while looking for a number ({what})",
+                    quote_token(&word)
+                ),
             ));
         }
         Ok(word)
@@ -180,7 +192,10 @@ impl<'a> Reader<'a> {
                 continue;
             }
             let value = parse_real(&word).ok_or_else(|| {
-                ParseError::syntax(location, format!("`{word}` is not a number ({what})"))
+                ParseError::syntax(
+                    location,
+                    format!("`{}` is not a number ({what})", quote_token(&word)),
+                )
             })?;
             return Ok((value, location));
         }
@@ -194,11 +209,17 @@ impl<'a> Reader<'a> {
         if word.starts_with('-') {
             return Err(ParseError::syntax(
                 location,
-                format!("`{word}` is negative; expected a count ({what})"),
+                format!(
+                    "`{}` is negative; expected a count ({what})",
+                    quote_token(&word)
+                ),
             ));
         }
         let value = digits.parse::<u32>().map_err(|_| {
-            ParseError::syntax(location, format!("`{word}` is not a whole number ({what})"))
+            ParseError::syntax(
+                location,
+                format!("`{}` is not a whole number ({what})", quote_token(&word)),
+            )
         })?;
         Ok((value as usize, location))
     }
@@ -223,7 +244,8 @@ impl<'a> Reader<'a> {
                         return Err(ParseError::syntax(
                             self.here(),
                             format!(
-                                "character `{next}` follows a closing quote ({what}): end of string or undoubled quote?"
+                                "character `{}` follows a closing quote ({what}): end of string or undoubled quote?",
+                                escape_control(next.encode_utf8(&mut [0; 4]))
                             ),
                         ));
                     }
@@ -325,21 +347,30 @@ pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
     if class.split_whitespace().next() != Some("TextGrid") {
         return Err(ParseError::syntax(
             location,
-            format!("the object class is `{class}`, expected `TextGrid`"),
+            format!(
+                "the object class is `{}`, expected `TextGrid`",
+                quote_token(&class)
+            ),
         ));
     }
     let (xmin, xmin_at) = reader.real("the TextGrid's xmin")?;
     let (xmax, xmax_at) = reader.real("the TextGrid's xmax")?;
+    check_time(xmin, Some(xmin_at), "the TextGrid's xmin")?;
+    check_time(xmax, Some(xmax_at), "the TextGrid's xmax")?;
     if xmin < 0.0 {
         return Err(ParseError::timing(
             Some(xmin_at),
-            format!("the TextGrid starts at a negative time ({xmin} s)"),
+            format!("the TextGrid starts at a negative time ({})", seconds(xmin)),
         ));
     }
     if xmax < xmin {
         return Err(ParseError::timing(
             Some(xmax_at),
-            format!("the TextGrid ends ({xmax} s) before it starts ({xmin} s)"),
+            format!(
+                "the TextGrid ends ({}) before it starts ({})",
+                seconds(xmax),
+                seconds(xmin)
+            ),
         ));
     }
     let (exists, exists_at) = reader.enumerated("whether the TextGrid has tiers")?;
@@ -349,7 +380,10 @@ pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
         other => {
             return Err(ParseError::syntax(
                 exists_at,
-                format!("`<{other}>` is not `<exists>` or `<absent>`"),
+                format!(
+                    "`<{}>` is not `<exists>` or `<absent>`",
+                    quote_token(other)
+                ),
             ));
         }
     };
@@ -363,22 +397,33 @@ pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
 fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
     let (class, class_at) = reader.string(&format!("the class of tier {t}"))?;
     let (name, _) = reader.string(&format!("the name of tier {t}"))?;
-    let (tier_min, _) = reader.real(&format!("the xmin of tier `{name}`"))?;
-    let (tier_max, tier_max_at) = reader.real(&format!("the xmax of tier `{name}`"))?;
+    let shown = quote_token(&name);
+    let (tier_min, tier_min_at) = reader.real(&format!("the xmin of tier `{shown}`"))?;
+    let (tier_max, tier_max_at) = reader.real(&format!("the xmax of tier `{shown}`"))?;
+    check_time(tier_min, Some(tier_min_at), &format!("the xmin of tier `{shown}`"))?;
+    check_time(tier_max, Some(tier_max_at), &format!("the xmax of tier `{shown}`"))?;
     if tier_max < tier_min {
         return Err(ParseError::timing(
             Some(tier_max_at),
-            format!("tier `{name}` ends ({tier_max} s) before it starts ({tier_min} s)"),
+            format!(
+                "tier `{shown}` ends ({}) before it starts ({})",
+                seconds(tier_max),
+                seconds(tier_min)
+            ),
         ));
     }
     match class.as_str() {
         "IntervalTier" => {
-            let (count, _) = reader.count(&format!("the number of intervals of tier `{name}`"))?;
+            let (count, count_at) =
+                reader.count(&format!("the number of intervals of tier `{shown}`"))?;
+            check_count(count, Some(count_at), &format!("intervals in tier `{shown}`"))?;
             let mut intervals = Vec::with_capacity(count.min(1 << 16));
             for i in 1..=count {
-                let what = |field: &str| format!("the {field} of interval {i} of tier `{name}`");
+                let what = |field: &str| format!("the {field} of interval {i} of tier `{shown}`");
                 let (xmin, location) = reader.real(&what("xmin"))?;
-                let (xmax, _) = reader.real(&what("xmax"))?;
+                let (xmax, xmax_at) = reader.real(&what("xmax"))?;
+                check_time(xmin, Some(location), &what("xmin"))?;
+                check_time(xmax, Some(xmax_at), &what("xmax"))?;
                 let (text, _) = reader.string(&what("text"))?;
                 intervals.push(Interval {
                     xmin,
@@ -394,10 +439,12 @@ fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
             })
         }
         "TextTier" => {
-            let (count, _) = reader.count(&format!("the number of points of tier `{name}`"))?;
+            let (count, count_at) =
+                reader.count(&format!("the number of points of tier `{shown}`"))?;
+            check_count(count, Some(count_at), &format!("points in tier `{shown}`"))?;
             for i in 1..=count {
-                reader.real(&format!("the time of point {i} of tier `{name}`"))?;
-                reader.string(&format!("the mark of point {i} of tier `{name}`"))?;
+                reader.real(&format!("the time of point {i} of tier `{shown}`"))?;
+                reader.string(&format!("the mark of point {i} of tier `{shown}`"))?;
             }
             Ok(Tier {
                 name,
@@ -407,19 +454,23 @@ fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
         }
         other => Err(ParseError::syntax(
             class_at,
-            format!("tier {t} has class `{other}`, expected `IntervalTier` or `TextTier`"),
+            format!(
+                "tier {t} has class `{}`, expected `IntervalTier` or `TextTier`",
+                quote_token(other)
+            ),
         )),
     }
 }
 
 fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Parsed> {
     let names = || {
-        let list: Vec<String> = tiers
+        let mut list: Vec<String> = tiers
             .iter()
+            .take(TIERS_LISTED)
             .map(|t| {
                 format!(
                     "`{}`{}",
-                    t.name,
+                    quote_token(&t.name),
                     if t.intervals.is_some() {
                         ""
                     } else {
@@ -428,6 +479,9 @@ fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Pars
                 )
             })
             .collect();
+        if tiers.len() > TIERS_LISTED {
+            list.push(format!("and {} more", tiers.len() - TIERS_LISTED));
+        }
         if list.is_empty() {
             "none".to_owned()
         } else {
@@ -441,10 +495,17 @@ fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Pars
             let i = tiers
                 .iter()
                 .position(|t| t.name == name)
-                .ok_or_else(|| missing(format!("no tier named `{name}` (tiers: {})", names())))?;
+                .ok_or_else(|| {
+                    missing(format!(
+                        "no tier named `{}` (tiers: {})",
+                        quote_token(name),
+                        names()
+                    ))
+                })?;
             if tiers[i].intervals.is_none() {
                 return Err(missing(format!(
-                    "tier `{name}` is a point tier; phones need an interval tier"
+                    "tier `{}` is a point tier; phones need an interval tier",
+                    quote_token(name)
                 )));
             }
             i
@@ -463,7 +524,7 @@ fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Pars
                 (None, [only]) => {
                     notes.push(format!(
                         "reading the only interval tier, `{}`",
-                        tiers[*only].name
+                        quote_token(&tiers[*only].name)
                     ));
                     *only
                 }
@@ -651,6 +712,31 @@ mod tests {
         assert!(matches!(e.kind, ImportErrorKind::MissingTier(_)));
         let named = LONG.replace("\"phones\"", "\"PHONEMES\"");
         assert_eq!(parse(named.as_bytes(), None).unwrap().segments.len(), 3);
+    }
+
+    #[test]
+    fn times_past_a_day_and_hostile_names() {
+        let e = error(&LONG.replace("xmax = 1 \ntiers?", "xmax = 1e9 \ntiers?"));
+        assert_eq!(e.location, Some(Location::at(5, 8)));
+        assert_eq!(
+            e.kind.to_string(),
+            "the TextGrid's xmax is at 1000000000 s, past the limit of 24 hours (86400 s) for any time"
+        );
+        let e = error(&LONG.replace("xmax = 0.5 \n            text = \"HH\"", "xmax = 99999999 \n            text = \"HH\""));
+        assert!(matches!(e.kind, ImportErrorKind::Limit(_)), "{:?}", e.kind);
+        assert!(e.kind.to_string().starts_with("the xmax of interval 2 of tier `phones`"), "{}", e.kind);
+        let e = error(&LONG.replace("intervals: size = 3", "intervals: size = 5000000000"));
+        assert!(e.kind.to_string().contains("whole number"), "{}", e.kind);
+        let e = error(&LONG.replace("intervals: size = 3", "intervals: size = 3000000"));
+        assert!(e.kind.to_string().contains("more than 2000000 intervals"), "{}", e.kind);
+        let hostile = format!("\u{1b}]0;{}", "y".repeat(300));
+        let e = match parse(LONG.replace("\"phones\"", &format!("\"{hostile}\"")).as_bytes(), Some("x")) {
+            Err(e) => e,
+            Ok(_) => panic!("accepted"),
+        };
+        let message = e.kind.to_string();
+        assert!(message.contains("`\\u{1b}]0;yyyyyyyyyyyyyyyy…`"), "{message}");
+        assert!(!message.contains('\u{1b}') && message.len() < 120, "{message}");
     }
 
     #[test]
