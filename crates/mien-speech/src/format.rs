@@ -60,7 +60,9 @@ impl InputFormat {
     }
 
     /// The format of a file named `file_name` holding `bytes`, or `None` when neither
-    /// tells. Unambiguous extensions decide; `.json`, `.txt` and others are told by content.
+    /// tells. An extension that names a format decides; `.json` (and Polly's `.marks`)
+    /// name the JSON family, within which the content decides; `.txt` and others are
+    /// told by content alone.
     pub fn detect(file_name: &str, bytes: &[u8]) -> Option<InputFormat> {
         let extension = file_name
             .rsplit_once('.')
@@ -73,15 +75,32 @@ impl InputFormat {
             "dat" => return Some(InputFormat::Moho),
             "xml" => return Some(InputFormat::RhubarbXml),
             "tsv" => return Some(InputFormat::RhubarbTsv),
+            "json" | "marks" => return Some(InputFormat::sniff_json(&head_text(bytes))),
             _ => {}
         }
         InputFormat::sniff(bytes)
     }
 
+    /// Which JSON format `text` (the start of a file) is; Gentle's when nothing tells,
+    /// so that what is not JSON at all is reported by a JSON parser.
+    fn sniff_json(text: &str) -> InputFormat {
+        let text = text.trim_start_matches('\u{feff}').trim_start();
+        let first_line = text.lines().next().unwrap_or("");
+        if text.contains("\"mouthCues\"") {
+            InputFormat::RhubarbJson
+        } else if first_line.contains("\"type\"") && first_line.contains("\"time\"") {
+            InputFormat::Polly
+        } else if text.contains("\"cues\"") && text.contains("\"version\"") {
+            InputFormat::Native
+        } else {
+            InputFormat::Gentle
+        }
+    }
+
     /// The format told from content alone.
     fn sniff(bytes: &[u8]) -> Option<InputFormat> {
-        let head = &bytes[..bytes.len().min(4096)];
-        let text = String::from_utf8_lossy(head);
+        let head = &bytes[..bytes.len().min(SNIFFED_BYTES)];
+        let text = head_text(bytes);
         let utf16 = head.starts_with(&[0xFF, 0xFE]) || head.starts_with(&[0xFE, 0xFF]);
         let text = text.trim_start_matches('\u{feff}').trim_start();
         if utf16
@@ -101,16 +120,7 @@ impl InputFormat {
             return Some(InputFormat::RhubarbXml);
         }
         if text.starts_with('{') {
-            let first_line = text.lines().next().unwrap_or("");
-            return Some(if text.contains("\"mouthCues\"") {
-                InputFormat::RhubarbJson
-            } else if first_line.contains("\"type\"") && first_line.contains("\"time\"") {
-                InputFormat::Polly
-            } else if text.contains("\"cues\"") && text.contains("\"version\"") {
-                InputFormat::Native
-            } else {
-                InputFormat::Gentle
-            });
+            return Some(InputFormat::sniff_json(text));
         }
         let first = text.lines().find(|l| !l.trim().is_empty())?;
         let fields: Vec<&str> = first.split_whitespace().collect();
@@ -122,6 +132,14 @@ impl InputFormat {
             _ => None,
         }
     }
+}
+
+/// How many bytes from a file's start content sniffing looks at.
+const SNIFFED_BYTES: usize = 4096;
+
+/// The start of `bytes` as text, for sniffing (invalid UTF-8 replaced).
+fn head_text(bytes: &[u8]) -> std::borrow::Cow<'_, str> {
+    String::from_utf8_lossy(&bytes[..bytes.len().min(SNIFFED_BYTES)])
 }
 
 impl fmt::Display for InputFormat {
@@ -185,6 +203,26 @@ mod tests {
         assert_eq!(d("a", "MohoSwitch1\n"), Some(InputFormat::Moho));
         assert_eq!(d("a", "lipsync version 1\n"), Some(InputFormat::Papagayo));
         assert_eq!(d("a", "hello"), None);
+        // The extension names the JSON family: content never sends a `.json` file to
+        // the XML, TextGrid or TSV parsers.
+        assert_eq!(d("a.json", "<rhubarbResult/>"), Some(InputFormat::Gentle));
+        assert_eq!(
+            d("a.JSON", "File type = \"ooTextFile\"\n"),
+            Some(InputFormat::Gentle)
+        );
+        assert_eq!(d("a.json", "0.00\tX\n"), Some(InputFormat::Gentle));
+        assert_eq!(
+            d(
+                "a.json",
+                "{\"time\":6,\"type\":\"viseme\",\"value\":\"p\"}\n"
+            ),
+            Some(InputFormat::Polly)
+        );
+        assert_eq!(d("a.marks", "<x/>"), Some(InputFormat::Gentle));
+        assert_eq!(
+            d("a.txt", "<rhubarbResult/>"),
+            Some(InputFormat::RhubarbXml)
+        );
         for f in InputFormat::ALL {
             assert_eq!(f.name().parse::<InputFormat>(), Ok(f));
         }

@@ -1,5 +1,7 @@
 //! Reading a file of any known format into a cue track.
 
+use mien_core::seconds;
+
 use crate::cue::{CueOrigin, CueTrack, assemble};
 use crate::detect::detect_set;
 use crate::error::{ImportError, ImportErrorKind, ParseError};
@@ -100,8 +102,9 @@ pub fn import(bytes: &[u8], options: &ImportOptions) -> Result<Imported, ImportE
                 .max(end.unwrap_or(0.0));
             if content_end > audio.duration_s + 1e-3 {
                 notes.push(format!(
-                    "the cues run to {content_end} s, past the audio's end at {} s",
-                    audio.duration_s
+                    "the cues run to {}, past the audio's end at {}",
+                    seconds(content_end),
+                    seconds(audio.duration_s)
                 ));
             }
             Some(content_end.max(audio.duration_s))
@@ -123,4 +126,101 @@ pub fn import(bytes: &[u8], options: &ImportOptions) -> Result<Imported, ImportE
         format,
         notes,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn error(name: &str, bytes: &[u8]) -> ImportError {
+        match import(bytes, &ImportOptions::for_file(name)) {
+            Err(e) => e,
+            Ok(imported) => panic!("{name} accepted: {:?}", imported.track.duration_s()),
+        }
+    }
+
+    /// The reproducers users found, each a one-line located error through `import`.
+    #[test]
+    fn reproducers_are_clean_errors() {
+        let cases: [(&str, Vec<u8>, &str); 5] = [
+            (
+                "a.phn",
+                b"0 99999999999 h#\n".to_vec(),
+                "a.phn: line 1, column 3: the end of phone 1 (sample 99999999999) is at 6250000 s, past the limit of 24 hours (86400 s) for any time",
+            ),
+            (
+                "a.tsv",
+                b"0.00\tX\n1e9\tD\n".to_vec(),
+                "a.tsv: line 2, column 1: the time of line 2 is at 1000000000 s, past the limit of 24 hours (86400 s) for any time",
+            ),
+            (
+                "a.dat",
+                b"MohoSwitch1\n1 X\n999999999 D\n".to_vec(),
+                "a.dat: line 3, column 1: switch 2 of line 3 (frame 999999999 at 24 fps) is at 41666666.625 s, past the limit of 24 hours (86400 s) for any time",
+            ),
+            (
+                "a.xml",
+                format!(
+                    "<rhubarbResult>{}{}</rhubarbResult>",
+                    "<a>".repeat(20_000),
+                    "</a>".repeat(20_000)
+                )
+                .into_bytes(),
+                "a.xml: line 1, column 205: XML elements nested more than 64 levels deep, past the limit of 64",
+            ),
+            (
+                "a.json",
+                b"<rhubarbResult><mouthCues/></rhubarbResult>".to_vec(),
+                "a.json: line 1, column 1: expected value",
+            ),
+        ];
+        for (name, bytes, expected) in cases {
+            let e = error(name, &bytes);
+            assert_eq!(e.to_string(), expected);
+            assert!(!e.to_string().contains('\n'));
+        }
+    }
+
+    #[test]
+    fn escape_sequences_and_long_lines_are_not_echoed() {
+        let hostile = format!("\u{1b}]0;owned\u{7}\u{1b}[2J{}", "z".repeat(5000));
+        let inputs: [(&str, String); 6] = [
+            ("a.tsv", format!("0.00\tX\n{hostile}\tD\n")),
+            ("a.phn", format!("0 {hostile} h#\n")),
+            ("a.dat", format!("MohoSwitch1\n1 X\n2 {hostile} D\n")),
+            ("b.dat", format!("{hostile}\n1 X\n")),
+            ("a.pgo", format!("{hostile}\n")),
+            (
+                "a.json",
+                format!(
+                    "{{\"mouthCues\": [{{\"start\": 0, \"end\": 1, \"{}\": 2}}]}}",
+                    hostile
+                        .replace('\u{1b}', "\\u001b")
+                        .replace('\u{7}', "\\u0007")
+                ),
+            ),
+        ];
+        for (name, text) in inputs {
+            let message = error(name, text.as_bytes()).to_string();
+            assert!(
+                !message.chars().any(|c| c.is_control()),
+                "{name}: control characters in {message:?}"
+            );
+            assert!(!message.contains(&"z".repeat(21)), "{name}: {message}");
+            assert!(message.chars().count() < 200, "{name}: {message}");
+        }
+    }
+
+    #[test]
+    fn audio_past_a_day_is_refused() {
+        let options = ImportOptions {
+            audio: Some(AudioInfo {
+                sample_rate_hz: 16_000,
+                duration_s: 1e9,
+            }),
+            ..ImportOptions::for_file("a.tsv")
+        };
+        let e = import(b"0.00\tX\n0.5\tX\n", &options).unwrap_err();
+        assert!(matches!(e.kind, ImportErrorKind::Limit(_)), "{e}");
+    }
 }

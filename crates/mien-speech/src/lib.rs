@@ -44,12 +44,12 @@ pub use audio::{
     LoudnessEnvelope, NonNegative, Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes,
     analyse_fallback, check_duration, decode, decode_file, decode_with_hint,
 };
+pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use coarticulation::{
     COARTICULATION_RON, CoarticulationError, CoarticulationParams, ContactRule, Contacts, Group,
     SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth,
     lower_lip_at_teeth,
 };
-pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use cue::{Cue, CueOrigin, CueTrack, TrackError};
 pub use error::{ImportError, ImportErrorKind, Location};
 pub use format::{InputFormat, UnknownInputFormat};

@@ -15,7 +15,9 @@ use crate::text::location_of;
 fn too_deep(text: &str, offset: usize, what: &str) -> crate::error::ParseError {
     limit_error(
         Some(location_of(text, offset)),
-        format!("{what} nested more than {MAX_NESTING} levels deep, past the limit of {MAX_NESTING}"),
+        format!(
+            "{what} nested more than {MAX_NESTING} levels deep, past the limit of {MAX_NESTING}"
+        ),
     )
 }
 

@@ -80,14 +80,26 @@ mod tests {
             tidy("invalid type: string \"a\\\"bcdefghijklmnopqrstuvwxyz\", expected f64"),
             "invalid type: string \"a\\\"bcdefghijklmnopqr…\", expected f64"
         );
-        assert_eq!(tidy("expected 'a' tag, not 'b'"), "expected 'a' tag, not 'b'");
-        assert_eq!(tidy("stray \u{1b} and ` alone"), "stray \\u{1b} and ` alone");
+        assert_eq!(
+            tidy("expected 'a' tag, not 'b'"),
+            "expected 'a' tag, not 'b'"
+        );
+        assert_eq!(
+            tidy("stray \u{1b} and ` alone"),
+            "stray \\u{1b} and ` alone"
+        );
     }
 
     #[test]
     fn positions_are_dropped() {
-        assert_eq!(without_position("expected value at line 3 column 7"), "expected value");
-        assert_eq!(without_position("unclosed root node at 4:12"), "unclosed root node");
+        assert_eq!(
+            without_position("expected value at line 3 column 7"),
+            "expected value"
+        );
+        assert_eq!(
+            without_position("unclosed root node at 4:12"),
+            "unclosed root node"
+        );
         assert_eq!(without_position("look at me"), "look at me");
     }
 }

@@ -184,10 +184,18 @@ mod tests {
             "the start of word `the` is at 1000000000 s, past the limit of 24 hours (86400 s) for any time"
         );
         let e = parse(THE.replace("0.17", "86400").as_bytes()).unwrap_err();
-        assert!(e.kind.to_string().contains("phone 1 of word `the`"), "{}", e.kind);
+        assert!(
+            e.kind.to_string().contains("phone 1 of word `the`"),
+            "{}",
+            e.kind
+        );
         let many: Vec<String> = (0..30).map(|i| format!("{{\"word\": \"w{i}\"}}")).collect();
         let parsed = parse(format!("{{\"words\": [{}]}}", many.join(",")).as_bytes()).unwrap();
-        assert!(parsed.notes[0].starts_with("skipped 30 word(s)"), "{}", parsed.notes[0]);
+        assert!(
+            parsed.notes[0].starts_with("skipped 30 word(s)"),
+            "{}",
+            parsed.notes[0]
+        );
         assert!(parsed.notes[0].ends_with("w9 …"), "{}", parsed.notes[0]);
     }
 }

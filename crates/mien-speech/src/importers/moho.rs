@@ -75,7 +75,11 @@ pub(crate) fn parse(bytes: &[u8], fps: Option<f64>) -> ParseResult<Parsed> {
             Some(Location::at(number, 1)),
             &format!("switch {} of line {number}", switches.len() + 1),
         )?;
-        check_count(switches.len() + 1, Some(Location::at(number, 1)), "switches")?;
+        check_count(
+            switches.len() + 1,
+            Some(Location::at(number, 1)),
+            "switches",
+        )?;
         if let Some(&(previous, _, _)) = switches.last()
             && frame < previous
         {

@@ -141,10 +141,19 @@ mod tests {
     fn times_past_a_day_and_hostile_fields() {
         let e = parse(b"{\"version\": 1, \"set\": \"ipa\", \"cues\": [\n {\"start_s\": 0, \"end_s\": 1e9, \"symbol\": \"a\"}]}").unwrap_err();
         assert_eq!(e.location, Some(Location::at(2, 2)));
-        assert!(e.kind.to_string().contains("the end of cue 1 is at 1000000000 s"), "{}", e.kind);
+        assert!(
+            e.kind
+                .to_string()
+                .contains("the end of cue 1 is at 1000000000 s"),
+            "{}",
+            e.kind
+        );
         let e = parse("{\"version\": 1, \"set\": \"ipa\", \"cues\": [], \"\\u001b[31mxxxxxxxxxxxxxxxxxxxxxxxxxxxx\": 1}".as_bytes()).unwrap_err();
         let message = e.kind.to_string();
-        assert!(!message.contains('\u{1b}') && message.contains("\\u{1b}[31m"), "{message}");
+        assert!(
+            !message.contains('\u{1b}') && message.contains("\\u{1b}[31m"),
+            "{message}"
+        );
         assert!(!message.contains(&"x".repeat(20)), "{message}");
         assert!(!message.contains("struct"), "{message}");
     }

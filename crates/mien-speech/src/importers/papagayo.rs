@@ -125,7 +125,11 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
                         Location::at(number, 1),
                         format!(
                             "expected a word line `text start end phonemes`, found {} field(s)",
-                            if fields.len() > 4 { "more than 4".to_owned() } else { fields.len().to_string() }
+                            if fields.len() > 4 {
+                                "more than 4".to_owned()
+                            } else {
+                                fields.len().to_string()
+                            }
                         ),
                     ));
                 };
@@ -294,8 +298,12 @@ mod tests {
 
     #[test]
     fn rates_and_frames_past_the_limits_are_refused() {
-        let e = parse(PROJECT.replacen("\n24\n", "\n1000000\n", 1).as_bytes(), None, None)
-            .unwrap_err();
+        let e = parse(
+            PROJECT.replacen("\n24\n", "\n1000000\n", 1).as_bytes(),
+            None,
+            None,
+        )
+        .unwrap_err();
         assert_eq!(e.location, Some(Location::at(3, 1)));
         assert_eq!(
             e.kind.to_string(),
@@ -303,7 +311,9 @@ mod tests {
         );
         assert!(parse(PROJECT.as_bytes(), None, Some(1e6)).is_err());
         let e = parse(
-            PROJECT.replacen("\n48\n", "\n9223372036854775807\n", 1).as_bytes(),
+            PROJECT
+                .replacen("\n48\n", "\n9223372036854775807\n", 1)
+                .as_bytes(),
             None,
             None,
         )

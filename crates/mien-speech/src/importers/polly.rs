@@ -72,7 +72,11 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
             Some(Location::line(number)),
             &format!("viseme mark {}", visemes.len() + 1),
         )?;
-        check_count(visemes.len() + 1, Some(Location::line(number)), "viseme marks")?;
+        check_count(
+            visemes.len() + 1,
+            Some(Location::line(number)),
+            "viseme marks",
+        )?;
         visemes.push((time, value, number));
     }
     let mut notes = Vec::new();
@@ -158,10 +162,17 @@ mod tests {
 
     #[test]
     fn limits_and_nesting() {
-        let e = parse(MARY.replace("\"time\":521", "\"time\":1e12").as_bytes(), None).unwrap_err();
+        let e = parse(
+            MARY.replace("\"time\":521", "\"time\":1e12").as_bytes(),
+            None,
+        )
+        .unwrap_err();
         assert_eq!(e.location, Some(Location::line(10)));
         assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
-        let deep = format!("{{\"time\":1,\"type\":\"x\",\"value\":{}}}", "[".repeat(5000));
+        let deep = format!(
+            "{{\"time\":1,\"type\":\"x\",\"value\":{}}}",
+            "[".repeat(5000)
+        );
         let e = parse(format!("{MARY}{deep}\n").as_bytes(), None).unwrap_err();
         assert_eq!(e.location.map(|l| l.line), Some(11));
         assert!(e.kind.to_string().contains("limit of 64"), "{}", e.kind);

@@ -116,8 +116,16 @@ mod tests {
         assert_eq!(e.location.map(|l| l.line), Some(8));
         assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
         let e = parse(HI.replace("0.47\n", "1e300\n").as_bytes()).unwrap_err();
-        assert!(e.kind.to_string().contains("metadata.duration"), "{}", e.kind);
-        let deep = format!("{{\"mouthCues\": {}{}}}", "[".repeat(20_000), "]".repeat(20_000));
+        assert!(
+            e.kind.to_string().contains("metadata.duration"),
+            "{}",
+            e.kind
+        );
+        let deep = format!(
+            "{{\"mouthCues\": {}{}}}",
+            "[".repeat(20_000),
+            "]".repeat(20_000)
+        );
         let e = parse(deep.as_bytes()).unwrap_err();
         assert_eq!(
             e.kind.to_string(),

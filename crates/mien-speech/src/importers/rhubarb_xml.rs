@@ -180,10 +180,17 @@ mod tests {
         assert_eq!(e.location, Some(Location::at(9, 5)));
         assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
         let long = "x".repeat(500);
-        let e = parse(HI.replace("end=\"0.27\"", &format!("end=\"{long}\"")).as_bytes())
-            .unwrap_err();
+        let e = parse(
+            HI.replace("end=\"0.27\"", &format!("end=\"{long}\""))
+                .as_bytes(),
+        )
+        .unwrap_err();
         assert!(e.kind.to_string().len() < 80, "{}", e.kind);
-        let e = parse(HI.replace("</mouthCues>", &format!("</m{long}>")).as_bytes()).unwrap_err();
+        let e = parse(
+            HI.replace("</mouthCues>", &format!("</m{long}>"))
+                .as_bytes(),
+        )
+        .unwrap_err();
         assert!(!e.kind.to_string().contains(&long[..21]), "{}", e.kind);
         let e = parse(format!("<r{long}/>").as_bytes()).unwrap_err();
         assert!(e.kind.to_string().contains("…"), "{}", e.kind);

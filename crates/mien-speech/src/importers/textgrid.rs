@@ -380,10 +380,7 @@ pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
         other => {
             return Err(ParseError::syntax(
                 exists_at,
-                format!(
-                    "`<{}>` is not `<exists>` or `<absent>`",
-                    quote_token(other)
-                ),
+                format!("`<{}>` is not `<exists>` or `<absent>`", quote_token(other)),
             ));
         }
     };
@@ -400,8 +397,16 @@ fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
     let shown = quote_token(&name);
     let (tier_min, tier_min_at) = reader.real(&format!("the xmin of tier `{shown}`"))?;
     let (tier_max, tier_max_at) = reader.real(&format!("the xmax of tier `{shown}`"))?;
-    check_time(tier_min, Some(tier_min_at), &format!("the xmin of tier `{shown}`"))?;
-    check_time(tier_max, Some(tier_max_at), &format!("the xmax of tier `{shown}`"))?;
+    check_time(
+        tier_min,
+        Some(tier_min_at),
+        &format!("the xmin of tier `{shown}`"),
+    )?;
+    check_time(
+        tier_max,
+        Some(tier_max_at),
+        &format!("the xmax of tier `{shown}`"),
+    )?;
     if tier_max < tier_min {
         return Err(ParseError::timing(
             Some(tier_max_at),
@@ -416,7 +421,11 @@ fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
         "IntervalTier" => {
             let (count, count_at) =
                 reader.count(&format!("the number of intervals of tier `{shown}`"))?;
-            check_count(count, Some(count_at), &format!("intervals in tier `{shown}`"))?;
+            check_count(
+                count,
+                Some(count_at),
+                &format!("intervals in tier `{shown}`"),
+            )?;
             let mut intervals = Vec::with_capacity(count.min(1 << 16));
             for i in 1..=count {
                 let what = |field: &str| format!("the {field} of interval {i} of tier `{shown}`");
@@ -492,16 +501,13 @@ fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Pars
     let mut notes = Vec::new();
     let index = match wanted {
         Some(name) => {
-            let i = tiers
-                .iter()
-                .position(|t| t.name == name)
-                .ok_or_else(|| {
-                    missing(format!(
-                        "no tier named `{}` (tiers: {})",
-                        quote_token(name),
-                        names()
-                    ))
-                })?;
+            let i = tiers.iter().position(|t| t.name == name).ok_or_else(|| {
+                missing(format!(
+                    "no tier named `{}` (tiers: {})",
+                    quote_token(name),
+                    names()
+                ))
+            })?;
             if tiers[i].intervals.is_none() {
                 return Err(missing(format!(
                     "tier `{}` is a point tier; phones need an interval tier",
@@ -722,21 +728,44 @@ mod tests {
             e.kind.to_string(),
             "the TextGrid's xmax is at 1000000000 s, past the limit of 24 hours (86400 s) for any time"
         );
-        let e = error(&LONG.replace("xmax = 0.5 \n            text = \"HH\"", "xmax = 99999999 \n            text = \"HH\""));
+        let e = error(&LONG.replace(
+            "xmax = 0.5 \n            text = \"HH\"",
+            "xmax = 99999999 \n            text = \"HH\"",
+        ));
         assert!(matches!(e.kind, ImportErrorKind::Limit(_)), "{:?}", e.kind);
-        assert!(e.kind.to_string().starts_with("the xmax of interval 2 of tier `phones`"), "{}", e.kind);
+        assert!(
+            e.kind
+                .to_string()
+                .starts_with("the xmax of interval 2 of tier `phones`"),
+            "{}",
+            e.kind
+        );
         let e = error(&LONG.replace("intervals: size = 3", "intervals: size = 5000000000"));
         assert!(e.kind.to_string().contains("whole number"), "{}", e.kind);
         let e = error(&LONG.replace("intervals: size = 3", "intervals: size = 3000000"));
-        assert!(e.kind.to_string().contains("more than 2000000 intervals"), "{}", e.kind);
+        assert!(
+            e.kind.to_string().contains("more than 2000000 intervals"),
+            "{}",
+            e.kind
+        );
         let hostile = format!("\u{1b}]0;{}", "y".repeat(300));
-        let e = match parse(LONG.replace("\"phones\"", &format!("\"{hostile}\"")).as_bytes(), Some("x")) {
+        let e = match parse(
+            LONG.replace("\"phones\"", &format!("\"{hostile}\""))
+                .as_bytes(),
+            Some("x"),
+        ) {
             Err(e) => e,
             Ok(_) => panic!("accepted"),
         };
         let message = e.kind.to_string();
-        assert!(message.contains("`\\u{1b}]0;yyyyyyyyyyyyyyyy…`"), "{message}");
-        assert!(!message.contains('\u{1b}') && message.len() < 120, "{message}");
+        assert!(
+            message.contains("`\\u{1b}]0;yyyyyyyyyyyyyyyy…`"),
+            "{message}"
+        );
+        assert!(
+            !message.contains('\u{1b}') && message.len() < 120,
+            "{message}"
+        );
     }
 
     #[test]
