@@ -36,7 +36,8 @@ mod params;
 mod smoothing;
 
 pub use decode::{
-    DecodeError, DecodedAudio, SUPPORTED_FORMATS, decode, decode_file, decode_with_hint,
+    DecodeError, DecodedAudio, SUPPORTED_FORMATS, decode, decode_file, decode_path,
+    decode_with_hint,
 };
 pub use duration::{DurationError, DurationWarning, check_duration};
 pub use envelope::LoudnessEnvelope;
@@ -49,12 +50,20 @@ pub use params::{
 /// Why an analysis of decoded audio could not run.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnalysisError {
-    /// The frame rate is not a positive number (at most 10000).
+    /// The frame rate is not a positive number of at most [`mien_core::limits::MAX_FPS`].
     #[error(
-        "the frame rate must be a positive number of frames per second (at most 10000), not {0}"
+        "the frame rate must be a positive number of frames per second (at most {max}), not {0}",
+        max = mien_core::limits::MAX_FPS
     )]
     InvalidFps(f64),
     /// The audio claims a sample rate of 0 Hz.
     #[error("the audio has a sample rate of 0 Hz")]
     ZeroSampleRate,
+    /// The audio (its duration in seconds) is longer than [`mien_core::limits::MAX_TIME_S`].
+    #[error(
+        "the audio lasts {}, past the limit of {}",
+        mien_core::seconds(*.0),
+        mien_core::limits::MAX_TIME_TEXT
+    )]
+    TooLong(f64),
 }

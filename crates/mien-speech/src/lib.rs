@@ -42,7 +42,7 @@ pub use audio::{
     AudioParamsError, Bands, Classify, DecodeError, DecodedAudio, DurationError, DurationWarning,
     Envelope, FALLBACK_NOTE, FallbackFrame, FallbackTrack, Fraction, Gate, JawScaling,
     LoudnessEnvelope, NonNegative, Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes,
-    analyse_fallback, check_duration, decode, decode_file, decode_with_hint,
+    analyse_fallback, check_duration, decode, decode_file, decode_path, decode_with_hint,
 };
 pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use coarticulation::{

@@ -177,7 +177,13 @@ fn non_audio_empty_and_missing_files_are_clear_errors() {
     let err = decode(b"%PDF-1.7 not audio").unwrap_err();
     assert!(err.to_string().contains("expected WAV"), "{err}");
     let err = decode_file(&fixture("no_such_file.wav")).unwrap_err();
-    assert!(matches!(err, DecodeError::Io { .. }), "{err:?}");
+    assert!(
+        matches!(
+            err,
+            DecodeError::File(mien_files::FileError::NotFound { .. })
+        ),
+        "{err:?}"
+    );
 }
 
 #[test]

@@ -4,12 +4,17 @@ use std::io::Cursor;
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 
+use mien_core::limits::{MAX_BINARY_BYTES, MAX_TIME_S, MAX_TIME_TEXT};
+use mien_core::seconds;
+use mien_files::{FileAccess, FileError};
 use symphonia::core::codecs::audio::AudioDecoderOptions;
 use symphonia::core::errors::Error as SymphoniaError;
 use symphonia::core::formats::probe::Hint;
 use symphonia::core::formats::{FormatOptions, TrackType};
 use symphonia::core::io::{MediaSourceStream, MediaSourceStreamOptions};
 use symphonia::core::meta::MetadataOptions;
+
+use crate::bounds::MAX_SAMPLE_RATE_HZ;
 
 /// The formats [`decode`] reads, as named in its errors.
 pub const SUPPORTED_FORMATS: &str =
@@ -69,22 +74,45 @@ pub enum DecodeError {
     /// The track decodes to no samples.
     #[error("the audio track contains no samples")]
     NoSamples,
-    /// The file could not be read from disk.
-    #[error("cannot read {path}: {detail}")]
-    Io {
-        /// The file's path as given.
-        path: String,
-        /// The operating system's reason.
-        detail: String,
+    /// The recording (as its header states, or as decoded so far) is longer than
+    /// [`MAX_TIME_S`].
+    #[error(
+        "the recording lasts {}{}, past the limit of {MAX_TIME_TEXT}",
+        if *.at_least { "at least " } else { "" },
+        seconds(*.frames as f64 / f64::from(*.rate))
+    )]
+    TooLong {
+        /// Sample frames, as stated or decoded so far.
+        frames: u64,
+        /// Samples per second.
+        rate: u32,
+        /// Whether decoding stopped at the limit (the whole may be longer still).
+        at_least: bool,
     },
+    /// The samples do not fit in memory.
+    #[error("the recording's {frames} sample frames do not fit in memory")]
+    OutOfMemory {
+        /// The sample frames that could not be held.
+        frames: u64,
+    },
+    /// The file could not be read (missing, not a regular file, too large, outside
+    /// the sandbox, or refused by the system).
+    #[error("{0}")]
+    File(FileError),
 }
 
-/// Decodes the file at `path` (its extension is used as a hint, the content decides).
+/// Decodes the file at `path`, read with no sandbox (see [`decode_path`]).
 pub fn decode_file(path: &Path) -> Result<DecodedAudio, DecodeError> {
-    let bytes = std::fs::read(path).map_err(|e| DecodeError::Io {
-        path: path.display().to_string(),
-        detail: e.to_string(),
-    })?;
+    decode_path(&FileAccess::unrestricted(), path)
+}
+
+/// Decodes the file at `path`, read through `access` (a regular file of at most
+/// [`MAX_BINARY_BYTES`], inside the sandbox if any); its extension is a hint, the
+/// content decides.
+pub fn decode_path(access: &FileAccess, path: &Path) -> Result<DecodedAudio, DecodeError> {
+    let bytes = access
+        .read(path, MAX_BINARY_BYTES, "an audio file")
+        .map_err(DecodeError::File)?;
     let extension = path.extension().and_then(|e| e.to_str());
     decode_with_hint(&bytes, extension)
 }
@@ -114,6 +142,33 @@ pub fn decode_with_hint(
             detail: "the decoder failed on damaged data".to_owned(),
         })
     })
+}
+
+/// The most sample frames a recording at `rate` Hz may hold: [`MAX_TIME_S`] of them.
+fn max_frames(rate: u32) -> u64 {
+    (MAX_TIME_S * f64::from(rate)) as u64
+}
+
+/// Refuses a sample rate past [`MAX_SAMPLE_RATE_HZ`] (0, unknown, is resolved later).
+fn check_rate(rate: u32) -> Result<(), DecodeError> {
+    if rate > MAX_SAMPLE_RATE_HZ {
+        return Err(DecodeError::Unsupported {
+            detail: format!(
+                "a sample rate of {rate} Hz, past the limit of {MAX_SAMPLE_RATE_HZ} Hz"
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// Makes room in `mono` for `frames` in all, or says they do not fit in memory.
+fn reserve(mono: &mut Vec<f32>, frames: u64) -> Result<(), DecodeError> {
+    let more = usize::try_from(frames)
+        .ok()
+        .and_then(|total| total.checked_sub(mono.len()))
+        .ok_or(DecodeError::OutOfMemory { frames })?;
+    mono.try_reserve(more)
+        .map_err(|_| DecodeError::OutOfMemory { frames })
 }
 
 fn is_eof(e: &SymphoniaError) -> bool {
@@ -191,8 +246,22 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
         })?;
 
     let mut rate = params.sample_rate.unwrap_or(0);
+    check_rate(rate)?;
     let mut channels = params.channels.as_ref().map_or(0, |c| c.count());
     let mut mono: Vec<f32> = Vec::new();
+    if let Some(frames) = expected_frames
+        && rate > 0
+    {
+        // The header states the length: refuse it, or make room for it, up front.
+        if frames > max_frames(rate) {
+            return Err(DecodeError::TooLong {
+                frames,
+                rate,
+                at_least: false,
+            });
+        }
+        reserve(&mut mono, frames)?;
+    }
     let mut interleaved: Vec<f32> = Vec::new();
     loop {
         let packet = match format.next_packet() {
@@ -214,6 +283,7 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
             });
         }
         if mono.is_empty() && rate == 0 {
+            check_rate(buf_rate)?;
             rate = buf_rate;
         }
         if channels == 0 {
@@ -226,6 +296,15 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
                 ),
             });
         }
+        let frames = (mono.len() + buf.frames()) as u64;
+        if frames > max_frames(rate) {
+            return Err(DecodeError::TooLong {
+                frames,
+                rate,
+                at_least: true,
+            });
+        }
+        reserve(&mut mono, frames)?;
         interleaved.clear();
         buf.copy_to_vec_interleaved(&mut interleaved);
         let scale = 1.0 / channels as f32;
@@ -266,4 +345,110 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
         samples: mono,
         channels_in_source: u16::try_from(channels).unwrap_or(u16::MAX),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A mono 8-bit PCM WAV at `rate` whose header states `stated` data bytes and
+    /// which holds `held` of them.
+    fn wav8(rate: u32, stated: u32, held: usize) -> Vec<u8> {
+        let mut b = Vec::new();
+        b.extend_from_slice(b"RIFF");
+        b.extend_from_slice(&stated.saturating_add(36).to_le_bytes());
+        b.extend_from_slice(b"WAVEfmt ");
+        b.extend_from_slice(&16u32.to_le_bytes());
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&rate.to_le_bytes());
+        b.extend_from_slice(&rate.to_le_bytes());
+        b.extend_from_slice(&1u16.to_le_bytes());
+        b.extend_from_slice(&8u16.to_le_bytes());
+        b.extend_from_slice(b"data");
+        b.extend_from_slice(&stated.to_le_bytes());
+        b.extend(std::iter::repeat_n(128u8, held));
+        b
+    }
+
+    #[test]
+    fn a_short_wav_decodes() {
+        let audio = decode(&wav8(8000, 800, 800)).unwrap();
+        assert_eq!(audio.samples.len(), 800);
+        assert_eq!(audio.duration_s(), 0.1);
+    }
+
+    #[test]
+    fn recordings_past_a_day_are_refused() {
+        // 100 000 one-byte samples at 1 Hz: 27.8 hours in 100 kB.
+        let err = decode(&wav8(1, 100_000, 100_000)).unwrap_err();
+        assert!(
+            matches!(err, DecodeError::TooLong { rate: 1, .. }),
+            "{err:?}"
+        );
+        assert!(
+            err.to_string()
+                .ends_with("past the limit of 24 hours (86400 s)"),
+            "{err}"
+        );
+        // A header stating 4 GB at 8 kHz (149 hours) is refused before decoding.
+        let err = decode(&wav8(8000, u32::MAX - 64, 8000)).unwrap_err();
+        assert!(
+            matches!(
+                err,
+                DecodeError::TooLong {
+                    rate: 8000,
+                    at_least: false,
+                    ..
+                }
+            ),
+            "{err:?}"
+        );
+    }
+
+    #[test]
+    fn sample_rates_past_the_limit_are_refused() {
+        let err = decode(&wav8(4_000_000_000, 100, 100)).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            format!(
+                "unsupported audio: a sample rate of 4000000000 Hz, past the limit of 768000 Hz (expected {SUPPORTED_FORMATS})"
+            )
+        );
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn paths_are_read_through_file_access() {
+        let err = decode_path(&FileAccess::unrestricted(), Path::new("/dev/zero")).unwrap_err();
+        assert!(
+            matches!(
+                err,
+                DecodeError::File(FileError::NotAFile {
+                    kind: "a device",
+                    ..
+                })
+            ),
+            "{err:?}"
+        );
+        let dir = std::env::temp_dir().join(format!("mien-speech-decode-{}", std::process::id()));
+        std::fs::create_dir_all(dir.join("inside")).unwrap();
+        std::fs::write(dir.join("inside/a.wav"), wav8(8000, 80, 80)).unwrap();
+        std::fs::write(dir.join("b.wav"), wav8(8000, 80, 80)).unwrap();
+        let sandbox = mien_files::Sandbox::new(&dir.join("inside")).unwrap();
+        let access = FileAccess::sandboxed(sandbox);
+        assert_eq!(
+            decode_path(&access, &dir.join("inside/a.wav"))
+                .unwrap()
+                .samples
+                .len(),
+            80
+        );
+        let err = decode_path(&access, &dir.join("b.wav")).unwrap_err();
+        assert!(
+            matches!(err, DecodeError::File(FileError::OutsideSandbox { .. })),
+            "{err:?}"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

@@ -2,7 +2,7 @@
 //! jaw activity of cue-driven speech by how loud the voice is.
 
 use super::features::{SILENCE_DBFS, level_dbfs};
-use super::frames::{check_fps, frame_count, frame_time_s, sample_at};
+use super::frames::{check_input, frame_count, frame_time_s, sample_at};
 use super::params::AudioFallbackParams;
 use super::smoothing::{AttackRelease, percentile};
 use super::{AnalysisError, DecodedAudio};
@@ -33,10 +33,7 @@ impl LoudnessEnvelope {
         fps: f64,
         params: &AudioFallbackParams,
     ) -> Result<LoudnessEnvelope, AnalysisError> {
-        check_fps(fps)?;
-        if audio.sample_rate == 0 {
-            return Err(AnalysisError::ZeroSampleRate);
-        }
+        check_input(audio, fps)?;
         let p = &params.envelope;
         let half = ((p.window_s.0 * f64::from(audio.sample_rate) / 2.0).round() as i64).max(1);
         let n = frame_count(audio.duration_s(), fps);

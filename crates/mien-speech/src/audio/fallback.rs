@@ -12,7 +12,7 @@
 use mien_core::Viseme;
 
 use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS};
-use super::frames::{check_fps, frame_count, frame_time_s};
+use super::frames::{check_input, frame_count, frame_time_s};
 use super::params::{AudioFallbackParams, Shape};
 use super::smoothing::{AttackRelease, percentile};
 use super::{AnalysisError, DecodedAudio};
@@ -138,10 +138,7 @@ pub fn analyse_fallback(
     fps: f64,
     params: &AudioFallbackParams,
 ) -> Result<FallbackTrack, AnalysisError> {
-    check_fps(fps)?;
-    if audio.sample_rate == 0 {
-        return Err(AnalysisError::ZeroSampleRate);
-    }
+    check_input(audio, fps)?;
     let n = frame_count(audio.duration_s(), fps);
     let mut extractor = FeatureExtractor::new(audio.sample_rate, params.window_s.0, &params.bands);
     let features: Vec<FrameFeatures> = (0..n)

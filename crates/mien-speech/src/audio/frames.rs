@@ -1,6 +1,8 @@
 //! The frame grid shared by the analyses: frame `i` at `t = i / fps`.
 
-use super::AnalysisError;
+use mien_core::limits::{MAX_FPS, MAX_TIME_S};
+
+use super::{AnalysisError, DecodedAudio};
 
 /// Tolerance added before flooring `duration · fps`, so that a clip whose length is a
 /// whole number of frames keeps its last frame despite rounding.
@@ -17,13 +19,28 @@ pub(crate) fn frame_time_s(i: usize, fps: f64) -> f64 {
     i as f64 / fps
 }
 
-/// Refuses a frame rate that is not a positive, finite number of frames per second.
+/// Refuses a frame rate that is not a positive number of frames per second of at
+/// most [`MAX_FPS`].
 pub(crate) fn check_fps(fps: f64) -> Result<(), AnalysisError> {
-    if fps.is_finite() && fps > 0.0 && fps <= 10_000.0 {
+    if fps.is_finite() && fps > 0.0 && fps <= MAX_FPS {
         Ok(())
     } else {
         Err(AnalysisError::InvalidFps(fps))
     }
+}
+
+/// Refuses what an analysis cannot run on, before it allocates per frame: a bad frame
+/// rate, a sample rate of 0, or a clip longer than [`MAX_TIME_S`].
+pub(crate) fn check_input(audio: &DecodedAudio, fps: f64) -> Result<(), AnalysisError> {
+    check_fps(fps)?;
+    if audio.sample_rate == 0 {
+        return Err(AnalysisError::ZeroSampleRate);
+    }
+    let duration_s = audio.duration_s();
+    if duration_s > MAX_TIME_S {
+        return Err(AnalysisError::TooLong(duration_s));
+    }
+    Ok(())
 }
 
 /// The sample nearest to time `t_s` at `rate` Hz.
@@ -48,8 +65,28 @@ mod tests {
     #[test]
     fn fps_must_be_positive() {
         assert!(check_fps(60.0).is_ok());
-        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(check_fps(1000.0).is_ok());
+        for bad in [0.0, -1.0, 1000.5, f64::NAN, f64::INFINITY] {
             assert!(check_fps(bad).is_err());
         }
+    }
+
+    #[test]
+    fn clips_past_a_day_are_refused_before_frames_are_allocated() {
+        let audio = |rate: u32, samples: usize| DecodedAudio {
+            sample_rate: rate,
+            samples: vec![0.0; samples],
+            channels_in_source: 1,
+        };
+        assert!(check_input(&audio(1, 86_400), 60.0).is_ok());
+        let err = check_input(&audio(1, 86_401), 60.0).unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "the audio lasts 86401 s, past the limit of 24 hours (86400 s)"
+        );
+        assert_eq!(
+            check_input(&audio(0, 10), 60.0),
+            Err(AnalysisError::ZeroSampleRate)
+        );
     }
 }
