@@ -43,8 +43,8 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
             return Err(ParseError::timing(
                 Some(Location::line(number)),
                 format!(
-                    "mark time {} ms is negative; expected milliseconds from the audio's start",
-                    mark.time
+                    "mark time {} is negative; expected milliseconds from the audio's start",
+                    seconds(mark.time / 1000.0)
                 ),
             ));
         }
@@ -52,8 +52,9 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
             return Err(ParseError::timing(
                 Some(Location::line(number)),
                 format!(
-                    "mark time {} ms is before the previous mark's {previous_time} ms: marks are out of order",
-                    mark.time
+                    "mark time {} is before the previous mark's {}: marks are out of order",
+                    seconds(mark.time / 1000.0),
+                    seconds(previous_time / 1000.0)
                 ),
             ));
         }
