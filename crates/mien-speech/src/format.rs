@@ -151,7 +151,8 @@ impl fmt::Display for InputFormat {
 /// A name that is not one of the input formats.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(
-    "unknown input format `{0}` (expected one of: textgrid timit gentle rhubarb-tsv rhubarb-xml rhubarb-json polly papagayo moho mien)"
+    "unknown input format `{}` (expected one of: textgrid timit gentle rhubarb-tsv rhubarb-xml rhubarb-json polly papagayo moho mien)",
+    mien_core::quote_token(&self.0)
 )]
 pub struct UnknownInputFormat(pub String);
 

@@ -111,10 +111,15 @@ pub struct UnknownSymbol {
 
 impl fmt::Display for UnknownSymbol {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "unknown {} symbol `{}` (", self.set, self.symbol)?;
+        write!(
+            f,
+            "unknown {} symbol `{}` (",
+            self.set,
+            mien_core::quote_token(&self.symbol)
+        )?;
         if let Some(origin) = &self.origin {
             if let Some(tier) = &origin.tier {
-                write!(f, "tier `{tier}`, ")?;
+                write!(f, "tier `{}`, ", mien_core::quote_token(tier))?;
             }
             write!(
                 f,
@@ -125,9 +130,9 @@ impl fmt::Display for UnknownSymbol {
         let names: Vec<&str> = self.visemes.iter().map(|v| v.name()).collect();
         write!(
             f,
-            "{}–{} s): {}; mapped to {}",
-            self.start_s,
-            self.end_s,
+            "{}–{}): {}; mapped to {}",
+            mien_core::seconds(self.start_s),
+            mien_core::seconds(self.end_s),
             self.reason,
             names.join(" ")
         )
@@ -276,7 +281,10 @@ impl VisemeMaps {
         } else if let Some((prefix, visemes)) = table.and_then(|t| t.longest_prefix(symbol)) {
             return guessed(
                 visemes.clone(),
-                format!("not in the set; mapped by its first phoneme `{prefix}`"),
+                format!(
+                    "not in the set; mapped by its first phoneme `{}`",
+                    mien_core::quote_token(prefix)
+                ),
             );
         }
         for other in [SymbolSet::Arpabet, SymbolSet::Ipa] {

@@ -62,7 +62,8 @@ impl fmt::Display for SymbolSet {
 /// A name that is not one of the known symbol sets.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(
-    "unknown symbol set `{0}` (expected one of: arpabet ipa timit rhubarb polly preston-blair viseme)"
+    "unknown symbol set `{}` (expected one of: arpabet ipa timit rhubarb polly preston-blair viseme)",
+    mien_core::quote_token(&self.0)
 )]
 pub struct UnknownSymbolSet(pub String);
 
