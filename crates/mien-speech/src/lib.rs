@@ -20,6 +20,7 @@
 //! Pure and I/O-free: the caller reads the files and passes their bytes.
 
 mod audio;
+mod bounds;
 mod coarticulation;
 mod cue;
 mod detect;
@@ -30,6 +31,8 @@ mod importers;
 mod ipa;
 mod map_file;
 mod maps;
+mod nesting;
+mod quoted;
 mod symbol_set;
 mod text;
 mod viseme_track;
@@ -39,8 +42,9 @@ pub use audio::{
     AudioParamsError, Bands, Classify, DecodeError, DecodedAudio, DurationError, DurationWarning,
     Envelope, FALLBACK_NOTE, FallbackFrame, FallbackTrack, Fraction, Gate, JawScaling,
     LoudnessEnvelope, NonNegative, Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes,
-    analyse_fallback, check_duration, decode, decode_file, decode_with_hint,
+    analyse_fallback, check_duration, decode, decode_file, decode_path, decode_with_hint,
 };
+pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use coarticulation::{
     COARTICULATION_RON, CoarticulationError, CoarticulationParams, ContactRule, Contacts, Group,
     SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth,

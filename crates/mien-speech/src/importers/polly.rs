@@ -5,13 +5,17 @@
 
 use serde::Deserialize;
 
+use mien_core::{quote_token, seconds};
+
+use crate::bounds::{check_count, check_time};
 use crate::cue::{CueOrigin, Segment};
 use crate::error::{Location, ParseError, ParseResult};
-use crate::importers::{Parsed, SetHint, json_error};
+use crate::importers::{Parsed, SetHint, parse_document};
 use crate::symbol_set::SymbolSet;
 use crate::text::{Fallback, decode};
 
 #[derive(Deserialize)]
+#[serde(expecting = "a speech mark object with `time`, `type` and `value`")]
 struct Mark {
     time: f64,
     #[serde(rename = "type")]
@@ -29,8 +33,7 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
         if line.trim().is_empty() {
             continue;
         }
-        let mark: Mark = serde_json::from_str(line).map_err(|e| {
-            let mut err = json_error(&e);
+        let mark: Mark = parse_document(line).map_err(|mut err| {
             if let Some(location) = err.location.as_mut() {
                 location.line = number;
             }
@@ -40,8 +43,8 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
             return Err(ParseError::timing(
                 Some(Location::line(number)),
                 format!(
-                    "mark time {} ms is negative; expected milliseconds from the audio's start",
-                    mark.time
+                    "mark time {} is negative; expected milliseconds from the audio's start",
+                    seconds(mark.time / 1000.0)
                 ),
             ));
         }
@@ -49,8 +52,9 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
             return Err(ParseError::timing(
                 Some(Location::line(number)),
                 format!(
-                    "mark time {} ms is before the previous mark's {previous_time} ms: marks are out of order",
-                    mark.time
+                    "mark time {} is before the previous mark's {}: marks are out of order",
+                    seconds(mark.time / 1000.0),
+                    seconds(previous_time / 1000.0)
                 ),
             ));
         }
@@ -64,7 +68,17 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
                 "a viseme mark's `value` must be a string",
             ));
         };
-        visemes.push((mark.time / 1000.0, value, number));
+        let time = check_time(
+            mark.time / 1000.0,
+            Some(Location::line(number)),
+            &format!("viseme mark {}", visemes.len() + 1),
+        )?;
+        check_count(
+            visemes.len() + 1,
+            Some(Location::line(number)),
+            "viseme marks",
+        )?;
+        visemes.push((time, value, number));
     }
     let mut notes = Vec::new();
     let mut segments = Vec::with_capacity(visemes.len());
@@ -75,7 +89,9 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
         );
         if i + 1 == visemes.len() && value != "sil" && audio_end_s.is_none() {
             notes.push(format!(
-                "the last viseme mark (`{value}` at {time} s, line {line}) has no duration; it lasts until the audio's end when --audio is given"
+                "the last viseme mark (`{}` at {}, line {line}) has no duration; it lasts until the audio's end when --audio is given",
+                quote_token(value),
+                seconds(*time)
             ));
         }
         segments.push(Segment {
@@ -143,5 +159,23 @@ mod tests {
         assert!(e.kind.to_string().contains("out of order"));
         assert!(parse(b"{\"time\":-5,\"type\":\"viseme\",\"value\":\"p\"}", None).is_err());
         assert!(parse(b"{\"time\":5,\"type\":\"viseme\",\"value\":\"p\"", None).is_err());
+    }
+
+    #[test]
+    fn limits_and_nesting() {
+        let e = parse(
+            MARY.replace("\"time\":521", "\"time\":1e12").as_bytes(),
+            None,
+        )
+        .unwrap_err();
+        assert_eq!(e.location, Some(Location::line(10)));
+        assert!(e.kind.to_string().contains("24 hours"), "{}", e.kind);
+        let deep = format!(
+            "{{\"time\":1,\"type\":\"x\",\"value\":{}}}",
+            "[".repeat(5000)
+        );
+        let e = parse(format!("{MARY}{deep}\n").as_bytes(), None).unwrap_err();
+        assert_eq!(e.location.map(|l| l.line), Some(11));
+        assert!(e.kind.to_string().contains("limit of 64"), "{}", e.kind);
     }
 }
