@@ -360,10 +360,11 @@ fn cues_output(imported: &Imported, format: OutputFormat) -> Result<String, CliE
             );
             let _ = writeln!(text, "{:>9}  {:>9}  symbol", "start s", "end s");
             for c in track.cues() {
+                // A table is for a terminal: the file's symbols are shown escaped.
                 let symbol = if c.is_silence() {
-                    "(silence)"
+                    "(silence)".to_owned()
                 } else {
-                    c.symbol.as_str()
+                    mien_core::escape_control(&c.symbol)
                 };
                 let _ = writeln!(text, "{:>9.3}  {:>9.3}  {symbol}", c.start_s, c.end_s);
             }
