@@ -1,18 +1,26 @@
 //! The timeline document as written (RON or JSON, `version: 1`), before checking.
 //!
 //! Every value a later check may object to is [`Located`], so the problem can be
-//! reported with its line and column. `timelines/greeting.ron` is the commented example.
+//! reported with its line and column. Every list is bounded by its limit from
+//! [`mien_core::limits`] while it is read. Each type is renamed for serde, and says
+//! what it expects, so no message names a type of this crate.
+//! `timelines/greeting.ron` is the commented example.
 
 use std::collections::BTreeMap;
 
 use mien_core::{BlendMode, EmotionPoint};
 use serde::Deserialize;
 
+use crate::bounded::{Characters, EnvelopeKeys, Envelopes, Keys, List, Regions, Tracks, Voices};
 use crate::located::Located;
 
 /// A whole timeline file.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "timeline",
+    expecting = "a timeline: (version: 1, characters: [...], ...)"
+)]
 pub(crate) struct RawTimeline {
     pub version: Located<u64>,
     #[serde(default)]
@@ -20,43 +28,77 @@ pub(crate) struct RawTimeline {
     #[serde(default)]
     pub duration_s: Option<Located<f64>>,
     #[serde(default)]
-    pub blend: BlendMode,
+    pub blend: RawBlend,
     #[serde(default)]
     pub rules: Option<Located<String>>,
     #[serde(default)]
     pub mix: Option<Located<String>>,
-    pub characters: Located<Vec<RawCharacter>>,
+    pub characters: Located<List<RawCharacter, Characters>>,
+}
+
+/// How emotional states become faces, as written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
+#[serde(
+    rename_all = "snake_case",
+    rename = "blend",
+    expecting = "a blend: eu or average"
+)]
+pub(crate) enum RawBlend {
+    #[default]
+    Eu,
+    Average,
+}
+
+impl From<RawBlend> for BlendMode {
+    fn from(b: RawBlend) -> BlendMode {
+        match b {
+            RawBlend::Eu => BlendMode::Eu,
+            RawBlend::Average => BlendMode::Average,
+        }
+    }
 }
 
 /// One character.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "character",
+    expecting = "a character: (name: \"…\", tracks: [...], voices: [...], dampening: [...])"
+)]
 pub(crate) struct RawCharacter {
     pub name: Located<String>,
     #[serde(default)]
     pub face: Option<Located<String>>,
     #[serde(default)]
-    pub tracks: Vec<RawTrack>,
+    pub tracks: List<RawTrack, Tracks>,
     #[serde(default)]
-    pub voices: Vec<RawVoice>,
+    pub voices: List<RawVoice, Voices>,
     #[serde(default)]
-    pub dampening: Vec<RawEnvelope>,
+    pub dampening: List<RawEnvelope, Envelopes>,
 }
 
 /// An emotion track.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "track",
+    expecting = "an emotion track: (name: \"…\", keys: [...])"
+)]
 pub(crate) struct RawTrack {
     #[serde(default)]
     pub name: Option<Located<String>>,
     #[serde(default)]
-    pub regions: Option<Vec<Located<String>>>,
-    pub keys: Located<Vec<RawKey>>,
+    pub regions: Option<List<Located<String>, Regions>>,
+    pub keys: Located<List<RawKey, Keys>>,
 }
 
 /// How a keyframe is eased into from the one before it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(
+    rename_all = "snake_case",
+    rename = "ease",
+    expecting = "an easing: hold, linear, smooth or cubic"
+)]
 pub enum Ease {
     /// Keep the previous value until this key's time, then jump.
     Hold,
@@ -71,20 +113,47 @@ pub enum Ease {
 
 /// One emotion keyframe: a mix or a point.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "keyframe",
+    expecting = "a keyframe: (time_s: …, mix: {…}) or (time_s: …, point: (…))"
+)]
 pub(crate) struct RawKey {
     pub time_s: Located<f64>,
     #[serde(default)]
     pub mix: Option<BTreeMap<Located<String>, Located<f64>>>,
     #[serde(default)]
-    pub point: Option<EmotionPoint>,
+    pub point: Option<RawPoint>,
     #[serde(default)]
     pub ease: Ease,
 }
 
+/// A keyframe's point in emotion space, as written.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    rename = "point",
+    expecting = "a point: (arousal: …, valence: …, agency: …)"
+)]
+pub(crate) struct RawPoint {
+    pub arousal: f64,
+    pub valence: f64,
+    pub agency: f64,
+}
+
+impl From<RawPoint> for EmotionPoint {
+    fn from(p: RawPoint) -> EmotionPoint {
+        EmotionPoint::new(p.arousal, p.valence, p.agency)
+    }
+}
+
 /// One voice clip.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "voice",
+    expecting = "a voice clip: (start_s: …, audio: \"…\", cues: \"…\")"
+)]
 pub(crate) struct RawVoice {
     pub start_s: Located<f64>,
     pub audio: Located<String>,
@@ -97,7 +166,11 @@ pub(crate) struct RawVoice {
 
 /// Which layer a dampening envelope scales.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "snake_case")]
+#[serde(
+    rename_all = "snake_case",
+    rename = "layer",
+    expecting = "a layer: speech, expression or both"
+)]
 pub enum Layer {
     /// The speech (lip-sync) layer.
     Speech,
@@ -109,16 +182,24 @@ pub enum Layer {
 
 /// A dampening envelope.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "envelope",
+    expecting = "a dampening envelope: (layer: …, regions: [...], keys: [...])"
+)]
 pub(crate) struct RawEnvelope {
     pub layer: Layer,
-    pub regions: Located<Vec<Located<String>>>,
-    pub keys: Located<Vec<RawGainKey>>,
+    pub regions: Located<List<Located<String>, Regions>>,
+    pub keys: Located<List<RawGainKey, EnvelopeKeys>>,
 }
 
 /// One keyframe of a dampening envelope.
 #[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(
+    deny_unknown_fields,
+    rename = "gain_key",
+    expecting = "a dampening key: (time_s: …, gain: …)"
+)]
 pub(crate) struct RawGainKey {
     pub time_s: Located<f64>,
     pub gain: Located<f64>,

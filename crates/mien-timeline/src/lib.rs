@@ -15,10 +15,12 @@
 //! }
 //! ```
 
+mod bounded;
 mod clock;
 mod curve;
 mod document;
 mod engine;
+mod file_message;
 mod live;
 mod load;
 mod located;
@@ -35,8 +37,10 @@ pub use engine::{
     MAX_TRACK_POINTS, Mode, RejectedCommand,
 };
 pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
-pub use load::{Loaded, TIMELINE_VERSION};
-pub use problem::{Problem, TimelineError};
+pub use load::{LoadOptions, Loaded, TIMELINE_VERSION};
+pub use problem::{MAX_PROBLEMS, Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
-pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, frame_count};
+pub use timeline::{
+    Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, checked_frame_count, frame_count,
+};
 pub use voice_build::{BuiltVoice, VoiceError, VoiceFiles, VoiceOptions};

@@ -20,7 +20,10 @@
 
 use std::path::Path;
 
+use mien_core::limits::{MAX_BINARY_BYTES, MAX_TEXT_BYTES};
 use mien_core::{BlendError, BlendMode, EmotionMix, EmotionPoint, MixError, RegionSet, RuleSet};
+
+use mien_files::FileAccess;
 
 use crate::curve::Curve;
 use crate::document::{Ease, Layer};
@@ -382,21 +385,34 @@ impl Timeline {
 
 impl Voice {
     /// Builds a voice line (starting at 0; [`Character::start_voice`] places it) from
-    /// its recording and cue file on disk.
+    /// its recording and cue file on disk, wherever they are.
     pub fn from_files(
         audio: &Path,
         cues: &Path,
         options: &VoiceOptions,
     ) -> Result<BuiltVoice, VoiceError> {
-        let read = |what, path: &Path| {
-            std::fs::read(path).map_err(|source| VoiceError::Read {
-                what,
-                path: path.to_path_buf(),
-                source,
-            })
+        Voice::from_files_with(audio, cues, options, &FileAccess::unrestricted())
+    }
+
+    /// [`Voice::from_files`], reading the files as `access` allows: regular files only,
+    /// of bounded size, inside its sandbox if it has one.
+    pub fn from_files_with(
+        audio: &Path,
+        cues: &Path,
+        options: &VoiceOptions,
+        access: &FileAccess,
+    ) -> Result<BuiltVoice, VoiceError> {
+        let read = |what: &'static str, path: &Path, limit: u64| {
+            access
+                .read(path, limit, &format!("a {what}"))
+                .map_err(|source| VoiceError::Read {
+                    what,
+                    path: path.to_path_buf(),
+                    source,
+                })
         };
-        let audio_bytes = read("audio file", audio)?;
-        let cue_bytes = read("cue file", cues)?;
+        let audio_bytes = read("audio file", audio, MAX_BINARY_BYTES)?;
+        let cue_bytes = read("cue file", cues, MAX_TEXT_BYTES)?;
         Voice::from_bytes(
             &VoiceFiles {
                 audio_path: audio,

@@ -1,15 +1,27 @@
-//! Loading a timeline file: reading it and every file it names, checking all of it,
-//! and reporting every problem at once with its line and column.
+//! Loading a timeline file: reading it and every file it names (through
+//! [`FileAccess`], so only regular files of bounded size, inside the sandbox if there is
+//! one), checking all of it against [`mien_core::limits`], and reporting every problem
+//! at once with its line and column.
 
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
-use mien_core::{BlendMode, MixRules, RegionSet, RuleSet, point_of_percents};
+use mien_core::limits::{
+    MAX_BINARY_BYTES, MAX_FPS, MAX_FRAMES, MAX_NESTING, MAX_TEXT_BYTES, MAX_TIME_S, MAX_TIME_TEXT,
+};
+use mien_core::{
+    BlendMode, EmotionPoint, MixRules, RegionSet, RuleSet, point_of_percents, quote_token, seconds,
+};
+use mien_files::{FileAccess, Sandbox, shown};
 
 use crate::curve::Curve;
 use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
+use crate::file_message::file_message;
 use crate::located::{Located, with_numbering};
-use crate::problem::{Problem, TimelineError};
-use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
+use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
+use crate::timeline::{
+    Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, checked_frame_count, frame_count,
+};
 use crate::voice_build::{VoiceError, VoiceFiles, VoiceOptions, build_voice};
 
 /// The timeline format's version.
@@ -24,42 +36,100 @@ pub struct Loaded {
     pub warnings: Vec<String>,
 }
 
+/// How a timeline and the files it names are read.
+///
+/// ```no_run
+/// use mien_files::Sandbox;
+/// use mien_timeline::{LoadOptions, Timeline};
+///
+/// let sandbox = Sandbox::new("project".as_ref()).unwrap();
+/// let options = LoadOptions::sandboxed(sandbox);
+/// match Timeline::load_with("project/scene.ron".as_ref(), &options) {
+///     Ok(loaded) => println!("{} frames", loaded.timeline.frame_count()),
+///     // Every path that leaves the sandbox is one problem, all of them at once.
+///     Err(e) => eprintln!("{e}"),
+/// }
+/// ```
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LoadOptions {
+    /// Where the timeline and the files it names may be read: everywhere (the
+    /// default), or only inside a sandbox. A character's face is not read by the
+    /// loader, but its path is checked against the sandbox too.
+    pub access: FileAccess,
+}
+
+impl LoadOptions {
+    /// Options that keep the timeline and every file it names inside `sandbox`.
+    pub fn sandboxed(sandbox: Sandbox) -> LoadOptions {
+        LoadOptions {
+            access: FileAccess::sandboxed(sandbox),
+        }
+    }
+}
+
 impl Timeline {
     /// Reads and checks the timeline at `path` (RON, or JSON for `.json`) and every
-    /// file it names (paths are relative to the timeline's folder).
+    /// file it names (paths are relative to the timeline's folder), anywhere.
     pub fn load(path: &Path) -> Result<Loaded, TimelineError> {
-        let name = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| TimelineError {
-            problems: vec![Problem {
-                file: name.clone(),
-                position: None,
-                message: format!("cannot read the timeline: {e}"),
-            }],
-        })?;
+        Timeline::load_with(path, &LoadOptions::default())
+    }
+
+    /// Reads and checks the timeline at `path` and every file it names, as `options`
+    /// allow (inside the sandbox, if any).
+    pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Loaded, TimelineError> {
+        let name = shown(path);
+        let text = options
+            .access
+            .read_text(path, "a timeline")
+            .map_err(|e| TimelineError {
+                problems: vec![
+                    Problem {
+                        file: name.clone(),
+                        position: None,
+                        message: file_message(&e, "timeline", None),
+                    }
+                    .escaped(),
+                ],
+            })?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
-        Timeline::from_text(&name, &text, &base, path)
+        Timeline::from_text_with(&name, &text, &base, path, options)
     }
 
     /// Reads and checks a timeline from `text`; `name` names it in problems and `base`
-    /// is the folder its paths are relative to.
+    /// is the folder its paths are relative to; files it names are read anywhere.
     pub fn from_text(
         name: &str,
         text: &str,
         base: &Path,
         source: &Path,
     ) -> Result<Loaded, TimelineError> {
+        Timeline::from_text_with(name, text, base, source, &LoadOptions::default())
+    }
+
+    /// [`Timeline::from_text`], reading the files the timeline names as `options` allow.
+    pub fn from_text_with(
+        name: &str,
+        text: &str,
+        base: &Path,
+        source: &Path,
+        options: &LoadOptions,
+    ) -> Result<Loaded, TimelineError> {
         let json = source
             .extension()
             .is_some_and(|e| e.eq_ignore_ascii_case("json"));
         let raw = parse(text, json, None).map_err(|(position, message)| TimelineError {
-            problems: vec![Problem {
-                file: name.to_owned(),
-                position: Some(position),
-                message,
-            }],
+            problems: vec![
+                Problem {
+                    file: name.to_owned(),
+                    position: Some(position),
+                    message,
+                }
+                .escaped(),
+            ],
         })?;
         let mut checker = Checker {
             base: base.to_path_buf(),
+            access: options.access.clone(),
             located: Vec::new(),
             external: Vec::new(),
             warnings: Vec::new(),
@@ -75,40 +145,19 @@ impl Timeline {
                 });
             }
         }
-        let mut problems: Vec<(usize, Problem)> = checker
-            .located
-            .into_iter()
-            .map(|(id, message)| {
-                let position = match parse(text, json, Some((id, message.clone()))) {
-                    Err((position, _)) => Some(position),
-                    Ok(_) => None,
-                };
-                (
-                    id,
-                    Problem {
-                        file: name.to_owned(),
-                        position,
-                        message,
-                    },
-                )
-            })
-            .collect();
-        problems.extend(checker.external);
-        problems.sort_by_key(|(id, _)| *id);
-        if problems.is_empty() {
-            problems.push((
-                0,
-                Problem {
-                    file: name.to_owned(),
-                    position: None,
-                    message: "the timeline could not be built from its files".to_owned(),
-                },
-            ));
-        }
         Err(TimelineError {
-            problems: problems.into_iter().map(|(_, p)| p).collect(),
+            problems: checker.problems(name, text, json),
         })
     }
+}
+
+/// A problem noted while checking: to be placed at a value of the timeline, or
+/// already placed in another file.
+enum Noted {
+    /// At the numbered value of the timeline.
+    At(String),
+    /// In a file the timeline names.
+    Placed(Problem),
 }
 
 /// One reading pass; with `fail_at`, the numbered value fails with its message.
@@ -119,20 +168,58 @@ fn parse(
 ) -> Result<RawTimeline, ((usize, usize), String)> {
     with_numbering(fail_at, || {
         if json {
-            serde_json::from_str::<RawTimeline>(text)
-                .map_err(|e| ((e.line().max(1), e.column().max(1)), e.to_string()))
+            serde_json::from_str::<RawTimeline>(text).map_err(|e| {
+                let message = if e.to_string().starts_with("recursion limit exceeded") {
+                    nesting_message()
+                } else {
+                    e.to_string()
+                };
+                ((e.line().max(1), e.column().max(1)), message)
+            })
         } else {
             ron::Options::default()
                 .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
+                .with_recursion_limit(MAX_NESTING)
                 .from_str::<RawTimeline>(text)
-                .map_err(|e| ((e.span.start.line, e.span.start.col), e.code.to_string()))
+                .map_err(|e| {
+                    let message = match e.code {
+                        ron::Error::ExceededRecursionLimit => nesting_message(),
+                        code => code.to_string(),
+                    };
+                    ((e.span.start.line, e.span.start.col), message)
+                })
         }
     })
+}
+
+fn nesting_message() -> String {
+    format!(
+        "nested more than {MAX_NESTING} levels deep (the limit, mien_core::limits::MAX_NESTING)"
+    )
+}
+
+/// Why `t` cannot be the time `what` of a timeline, if it cannot: it must be finite,
+/// ≥ 0 and at most [`MAX_TIME_S`].
+fn time_problem(what: &str, t: f64) -> Option<String> {
+    if !(t.is_finite() && t >= 0.0) {
+        Some(format!(
+            "{what} {} is not a number of seconds ≥ 0",
+            seconds(t)
+        ))
+    } else if t > MAX_TIME_S {
+        Some(format!(
+            "{what} {} is over the limit of {MAX_TIME_TEXT} (mien_core::limits::MAX_TIME_S)",
+            seconds(t)
+        ))
+    } else {
+        None
+    }
 }
 
 /// Checks a document, noting problems by the number of the value at fault.
 struct Checker {
     base: PathBuf,
+    access: FileAccess,
     located: Vec<(usize, String)>,
     /// Problems inside other files, with the number of the value naming the file.
     external: Vec<(usize, Problem)>,
@@ -144,20 +231,93 @@ impl Checker {
         self.located.push((at.id, message.into()));
     }
 
+    /// Every problem noted, in the order of the document, placed in `text` (at most
+    /// [`MAX_PROBLEMS`], and then one that counts the rest), escaped.
+    fn problems(self, name: &str, text: &str, json: bool) -> Vec<Problem> {
+        let mut noted: Vec<(usize, Noted)> = self
+            .located
+            .into_iter()
+            .map(|(id, message)| (id, Noted::At(message)))
+            .chain(
+                self.external
+                    .into_iter()
+                    .map(|(id, problem)| (id, Noted::Placed(problem))),
+            )
+            .collect();
+        noted.sort_by_key(|(id, _)| *id);
+        let more = noted.len().saturating_sub(MAX_PROBLEMS);
+        noted.truncate(MAX_PROBLEMS);
+        let mut problems: Vec<Problem> = noted
+            .into_iter()
+            .map(|(id, noted)| match noted {
+                Noted::Placed(problem) => problem,
+                Noted::At(message) => {
+                    let position = match parse(text, json, Some((id, message.clone()))) {
+                        Err((position, _)) => Some(position),
+                        Ok(_) => None,
+                    };
+                    Problem {
+                        file: name.to_owned(),
+                        position,
+                        message,
+                    }
+                }
+            })
+            .collect();
+        if more > 0 {
+            problems.push(Problem {
+                file: name.to_owned(),
+                position: None,
+                message: format!(
+                    "and {more} more problem(s); only the first {MAX_PROBLEMS} are listed"
+                ),
+            });
+        }
+        if problems.is_empty() {
+            problems.push(Problem {
+                file: name.to_owned(),
+                position: None,
+                message: "the timeline could not be built from its files".to_owned(),
+            });
+        }
+        problems.into_iter().map(Problem::escaped).collect()
+    }
+
     fn resolve(&self, path: &str) -> PathBuf {
         self.base.join(path)
     }
 
-    /// Reads a file the timeline names, noting a problem at its path when it cannot be read.
+    /// Reads a text file the timeline names, noting a problem at its path when it
+    /// cannot be read (missing, not a regular file, too large, outside the sandbox).
     fn read(&mut self, path: &Located<String>, what: &str) -> Option<(PathBuf, Vec<u8>)> {
+        self.read_up_to(path, what, MAX_TEXT_BYTES)
+    }
+
+    /// [`Checker::read`] for a file of at most `limit` bytes.
+    fn read_up_to(
+        &mut self,
+        path: &Located<String>,
+        what: &str,
+        limit: u64,
+    ) -> Option<(PathBuf, Vec<u8>)> {
         let resolved = self.resolve(&path.value);
-        match std::fs::read(&resolved) {
+        match self.access.read(&resolved, limit, &format!("a {what}")) {
             Ok(bytes) => Some((resolved, bytes)),
             Err(e) => {
-                self.problem(
-                    path,
-                    format!("cannot read the {what} `{}`: {e}", resolved.display()),
-                );
+                self.problem(path, file_message(&e, what, Some(&resolved)));
+                None
+            }
+        }
+    }
+
+    /// Checks a path the timeline names but mien reads elsewhere (a face), against the
+    /// sandbox if any; returns the path to open.
+    fn check_path(&mut self, path: &Located<String>, what: &str) -> Option<PathBuf> {
+        let resolved = self.resolve(&path.value);
+        match self.access.check_read(&resolved) {
+            Ok(open) => Some(open),
+            Err(e) => {
+                self.problem(path, file_message(&e, what, Some(&resolved)));
                 None
             }
         }
@@ -174,10 +334,13 @@ impl Checker {
             );
         }
         let fps = match &raw.fps {
-            Some(f) if !(f.value.is_finite() && f.value > 0.0 && f.value <= 1000.0) => {
+            Some(f) if !(f.value.is_finite() && f.value > 0.0 && f.value <= MAX_FPS) => {
                 self.problem(
                     f,
-                    format!("fps {} is not a frame rate in (0, 1000]", f.value),
+                    format!(
+                        "fps {} is not a frame rate in (0, {MAX_FPS}] (mien_core::limits::MAX_FPS)",
+                        f.value
+                    ),
                 );
                 DEFAULT_FPS
             }
@@ -222,58 +385,80 @@ impl Checker {
                 }),
         };
         let rules_for_check = rules.clone().unwrap_or_else(RuleSet::arya2009);
+        let blend = BlendMode::from(raw.blend);
         if raw.characters.value.is_empty() {
             self.problem(&raw.characters, "a timeline has at least one character");
         }
+        // The length the timeline gives, where it gives a valid one.
+        let given =
+            raw.duration_s
+                .as_ref()
+                .and_then(|d| match time_problem("duration_s", d.value) {
+                    Some(message) => {
+                        self.problem(d, message);
+                        None
+                    }
+                    None => Some(d.value),
+                });
         let mut characters = Vec::new();
-        for c in &raw.characters.value {
-            if characters
-                .iter()
-                .any(|known: &Character| known.name == c.name.value)
-            {
+        let mut names = BTreeSet::new();
+        for c in raw.characters.value.iter() {
+            if !names.insert(c.name.value.as_str()) {
                 self.problem(
                     &c.name,
-                    format!("character `{}` is defined twice", c.name.value),
+                    format!(
+                        "character `{}` is defined twice",
+                        quote_token(&c.name.value)
+                    ),
                 );
             }
             if c.name.value.trim().is_empty() {
                 self.problem(&c.name, "a character needs a name");
             }
-            characters.push(self.character(c, &rules_for_check, raw.blend, fps));
+            characters.push(self.character(c, &rules_for_check, blend, fps, given));
         }
         let end = characters.iter().map(Character::end_s).fold(0.0, f64::max);
+        // An invalid duration_s is a problem already; the timeline is not built then.
         let duration_s = match &raw.duration_s {
-            Some(d) if !(d.value.is_finite() && d.value >= 0.0) => {
-                self.problem(
-                    d,
-                    format!("duration_s {} is not a number of seconds ≥ 0", d.value),
-                );
-                end
-            }
-            Some(d) => {
-                for (raw_c, c) in raw.characters.value.iter().zip(&characters) {
-                    for (raw_v, v) in raw_c.voices.iter().zip(&c.voices) {
-                        if v.end_s() > d.value + 1.0 / fps {
-                            self.problem(
-                                &raw_v.start_s,
-                                format!(
-                                    "this voice clip runs to {} s, past the timeline's end at {} s (duration_s)",
-                                    v.end_s(),
-                                    d.value
-                                ),
-                            );
-                        }
-                    }
-                }
-                d.value
-            }
-            None => end,
+            Some(_) => given,
+            None => Some(end),
         };
+        if let Some(duration_s) = duration_s
+            && checked_frame_count(duration_s, fps).is_none()
+        {
+            let frames = frame_count(duration_s, fps);
+            let limit = format!(
+                "over the limit of {MAX_FRAMES} frames (mien_core::limits::MAX_FRAMES: 24 hours at 60 fps)"
+            );
+            match (&raw.duration_s, &raw.fps) {
+                (Some(d), _) => self.problem(
+                    d,
+                    format!(
+                        "duration_s {} at {fps} fps makes {frames} frames, {limit}",
+                        seconds(duration_s)
+                    ),
+                ),
+                (None, Some(f)) => self.problem(
+                    f,
+                    format!(
+                        "the timeline runs to {} (its last key or voice clip), which at {fps} fps makes {frames} frames, {limit}",
+                        seconds(duration_s)
+                    ),
+                ),
+                (None, None) => self.problem(
+                    &raw.characters,
+                    format!(
+                        "the timeline runs to {} (its last key or voice clip), which at {fps} fps makes {frames} frames, {limit}",
+                        seconds(duration_s)
+                    ),
+                ),
+            }
+        }
         Some(Timeline {
             source: None,
             fps,
-            duration_s,
-            blend: raw.blend,
+            duration_s: duration_s?,
+            blend,
             rules: rules?,
             mix: mix?,
             characters,
@@ -285,7 +470,14 @@ impl Checker {
         for name in names {
             match name.value.parse::<RegionSet>() {
                 Ok(r) => set = set.union(r),
-                Err(e) => self.problem(name, e.to_string()),
+                Err(_) => self.problem(
+                    name,
+                    format!(
+                        "unknown region `{}` (expected one of: {})",
+                        quote_token(&name.value),
+                        RegionSet::NAMES.join(", ")
+                    ),
+                ),
             }
         }
         set
@@ -297,45 +489,70 @@ impl Checker {
         rules: &RuleSet,
         blend: BlendMode,
         fps: f64,
+        duration_s: Option<f64>,
     ) -> Character {
         let mut character = Character::new(c.name.value.clone());
-        character.face = c.face.as_ref().map(|f| self.resolve(&f.value));
+        // The loader does not read the face (the command that bakes or renders does),
+        // but its path must keep to the sandbox like every other.
+        character.face = c.face.as_ref().and_then(|f| self.check_path(f, "face"));
+        let mut track_names = BTreeSet::new();
         for (i, t) in c.tracks.iter().enumerate() {
             let track = self.track(t, i, rules, blend);
-            if character
-                .tracks
-                .iter()
-                .any(|known| known.name == track.name)
+            if !track_names.insert(track.name.clone())
                 && let Some(name) = &t.name
             {
                 self.problem(
                     name,
                     format!(
                         "track `{}` is defined twice in `{}`",
-                        track.name, c.name.value
+                        quote_token(&track.name),
+                        quote_token(&c.name.value)
                     ),
                 );
             }
             character.tracks.push(track);
         }
-        for v in &c.voices {
-            if let Some(voice) = self.voice(v, fps) {
-                if let Some(previous) = character.voices.last()
-                    && voice.start_s < previous.end_s()
-                {
-                    self.problem(
-                        &v.start_s,
-                        format!(
-                            "this voice clip starts at {} s, before the previous one ends at {} s (one character speaks one line at a time; voice clips are listed in time order)",
-                            voice.start_s,
-                            previous.end_s()
-                        ),
-                    );
-                }
-                character.voices.push(voice);
+        for v in c.voices.iter() {
+            let Some(voice) = self.voice(v, fps) else {
+                continue;
+            };
+            if voice.end_s() > MAX_TIME_S || voice.end_s().is_nan() {
+                self.problem(
+                    &v.start_s,
+                    format!(
+                        "this voice clip runs to {}, over the limit of {MAX_TIME_TEXT} (mien_core::limits::MAX_TIME_S)",
+                        seconds(voice.end_s())
+                    ),
+                );
+                continue;
             }
+            if let Some(d) = duration_s
+                && voice.end_s() > d + 1.0 / fps
+            {
+                self.problem(
+                    &v.start_s,
+                    format!(
+                        "this voice clip runs to {}, past the timeline's end at {} (duration_s)",
+                        seconds(voice.end_s()),
+                        seconds(d)
+                    ),
+                );
+            }
+            if let Some(previous) = character.voices.last()
+                && voice.start_s < previous.end_s()
+            {
+                self.problem(
+                    &v.start_s,
+                    format!(
+                        "this voice clip starts at {}, before the previous one ends at {} (one character speaks one line at a time; voice clips are listed in time order)",
+                        seconds(voice.start_s),
+                        seconds(previous.end_s())
+                    ),
+                );
+            }
+            character.voices.push(voice);
         }
-        for e in &c.dampening {
+        for e in c.dampening.iter() {
             character.envelopes.push(self.envelope(e));
         }
         character
@@ -356,16 +573,16 @@ impl Checker {
         };
         let mut curve = Curve::new(width);
         if t.keys.value.is_empty() {
-            self.problem(&t.keys, format!("track `{name}` has no keyframes"));
+            self.problem(
+                &t.keys,
+                format!("track `{}` has no keyframes", quote_token(&name)),
+            );
         }
         let mut previous: Option<f64> = None;
-        for key in &t.keys.value {
+        for key in t.keys.value.iter() {
             let time = key.time_s.value;
-            if !(time.is_finite() && time >= 0.0) {
-                self.problem(
-                    &key.time_s,
-                    format!("keyframe time {time} is not a number of seconds ≥ 0"),
-                );
+            if let Some(message) = time_problem("keyframe time", time) {
+                self.problem(&key.time_s, message);
                 continue;
             }
             if let Some(p) = previous
@@ -373,7 +590,11 @@ impl Checker {
             {
                 self.problem(
                     &key.time_s,
-                    format!("keyframe at {time} s is not after the previous keyframe at {p} s (keyframes are in time order)"),
+                    format!(
+                        "keyframe at {} is not after the previous keyframe at {} (keyframes are in time order)",
+                        seconds(time),
+                        seconds(p)
+                    ),
                 );
                 continue;
             }
@@ -386,6 +607,7 @@ impl Checker {
                     continue;
                 }
                 (None, Some(point)) => {
+                    let point = EmotionPoint::from(*point);
                     if !point.is_finite() {
                         self.problem(
                             &key.time_s,
@@ -400,7 +622,7 @@ impl Checker {
                         );
                         valid = false;
                     }
-                    *point
+                    point
                 }
                 (Some(mix), None) => {
                     for (emotion, percent) in mix {
@@ -417,7 +639,7 @@ impl Checker {
                                     emotion,
                                     format!(
                                         "unknown emotion `{}` (known: {})",
-                                        emotion.value,
+                                        quote_token(&emotion.value),
                                         known.join(", ")
                                     ),
                                 );
@@ -456,11 +678,10 @@ impl Checker {
 
     fn voice(&mut self, v: &RawVoice, fps: f64) -> Option<Voice> {
         let start_s = v.start_s.value;
-        if !(start_s.is_finite() && start_s >= 0.0) {
-            self.problem(
-                &v.start_s,
-                format!("start_s {start_s} is not a number of seconds ≥ 0"),
-            );
+        let start_problem = time_problem("start_s", start_s);
+        let start_ok = start_problem.is_none();
+        if let Some(message) = start_problem {
+            self.problem(&v.start_s, message);
         }
         let gain = match &v.gain {
             Some(g) if !(0.0..=1.0).contains(&g.value) => {
@@ -470,7 +691,7 @@ impl Checker {
             Some(g) => g.value,
             None => 1.0,
         };
-        let audio = self.read(&v.audio, "audio file");
+        let audio = self.read_up_to(&v.audio, "audio file", MAX_BINARY_BYTES);
         let cues = self.read(&v.cues, "cue file");
         let ((audio_path, audio_bytes), (cue_path, cue_bytes)) = (audio?, cues?);
         let files = VoiceFiles {
@@ -487,7 +708,7 @@ impl Checker {
         match build_voice(&files, &options, start_s) {
             Ok(built) => {
                 self.warnings.extend(built.warnings);
-                Some(built.voice)
+                start_ok.then_some(built.voice)
             }
             Err(VoiceError::Cues { path, source }) => {
                 let position = source
@@ -497,7 +718,7 @@ impl Checker {
                 self.external.push((
                     v.cues.id,
                     Problem {
-                        file: path.display().to_string(),
+                        file: shown(&path),
                         position,
                         message: source.kind.to_string(),
                     },
@@ -525,19 +746,23 @@ impl Checker {
             self.problem(&e.keys, "a dampening envelope has at least one key");
         }
         let mut previous: Option<f64> = None;
-        for key in &e.keys.value {
+        for key in e.keys.value.iter() {
             let time = key.time_s.value;
-            if !(time.is_finite() && time >= 0.0) {
-                self.problem(
-                    &key.time_s,
-                    format!("key time {time} is not a number of seconds ≥ 0"),
-                );
+            if let Some(message) = time_problem("key time", time) {
+                self.problem(&key.time_s, message);
                 continue;
             }
             if let Some(p) = previous
                 && time <= p
             {
-                self.problem(&key.time_s, format!("key at {time} s is not after the previous key at {p} s (keys are in time order)"));
+                self.problem(
+                    &key.time_s,
+                    format!(
+                        "key at {} is not after the previous key at {} (keys are in time order)",
+                        seconds(time),
+                        seconds(p)
+                    ),
+                );
                 continue;
             }
             if !(0.0..=1.0).contains(&key.gain.value) {

@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 
+use mien_files::{FileError, shown};
 use mien_speech::{
     AudioInfo, CoarticulationParams, DecodeError, DurationError, ImportError, ImportOptions,
     SpeechMotion, VisemeMaps, check_duration, decode_with_hint, import,
@@ -60,18 +61,19 @@ pub struct BuiltVoice {
 /// Why a voice clip could not be built.
 #[derive(Debug, thiserror::Error)]
 pub enum VoiceError {
-    /// A file could not be read from disk.
-    #[error("cannot read the {what} `{}`: {source}", path.display())]
+    /// A file could not be read (missing, not a regular file, too large, or outside
+    /// the sandbox).
+    #[error("{}", crate::file_message::file_message(source, what, Some(path)))]
     Read {
         /// Which file (`audio file`, `cue file`).
         what: &'static str,
         /// Its path.
         path: PathBuf,
         /// The reason.
-        source: std::io::Error,
+        source: FileError,
     },
     /// The recording is not audio this build decodes.
-    #[error("`{}` cannot be read as audio: {source}", path.display())]
+    #[error("`{}` cannot be read as audio: {source}", shown(path))]
     Audio {
         /// The recording's path.
         path: PathBuf,
@@ -87,7 +89,7 @@ pub enum VoiceError {
         source: ImportError,
     },
     /// The cue track does not fit the recording.
-    #[error("`{}` against `{}`: {source}", cues.display(), audio.display())]
+    #[error("`{}` against `{}`: {source}", shown(cues), shown(audio))]
     Duration {
         /// The cue file's path.
         cues: PathBuf,
@@ -114,7 +116,7 @@ pub(crate) fn build_voice(
         source,
     })?;
     let import_options = ImportOptions {
-        file_name: files.cues_path.display().to_string(),
+        file_name: shown(files.cues_path),
         format: None,
         set: None,
         tier: options.tier.clone(),
@@ -137,7 +139,7 @@ pub(crate) fn build_voice(
         options.fps,
     ) {
         Ok(None) => {}
-        Ok(Some(w)) => warnings.push(format!("{}: {w}", files.cues_path.display())),
+        Ok(Some(w)) => warnings.push(format!("{}: {w}", shown(files.cues_path))),
         Err(source) => {
             return Err(VoiceError::Duration {
                 cues: files.cues_path.to_path_buf(),
