@@ -790,3 +790,6 @@ fn rule_problem(e: mien_core::RuleFileError) -> Problem {
         message: e.message,
     }
 }
+
+#[cfg(test)]
+mod tests;
