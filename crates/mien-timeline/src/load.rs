@@ -168,34 +168,17 @@ fn parse(
 ) -> Result<RawTimeline, ((usize, usize), String)> {
     with_numbering(fail_at, || {
         if json {
-            serde_json::from_str::<RawTimeline>(text).map_err(|e| {
-                let message = if e.to_string().starts_with("recursion limit exceeded") {
-                    nesting_message()
-                } else {
-                    e.to_string()
-                };
-                ((e.line().max(1), e.column().max(1)), message)
-            })
+            // serde_json stops at 128 levels; the document's types stop far sooner.
+            serde_json::from_str::<RawTimeline>(text)
+                .map_err(|e| ((e.line().max(1), e.column().max(1)), e.to_string()))
         } else {
             ron::Options::default()
                 .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
                 .with_recursion_limit(MAX_NESTING)
                 .from_str::<RawTimeline>(text)
-                .map_err(|e| {
-                    let message = match e.code {
-                        ron::Error::ExceededRecursionLimit => nesting_message(),
-                        code => code.to_string(),
-                    };
-                    ((e.span.start.line, e.span.start.col), message)
-                })
+                .map_err(|e| ((e.span.start.line, e.span.start.col), e.code.to_string()))
         }
     })
-}
-
-fn nesting_message() -> String {
-    format!(
-        "nested more than {MAX_NESTING} levels deep (the limit, mien_core::limits::MAX_NESTING)"
-    )
 }
 
 /// Why `t` cannot be the time `what` of a timeline, if it cannot: it must be finite,
