@@ -140,6 +140,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
             )
         })?;
         eprintln!("mien: note: {FALLBACK_NOTE}");
+        lipsync_frames::checked_count(decoded.duration_s(), fps)?;
         let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
             .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
         let frames = lipsync_frames::from_fallback(&fallback, &params);
@@ -201,7 +202,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
             }
             _ => None,
         };
-        let frames = lipsync_frames::from_motion(&motion, fps, envelope.as_ref());
+        let frames = lipsync_frames::from_motion(&motion, fps, envelope.as_ref())?;
         lipsync_frames::render(
             &frames,
             fps,

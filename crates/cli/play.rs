@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::io::Write;
 use std::path::PathBuf;
 
-use mien_core::{Channel, Viseme, limits};
+use mien_core::{Channel, Viseme};
 use mien_files::{FileAccess, shown};
 use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
 
@@ -65,14 +65,7 @@ pub fn run(args: PlayArgs, access: &FileAccess) -> Result<(), CliError> {
     let timeline = timeline_arg::load(&args.timeline, access)?;
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let fps = args.fps.unwrap_or(timeline.fps);
-    let frames = frame_count(timeline.duration_s, fps);
-    if frames > limits::MAX_FRAMES as usize {
-        return Err(CliError::input(format!(
-            "{} frames at {fps} fps is over the limit of {} frames a run may produce",
-            frames,
-            limits::MAX_FRAMES
-        )));
-    }
+    crate::lipsync_frames::checked_count(timeline.duration_s, fps)?;
     let write = |w: &mut dyn Write| -> std::io::Result<()> {
         match args.format {
             PlayFormat::Csv => write_csv(w, &timeline, index, fps),

@@ -3,14 +3,17 @@
 use std::path::Path;
 
 use mien_files::FileAccess;
-use mien_timeline::{Timeline, TimelineError};
+use mien_timeline::{LoadOptions, Timeline, TimelineError};
 
 use crate::error::CliError;
 
-/// Loads the timeline at `path`, printing its warnings; every problem becomes one error line.
+/// Loads the timeline at `path` and every file it names through `access` (so a sandbox
+/// holds for all of them), printing its warnings; every problem becomes one error line.
 pub fn load(path: &Path, access: &FileAccess) -> Result<Timeline, CliError> {
-    access.check_read(path).map_err(CliError::input)?;
-    match Timeline::load(path) {
+    let options = LoadOptions {
+        access: access.clone(),
+    };
+    match Timeline::load_with(path, &options) {
         Ok(loaded) => {
             for w in &loaded.warnings {
                 eprintln!("mien: warning: {w}");
@@ -35,7 +38,8 @@ pub fn character_index(timeline: &Timeline, name: Option<&str>) -> Result<usize,
                 .map(|c| c.name.as_str())
                 .collect();
             CliError::input(format!(
-                "no character `{name}` in the timeline (it has: {})",
+                "no character `{}` in the timeline (it has: {})",
+                mien_core::quote_token(name),
                 known.join(", ")
             ))
         }),

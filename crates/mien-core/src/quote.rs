@@ -39,7 +39,12 @@ pub fn seconds(t: f64) -> String {
         let rounded = (t * 1000.0).round() / 1000.0;
         // `-0.000` reads oddly; a time that rounds to zero is zero.
         let rounded = if rounded == 0.0 { 0.0 } else { rounded };
-        format!("{rounded} s")
+        if rounded.abs() >= 1e12 {
+            // Past a trillion seconds digits stop helping: 1e30 s, not thirty-one of them.
+            format!("{rounded:e} s")
+        } else {
+            format!("{rounded} s")
+        }
     } else {
         format!("{t} s")
     }
@@ -95,5 +100,7 @@ mod tests {
         assert_eq!(seconds(2.0), "2 s");
         assert_eq!(seconds(-0.0001), "0 s");
         assert_eq!(seconds(f64::INFINITY), "inf s");
+        assert_eq!(seconds(1e30), "1e30 s");
+        assert_eq!(seconds(1e9), "1000000000 s");
     }
 }

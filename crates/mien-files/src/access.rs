@@ -56,7 +56,8 @@ impl FileAccess {
             } else {
                 FileError::Io {
                     path: shown(path),
-                    message: format!("cannot read {what}: {e}"),
+                    what: what.to_owned(),
+                    message: e.to_string(),
                 }
             }
         };
@@ -120,6 +121,7 @@ impl FileAccess {
         let relative = percent_decode(uri);
         let refused = |why: &str| FileError::Io {
             path: mien_core::quote_token(uri),
+            what: what.to_owned(),
             message: format!("{why}; only data URIs and relative file paths are read"),
         };
         if relative.contains("://") || relative.contains(':') && relative.len() > 1 {

@@ -51,12 +51,14 @@ pub enum FileError {
         /// The sandbox folder.
         sandbox: String,
     },
-    /// The operating system refused.
-    #[error("{path}: {message}")]
+    /// The operating system refused, or the path is not one mien reads.
+    #[error("{path}: cannot read {what}: {message}")]
     Io {
         /// The path, as shown.
         path: String,
-        /// The system's message.
+        /// What kind of file it is.
+        what: String,
+        /// The system's message, or why the path is refused.
         message: String,
     },
 }

@@ -15,7 +15,8 @@ impl Sandbox {
     pub fn new(dir: &Path) -> Result<Sandbox, FileError> {
         let root = std::fs::canonicalize(dir).map_err(|e| FileError::Io {
             path: shown(dir),
-            message: format!("cannot use it as the sandbox: {e}"),
+            what: "the sandbox folder".to_owned(),
+            message: e.to_string(),
         })?;
         if !root.is_dir() {
             return Err(FileError::NotAFolder { path: shown(dir) });
@@ -33,7 +34,8 @@ impl Sandbox {
     pub fn check(&self, path: &Path) -> Result<PathBuf, FileError> {
         let resolved = resolve(path).map_err(|e| FileError::Io {
             path: shown(path),
-            message: format!("cannot resolve the path: {e}"),
+            what: "the path".to_owned(),
+            message: format!("cannot resolve it: {e}"),
         })?;
         if resolved.starts_with(&self.root) {
             Ok(resolved)

@@ -15,8 +15,6 @@ pub(crate) trait Limit {
     const MAX: usize;
     /// The items, in the plural, with what holds them: "keys in one track".
     const ITEMS: &'static str;
-    /// The limit's name in `mien_core::limits`.
-    const NAME: &'static str;
 }
 
 /// The characters of a timeline.
@@ -25,7 +23,6 @@ pub(crate) struct Characters;
 impl Limit for Characters {
     const MAX: usize = MAX_CHARACTERS;
     const ITEMS: &'static str = "characters in one timeline";
-    const NAME: &'static str = "MAX_CHARACTERS";
 }
 
 /// The emotion tracks of a character.
@@ -34,7 +31,6 @@ pub(crate) struct Tracks;
 impl Limit for Tracks {
     const MAX: usize = MAX_PER_CHARACTER;
     const ITEMS: &'static str = "tracks in one character";
-    const NAME: &'static str = "MAX_PER_CHARACTER";
 }
 
 /// The voice clips of a character.
@@ -43,7 +39,6 @@ pub(crate) struct Voices;
 impl Limit for Voices {
     const MAX: usize = MAX_PER_CHARACTER;
     const ITEMS: &'static str = "voice clips in one character";
-    const NAME: &'static str = "MAX_PER_CHARACTER";
 }
 
 /// The dampening envelopes of a character.
@@ -52,7 +47,6 @@ pub(crate) struct Envelopes;
 impl Limit for Envelopes {
     const MAX: usize = MAX_PER_CHARACTER;
     const ITEMS: &'static str = "dampening envelopes in one character";
-    const NAME: &'static str = "MAX_PER_CHARACTER";
 }
 
 /// The keyframes of an emotion track.
@@ -61,7 +55,6 @@ pub(crate) struct Keys;
 impl Limit for Keys {
     const MAX: usize = MAX_KEYS;
     const ITEMS: &'static str = "keyframes in one track";
-    const NAME: &'static str = "MAX_KEYS";
 }
 
 /// The keys (points) of a dampening envelope.
@@ -70,7 +63,6 @@ pub(crate) struct EnvelopeKeys;
 impl Limit for EnvelopeKeys {
     const MAX: usize = MAX_KEYS;
     const ITEMS: &'static str = "keys in one dampening envelope";
-    const NAME: &'static str = "MAX_KEYS";
 }
 
 /// The region names of a track or envelope (a face has a handful; repeats are allowed).
@@ -79,7 +71,6 @@ pub(crate) struct Regions;
 impl Limit for Regions {
     const MAX: usize = MAX_PER_CHARACTER;
     const ITEMS: &'static str = "region names in one list";
-    const NAME: &'static str = "MAX_PER_CHARACTER";
 }
 
 /// A list of at most `L::MAX` items.
@@ -91,12 +82,7 @@ pub(crate) struct List<T, L> {
 impl<T, L: Limit> List<T, L> {
     /// The message of a list past its limit.
     pub(crate) fn too_long() -> String {
-        format!(
-            "more than {} {} (the limit, mien_core::limits::{})",
-            L::MAX,
-            L::ITEMS,
-            L::NAME
-        )
+        format!("more than {} {} (the limit)", L::MAX, L::ITEMS)
     }
 }
 
@@ -162,7 +148,6 @@ mod tests {
     impl Limit for Three {
         const MAX: usize = 3;
         const ITEMS: &'static str = "things in a test";
-        const NAME: &'static str = "THREE";
     }
 
     #[test]
@@ -172,12 +157,12 @@ mod tests {
         let err = serde_json::from_str::<List<u8, Three>>("[1, 2, 3,\n 4]").unwrap_err();
         assert_eq!(
             err.to_string(),
-            "more than 3 things in a test (the limit, mien_core::limits::THREE) at line 2 column 3"
+            "more than 3 things in a test (the limit) at line 2 column 3"
         );
         let err = ron::from_str::<List<u8, Three>>("[1, 2, 3, 4, 5]").unwrap_err();
         assert_eq!(
             err.code.to_string(),
-            "more than 3 things in a test (the limit, mien_core::limits::THREE)"
+            "more than 3 things in a test (the limit)"
         );
         let err = serde_json::from_str::<List<u8, Three>>("7").unwrap_err();
         assert!(

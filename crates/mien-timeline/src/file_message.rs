@@ -46,13 +46,17 @@ mod tests {
         );
         let e = FileError::NotAFile {
             path: "t".into(),
+            what: "the timeline".into(),
             kind: "a FIFO (named pipe)",
         };
         assert_eq!(
             file_message(&e, "timeline", None),
             "cannot read the timeline: it is a FIFO (named pipe), not a regular file (mien reads only regular files)"
         );
-        let e = FileError::NotFound { path: "a".into() };
+        let e = FileError::NotFound {
+            path: "a".into(),
+            what: "the audio file".into(),
+        };
         assert_eq!(
             file_message(&e, "audio file", Some(Path::new("a\u{1b}b.wav"))),
             "cannot read the audio file `a\\u{1b}b.wav`: no such file"

@@ -38,9 +38,8 @@ pub use engine::{
 };
 pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
 pub use load::{LoadOptions, Loaded, TIMELINE_VERSION};
+pub use mien_core::{checked_frame_count, frame_count};
 pub use problem::{MAX_PROBLEMS, Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
-pub use timeline::{
-    Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, checked_frame_count, frame_count,
-};
+pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
 pub use voice_build::{BuiltVoice, VoiceError, VoiceFiles, VoiceOptions};

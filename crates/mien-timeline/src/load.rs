@@ -19,10 +19,9 @@ use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice
 use crate::file_message::file_message;
 use crate::located::{Located, with_numbering};
 use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
-use crate::timeline::{
-    Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice, checked_frame_count, frame_count,
-};
+use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
 use crate::voice_build::{VoiceError, VoiceFiles, VoiceOptions, build_voice};
+use mien_core::{checked_frame_count, frame_count};
 
 /// The timeline format's version.
 pub const TIMELINE_VERSION: u64 = 1;
@@ -191,7 +190,7 @@ fn time_problem(what: &str, t: f64) -> Option<String> {
         ))
     } else if t > MAX_TIME_S {
         Some(format!(
-            "{what} {} is over the limit of {MAX_TIME_TEXT} (mien_core::limits::MAX_TIME_S)",
+            "{what} {} is over the limit of {MAX_TIME_TEXT}",
             seconds(t)
         ))
     } else {
@@ -320,10 +319,7 @@ impl Checker {
             Some(f) if !(f.value.is_finite() && f.value > 0.0 && f.value <= MAX_FPS) => {
                 self.problem(
                     f,
-                    format!(
-                        "fps {} is not a frame rate in (0, {MAX_FPS}] (mien_core::limits::MAX_FPS)",
-                        f.value
-                    ),
+                    format!("fps {} is not a frame rate in (0, {MAX_FPS}]", f.value),
                 );
                 DEFAULT_FPS
             }
@@ -410,9 +406,7 @@ impl Checker {
             && checked_frame_count(duration_s, fps).is_none()
         {
             let frames = frame_count(duration_s, fps);
-            let limit = format!(
-                "over the limit of {MAX_FRAMES} frames (mien_core::limits::MAX_FRAMES: 24 hours at 60 fps)"
-            );
+            let limit = format!("over the limit of {MAX_FRAMES} frames (24 hours at 60 fps)");
             match (&raw.duration_s, &raw.fps) {
                 (Some(d), _) => self.problem(
                     d,
@@ -503,7 +497,7 @@ impl Checker {
                 self.problem(
                     &v.start_s,
                     format!(
-                        "this voice clip runs to {}, over the limit of {MAX_TIME_TEXT} (mien_core::limits::MAX_TIME_S)",
+                        "this voice clip runs to {}, over the limit of {MAX_TIME_TEXT}",
                         seconds(voice.end_s())
                     ),
                 );

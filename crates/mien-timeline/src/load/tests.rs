@@ -46,9 +46,7 @@ fn a_duration_of_a_billion_seconds_is_over_the_limit() {
     let text = with_header("duration_s: 1e9,");
     assert_eq!(
         problems(&text, false),
-        [
-            "t.ron:1:26: duration_s 1000000000 s is over the limit of 24 hours (86400 s) (mien_core::limits::MAX_TIME_S)"
-        ]
+        ["t.ron:1:26: duration_s 1000000000 s is over the limit of 24 hours (86400 s)"]
     );
 }
 
@@ -58,9 +56,7 @@ fn a_duration_of_1e30_does_not_wrap_to_zero_frames() {
     let got = problems(&text, false);
     assert_eq!(got.len(), 1, "{got:?}");
     assert!(
-        got[0].starts_with(
-            "t.ron:1:26: duration_s 1000000000000000000000000000000 s is over the limit of 24 hours"
-        ),
+        got[0].starts_with("t.ron:1:26: duration_s 1e30 s is over the limit of 24 hours"),
         "{got:?}"
     );
     let json = r#"{"version": 1, "duration_s": 1e30, "characters": [{"name": "A"}]}"#;
@@ -79,7 +75,7 @@ fn the_frame_count_is_bounded_at_the_timeline_s_rate() {
     assert_eq!(
         got,
         [format!(
-            "t.ron:1:37: duration_s 86400 s at 1000 fps makes 86400001 frames, over the limit of {MAX_FRAMES} frames (mien_core::limits::MAX_FRAMES: 24 hours at 60 fps)"
+            "t.ron:1:37: duration_s 86400 s at 1000 fps makes 86400001 frames, over the limit of {MAX_FRAMES} frames (24 hours at 60 fps)"
         )]
     );
     // Without duration_s, the last key sets the length: the problem is at fps.
@@ -113,15 +109,15 @@ fn every_time_is_finite_and_within_a_day() {
     assert_eq!(
         problems(text, false),
         [
-            "t.ron:2:66: keyframe time 1000000000000000000000000000000 s is over the limit of 24 hours (86400 s) (mien_core::limits::MAX_TIME_S)",
-            "t.ron:3:28: start_s 1000000000 s is over the limit of 24 hours (86400 s) (mien_core::limits::MAX_TIME_S)",
-            "t.ron:4:73: key time 90000 s is over the limit of 24 hours (86400 s) (mien_core::limits::MAX_TIME_S)",
+            "t.ron:2:66: keyframe time 1e30 s is over the limit of 24 hours (86400 s)",
+            "t.ron:3:28: start_s 1000000000 s is over the limit of 24 hours (86400 s)",
+            "t.ron:4:73: key time 90000 s is over the limit of 24 hours (86400 s)",
         ]
     );
     let got = problems(&with_header("fps: 1e6,"), false);
     assert_eq!(
         got,
-        ["t.ron:1:19: fps 1000000 is not a frame rate in (0, 1000] (mien_core::limits::MAX_FPS)"]
+        ["t.ron:1:19: fps 1000000 is not a frame rate in (0, 1000]"]
     );
 }
 
@@ -170,7 +166,7 @@ fn lists_are_bounded_while_they_are_read() {
     assert_eq!(got.len(), 1);
     assert!(
         got[0].ends_with(&format!(
-            "more than {MAX_CHARACTERS} characters in one timeline (the limit, mien_core::limits::MAX_CHARACTERS)"
+            "more than {MAX_CHARACTERS} characters in one timeline (the limit)"
         )),
         "{got:?}"
     );
@@ -181,9 +177,10 @@ fn lists_are_bounded_while_they_are_read() {
         MAX_PER_CHARACTER + 1,
     );
     let text = format!("(version: 1, characters: [(name: \"A\", voices: [{voices}])])");
-    assert!(problems(&text, false)[0].ends_with(
-        "more than 10000 voice clips in one character (the limit, mien_core::limits::MAX_PER_CHARACTER)"
-    ));
+    assert!(
+        problems(&text, false)[0]
+            .ends_with("more than 10000 voice clips in one character (the limit)")
+    );
     let tracks = repeat("(keys: [])", MAX_PER_CHARACTER + 1);
     let text = format!(
         "{{\"version\": 1, \"characters\": [{{\"name\": \"A\", \"tracks\": [{}]}}]}}",
@@ -209,9 +206,7 @@ fn keys_are_bounded_while_they_are_read() {
     let got = problems(&text, false);
     assert_eq!(got.len(), 1);
     assert!(
-        got[0].ends_with(
-            "more than 1000000 keyframes in one track (the limit, mien_core::limits::MAX_KEYS)"
-        ),
+        got[0].ends_with("more than 1000000 keyframes in one track (the limit)"),
         "{got:?}"
     );
 }
