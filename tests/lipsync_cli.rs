@@ -300,7 +300,11 @@ fn a_user_viseme_map_replaces_the_builtin() {
         map.to_str().unwrap(),
     ]);
     assert_eq!(output.status.code(), Some(2));
-    assert!(stderr(&output).contains("line 2"), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("rhubarb.ron:2:"),
+        "{}",
+        stderr(&output)
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

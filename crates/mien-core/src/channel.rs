@@ -172,7 +172,7 @@ impl fmt::Display for Channel {
 
 /// A name that is not a channel.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown channel `{0}`")]
+#[error("unknown channel `{}`", crate::quote_token(.0))]
 pub struct UnknownChannel(pub String);
 
 impl FromStr for Channel {

@@ -6,7 +6,7 @@ use std::collections::BTreeMap;
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
 
-use crate::{Channel, Frame, Region, Target, Viseme};
+use crate::{Channel, Frame, LocatedError, Region, Target, Viseme, quote_token, ron_text};
 
 /// The text of the built-in mixing rules.
 pub const DEFAULT_MIX_RON: &str = include_str!("../../../assets/mix/default.ron");
@@ -47,20 +47,6 @@ pub struct MixRules {
     contacts_full_from_gain: f64,
 }
 
-/// A mixing-rules file that could not be read.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: {message}")]
-pub struct MixFileError {
-    /// The file's name.
-    pub source_name: String,
-    /// The 1-based line.
-    pub line: usize,
-    /// The 1-based column.
-    pub column: usize,
-    /// What was expected.
-    pub message: String,
-}
-
 /// Dampening gains (0..1) per layer and region.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LayerGains {
@@ -93,16 +79,8 @@ impl MixRules {
     }
 
     /// Reads mixing rules from RON `text`; `source_name` names it in errors.
-    pub fn from_ron(source_name: &str, text: &str) -> Result<MixRules, MixFileError> {
-        let raw: RawMixFile = ron::Options::default()
-            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-            .from_str(text)
-            .map_err(|e| MixFileError {
-                source_name: source_name.to_owned(),
-                line: e.span.start.line,
-                column: e.span.start.col,
-                message: e.code.to_string(),
-            })?;
+    pub fn from_ron(source_name: &str, text: &str) -> Result<MixRules, LocatedError> {
+        let raw: RawMixFile = ron_text::parse(source_name, text)?;
         let mut modes = [raw.default.0; Channel::COUNT];
         for (key, mode) in raw.channels {
             if let Some(target) = Target::from_name(&key.0) {
@@ -178,7 +156,10 @@ impl<'de> Deserialize<'de> for Key {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let name = String::deserialize(d)?;
         if Target::from_name(&name).is_none() {
-            return Err(de::Error::custom(format!("unknown channel `{name}`")));
+            return Err(de::Error::custom(format!(
+                "unknown channel `{}`",
+                quote_token(&name)
+            )));
         }
         Ok(Key(name))
     }

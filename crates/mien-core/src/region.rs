@@ -140,7 +140,7 @@ impl RegionSet {
 
 /// A name that is neither a region nor a region group.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown region `{0}` (expected one of: {names})", names = RegionSet::NAMES.join(", "))]
+#[error("unknown region `{}` (expected one of: {names})", crate::quote_token(.0), names = RegionSet::NAMES.join(", "))]
 pub struct UnknownRegion(pub String);
 
 impl FromStr for RegionSet {

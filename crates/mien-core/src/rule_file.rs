@@ -11,32 +11,18 @@ use std::fmt;
 use serde::Deserialize;
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
 
-use crate::FormatVersion;
 use crate::membership::{Magnitude, Shape};
 use crate::{
     Aggregation, Comparison, Dimension, Emotion, EmotionPoint, Face, Label, MembershipSet, Rule,
     RuleInput, RuleSet, Target,
 };
+use crate::{FormatVersion, LocatedError, quote_token, ron_text};
 
 /// The text of the default rule set, the paper's Tables 3 and 6.
 pub const ARYA2009_RON: &str = include_str!("../../../assets/rules/arya2009.ron");
 
 /// The version of the rule-file format this build reads.
 pub const RULE_FILE_VERSION: u64 = crate::FORMAT_VERSION;
-
-/// A rule file that could not be read, with where and why.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: {message}")]
-pub struct RuleFileError {
-    /// The file's name as the caller gave it.
-    pub source_name: String,
-    /// The 1-based line of the fault.
-    pub line: usize,
-    /// The 1-based column of the fault.
-    pub column: usize,
-    /// What was expected and what was found.
-    pub message: String,
-}
 
 impl RuleSet {
     /// The default rule set: the paper's Table 3 and Table 6 with the spec's
@@ -48,18 +34,11 @@ impl RuleSet {
     }
 
     /// Reads and validates a rule set from RON `text`; `source_name` names it in errors.
-    pub fn from_ron(source_name: &str, text: &str) -> Result<RuleSet, RuleFileError> {
+    pub fn from_ron(source_name: &str, text: &str) -> Result<RuleSet, LocatedError> {
         CONTEXT.with(|c| *c.borrow_mut() = ParseContext::default());
-        let parsed = ron::Options::default()
-            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-            .from_str::<RawRuleFile>(text);
+        let parsed = ron_text::parse::<RawRuleFile>(source_name, text);
         CONTEXT.with(|c| *c.borrow_mut() = ParseContext::default());
-        let raw = parsed.map_err(|e| RuleFileError {
-            source_name: source_name.to_owned(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+        let raw = parsed?;
         Ok(raw.into_rule_set())
     }
 }
@@ -212,8 +191,9 @@ impl Visitor<'_> for TargetVisitor {
     fn visit_str<E: de::Error>(self, name: &str) -> Result<RawTarget, E> {
         Target::from_name(name).map(RawTarget).ok_or_else(|| {
             E::custom(format!(
-                "unknown action `{name}` (expected one of the paper's actions, e.g. OpenCloseJaw, \
-                 LowerRaiseMouthCorner, SqueezeEyebrow, or a channel name, e.g. LowerRaiseMouthCornerLeft)"
+                "unknown action `{}` (expected one of the paper's actions, e.g. OpenCloseJaw, \
+                 LowerRaiseMouthCorner, SqueezeEyebrow, or a channel name, e.g. LowerRaiseMouthCornerLeft)",
+                quote_token(name)
             ))
         })
     }
@@ -329,20 +309,20 @@ impl<'de> Visitor<'de> for EmotionsVisitor {
             if !valid_name {
                 return Err(de::Error::custom(format!(
                     "emotion name `{}` must be lowercase letters, digits and `_`",
-                    e.name
+                    quote_token(&e.name)
                 )));
             }
             if emotions.iter().any(|(known, _)| known.name == e.name) {
                 return Err(de::Error::custom(format!(
                     "emotion `{}` is defined twice",
-                    e.name
+                    quote_token(&e.name)
                 )));
             }
             let point = EmotionPoint::new(e.arousal, e.valence, e.agency);
             if !point.is_finite() {
                 return Err(de::Error::custom(format!(
                     "emotion `{}` has a coordinate that is not finite",
-                    e.name
+                    quote_token(&e.name)
                 )));
             }
             let face = match e.face {
@@ -352,8 +332,9 @@ impl<'de> Visitor<'de> for EmotionsVisitor {
                     for (name, value) in values {
                         let target = Target::from_name(&name).ok_or_else(|| {
                             de::Error::custom(format!(
-                                "unknown action `{name}` in the face of `{}`",
-                                e.name
+                                "unknown action `{}` in the face of `{}`",
+                                quote_token(&name),
+                                quote_token(&e.name)
                             ))
                         })?;
                         if let Target::Action(a) = target {

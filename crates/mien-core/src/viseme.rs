@@ -95,7 +95,7 @@ impl fmt::Display for Viseme {
 
 /// A name that is not one of the 15 visemes.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("unknown viseme `{0}` (expected one of: sil PP FF TH DD kk CH SS nn RR aa E ih oh ou)")]
+#[error("unknown viseme `{}` (expected one of: sil PP FF TH DD kk CH SS nn RR aa E ih oh ou)", crate::quote_token(.0))]
 pub struct UnknownViseme(pub String);
 
 impl FromStr for Viseme {

@@ -40,20 +40,6 @@ pub enum LoadError {
     NoMorphTargets,
 }
 
-/// A rig map that could not be read, with where and why.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: {message}")]
-pub struct MapError {
-    /// The file's name as the caller gave it.
-    pub source_name: String,
-    /// The 1-based line of the fault.
-    pub line: usize,
-    /// The 1-based column of the fault.
-    pub column: usize,
-    /// What was expected and what was found.
-    pub message: String,
-}
-
 /// Binding a face to rig maps found nothing to drive.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error(

@@ -35,6 +35,6 @@ pub mod target_name;
 
 pub use bake::bake;
 pub use binding::{BoundMesh, BoundTarget, Drive, MapChoice, RigBinding, TargetStatus};
-pub use error::{BakeError, BindError, LoadError, MapError, WeightBufferError};
+pub use error::{BakeError, BindError, LoadError, WeightBufferError};
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
 pub use rig_map::{ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side};

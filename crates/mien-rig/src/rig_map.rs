@@ -8,11 +8,9 @@
 use std::collections::BTreeSet;
 use std::fmt;
 
-use mien_core::{Channel, Viseme};
+use mien_core::{Channel, LocatedError, Viseme, quote_token, ron_text};
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
-
-use crate::MapError;
 
 /// The text of the shipped ARKit 52 map.
 pub const ARKIT52_RON: &str = include_str!("../../../assets/rigs/arkit52.ron");
@@ -114,16 +112,8 @@ impl RigMap {
     }
 
     /// Reads and validates a rig map from RON `text`; `source_name` names it in errors.
-    pub fn from_ron(source_name: &str, text: &str) -> Result<RigMap, MapError> {
-        let raw = ron::Options::default()
-            .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-            .from_str::<RawMap>(text)
-            .map_err(|e| MapError {
-                source_name: source_name.to_owned(),
-                line: e.span.start.line,
-                column: e.span.start.col,
-                message: e.code.to_string(),
-            })?;
+    pub fn from_ron(source_name: &str, text: &str) -> Result<RigMap, LocatedError> {
+        let raw: RawMap = ron_text::parse(source_name, text)?;
         Ok(RigMap {
             name: raw.name,
             prefixes: raw.prefixes,
@@ -173,7 +163,8 @@ impl<'de> Deserialize<'de> for Entries {
                     if !seen.insert((crate::target_name::key(&entry.target, &[]), entry.input)) {
                         return Err(de::Error::custom(format!(
                             "`{}` is driven by {} twice; give one entry with the summed gain",
-                            entry.target, entry.input
+                            quote_token(&entry.target),
+                            entry.input
                         )));
                     }
                     entries.push(entry);
@@ -214,26 +205,27 @@ impl<'de> Deserialize<'de> for Entry {
             (Some(c), None, None) => {
                 return Err(de::Error::custom(format!(
                     "entry for `{}`: channel {} needs `side: positive` or `side: negative`",
-                    raw.target, c.0
+                    quote_token(&raw.target),
+                    c.0
                 )));
             }
             (None, None, Some(v)) => Input::Viseme(v.0),
             (None, Some(_), Some(_)) => {
                 return Err(de::Error::custom(format!(
                     "entry for `{}`: a viseme has no `side`",
-                    raw.target
+                    quote_token(&raw.target)
                 )));
             }
             (Some(_), _, Some(_)) => {
                 return Err(de::Error::custom(format!(
                     "entry for `{}`: give either `channel` or `viseme`, not both",
-                    raw.target
+                    quote_token(&raw.target)
                 )));
             }
             (None, _, None) => {
                 return Err(de::Error::custom(format!(
                     "entry for `{}`: give a `channel` (with a `side`) or a `viseme`",
-                    raw.target
+                    quote_token(&raw.target)
                 )));
             }
         };
@@ -345,7 +337,7 @@ mod tests {
         }
     }
 
-    fn error(text: &str) -> MapError {
+    fn error(text: &str) -> LocatedError {
         RigMap::from_ron("my.ron", text).unwrap_err()
     }
 

@@ -42,8 +42,8 @@ pub use duration::{DurationError, DurationWarning, check_duration};
 pub use envelope::LoudnessEnvelope;
 pub use fallback::{FALLBACK_NOTE, FallbackFrame, FallbackTrack, analyse_fallback};
 pub use params::{
-    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AudioFallbackParams, AudioParamsError, Bands,
-    Classify, Envelope, Fraction, Gate, JawScaling, NonNegative, Opening, Positive, Shape, Shapes,
+    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AudioFallbackParams, Bands, Classify, Envelope,
+    Fraction, Gate, JawScaling, NonNegative, Opening, Positive, Shape, Shapes,
 };
 
 /// Why an analysis of decoded audio could not run.

@@ -11,6 +11,6 @@ pub use fallback_mouth::fallback_mouth;
 pub use guarantees::lower_lip_at_teeth;
 pub use motion::{Contacts, SpeechMotion};
 pub use params::{
-    COARTICULATION_RON, CoarticulationError, CoarticulationParams, ContactRule, Group,
-    SPEECH_CHANNELS, VISEME_TARGETS_RON, VisemeDominance,
+    COARTICULATION_RON, CoarticulationParams, ContactRule, Group, SPEECH_CHANNELS,
+    VISEME_TARGETS_RON, VisemeDominance,
 };

@@ -35,23 +35,21 @@ mod text;
 mod viseme_track;
 
 pub use audio::{
-    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AnalysisError, AudioFallbackParams,
-    AudioParamsError, Bands, Classify, DecodeError, DecodedAudio, DurationError, DurationWarning,
-    Envelope, FALLBACK_NOTE, FallbackFrame, FallbackTrack, Fraction, Gate, JawScaling,
-    LoudnessEnvelope, NonNegative, Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes,
-    analyse_fallback, check_duration, decode, decode_file, decode_with_hint,
+    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AnalysisError, AudioFallbackParams, Bands,
+    Classify, DecodeError, DecodedAudio, DurationError, DurationWarning, Envelope, FALLBACK_NOTE,
+    FallbackFrame, FallbackTrack, Fraction, Gate, JawScaling, LoudnessEnvelope, NonNegative,
+    Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes, analyse_fallback, check_duration, decode,
+    decode_file, decode_with_hint,
 };
 pub use coarticulation::{
-    COARTICULATION_RON, CoarticulationError, CoarticulationParams, ContactRule, Contacts, Group,
-    SPEECH_CHANNELS, SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth,
-    lower_lip_at_teeth,
+    COARTICULATION_RON, CoarticulationParams, ContactRule, Contacts, Group, SPEECH_CHANNELS,
+    SpeechMotion, VISEME_TARGETS_RON, VisemeDominance, fallback_mouth, lower_lip_at_teeth,
 };
 pub use cue::{Cue, CueOrigin, CueTrack, TrackError};
 pub use error::{ImportError, ImportErrorKind, Location};
 pub use format::{InputFormat, UnknownInputFormat};
 pub use import::{AudioInfo, ImportOptions, Imported, import};
 pub use importers::native_json as to_native_json;
-pub use map_file::MapFileError;
 pub use maps::{Mapped, UnknownSymbol, VisemeMaps};
 pub use symbol_set::{SymbolSet, UnknownSymbolSet};
 pub use viseme_track::{VisemeCue, VisemeTrack};

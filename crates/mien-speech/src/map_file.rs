@@ -2,9 +2,11 @@
 //! the 15 visemes, as a table of symbols and, for IPA, a feature chart with rules.
 
 use std::collections::BTreeMap;
+use std::fmt;
 
-use mien_core::Viseme;
+use mien_core::{LocatedError, Viseme, quote_token, ron_text};
 use serde::Deserialize;
+use serde::de::{self, MapAccess, Visitor};
 
 use crate::ipa::{ConsonantFeatures, ConsonantRule, VowelFeatures, VowelRule};
 use crate::symbol_set::SymbolSet;
@@ -38,122 +40,214 @@ pub(crate) enum Case {
 /// time), or none (the symbol takes the viseme of its neighbours).
 pub(crate) type Targets = Vec<VisemeName>;
 
-/// A parsed map file.
-#[derive(Debug, Clone, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// A parsed map file, checked while it is read so that every fault is reported
+/// at the value at fault.
+#[derive(Debug, Clone)]
 pub(crate) struct MapFile {
-    /// The file format's version; must be 1.
-    pub version: u32,
     /// The symbol set the file maps.
     pub set: SymbolSet,
     /// How symbols are normalised before lookup.
-    #[serde(default)]
     pub case: Case,
     /// Whether trailing stress digits (0, 1, 2) are dropped before lookup.
-    #[serde(default)]
     pub strip_stress: bool,
     /// The fraction of a cue's time the first viseme of a sequence takes (0..1).
-    #[serde(default = "default_split_first")]
     pub split_first: f64,
     /// Symbols and their visemes.
-    #[serde(default)]
     pub symbols: BTreeMap<String, Targets>,
     /// IPA only: the consonant chart.
-    #[serde(default)]
     pub consonants: BTreeMap<String, ConsonantFeatures>,
     /// IPA only: the vowel chart.
-    #[serde(default)]
     pub vowels: BTreeMap<String, VowelFeatures>,
     /// IPA only: consonant features onto visemes, first match wins.
-    #[serde(default)]
     pub consonant_rules: Vec<ConsonantRule>,
     /// IPA only: vowel features onto visemes, first match wins.
-    #[serde(default)]
     pub vowel_rules: Vec<VowelRule>,
 }
 
-fn default_split_first() -> f64 {
-    0.6
+/// The fields of a map file, by the names the file writes.
+#[derive(Deserialize, PartialEq, Eq, Clone, Copy)]
+#[serde(field_identifier, rename_all = "snake_case")]
+enum Field {
+    Version,
+    Set,
+    Case,
+    StripStress,
+    SplitFirst,
+    Symbols,
+    Consonants,
+    Vowels,
+    ConsonantRules,
+    VowelRules,
 }
 
-/// Why a map file could not be read.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{file}: line {line}, column {column}: {message}")]
-pub struct MapFileError {
-    /// The file's name.
-    pub file: String,
-    /// The 1-based line.
-    pub line: usize,
-    /// The 1-based column.
-    pub column: usize,
-    /// What was wrong and what was expected.
-    pub message: String,
+impl Field {
+    /// Whether the field is part of the IPA feature chart.
+    fn is_chart(self) -> bool {
+        matches!(
+            self,
+            Field::Consonants | Field::Vowels | Field::ConsonantRules | Field::VowelRules
+        )
+    }
 }
 
-impl MapFile {
-    /// Parses and checks the map file `text`, named `file` in errors.
-    pub(crate) fn parse(text: &str, file: &str) -> Result<MapFile, MapFileError> {
-        let error = |line: usize, column: usize, message: String| MapFileError {
-            file: file.to_owned(),
-            line,
-            column,
-            message,
+const FIELDS: &[&str] = &[
+    "version",
+    "set",
+    "case",
+    "strip_stress",
+    "split_first",
+    "symbols",
+    "consonants",
+    "vowels",
+    "consonant_rules",
+    "vowel_rules",
+];
+
+/// `split_first`: strictly between 0 and 1.
+struct SplitFirst(f64);
+
+impl<'de> Deserialize<'de> for SplitFirst {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let v = f64::deserialize(d)?;
+        if v > 0.0 && v < 1.0 {
+            Ok(SplitFirst(v))
+        } else {
+            Err(de::Error::custom(format!(
+                "split_first {v} must be between 0 and 1"
+            )))
+        }
+    }
+}
+
+/// A symbol of the feature chart: one character.
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+struct ChartSymbol(String);
+
+impl<'de> Deserialize<'de> for ChartSymbol {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let symbol = String::deserialize(d)?;
+        if symbol.chars().count() == 1 {
+            Ok(ChartSymbol(symbol))
+        } else {
+            Err(de::Error::custom(format!(
+                "chart symbol `{}` must be one character",
+                quote_token(&symbol)
+            )))
+        }
+    }
+}
+
+/// A chart keyed by its checked symbols.
+fn chart<'de, A: MapAccess<'de>, T: Deserialize<'de>>(
+    map: &mut A,
+) -> Result<BTreeMap<String, T>, A::Error> {
+    let chart: BTreeMap<ChartSymbol, T> = map.next_value()?;
+    Ok(chart.into_iter().map(|(k, v)| (k.0, v)).collect())
+}
+
+/// The refusal of a feature chart in a file of another set than IPA.
+fn chart_outside_ipa<E: de::Error>(set: SymbolSet) -> E {
+    E::custom(format!(
+        "a feature chart is only for the `ipa` set, not `{set}`"
+    ))
+}
+
+impl<'de> Deserialize<'de> for MapFile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_struct("map file", FIELDS, MapFileVisitor)
+    }
+}
+
+struct MapFileVisitor;
+
+impl<'de> Visitor<'de> for MapFileVisitor {
+    type Value = MapFile;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a map file `(version: 1, set: …, …)`")
+    }
+
+    fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<MapFile, A::Error> {
+        let mut seen: Vec<Field> = Vec::new();
+        let mut version = false;
+        let mut set: Option<SymbolSet> = None;
+        let mut file = MapFile {
+            set: SymbolSet::Ipa,
+            case: Case::default(),
+            strip_stress: false,
+            split_first: 0.6,
+            symbols: BTreeMap::new(),
+            consonants: BTreeMap::new(),
+            vowels: BTreeMap::new(),
+            consonant_rules: Vec::new(),
+            vowel_rules: Vec::new(),
         };
-        let map: MapFile = ron::from_str(text).map_err(|err| {
-            error(
-                err.span.start.line,
-                err.span.start.col,
-                err.code.to_string(),
-            )
-        })?;
-        let at = |key: &str| {
-            text.lines()
-                .position(|l| l.contains(key))
-                .map_or((1, 1), |i| (i + 1, 1))
-        };
-        if map.version != 1 {
-            let (line, column) = at("version");
-            return Err(error(
-                line,
-                column,
-                format!("version {} is not supported (expected 1)", map.version),
-            ));
-        }
-        if !(map.split_first > 0.0 && map.split_first < 1.0) {
-            let (line, column) = at("split_first");
-            return Err(error(
-                line,
-                column,
-                format!("split_first {} must be between 0 and 1", map.split_first),
-            ));
-        }
-        let has_chart = !(map.consonants.is_empty()
-            && map.vowels.is_empty()
-            && map.consonant_rules.is_empty()
-            && map.vowel_rules.is_empty());
-        if map.set != SymbolSet::Ipa && has_chart {
-            let (line, column) = at("consonants");
-            return Err(error(
-                line,
-                column,
-                format!(
-                    "a feature chart is only for the `ipa` set, not `{}`",
-                    map.set
-                ),
-            ));
-        }
-        if map.set == SymbolSet::Ipa {
-            for symbol in map.consonants.keys().chain(map.vowels.keys()) {
-                if symbol.chars().count() != 1 {
-                    let (line, column) = at(&format!("\"{symbol}\""));
-                    return Err(error(
-                        line,
-                        column,
-                        format!("chart symbol `{symbol}` must be one character"),
-                    ));
+        let mut chart_seen = false;
+        while let Some(field) = map.next_key::<Field>()? {
+            if seen.contains(&field) {
+                return Err(de::Error::custom(format!(
+                    "duplicate field `{}`",
+                    FIELDS[field as usize]
+                )));
+            }
+            seen.push(field);
+            match field {
+                Field::Version => {
+                    let v: u64 = map.next_value()?;
+                    if v != 1 {
+                        return Err(de::Error::custom(format!(
+                            "version {v} is not supported (expected 1)"
+                        )));
+                    }
+                    version = true;
+                }
+                Field::Set => {
+                    let s: SymbolSet = map.next_value()?;
+                    if s == SymbolSet::Viseme {
+                        return Err(de::Error::custom(
+                            "the `viseme` set maps onto itself and takes no map file",
+                        ));
+                    }
+                    if chart_seen && s != SymbolSet::Ipa {
+                        return Err(chart_outside_ipa(s));
+                    }
+                    set = Some(s);
+                }
+                Field::Case => file.case = map.next_value()?,
+                Field::StripStress => file.strip_stress = map.next_value()?,
+                Field::SplitFirst => file.split_first = map.next_value::<SplitFirst>()?.0,
+                Field::Symbols => file.symbols = map.next_value()?,
+                Field::Consonants => file.consonants = chart(&mut map)?,
+                Field::Vowels => file.vowels = chart(&mut map)?,
+                Field::ConsonantRules => file.consonant_rules = map.next_value()?,
+                Field::VowelRules => file.vowel_rules = map.next_value()?,
+            }
+            if field.is_chart() && !file.is_chart_empty() {
+                chart_seen = true;
+                if let Some(s) = set.filter(|s| *s != SymbolSet::Ipa) {
+                    return Err(chart_outside_ipa(s));
                 }
             }
         }
-        Ok(map)
+        if !version {
+            return Err(de::Error::missing_field("version"));
+        }
+        file.set = set.ok_or_else(|| de::Error::missing_field("set"))?;
+        Ok(file)
+    }
+}
+
+impl MapFile {
+    /// Whether the file has no feature chart.
+    fn is_chart_empty(&self) -> bool {
+        self.consonants.is_empty()
+            && self.vowels.is_empty()
+            && self.consonant_rules.is_empty()
+            && self.vowel_rules.is_empty()
+    }
+
+    /// Parses and checks the map file `text`, named `file` in errors.
+    pub(crate) fn parse(text: &str, file: &str) -> Result<MapFile, LocatedError> {
+        ron_text::parse(file, text)
     }
 }

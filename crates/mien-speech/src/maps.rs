@@ -4,12 +4,12 @@ use std::collections::BTreeMap;
 use std::fmt;
 use std::sync::OnceLock;
 
-use mien_core::Viseme;
+use mien_core::{LocatedError, Viseme};
 
 use crate::cue::{CueOrigin, CueTrack};
 use crate::import::Imported;
 use crate::ipa::IpaChart;
-use crate::map_file::{Case, MapFile, MapFileError};
+use crate::map_file::{Case, MapFile};
 use crate::symbol_set::SymbolSet;
 use crate::viseme_track::{VisemeCue, VisemeTrack};
 
@@ -175,17 +175,9 @@ impl VisemeMaps {
         mut self,
         text: &str,
         file: &str,
-    ) -> Result<(VisemeMaps, SymbolSet), MapFileError> {
+    ) -> Result<(VisemeMaps, SymbolSet), LocatedError> {
         let map = MapFile::parse(text, file)?;
         let set = map.set;
-        if set == SymbolSet::Viseme {
-            return Err(MapFileError {
-                file: file.to_owned(),
-                line: 1,
-                column: 1,
-                message: "the `viseme` set maps onto itself and takes no map file".into(),
-            });
-        }
         self.install(map);
         Ok((self, set))
     }

@@ -558,7 +558,7 @@ impl Checker {
     }
 }
 
-fn rule_problem(e: mien_core::RuleFileError) -> Problem {
+fn rule_problem(e: mien_core::LocatedError) -> Problem {
     Problem {
         file: e.source_name,
         position: Some((e.line, e.column)),

@@ -1,7 +1,7 @@
 //! Rule files: custom sets load, and every kind of fault is reported where it is.
 
 use crate::{
-    ARYA2009_RON, Action, Aggregation, Channel, EmotionMix, EmotionPoint, RuleFileError, RuleSet,
+    ARYA2009_RON, Action, Aggregation, Channel, EmotionMix, EmotionPoint, LocatedError, RuleSet,
 };
 
 const MEMBERSHIPS: &str = "memberships: (Z: [0, 0, 10], L: [0, 10, 25, 50], M: [25, 50, 75], H: [50, 75, 100], VH: [75, 100]),";
@@ -11,7 +11,7 @@ fn file(body: &str) -> String {
     format!("(\n    version: 1,\n    {MEMBERSHIPS}\n    {EMOTIONS}\n{body}\n)\n")
 }
 
-fn error_of(text: &str) -> RuleFileError {
+fn error_of(text: &str) -> LocatedError {
     RuleSet::from_ron("study.ron", text).expect_err("the file should be refused")
 }
 
@@ -158,7 +158,7 @@ fn faults_are_reported_with_line_and_column() {
             "unknown action `Grin`",
         ),
         (format!("(\n    version: 1,\n    {MEMBERSHIPS}\n)"), 4, "emotions"),
-        ("(\n    version: 1,\n    memberships: (Z: [0, 0, 10],\n".to_owned(), 3, "end of RON"),
+        ("(\n    version: 1,\n    memberships: (Z: [0, 0, 10],\n".to_owned(), 3, "end of file"),
         ("\u{0}\u{1}garbage".to_owned(), 1, ""),
     ];
     for (text, line, needle) in cases {

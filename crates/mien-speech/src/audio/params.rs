@@ -1,6 +1,7 @@
 //! The tunable parameters of the audio analyses, read from RON
 //! (`assets/speech/audio_fallback.ron` is the default and its documentation).
 
+use mien_core::{LocatedError, ron_text};
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
 
@@ -9,20 +10,6 @@ pub const AUDIO_FALLBACK_RON: &str = include_str!("../../../../assets/speech/aud
 
 /// The version of the parameter format this build reads.
 pub const AUDIO_FALLBACK_VERSION: u32 = 1;
-
-/// A parameter file that could not be read, with where and why.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: {message}")]
-pub struct AudioParamsError {
-    /// The file's name as the caller gave it.
-    pub source_name: String,
-    /// The 1-based line of the fault.
-    pub line: usize,
-    /// The 1-based column of the fault.
-    pub column: usize,
-    /// What was expected and what was found.
-    pub message: String,
-}
 
 /// Every parameter of the loudness envelope and the audio-only fallback.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -33,6 +20,7 @@ pub struct AudioFallbackParams {
     /// Length of the analysis window centred on each frame, in seconds.
     pub window_s: Positive,
     /// When the mouth may open at all.
+    #[serde(deserialize_with = "checked_gate")]
     pub gate: Gate,
     /// How loudness becomes opening.
     pub opening: Opening,
@@ -186,30 +174,22 @@ impl AudioFallbackParams {
     }
 
     /// Reads and validates parameters from RON `text`; `source_name` names it in errors.
-    pub fn from_ron(
-        source_name: &str,
-        text: &str,
-    ) -> Result<AudioFallbackParams, AudioParamsError> {
-        let params: AudioFallbackParams = ron::from_str(text).map_err(|e| AudioParamsError {
-            source_name: source_name.to_owned(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
-        let g = &params.gate;
-        if g.close_below_reference_db.0 < g.open_below_reference_db.0 {
-            return Err(AudioParamsError {
-                source_name: source_name.to_owned(),
-                line: 0,
-                column: 0,
-                message: format!(
-                    "gate: close_below_reference_db ({}) must be at least open_below_reference_db ({}), or the gate flickers",
-                    g.close_below_reference_db.0, g.open_below_reference_db.0
-                ),
-            });
-        }
-        Ok(params)
+    pub fn from_ron(source_name: &str, text: &str) -> Result<AudioFallbackParams, LocatedError> {
+        ron_text::parse(source_name, text)
     }
+}
+
+/// The gate, with its two levels checked against each other (reported at the
+/// gate's closing parenthesis).
+fn checked_gate<'de, D: Deserializer<'de>>(d: D) -> Result<Gate, D::Error> {
+    let g = Gate::deserialize(d)?;
+    if g.close_below_reference_db.0 < g.open_below_reference_db.0 {
+        return Err(de::Error::custom(format!(
+            "gate: close_below_reference_db ({}) must be at least open_below_reference_db ({}), or the gate flickers",
+            g.close_below_reference_db.0, g.open_below_reference_db.0
+        )));
+    }
+    Ok(g)
 }
 
 /// A number > 0.
@@ -308,5 +288,22 @@ mod tests {
         .unwrap_err();
         assert!(e.message.contains("> 0"), "{e}");
         assert!(e.to_string().starts_with("x.ron:"));
+    }
+
+    #[test]
+    fn a_gate_that_would_flicker_is_refused_at_the_gate() {
+        let open = AUDIO_FALLBACK_RON
+            .lines()
+            .find(|l| l.contains("open_below_reference_db"))
+            .expect("the shipped file sets the open level");
+        let text = AUDIO_FALLBACK_RON.replace(open, "        open_below_reference_db: 1000.0,");
+        let e = AudioFallbackParams::from_ron("x.ron", &text).unwrap_err();
+        assert!(e.message.contains("or the gate flickers"), "{e}");
+        let lines: Vec<&str> = text.lines().collect();
+        let gate = lines.iter().position(|l| l.trim() == "gate: (").unwrap();
+        let close = (gate..lines.len())
+            .find(|&i| lines[i].trim().starts_with(')'))
+            .unwrap();
+        assert_eq!(e.line, close + 1, "{e}");
     }
 }

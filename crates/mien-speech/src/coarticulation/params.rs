@@ -2,7 +2,9 @@
 
 use std::collections::BTreeMap;
 
-use mien_core::{Channel, FormatVersion, RegionSet, Target, Viseme};
+use mien_core::{
+    Channel, FormatVersion, LocatedError, RegionSet, Target, Viseme, quote_token, ron_text,
+};
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
 
@@ -130,20 +132,6 @@ pub struct CoarticulationParams {
     pub labiodental: ContactRule,
 }
 
-/// A coarticulation file that could not be read.
-#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error("{source_name}:{line}:{column}: {message}")]
-pub struct CoarticulationError {
-    /// The file's name.
-    pub source_name: String,
-    /// The 1-based line.
-    pub line: usize,
-    /// The 1-based column.
-    pub column: usize,
-    /// What was expected.
-    pub message: String,
-}
-
 impl CoarticulationParams {
     /// The built-in parameters (`assets/speech/viseme_targets.ron` and `coarticulation.ron`).
     pub fn builtin() -> CoarticulationParams {
@@ -159,9 +147,9 @@ impl CoarticulationParams {
     pub fn from_ron(
         targets: (&str, &str),
         dominance: (&str, &str),
-    ) -> Result<CoarticulationParams, CoarticulationError> {
-        let t: TargetsFile = parse(targets.0, targets.1)?;
-        let d: DominanceFile = parse(dominance.0, dominance.1)?;
+    ) -> Result<CoarticulationParams, LocatedError> {
+        let t: TargetsFile = ron_text::parse(targets.0, targets.1)?;
+        let d: DominanceFile = ron_text::parse(dominance.0, dominance.1)?;
         let mut table = [[0.0; SPEECH_CHANNELS.len()]; Viseme::COUNT];
         for (viseme, values) in t.targets {
             table[viseme.0.index()] = values.0;
@@ -209,18 +197,6 @@ impl CoarticulationParams {
             (f64::max(a, anticipation), f64::max(c, d.carryover_s))
         })
     }
-}
-
-fn parse<T: for<'de> Deserialize<'de>>(name: &str, text: &str) -> Result<T, CoarticulationError> {
-    ron::Options::default()
-        .with_default_extension(ron::extensions::Extensions::IMPLICIT_SOME)
-        .from_str::<T>(text)
-        .map_err(|e| CoarticulationError {
-            source_name: name.to_owned(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })
 }
 
 /// A viseme spelled by its name.
@@ -274,17 +250,26 @@ impl<'de> Deserialize<'de> for TargetValues {
         let map = BTreeMap::<String, Percent>::deserialize(d)?;
         let mut values = [0.0; SPEECH_CHANNELS.len()];
         for (name, value) in map {
-            let target = Target::from_name(&name)
-                .ok_or_else(|| de::Error::custom(format!("unknown channel `{name}`")))?;
+            let target = Target::from_name(&name).ok_or_else(|| {
+                de::Error::custom(format!("unknown channel `{}`", quote_token(&name)))
+            })?;
             for channel in target.channels() {
-                let i = SPEECH_CHANNELS.iter().position(|c| c == channel).ok_or_else(|| {
-                    let region = channel.region();
-                    let hint = if RegionSet::MOUTH.contains(region) { "speech does not drive it" } else { "not a mouth channel" };
-                    de::Error::custom(format!(
-                        "`{name}` cannot be a viseme target ({hint}); the speech channels are {}",
-                        SPEECH_CHANNELS.map(|c| c.name()).join(", ")
-                    ))
-                })?;
+                let i = SPEECH_CHANNELS
+                    .iter()
+                    .position(|c| c == channel)
+                    .ok_or_else(|| {
+                        let region = channel.region();
+                        let hint = if RegionSet::MOUTH.contains(region) {
+                            "speech does not drive it"
+                        } else {
+                            "not a mouth channel"
+                        };
+                        de::Error::custom(format!(
+                            "`{}` cannot be a viseme target ({hint}); the speech channels are {}",
+                            quote_token(&name),
+                            SPEECH_CHANNELS.map(|c| c.name()).join(", ")
+                        ))
+                    })?;
                 values[i] = value.0;
             }
         }
