@@ -333,3 +333,42 @@ fn random_order_gives_the_sequential_frames() {
     }
     assert!(sequential.iter().any(|f| f.frame.viseme(Viseme::PP) == 1.0));
 }
+
+#[test]
+fn contacts_reweight_the_visemes_once() {
+    // No expression and the voice at full gain: the mixed face is the speech face,
+    // so its viseme weights are those of the speech-only face (contacts enforced
+    // once), also during the ramps into and out of each closure.
+    let mut c = Character::new("Mia");
+    c.voices.push(voice(0.0, MAMA, 1.0));
+    let t = timeline(c);
+    let motion = &t.characters[0].voices[0].motion;
+    let mut ramps = 0;
+    for f in frames(&t) {
+        let mut speech = mien_core::Frame::NEUTRAL;
+        let contacts = motion.sample(f.time_s, &mut speech);
+        assert_eq!(f.contacts, contacts);
+        if contacts.closure > 0.0 && contacts.closure < 1.0 {
+            ramps += 1;
+        }
+        for v in [Viseme::PP].into_iter().chain(Viseme::ALL) {
+            assert!(
+                (f.frame.viseme(v) - speech.viseme(v)).abs() < 1e-12,
+                "{v} at {:.3} s (closure {:.3}): {} in the timeline, {} in the speech face",
+                f.time_s,
+                contacts.closure,
+                f.frame.viseme(v),
+                speech.viseme(v)
+            );
+        }
+        let pp = f.frame.viseme(Viseme::PP);
+        assert!(
+            pp >= contacts.closure - 1e-12,
+            "PP takes at least the closure's share"
+        );
+    }
+    assert!(
+        ramps >= 4,
+        "the clip ramps into and out of its closures: {ramps}"
+    );
+}
