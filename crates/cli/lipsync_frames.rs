@@ -25,6 +25,9 @@ pub fn frame_count(duration_s: f64, fps: f64) -> usize {
 }
 
 /// Samples `motion` at every frame; with `envelope`, the jaw opens by the loudness too.
+///
+/// The contacts are enforced once, on the finished frame (after the loudness has
+/// moved the jaw), so the lips still close on p/b/m.
 pub fn from_motion(
     motion: &SpeechMotion,
     fps: f64,
@@ -34,10 +37,11 @@ pub fn from_motion(
         .map(|i| {
             let t = i as f64 / fps;
             let mut frame = Frame::NEUTRAL;
-            motion.sample(t, &mut frame);
+            let contacts = motion.sample_layer(t, &mut frame);
             if let Some(envelope) = envelope {
                 envelope.scale_jaw(t, &mut frame);
             }
+            motion.enforce_contacts(contacts, &mut frame);
             frame
         })
         .collect()

@@ -72,12 +72,19 @@ impl Sampler {
         &self.expression
     }
 
-    /// The speech layer at the last sampled time, before dampening and mixing.
+    /// The speech layer at the last sampled time, before dampening and mixing, and
+    /// before its contacts are enforced (they are enforced on the mixed face).
     pub fn speech(&self) -> &Frame {
         &self.speech
     }
 
     /// Samples `character` at `t` into `out`.
+    ///
+    /// The speech contacts (lips closed on p/b/m, lower lip at the teeth on f/v) are
+    /// enforced here, once, on the mixed face and nowhere before: the speech layer
+    /// cannot know the jaw an expression opens, so only the mixed face can be made
+    /// to meet them, and enforcing them on the layer as well would pull a face in a
+    /// contact's ramp, and reweight its visemes, twice.
     pub fn sample(
         &mut self,
         timeline: &Timeline,
@@ -119,7 +126,9 @@ impl Sampler {
         let mut gains = LayerGains::NONE;
         let voice = character.voices.iter().rev().find(|v| v.start_s <= t);
         if let Some(voice) = voice {
-            contacts = voice.motion.sample(t - voice.start_s, &mut self.speech);
+            contacts = voice
+                .motion
+                .sample_layer(t - voice.start_s, &mut self.speech);
             for region in RegionSet::MOUTH.iter() {
                 gains.speech[region.index()] = voice.gain;
             }

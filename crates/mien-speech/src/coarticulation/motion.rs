@@ -132,9 +132,16 @@ impl SpeechMotion {
         &self.params
     }
 
-    /// Re-applies the contacts of a sample to a frame that other layers have changed
-    /// since (a smile, an open surprised jaw), so the lips still meet on p/b/m and the
-    /// lower lip still reaches the teeth on f/v.
+    /// Enforces the contacts of a sample on the final face, so the lips meet on
+    /// p/b/m and the lower lip reaches the teeth on f/v whatever else moved the mouth.
+    ///
+    /// This is the one place contacts are enforced, and it runs once per face, on
+    /// the face that is output: after mixing when other layers go over speech (a
+    /// smile, a surprised jaw the speech layer cannot know), or on the speech frame
+    /// itself when speech is all there is ([`SpeechMotion::sample`]). Running it
+    /// twice would pull a face in a contact's ramp twice as far and reweight its
+    /// visemes twice, so the layer a mixer takes ([`SpeechMotion::sample_layer`]) has
+    /// no contacts applied.
     /// The viseme weights follow: the contact's viseme (the first of its rule's list)
     /// takes the contact's share of the weights.
     pub fn enforce_contacts(&self, contacts: Contacts, frame: &mut Frame) {
@@ -155,10 +162,21 @@ impl SpeechMotion {
         }
     }
 
-    /// Writes the speech channels ([`SPEECH_CHANNELS`]) and the 15 viseme weights at
-    /// time `t` into `frame`, leaving its other channels as they are, and returns how
-    /// strongly the contacts apply. Before 0 and after the clip the mouth is at rest.
+    /// The speech-only face at time `t`: [`SpeechMotion::sample_layer`] with its
+    /// contacts enforced ([`SpeechMotion::enforce_contacts`]). Returns how strongly
+    /// the contacts apply.
     pub fn sample(&self, t: f64, frame: &mut Frame) -> Contacts {
+        let contacts = self.sample_layer(t, frame);
+        self.enforce_contacts(contacts, frame);
+        contacts
+    }
+
+    /// Writes the speech layer at time `t` into `frame` (the speech channels,
+    /// [`SPEECH_CHANNELS`], and the 15 viseme weights, leaving its other channels as
+    /// they are) and returns how strongly the contacts apply, without applying them:
+    /// a mixer puts other layers over this and then enforces the contacts once on
+    /// the mixed face. Before 0 and after the clip the mouth is at rest.
+    pub fn sample_layer(&self, t: f64, frame: &mut Frame) -> Contacts {
         let mut numerator = [0.0; SPEECH_CHANNELS.len()];
         let mut denominator = [0.0; 4];
         let mut visemes = [0.0; Viseme::COUNT];
@@ -221,7 +239,6 @@ impl SpeechMotion {
             *weight = weight.max(hold_weight(t, h.start_s, h.end_s, rule.ramp_s));
         }
         frame.visemes = visemes;
-        self.enforce_contacts(contacts, frame);
         contacts
     }
 }
