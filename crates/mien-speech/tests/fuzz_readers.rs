@@ -1,0 +1,88 @@
+//! Fuzzing the viseme-map, coarticulation and audio-parameter readers with
+//! byte-level mutations of the shipped files: never a panic, every error one clean
+//! located line.
+
+#[path = "../../mien-core/tests/support/mutations.rs"]
+mod mutations;
+
+use mien_speech::{
+    AUDIO_FALLBACK_RON, AudioFallbackParams, COARTICULATION_RON, CoarticulationParams,
+    VISEME_TARGETS_RON, VisemeMaps,
+};
+use mutations::{apply, check_error, config, mutations};
+use proptest::prelude::*;
+
+/// The shipped viseme maps.
+const MAPS: [(&str, &str); 6] = [
+    (
+        "arpabet.ron",
+        include_str!("../../../assets/speech/arpabet.ron"),
+    ),
+    ("ipa.ron", include_str!("../../../assets/speech/ipa.ron")),
+    (
+        "polly.ron",
+        include_str!("../../../assets/speech/polly.ron"),
+    ),
+    (
+        "preston_blair.ron",
+        include_str!("../../../assets/speech/preston_blair.ron"),
+    ),
+    (
+        "rhubarb.ron",
+        include_str!("../../../assets/speech/rhubarb.ron"),
+    ),
+    (
+        "timit.ron",
+        include_str!("../../../assets/speech/timit.ron"),
+    ),
+];
+
+proptest! {
+    #![proptest_config(config())]
+
+    #[test]
+    fn mutated_viseme_maps_never_panic(which in 0..MAPS.len(), donor in 0..MAPS.len(), m in mutations()) {
+        let (name, text) = MAPS[which];
+        let text = apply(text, MAPS[donor].1, &m);
+        if let Err(e) = VisemeMaps::builtin().clone().with_map_file(&text, name) {
+            check_error(name, &e.to_string())?;
+        }
+    }
+
+    #[test]
+    fn mutated_coarticulation_files_never_panic(targets in any::<bool>(), m in mutations()) {
+        let (t, c) = if targets {
+            (apply(VISEME_TARGETS_RON, COARTICULATION_RON, &m), COARTICULATION_RON.to_owned())
+        } else {
+            (VISEME_TARGETS_RON.to_owned(), apply(COARTICULATION_RON, VISEME_TARGETS_RON, &m))
+        };
+        if let Err(e) = CoarticulationParams::from_ron(("targets.ron", &t), ("coart.ron", &c)) {
+            check_error(if targets { "targets.ron" } else { "coart.ron" }, &e.to_string())?;
+        }
+    }
+
+    #[test]
+    fn mutated_audio_parameters_never_panic(m in mutations()) {
+        let text = apply(AUDIO_FALLBACK_RON, COARTICULATION_RON, &m);
+        if let Err(e) = AudioFallbackParams::from_ron("audio.ron", &text) {
+            check_error("audio.ron", &e.to_string())?;
+        }
+    }
+}
+
+#[test]
+fn deep_nesting_is_a_clean_error_in_every_reader() {
+    let deep = "[".repeat(100_000);
+    let map = format!("(version: 1, set: \"rhubarb\", symbols: {{\"A\": {deep}");
+    let e = VisemeMaps::builtin()
+        .clone()
+        .with_map_file(&map, "deep.ron")
+        .unwrap_err();
+    assert_eq!(e.line, 1, "{e}");
+    let e = CoarticulationParams::from_ron(("deep.ron", &deep), ("c.ron", COARTICULATION_RON))
+        .unwrap_err();
+    assert_eq!(e.to_string(), "deep.ron:1:1: expected opening `(`");
+    let e = AudioFallbackParams::from_ron("deep.ron", &format!("(version: 1, window_s: {deep}"))
+        .unwrap_err();
+    assert_eq!(e.line, 1, "{e}");
+}
