@@ -251,3 +251,67 @@ impl MapFile {
         ron_text::parse(file, text)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn error(text: &str) -> LocatedError {
+        MapFile::parse(text, "m.ron").expect_err("the file should be refused")
+    }
+
+    #[test]
+    fn semantic_faults_are_located_at_the_value() {
+        let e = error("(\n set: \"rhubarb\",\n version: 2,\n)");
+        assert_eq!(
+            (e.line, e.message.as_str()),
+            (3, "version 2 is not supported (expected 1)")
+        );
+        let e = error("(version: 1, set: \"rhubarb\",\n split_first: 1.5)");
+        assert_eq!(e.line, 2, "{e}");
+        assert!(e.message.contains("split_first 1.5"), "{e}");
+        // The key `consonants` appears in a comment first: the fault is still found
+        // at the chart, not at the first line that mentions it.
+        let e = error(
+            "// consonants are for ipa only\n(version: 1, set: \"rhubarb\",\n consonants: {\"p\": (Bilabial, Plosive)},\n)",
+        );
+        assert_eq!(e.line, 3, "{e}");
+        assert!(
+            e.message.contains("only for the `ipa` set, not `rhubarb`"),
+            "{e}"
+        );
+        let e = error("(version: 1,\n consonants: {\"p\": (Bilabial, Plosive)},\n set: \"timit\")");
+        assert_eq!(e.line, 3, "{e}");
+        assert!(e.message.contains("not `timit`"), "{e}");
+        let e =
+            error("(version: 1, set: \"ipa\",\n vowels: {\n \"ab\": (Close, Front, Unrounded)})");
+        assert_eq!(e.line, 3, "{e}");
+        assert!(
+            e.message
+                .contains("chart symbol `ab` must be one character"),
+            "{e}"
+        );
+        let e = error("(version: 1,\n set: \"viseme\")");
+        assert_eq!(e.line, 2, "{e}");
+        assert!(e.message.contains("maps onto itself"), "{e}");
+        let e = error("(version: 1, set: \"rhubarb\", set: \"rhubarb\")");
+        assert_eq!(e.message, "duplicate field `set`");
+        assert_eq!(error("(version: 1)").message, "missing field `set`");
+        let e = error("(set: \"rhubarb\", colour: 1)");
+        assert!(e.message.starts_with("unknown field `colour`"), "{e}");
+        assert!(!error("[]").message.contains("MapFile"));
+    }
+
+    #[test]
+    fn a_map_file_without_a_chart_reads() {
+        let map = MapFile::parse(
+            "(version: 1, set: \"rhubarb\", case: Upper, symbols: {\"A\": [\"PP\"]})",
+            "m.ron",
+        )
+        .unwrap();
+        assert_eq!(map.set, SymbolSet::Rhubarb);
+        assert_eq!(map.case, Case::Upper);
+        assert_eq!(map.split_first, 0.6);
+        assert!(map.is_chart_empty());
+    }
+}
