@@ -8,6 +8,18 @@ use mien_core::{ARYA2009_RON, DEFAULT_MIX_RON, MixRules, RuleSet};
 use mutations::{apply, check_error, config, mutations};
 use proptest::prelude::*;
 
+/// Files of the wrong shape: the top value, a field's value, a struct name.
+const WRONG_SHAPES: &[&str] = &[
+    "3",
+    "[]",
+    "\"text\"",
+    "()",
+    "Name(version: 1)",
+    "(version: 1, colour: 3)",
+    "(version: [])",
+    "(version: 1, version: 1)",
+];
+
 proptest! {
     #![proptest_config(config())]
 
@@ -45,4 +57,14 @@ fn deep_nesting_in_a_rule_file_is_a_clean_error() {
     );
     let e = MixRules::from_ron("mix.ron", &deep).unwrap_err();
     assert_eq!(e.line, 29, "{e}");
+}
+
+#[test]
+fn wrong_shapes_name_no_rust_types() {
+    for text in WRONG_SHAPES {
+        let e = RuleSet::from_ron("rules.ron", text).unwrap_err();
+        check_error("rules.ron", &e.to_string()).unwrap();
+        let e = MixRules::from_ron("mix.ron", text).unwrap_err();
+        check_error("mix.ron", &e.to_string()).unwrap();
+    }
 }

@@ -8,6 +8,18 @@ use mien_rig::{ARKIT52_RON, OCULUS15_RON, RigMap};
 use mutations::{apply, check_error, config, mutations};
 use proptest::prelude::*;
 
+/// Files of the wrong shape: the top value, a field's value, a struct name.
+const WRONG_SHAPES: &[&str] = &[
+    "3",
+    "[]",
+    "\"text\"",
+    "()",
+    "Name(version: 1)",
+    "(version: 1, colour: 3)",
+    "(version: [])",
+    "(version: 1, version: 1)",
+];
+
 proptest! {
     #![proptest_config(config())]
 
@@ -37,4 +49,12 @@ fn deep_nesting_in_a_rig_map_is_a_clean_error() {
     let e = RigMap::from_ron("deep.ron", &deep).unwrap_err();
     assert_eq!(e.line, 1, "{e}");
     assert!(e.message.starts_with("expected"), "{e}");
+}
+
+#[test]
+fn wrong_shapes_name_no_rust_types() {
+    for text in WRONG_SHAPES {
+        let e = RigMap::from_ron("rig.ron", text).unwrap_err();
+        check_error("rig.ron", &e.to_string()).unwrap();
+    }
 }

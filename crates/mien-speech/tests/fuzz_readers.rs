@@ -37,6 +37,18 @@ const MAPS: [(&str, &str); 6] = [
     ),
 ];
 
+/// Files of the wrong shape: the top value, a field's value, a struct name.
+const WRONG_SHAPES: &[&str] = &[
+    "3",
+    "[]",
+    "\"text\"",
+    "()",
+    "Name(version: 1)",
+    "(version: 1, colour: 3)",
+    "(version: [])",
+    "(version: 1, version: 1)",
+];
+
 proptest! {
     #![proptest_config(config())]
 
@@ -85,4 +97,23 @@ fn deep_nesting_is_a_clean_error_in_every_reader() {
     let e = AudioFallbackParams::from_ron("deep.ron", &format!("(version: 1, window_s: {deep}"))
         .unwrap_err();
     assert_eq!(e.line, 1, "{e}");
+}
+
+#[test]
+fn wrong_shapes_name_no_rust_types() {
+    for text in WRONG_SHAPES {
+        let e = VisemeMaps::builtin()
+            .clone()
+            .with_map_file(text, "map.ron")
+            .unwrap_err();
+        check_error("map.ron", &e.to_string()).unwrap();
+        let e = CoarticulationParams::from_ron(("t.ron", text), ("c.ron", COARTICULATION_RON))
+            .unwrap_err();
+        check_error("t.ron", &e.to_string()).unwrap();
+        let e = CoarticulationParams::from_ron(("t.ron", VISEME_TARGETS_RON), ("c.ron", text))
+            .unwrap_err();
+        check_error("c.ron", &e.to_string()).unwrap();
+        let e = AudioFallbackParams::from_ron("a.ron", text).unwrap_err();
+        check_error("a.ron", &e.to_string()).unwrap();
+    }
 }
