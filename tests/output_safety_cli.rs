@@ -317,7 +317,7 @@ fn the_sandbox_holds_for_reads_and_writes() {
         let out = mien(&refs);
         assert_eq!(out.status.code(), Some(2), "{with:?}: {}", stderr(&out));
         assert!(
-            stderr(&out).contains("outside the sandbox"),
+            stderr(&out).contains("leaves the sandbox"),
             "{with:?}: {}",
             stderr(&out)
         );

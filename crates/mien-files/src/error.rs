@@ -42,7 +42,7 @@ pub enum FileError {
         what: String,
     },
     /// The path leaves the sandbox (after links are followed).
-    #[error("{path}: outside the sandbox {sandbox} (resolved to {resolved})")]
+    #[error("{path}: leaves the sandbox {sandbox} (it resolves to {resolved})")]
     OutsideSandbox {
         /// The path, as shown.
         path: String,
