@@ -101,7 +101,7 @@ pub fn run(args: BakeArgs, access: &FileAccess) -> Result<(), CliError> {
     eprintln!(
         "mien: baked {} frames of {} at {} fps onto {} into {}",
         frames.len(),
-        character.name,
+        mien_core::escape_control(&character.name),
         timeline.fps,
         face.source.label(),
         shown(&out_path)

@@ -44,7 +44,7 @@ pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
     for (c, face) in timeline.characters.iter().zip(&faces) {
         text.push_str(&format!(
             "  {}: {} track(s), {} voice clip(s), {} dampening envelope(s), face {face}\n",
-            c.name,
+            mien_core::escape_control(&c.name),
             c.tracks.len(),
             c.voices.len(),
             c.envelopes.len()
