@@ -41,7 +41,7 @@ pub struct BakeArgs {
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
 
-    /// Write into an existing folder that mien did not write.
+    /// Add mien's files to an existing folder that mien did not write (nothing else in it is touched, and a file of yours with an output's name is never replaced).
     #[arg(long)]
     force: bool,
 }
