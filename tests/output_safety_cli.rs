@@ -201,7 +201,7 @@ fn a_full_disk_leaves_the_folder_as_it_was() {
 #[test]
 fn a_killed_render_leaves_no_half_written_file() {
     let dir = scratch("safety-kill");
-    let timeline = short_timeline(&dir, 20.0);
+    let timeline = short_timeline(&dir, 120.0);
     let out = dir.join("out");
     let mut child = Command::new(env!("CARGO_BIN_EXE_mien"))
         .args([
@@ -215,7 +215,27 @@ fn a_killed_render_leaves_no_half_written_file() {
         .stderr(std::process::Stdio::null())
         .spawn()
         .unwrap();
-    std::thread::sleep(std::time::Duration::from_millis(1500));
+    // Kill it in the middle: once frames are being written.
+    let started = std::time::Instant::now();
+    loop {
+        let writing = std::fs::read_dir(&out).ok().is_some_and(|entries| {
+            entries.filter_map(Result::ok).any(|e| {
+                e.file_name()
+                    .to_string_lossy()
+                    .starts_with(".mien-staging-")
+                    && std::fs::read_dir(e.path().join("frames"))
+                        .is_ok_and(|mut f| f.nth(5).is_some())
+            })
+        });
+        if writing || started.elapsed() > std::time::Duration::from_secs(60) {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the render of 1,441 frames ended before it could be killed"
+    );
     child.kill().unwrap();
     child.wait().unwrap();
     // Whatever was there at the kill: no output at its final name, only staging.

@@ -119,7 +119,10 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             .map_err(CliError::internal)?
             .progress_chars("=> "),
     );
-    progress.set_message(format!("rendering {}", mien_core::escape_control(&character.name)));
+    progress.set_message(format!(
+        "rendering {}",
+        mien_core::escape_control(&character.name)
+    ));
     let view = View::square(args.style, args.size);
     let mut frames: Vec<Frame> = Vec::with_capacity(count);
     let mut sheet: Vec<Image> = Vec::new();
