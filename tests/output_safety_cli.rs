@@ -367,12 +367,26 @@ fn the_binary_works_without_its_source_tree() {
         vec!["render", "short.ron", "--size", "32"],
         vec!["eval", "--mix", "joy=50"],
     ] {
-        let out = Command::new(&binary)
-            .args(&args)
-            .current_dir(&dir)
-            .env("CARGO_MANIFEST_DIR", "/nonexistent")
-            .output()
-            .unwrap();
+        // A test thread spawning a process while the copy was open for writing holds
+        // that descriptor for a moment ("text file busy"): try again shortly.
+        let run = || {
+            Command::new(&binary)
+                .args(&args)
+                .current_dir(&dir)
+                .env("CARGO_MANIFEST_DIR", "/nonexistent")
+                .output()
+        };
+        let mut out = run();
+        for _ in 0..50 {
+            match &out {
+                Err(e) if e.raw_os_error() == Some(26) => {
+                    std::thread::sleep(std::time::Duration::from_millis(100));
+                    out = run();
+                }
+                _ => break,
+            }
+        }
+        let out = out.unwrap();
         assert!(out.status.success(), "{args:?}: {}", stderr(&out));
     }
     assert!(timeline.exists());

@@ -1,11 +1,10 @@
-//! `mien bake`: a timeline's character baked into glTF morph-target animation.
+//! `mien bake`: a timeline's characters baked into glTF morph-target animation.
 
 use std::path::PathBuf;
 
 use mien_core::Frame;
-use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
-
 use mien_files::{FileAccess, shown};
+use mien_timeline::{SampledFrame, Sampler, Timeline, frame_count};
 
 use crate::error::CliError;
 use crate::face_arg::{self, BoundFace};
@@ -15,27 +14,37 @@ use crate::{play, timeline_arg};
 /// Arguments of `mien bake`.
 #[derive(Debug, clap::Args)]
 #[command(
-    about = "Bake a timeline into glTF animation of a face's morph targets (animation.glb) and channels.csv",
+    about = "Bake a timeline into glTF animation of each character's face (animation.glb) and channels.csv",
     long_about = "Bake a timeline into glTF animation of a face's morph-target weights at the timeline's frame rate.\n\n\
 Writes animation.glb (the face with the animation appended, the rest of the asset intact; playable in any glTF \
-viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the output folder. The face is --face, \
-else the character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with ARKit-52 or \
-Oculus-viseme target names need no configuration.",
+viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the output folder. With one character \
+(or one --character) they lie at the folder's root; with several, each character's are in a subfolder named after \
+it (`Ana/animation.glb`, `Ana/channels.csv`), since each may have its own face. The face is --face, else the \
+character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with \
+ARKit-52 or Oculus-viseme target names need no configuration; any other face needs a rig map (--map, or the \
+character's `map` in the timeline).",
     after_help = "Examples:\n  mien bake timelines/greeting.ron --face my_character.glb --out out/greeting\n  \
-mien bake timelines/cutscene.ron --character Ana"
+mien bake timelines/cutscene.ron                  # Ana/ and Ben/\n  \
+mien bake timelines/cutscene.ron --character Ana  # Ana's files at the root\n  \
+mien bake timelines/greeting.ron --face robot.glb --map robot_map.ron"
 )]
 pub struct BakeArgs {
     /// The timeline (RON, or JSON for .json).
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
 
-    /// The face (glTF .glb or .gltf).
+    /// The face (glTF .glb or .gltf), for every character baked.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,
 
-    /// The character to bake (default: the first).
+    /// A rig map in RON (repeatable), for every character baked; replaces the shipped maps
+    /// and the timeline's `map`.
+    #[arg(long, value_name = "FILE")]
+    map: Vec<PathBuf>,
+
+    /// A character to bake (repeatable; default: every character).
     #[arg(long, value_name = "NAME")]
-    character: Option<String>,
+    character: Vec<String>,
 
     /// The output folder (default: out/<timeline stem>/).
     #[arg(long, value_name = "DIR")]
@@ -59,17 +68,23 @@ pub fn frames(timeline: &Timeline, index: usize) -> Vec<Frame> {
         .collect()
 }
 
-/// Writes `animation.glb` (the face with `frames` baked onto it) and `channels.csv` into `out`.
+/// Writes `animation.glb` (the face with `frames` baked onto it) and `channels.csv` of
+/// character `index` into `out`, under `prefix` (`""` or `"Ana/"`).
 pub fn write_outputs(
     out: &mut OutputFolder,
+    prefix: &str,
     timeline: &Timeline,
     index: usize,
     face: &BoundFace,
     frames: &[Frame],
 ) -> Result<(), CliError> {
     let character = &timeline.characters[index];
-    out.claim("animation.glb")?;
-    out.claim("channels.csv")?;
+    let (glb_path, csv_path) = (
+        format!("{prefix}animation.glb"),
+        format!("{prefix}channels.csv"),
+    );
+    out.claim(&glb_path)?;
+    out.claim(&csv_path)?;
     let glb = mien_rig::bake(
         &face.face,
         &face.binding,
@@ -78,8 +93,8 @@ pub fn write_outputs(
         &character.name,
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
-    out.write("animation.glb", &glb)?;
-    out.write_with("channels.csv", |w| {
+    out.write(&glb_path, &glb)?;
+    out.write_with(&csv_path, |w| {
         play::write_csv(w, timeline, index, timeline.fps)
     })
 }
@@ -87,23 +102,39 @@ pub fn write_outputs(
 /// Runs `mien bake`.
 pub fn run(args: BakeArgs, access: &FileAccess) -> Result<(), CliError> {
     let timeline = timeline_arg::load(&args.timeline, access)?;
-    let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
-    let character = &timeline.characters[index];
-    let face = face_arg::load(args.face.as_deref(), character.face.as_deref(), &[], access)?;
+    let picked = timeline_arg::character_indices(&timeline, &args.character)?;
+    let prefixes = timeline_arg::output_prefixes(&timeline, &picked);
+    let mut faces = Vec::new();
+    for &index in &picked {
+        let character = &timeline.characters[index];
+        faces.push(face_arg::load_for(
+            character,
+            args.face.as_deref(),
+            &args.map,
+            access,
+        )?);
+    }
     let out_path = args
         .out
         .clone()
         .unwrap_or_else(|| output_folder::default_for(&args.timeline));
     let mut out = OutputFolder::open(&out_path, "bake", args.force, access)?;
-    let frames = frames(&timeline, index);
-    write_outputs(&mut out, &timeline, index, &face, &frames)?;
+    let mut summary = Vec::new();
+    for ((&index, face), prefix) in picked.iter().zip(&faces).zip(&prefixes) {
+        let frames = frames(&timeline, index);
+        write_outputs(&mut out, prefix, &timeline, index, face, &frames)?;
+        summary.push(format!(
+            "{} onto {}",
+            mien_core::escape_control(&timeline.characters[index].name),
+            face.source.label()
+        ));
+    }
     out.commit()?;
     eprintln!(
-        "mien: baked {} frames of {} at {} fps onto {} into {}",
-        frames.len(),
-        mien_core::escape_control(&character.name),
+        "mien: baked {} frames at {} fps of {} into {}",
+        timeline.frame_count(),
         timeline.fps,
-        face.source.label(),
+        summary.join(", "),
         shown(&out_path)
     );
     Ok(())

@@ -64,6 +64,25 @@ pub fn load(
     })
 }
 
+/// Loads and binds the face of `character`: `face` (the command line's) else the
+/// character's own else the shipped head, driven by `maps` (the command line's) else the
+/// character's `map` else the shipped maps.
+pub fn load_for(
+    character: &mien_timeline::Character,
+    face: Option<&Path>,
+    maps: &[PathBuf],
+    access: &FileAccess,
+) -> Result<BoundFace, CliError> {
+    let timeline_map: Vec<PathBuf> = character.map.iter().cloned().collect();
+    let maps = if maps.is_empty() { &timeline_map } else { maps };
+    load(face, character.face.as_deref(), maps, access).map_err(|e| {
+        CliError::input(format!(
+            "character {}: {e}",
+            mien_core::quote_token(&character.name)
+        ))
+    })
+}
+
 /// Loads the face of `source`; every problem is bad input.
 pub fn load_face(source: &FaceSource, access: &FileAccess) -> Result<Face, CliError> {
     let face = match source {

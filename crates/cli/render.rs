@@ -1,8 +1,8 @@
-//! `mien render`: a timeline's character rendered frame by frame, with a contact
-//! sheet, the baked glTF, the channel log and (with ffmpeg) a preview video.
+//! `mien render`: a timeline's characters rendered side by side frame by frame, with a
+//! contact sheet, the baked glTF, the channel log and (with ffmpeg) a preview video.
 //!
-//! The timeline engine runs on its own thread and streams frames over its bounded
-//! channel (offline: lossless) to the renderer on this one.
+//! The timeline engine runs on its own thread per character and streams frames over
+//! its bounded channel (offline: lossless) to the renderer on this one.
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -28,13 +28,16 @@ const CONTACT_COLUMNS: u32 = 4;
 /// Arguments of `mien render`.
 #[derive(Debug, clap::Args)]
 #[command(
-    about = "Render a timeline's character to PNG frames, a contact sheet, animation.glb, channels.csv and a preview video",
-    long_about = "Render a timeline's character frame by frame, headless on the GPU (or Mesa's llvmpipe).\n\n\
-The output folder (default out/<timeline stem>/) gets frames/000000.png …, contact.png (evenly spaced frames to \
-look at), animation.glb and channels.csv (as `mien bake` writes them), and preview.mp4 with the voices when ffmpeg \
-is on the PATH. The face is --face, else the character's `face` in the timeline, else the shipped head. \
-MIEN_RENDER_BACKEND=gl|vulkan picks the graphics backend.",
+    about = "Render a timeline's characters to PNG frames, a contact sheet, animation.glb, channels.csv and a preview video",
+    long_about = "Render a timeline's characters frame by frame, side by side (each with its own face and \
+framing), headless on the GPU (or Mesa's llvmpipe).\n\n\
+The output folder (default out/<timeline stem>/) gets frames/000000.png …, contact.png (evenly spaced frames with \
+their times, to look at), animation.glb and channels.csv (as `mien bake` writes them: per character in a \
+subfolder when there are several), and preview.mp4 with every voice when ffmpeg is on the PATH. The face is \
+--face, else the character's `face` in the timeline, else the shipped head; --map, else the character's `map`, \
+else the shipped rig maps drive it. MIEN_RENDER_BACKEND=gl|vulkan picks the graphics backend.",
     after_help = "Examples:\n  cargo run --release -- render timelines/greeting.ron\n  \
+mien render timelines/cutscene.ron                # Ana and Ben side by side\n  \
 mien render timelines/cutscene.ron --character Ana --style drawing --size 768\n  \
 mien render timelines/greeting.ron --face my_character.glb --out out/mine"
 )]
@@ -43,19 +46,24 @@ pub struct RenderArgs {
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
 
-    /// The character to render (default: the first).
+    /// A character to render (repeatable; default: every character, side by side).
     #[arg(long, value_name = "NAME")]
-    character: Option<String>,
+    character: Vec<String>,
 
-    /// The face (glTF .glb or .gltf).
+    /// The face (glTF .glb or .gltf), for every character rendered.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,
+
+    /// A rig map in RON (repeatable), for every character rendered; replaces the shipped
+    /// maps and the timeline's `map`.
+    #[arg(long, value_name = "FILE")]
+    map: Vec<PathBuf>,
 
     /// `realistic` (lit, skin-toned) or `drawing` (outlines and flat tones).
     #[arg(long, value_name = "STYLE", default_value = "realistic", value_parser = parse_style)]
     style: Style,
 
-    /// The image size in pixels (square).
+    /// The size in pixels of each character's square of the image.
     #[arg(long, value_name = "PIXELS", default_value_t = 512, value_parser = clap::value_parser!(u32).range(16..=4096))]
     size: u32,
 
@@ -76,16 +84,28 @@ fn parse_style(s: &str) -> Result<Style, String> {
 /// Runs `mien render`.
 pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
     let timeline = timeline_arg::load(&args.timeline, access)?;
-    let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
-    let character = timeline.characters[index].clone();
-    let face = face_arg::load(args.face.as_deref(), character.face.as_deref(), &[], access)?;
+    let picked = timeline_arg::character_indices(&timeline, &args.character)?;
+    let prefixes = timeline_arg::output_prefixes(&timeline, &picked);
+    let mut faces = Vec::new();
+    for &index in &picked {
+        faces.push(face_arg::load_for(
+            &timeline.characters[index],
+            args.face.as_deref(),
+            &args.map,
+            access,
+        )?);
+    }
     let renderer =
         Renderer::new(&RenderOptions::default()).map_err(|e| CliError::internal(e.to_string()))?;
-    let scene = match &face.source {
-        FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
-        FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
+    let mut scenes = Vec::new();
+    for face in &faces {
+        let scene = match &face.source {
+            FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
+            FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
+        }
+        .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
+        scenes.push(scene);
     }
-    .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
     let out_path = args
         .out
         .clone()
@@ -100,71 +120,117 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
         out.claim(&rel)?;
     }
 
-    let contact_indices: Vec<usize> = (0..CONTACT_FRAMES.min(count))
+    let shown_frames = CONTACT_FRAMES.min(count);
+    let contact_indices: Vec<usize> = (0..shown_frames)
         .map(|k| {
-            if CONTACT_FRAMES.min(count) <= 1 {
+            if shown_frames <= 1 {
                 0
             } else {
-                k * (count - 1) / (CONTACT_FRAMES.min(count) - 1)
+                k * (count - 1) / (shown_frames - 1)
             }
         })
         .collect();
-    let mut options = EngineOptions::new(Mode::Offline);
-    options.character = index;
-    let engine = Engine::spawn(timeline.clone(), Arc::new(ManualClock::new()), options)
-        .map_err(|e| CliError::internal(e.to_string()))?;
+    let mut engines = Vec::new();
+    for &index in &picked {
+        let mut options = EngineOptions::new(Mode::Offline);
+        options.character = index;
+        engines.push(
+            Engine::spawn(timeline.clone(), Arc::new(ManualClock::new()), options)
+                .map_err(|e| CliError::internal(e.to_string()))?,
+        );
+    }
+    let names: Vec<String> = picked
+        .iter()
+        .map(|&i| mien_core::escape_control(&timeline.characters[i].name))
+        .collect();
     let progress = ProgressBar::new(count as u64);
     progress.set_style(
         ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} frames ({eta})")
             .map_err(CliError::internal)?
             .progress_chars("=> "),
     );
-    progress.set_message(format!(
-        "rendering {}",
-        mien_core::escape_control(&character.name)
-    ));
+    progress.set_message(format!("rendering {}", names.join(", ")));
     let view = View::square(args.style, args.size);
-    let mut frames: Vec<Frame> = Vec::with_capacity(count);
+    let mut frames: Vec<Vec<Frame>> = vec![Vec::with_capacity(count); picked.len()];
     let mut sheet: Vec<Image> = Vec::new();
-    for engine_frame in engine.frames().iter() {
-        let i = engine_frame.index as usize;
-        let frame = engine_frame.sampled.frame;
-        let image = renderer
-            .render_frame(&scene, &frame, &view)
-            .map_err(|e| CliError::internal(e.to_string()))?;
+    let mut labels: Vec<String> = Vec::new();
+    for i in 0..count {
+        let mut images = Vec::with_capacity(picked.len());
+        for (k, engine) in engines.iter().enumerate() {
+            let Ok(engine_frame) = engine.frames().recv() else {
+                break;
+            };
+            if engine_frame.index as usize != i {
+                return Err(CliError::internal(format!(
+                    "the engine sent frame {} where frame {i} was due",
+                    engine_frame.index
+                )));
+            }
+            let frame = engine_frame.sampled.frame;
+            images.push(
+                renderer
+                    .render_frame(&scenes[k], &frame, &view)
+                    .map_err(|e| CliError::internal(e.to_string()))?,
+            );
+            frames[k].push(frame);
+        }
+        if images.len() != picked.len() {
+            break;
+        }
+        let image = side_by_side(&images)?;
         let png = image
             .to_png()
             .map_err(|e| CliError::internal(e.to_string()))?;
         out.write(&frame_name(i), &png)?;
         if contact_indices.contains(&i) {
             sheet.push(image);
+            labels.push(format!("{:.2} s", i as f64 / timeline.fps));
         }
-        frames.push(frame);
         progress.inc(1);
     }
     progress.finish_and_clear();
-    let stats = engine
-        .join()
-        .map_err(|e| CliError::internal(e.to_string()))?;
-    if frames.len() != count || stats.frames_dropped() > 0 {
+    for engine in engines {
+        let stats = engine
+            .join()
+            .map_err(|e| CliError::internal(e.to_string()))?;
+        if stats.frames_dropped() > 0 {
+            return Err(CliError::internal(format!(
+                "the engine dropped {} frames",
+                stats.frames_dropped()
+            )));
+        }
+    }
+    if frames.iter().any(|f| f.len() != count) {
         return Err(CliError::internal(format!(
-            "the engine delivered {} of {count} frames ({} dropped)",
-            frames.len(),
-            stats.frames_dropped()
+            "the engines delivered fewer than the timeline's {count} frames"
         )));
     }
+    let columns = if picked.len() > 1 {
+        CONTACT_COLUMNS.div_ceil(2)
+    } else {
+        CONTACT_COLUMNS
+    };
     let contact =
-        contact_sheet(&sheet, CONTACT_COLUMNS).map_err(|e| CliError::internal(e.to_string()))?;
+        contact_sheet(&sheet, &labels, columns).map_err(|e| CliError::internal(e.to_string()))?;
     let contact_png = contact
         .to_png()
         .map_err(|e| CliError::internal(e.to_string()))?;
     out.write("contact.png", &contact_png)?;
-    bake::write_outputs(&mut out, &timeline, index, &face, &frames)?;
+    for (k, &index) in picked.iter().enumerate() {
+        bake::write_outputs(
+            &mut out,
+            &prefixes[k],
+            &timeline,
+            index,
+            &faces[k],
+            &frames[k],
+        )?;
+    }
     preview(&timeline, &mut out)?;
     out.commit()?;
     eprintln!(
-        "mien: rendered {count} frames of {} ({} style, {}×{}) into {}; look at {}",
-        mien_core::escape_control(&character.name),
+        "mien: rendered {count} frames of {} ({} style, {}×{} each) into {}; look at {}",
+        names.join(", "),
         args.style,
         args.size,
         args.size,
@@ -172,6 +238,23 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
         shown(&out_path.join("contact.png"))
     );
     Ok(())
+}
+
+/// The characters' images of one frame side by side, left to right in timeline order.
+fn side_by_side(images: &[Image]) -> Result<Image, CliError> {
+    if let [one] = images {
+        return Ok(one.clone());
+    }
+    let (w, h) = (images[0].width(), images[0].height());
+    let mut pixels = Vec::with_capacity((w * h * 4) as usize * images.len());
+    for y in 0..h as usize {
+        for image in images {
+            let row = w as usize * 4;
+            pixels.extend_from_slice(&image.pixels()[y * row..(y + 1) * row]);
+        }
+    }
+    Image::from_rgba(w * images.len() as u32, h, pixels)
+        .ok_or_else(|| CliError::internal("the characters' images differ in size"))
 }
 
 /// The printf pattern of the frames' paths, as ffmpeg reads them.

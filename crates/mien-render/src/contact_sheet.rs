@@ -1,5 +1,6 @@
 //! Contact sheets: frames laid out in a grid, for looking at an animation at once.
 
+use crate::label::{draw_text, text_size};
 use crate::{Image, RenderError};
 
 /// The gap between frames on a sheet, in pixels.
@@ -8,8 +9,13 @@ const GAP: u32 = 4;
 const SHEET: [u8; 4] = [40, 40, 44, 255];
 
 /// Lays `images` (all the same size) out in rows of `columns`, left to right
-/// and top to bottom, with a small gap between them.
-pub fn contact_sheet(images: &[Image], columns: u32) -> Result<Image, RenderError> {
+/// and top to bottom, with a small gap between them; `labels` (one per image, or none)
+/// are drawn small in each frame's lower-left corner, e.g. the frame's time.
+pub fn contact_sheet(
+    images: &[Image],
+    labels: &[String],
+    columns: u32,
+) -> Result<Image, RenderError> {
     let first = images
         .first()
         .ok_or_else(|| RenderError::ContactSheet("no images were given".to_owned()))?;
@@ -24,6 +30,13 @@ pub fn contact_sheet(images: &[Image], columns: u32) -> Result<Image, RenderErro
             "the images differ in size ({w}×{h} and {}×{})",
             other.width(),
             other.height()
+        )));
+    }
+    if !labels.is_empty() && labels.len() != images.len() {
+        return Err(RenderError::ContactSheet(format!(
+            "{} labels for {} images",
+            labels.len(),
+            images.len()
         )));
     }
     let count = images.len() as u32;
@@ -41,6 +54,18 @@ pub fn contact_sheet(images: &[Image], columns: u32) -> Result<Image, RenderErro
                 }
             }
         }
+        if let Some(label) = labels.get(i as usize) {
+            // About a thirtieth of the frame's height: small, readable at a glance.
+            let scale = (h / 90).max(1);
+            let (_, th) = text_size(label, scale);
+            draw_text(
+                &mut sheet,
+                x0 + scale,
+                (y0 + h).saturating_sub(th + scale),
+                label,
+                scale,
+            );
+        }
     }
     Ok(sheet)
 }
@@ -54,12 +79,24 @@ mod tests {
         let images: Vec<Image> = (0..3)
             .map(|i| Image::filled(2, 2, [i * 100, 0, 0, 255]))
             .collect();
-        let sheet = contact_sheet(&images, 2).unwrap();
+        let sheet = contact_sheet(&images, &[], 2).unwrap();
         assert_eq!((sheet.width(), sheet.height()), (2 * 6 + 4, 2 * 6 + 4));
         assert_eq!(sheet.pixel(GAP, GAP), Some([0, 0, 0, 255]));
         assert_eq!(sheet.pixel(GAP + 6, GAP), Some([100, 0, 0, 255]));
         assert_eq!(sheet.pixel(GAP, GAP + 6), Some([200, 0, 0, 255]));
         assert_eq!(sheet.pixel(GAP + 6, GAP + 6), Some(SHEET));
-        assert!(contact_sheet(&[], 2).is_err());
+        assert!(contact_sheet(&[], &[], 2).is_err());
+        assert!(contact_sheet(&images, &["0 s".to_owned()], 2).is_err());
+        let big: Vec<Image> = (0..2)
+            .map(|_| Image::filled(96, 96, [90, 90, 90, 255]))
+            .collect();
+        let labelled = contact_sheet(&big, &["0 s".to_owned(), "1.5 s".to_owned()], 2).unwrap();
+        let plain = contact_sheet(&big, &[], 2).unwrap();
+        assert_ne!(labelled.pixels(), plain.pixels(), "labels are drawn");
+        // In the lower-left corner of each frame, and nowhere near the top.
+        assert_eq!(
+            labelled.pixel(GAP + 50, GAP + 5),
+            plain.pixel(GAP + 50, GAP + 5)
+        );
     }
 }

@@ -33,6 +33,7 @@ mod contact_sheet;
 mod error;
 mod geometry;
 mod image;
+mod label;
 mod math;
 mod morph;
 mod pipelines;

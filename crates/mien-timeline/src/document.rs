@@ -70,6 +70,8 @@ pub(crate) struct RawCharacter {
     #[serde(default)]
     pub face: Option<Located<String>>,
     #[serde(default)]
+    pub map: Option<Located<String>>,
+    #[serde(default)]
     pub tracks: List<RawTrack, Tracks>,
     #[serde(default)]
     pub voices: List<RawVoice, Voices>,

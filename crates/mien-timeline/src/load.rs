@@ -472,6 +472,8 @@ impl Checker {
         // The loader does not read the face (the command that bakes or renders does),
         // but its path must keep to the sandbox like every other.
         character.face = c.face.as_ref().and_then(|f| self.check_path(f, "face"));
+        // Nor the rig map that drives it, which belongs with the face.
+        character.map = c.map.as_ref().and_then(|m| self.check_path(m, "rig map"));
         let mut track_names = BTreeSet::new();
         for (i, t) in c.tracks.iter().enumerate() {
             let track = self.track(t, i, rules, blend);

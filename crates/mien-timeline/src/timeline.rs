@@ -66,6 +66,9 @@ pub struct Character {
     pub name: String,
     /// The face to bake or render onto, where the timeline names one.
     pub face: Option<PathBuf>,
+    /// The rig map that drives the face's targets, where the timeline names one (else
+    /// the shipped ARKit and Oculus maps are tried).
+    pub map: Option<PathBuf>,
     /// Emotion tracks; later ones override earlier ones on their regions.
     pub tracks: Vec<Track>,
     /// Voice clips, in time order, not overlapping.
@@ -80,6 +83,7 @@ impl Character {
         Character {
             name: name.into(),
             face: None,
+            map: None,
             tracks: Vec::new(),
             voices: Vec::new(),
             envelopes: Vec::new(),
