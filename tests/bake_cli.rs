@@ -200,3 +200,124 @@ fn bake_folders_bad_faces_and_two_identical_runs() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn every_character_bakes_and_rig_maps_drive_any_face() {
+    let dir = scratch("characters");
+    let cutscene = root().join("timelines/cutscene.ron").display().to_string();
+    let out_dir = dir.join("out");
+    let o = out_dir.display().to_string();
+    let out = mien(&["bake", &cutscene, "--out", &o]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        !out_dir.join("animation.glb").exists(),
+        "two characters: no root file"
+    );
+    for name in ["Ana", "Ben"] {
+        let glb = out_dir.join(name).join("animation.glb");
+        let gltf = gltf::Gltf::open(&glb).expect("a valid glTF");
+        let animation = gltf.animations().next().expect("an animation");
+        assert_eq!(animation.name(), Some(name));
+        assert!(out_dir.join(name).join("channels.csv").is_file());
+    }
+    // One character picked: its files at the root, as for a one-character timeline.
+    let one = dir.join("one");
+    let out = mien(&[
+        "bake",
+        &cutscene,
+        "--character",
+        "Ben",
+        "--out",
+        &one.display().to_string(),
+    ]);
+    assert!(out.status.success());
+    assert!(one.join("animation.glb").is_file() && !one.join("Ben").exists());
+
+    // A face with its own target names: refused without a map, driven with one.
+    let face = SyntheticFace::new(vec![SyntheticMesh::new("head", &["MouthOpen", "SmileL"])]);
+    let face_path = dir.join("own.glb");
+    std::fs::write(&face_path, face.to_glb()).unwrap();
+    let map_path = dir.join("own_map.ron");
+    std::fs::write(
+        &map_path,
+        r#"(
+    version: 1,
+    name: "own",
+    prefixes: [],
+    entries: [
+        (target: "MouthOpen", channel: OpenCloseJaw, side: negative, gain: 1.0),
+        (target: "SmileL", channel: LowerRaiseMouthCornerLeft, side: positive, gain: 1.0),
+    ],
+)"#,
+    )
+    .unwrap();
+    let greeting = root().join("timelines/greeting.ron").display().to_string();
+    let (f, m) = (
+        face_path.display().to_string(),
+        map_path.display().to_string(),
+    );
+    let refused = mien(&[
+        "bake",
+        &greeting,
+        "--face",
+        &f,
+        "--out",
+        &dir.join("x").display().to_string(),
+    ]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("--map"));
+    let mapped = dir.join("mapped");
+    let out = mien(&[
+        "bake",
+        &greeting,
+        "--face",
+        &f,
+        "--map",
+        &m,
+        "--out",
+        &mapped.display().to_string(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let gltf = gltf::Gltf::open(mapped.join("animation.glb")).unwrap();
+    let channel = gltf.animations().next().unwrap().channels().next().unwrap();
+    let weights: Vec<f32> = match channel.reader(|_| gltf.blob.as_deref()).read_outputs() {
+        Some(gltf::animation::util::ReadOutputs::MorphTargetWeights(w)) => w.into_f32().collect(),
+        _ => panic!("morph-target weights"),
+    };
+    assert!(
+        weights.chunks(2).any(|w| w[0] > 0.2),
+        "the mouth opens while Mia speaks"
+    );
+    assert!(weights.chunks(2).any(|w| w[1] > 0.2), "and smiles");
+
+    // The same map named by the timeline, per character.
+    let timeline = dir.join("own.ron");
+    std::fs::write(
+        &timeline,
+        r#"(version: 1, duration_s: 1, characters: [(name: "Kai", face: "own.glb", map: "own_map.ron",
+            tracks: [(name: "m", keys: [(time_s: 0, mix: {"joy": 100})])])])"#,
+    )
+    .unwrap();
+    let t = timeline.display().to_string();
+    assert!(mien(&["check", &t]).status.success());
+    let out = mien(&[
+        "bake",
+        &t,
+        "--out",
+        &dir.join("own_out").display().to_string(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

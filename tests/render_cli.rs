@@ -106,3 +106,71 @@ fn bad_faces_and_foreign_folders_are_refused() {
     assert_eq!(out.status.code(), Some(2), "a size below 16 is refused");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn every_character_is_in_frame_side_by_side() {
+    let dir = scratch("pair");
+    let timeline = dir.join("pair.ron");
+    std::fs::write(
+        &timeline,
+        r#"(
+    version: 1,
+    fps: 12,
+    duration_s: 0.5,
+    characters: [
+        (name: "Ana", tracks: [(keys: [(time_s: 0.0, mix: {"sadness": 100})])]),
+        (name: "Ben", tracks: [(keys: [(time_s: 0.0, mix: {"joy": 100})])]),
+    ],
+)"#,
+    )
+    .unwrap();
+    let t = timeline.display().to_string();
+    let out_dir = dir.join("out");
+    let o = out_dir.display().to_string();
+    let out = mien(&["render", &t, "--size", "48", "--out", &o]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let frame =
+        mien_render::Image::from_png(&std::fs::read(out_dir.join("frames/000003.png")).unwrap())
+            .unwrap();
+    assert_eq!(
+        (frame.width(), frame.height()),
+        (96, 48),
+        "two 48-pixel squares"
+    );
+    let half = |x0: u32| -> Vec<[u8; 4]> {
+        (0..48)
+            .flat_map(|y| (x0..x0 + 48).map(move |x| (x, y)))
+            .map(|(x, y)| frame.pixel(x, y).unwrap())
+            .collect()
+    };
+    assert_ne!(half(0), half(48), "each character shows its own emotion");
+    for name in ["Ana", "Ben"] {
+        assert!(out_dir.join(name).join("animation.glb").is_file(), "{name}");
+    }
+    // --character picks one: a single square, its files at the root.
+    let one = dir.join("one");
+    let out = mien(&[
+        "render",
+        &t,
+        "--size",
+        "48",
+        "--character",
+        "Ben",
+        "--out",
+        &one.display().to_string(),
+    ]);
+    assert!(out.status.success());
+    let frame =
+        mien_render::Image::from_png(&std::fs::read(one.join("frames/000000.png")).unwrap())
+            .unwrap();
+    assert_eq!((frame.width(), frame.height()), (48, 48));
+    assert!(one.join("animation.glb").is_file());
+    let sheet =
+        mien_render::Image::from_png(&std::fs::read(one.join("contact.png")).unwrap()).unwrap();
+    assert!(sheet.width() > 48 && sheet.height() >= 48);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -25,12 +25,7 @@ pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
     // Every character's face, as bake and render would load and bind it.
     let mut faces = Vec::new();
     for c in &timeline.characters {
-        let face = face_arg::load(None, c.face.as_deref(), &[], access).map_err(|e| {
-            CliError::input(format!(
-                "character {}: {e}",
-                mien_core::quote_token(&c.name)
-            ))
-        })?;
+        let face = face_arg::load_for(c, None, &[], access)?;
         faces.push(face.source.label());
     }
     let mut text = format!(
