@@ -44,6 +44,13 @@ pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
             c.voices.len(),
             c.envelopes.len()
         ));
+        for v in c.voices.iter().filter(|v| v.cues.is_none()) {
+            text.push_str(&format!(
+                "    voice at {}: {} has no cue file: timed by the audio-only analyser\n",
+                mien_core::seconds(v.start_s),
+                shown(&v.audio)
+            ));
+        }
     }
     write_stdout(&text)
 }

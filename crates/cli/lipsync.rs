@@ -8,8 +8,8 @@ use std::path::{Path, PathBuf};
 use mien_speech::{
     AudioFallbackParams, AudioInfo, COARTICULATION_RON, CoarticulationParams, DecodedAudio,
     FALLBACK_NOTE, ImportOptions, Imported, InputFormat, LoudnessEnvelope, Mapped, SpeechMotion,
-    SymbolSet, VISEME_TARGETS_RON, VisemeMaps, analyse_fallback, check_duration, decode_with_hint,
-    import,
+    SymbolSet, VISEME_TARGETS_RON, VisemeMaps, analyse_fallback, check_cue_duration,
+    decode_with_hint, import,
 };
 
 use mien_core::limits;
@@ -43,11 +43,15 @@ pub struct LipsyncArgs {
     #[arg(long, value_name = "FILE", required_unless_present = "audio")]
     phonemes: Option<PathBuf>,
 
-    /// Print the timed viseme track (`sil PP FF TH DD kk CH SS nn RR aa E ih oh ou`) instead of frames.
+    /// Print the timed viseme track (`sil PP FF TH DD kk CH SS nn RR aa E ih oh ou`) instead
+    /// of frames (from the cues, or from the audio-only fallback without --phonemes).
     #[arg(long, conflicts_with = "cues")]
     visemes: bool,
 
-    /// Print the imported cue track (as read, before mapping) instead of frames.
+    /// Print the imported cue track (as read, before mapping) instead of frames; without
+    /// --phonemes, the audio-only fallback's timed viseme track. With --format json it is
+    /// mien's own cue file (assets/speech/cues.schema.json), which --phonemes and
+    /// timelines read back.
     #[arg(long)]
     cues: bool,
 
@@ -66,6 +70,11 @@ pub struct LipsyncArgs {
     /// file's own (.pgo) or --fps (.dat).
     #[arg(long, value_name = "FPS", value_parser = crate::fps_arg::parse)]
     cue_fps: Option<f64>,
+
+    /// Cut a cue track that runs past the recording at the recording's end (needs --audio);
+    /// without it, a track past the audio by more than a frame is an error.
+    #[arg(long, requires = "audio")]
+    trim_cues: bool,
 
     /// Scale the jaw's opening by the recording's loudness (needs --audio; off by default).
     #[arg(long, requires = "audio")]
@@ -122,6 +131,7 @@ const DEFAULT_FPS: f64 = 60.0;
 
 /// Runs `mien lipsync`.
 pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
+    check_flags(&args)?;
     let fps = args.fps.unwrap_or(DEFAULT_FPS);
     let audio = args
         .audio
@@ -143,13 +153,33 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         lipsync_frames::checked_count(decoded.duration_s(), fps)?;
         let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
             .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
-        let frames = lipsync_frames::from_fallback(&fallback, &params);
-        return write_stdout(&lipsync_frames::render(
-            &frames,
-            fps,
-            "audio_fallback",
-            args.format.unwrap_or(OutputFormat::Csv),
-        )?);
+        let text = if args.cues || args.visemes {
+            // The analyser's result as a timed viseme track: a cue file to save, reuse
+            // and correct by hand, which --phonemes and timelines read back.
+            let track = fallback.cue_track(decoded.duration_s());
+            let imported = Imported {
+                origins: vec![None; track.cues().len()],
+                track,
+                format: InputFormat::Native,
+                notes: Vec::new(),
+                frame_rate: None,
+            };
+            if args.cues {
+                cues_output(&imported, args.format.unwrap_or(OutputFormat::Table))?
+            } else {
+                let mapped = VisemeMaps::builtin().map(&imported);
+                visemes_output(&mapped, args.format.unwrap_or(OutputFormat::Table))?
+            }
+        } else {
+            let frames = lipsync_frames::from_fallback(&fallback, &params);
+            lipsync_frames::render(
+                &frames,
+                fps,
+                "audio_fallback",
+                args.format.unwrap_or(OutputFormat::Csv),
+            )?
+        };
+        return write_stdout(&text);
     };
     let maps = load_maps(&args.viseme_map, access)?;
     let name = shown(phonemes);
@@ -166,17 +196,30 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         fps: args.cue_fps,
         default_fps: args.fps,
     };
-    let imported = import(&bytes, &options).map_err(CliError::input)?;
+    let mut imported = import(&bytes, &options).map_err(CliError::input)?;
     for note in &imported.notes {
         eprintln!("mien: note: {note}");
     }
-    let mapped = maps.map(&imported);
-    report_unknown(&mapped, args.strict)?;
     if let Some((path, decoded)) = &audio {
-        match check_duration(decoded.duration_s(), imported.track.duration_s(), fps) {
+        if args.trim_cues && imported.track.duration_s() > decoded.duration_s() {
+            eprintln!(
+                "mien: note: {name}: cut at the end of {} ({}; the cues ran to {})",
+                shown(path),
+                mien_core::seconds(decoded.duration_s()),
+                mien_core::seconds(imported.track.duration_s())
+            );
+            imported.track = imported.track.trimmed(decoded.duration_s());
+            imported.origins.truncate(imported.track.cues().len());
+        }
+        match check_cue_duration(
+            decoded.duration_s(),
+            imported.track.duration_s(),
+            fps,
+            imported.frame_rate,
+        ) {
             Ok(None) => {}
-            Ok(Some(warning)) => {
-                eprintln!("mien: warning: {name} against {}: {warning}", shown(path))
+            Ok(Some(note)) => {
+                eprintln!("mien: note: {name} against {}: {note}", shown(path))
             }
             Err(e) => {
                 return Err(CliError::input(format!(
@@ -186,6 +229,8 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
             }
         }
     }
+    let mapped = maps.map(&imported);
+    report_unknown(&mapped, args.strict)?;
     let text = if args.visemes {
         visemes_output(&mapped, args.format.unwrap_or(OutputFormat::Table))?
     } else if args.cues {
@@ -211,6 +256,53 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         )?
     };
     write_stdout(&text)
+}
+
+/// Refuses a flag that does not apply to the mode in use, instead of ignoring it.
+fn check_flags(args: &LipsyncArgs) -> Result<(), CliError> {
+    let refuse = |flag: &str, why: &str| {
+        Err(CliError::input(format!(
+            "{flag} does not apply {why} (see `mien lipsync --help`)"
+        )))
+    };
+    if args.phonemes.is_none() {
+        let cue_flags = [
+            ("--tier", args.tier.is_some()),
+            ("--input-format", args.input_format.is_some()),
+            ("--phoneme-set", args.phoneme_set.is_some()),
+            ("--cue-fps", args.cue_fps.is_some()),
+            ("--strict", args.strict),
+            ("--viseme-map", !args.viseme_map.is_empty()),
+            ("--trim-cues", args.trim_cues),
+            ("--loudness-jaw", args.loudness_jaw),
+        ];
+        if let Some((flag, _)) = cue_flags.iter().find(|(_, given)| *given) {
+            let why = if *flag == "--loudness-jaw" {
+                "without --phonemes: the audio-only fallback's jaw follows the loudness already"
+            } else {
+                "without --phonemes: the audio-only fallback reads no cue file"
+            };
+            return refuse(flag, why);
+        }
+    }
+    if args.cues || args.visemes {
+        let mode = if args.cues { "--cues" } else { "--visemes" };
+        let frame_flags = [
+            ("--loudness-jaw", args.loudness_jaw),
+            ("--viseme-targets", args.viseme_targets.is_some()),
+            ("--coarticulation", args.coarticulation.is_some()),
+        ];
+        if let Some((flag, _)) = frame_flags.iter().find(|(_, given)| *given) {
+            return refuse(
+                flag,
+                &format!("with {mode}, which prints a track, not frames"),
+            );
+        }
+        if args.cues && !args.viseme_map.is_empty() {
+            return refuse("--viseme-map", "with --cues, which prints the cues as read");
+        }
+    }
+    Ok(())
 }
 
 /// Reads coarticulation files, or the built-in ones where none is given.

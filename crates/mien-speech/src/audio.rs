@@ -39,7 +39,7 @@ pub use decode::{
     DecodeError, DecodedAudio, SUPPORTED_FORMATS, decode, decode_file, decode_path,
     decode_with_hint,
 };
-pub use duration::{DurationError, DurationWarning, check_duration};
+pub use duration::{DurationError, DurationWarning, check_cue_duration, check_duration};
 pub use envelope::LoudnessEnvelope;
 pub use fallback::{FALLBACK_NOTE, FallbackFrame, FallbackTrack, analyse_fallback};
 pub use params::{

@@ -159,6 +159,21 @@ impl CueTrack {
         self.cues.last().map_or(0.0, |cue| cue.end_s)
     }
 
+    /// The track cut at `end_s`: cues past it dropped, the one across it shortened.
+    pub fn trimmed(&self, end_s: f64) -> CueTrack {
+        let end_s = end_s.max(0.0);
+        let cues = self
+            .cues
+            .iter()
+            .filter(|c| c.start_s < end_s || (c.start_s == 0.0 && end_s == 0.0))
+            .map(|c| Cue::new(c.start_s, c.end_s.min(end_s), c.symbol.clone()))
+            .collect();
+        CueTrack {
+            set: self.set,
+            cues,
+        }
+    }
+
     /// The index of the cue that holds time `t` (a boundary belongs to the later cue;
     /// the clip's end to the last cue), or `None` outside the clip.
     pub fn cue_index_at(&self, t: f64) -> Option<usize> {
@@ -299,6 +314,24 @@ pub(crate) fn describe(origin: &CueOrigin) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_trimmed_track_ends_where_it_is_cut() {
+        let track = CueTrack::new(
+            SymbolSet::Arpabet,
+            vec![
+                Cue::new(0.0, 1.0, "AA"),
+                Cue::new(1.0, 2.0, "M"),
+                Cue::new(2.0, 2.5, ""),
+            ],
+        )
+        .unwrap();
+        let cut = track.trimmed(1.5);
+        assert_eq!(cut.duration_s(), 1.5);
+        assert_eq!(cut.cues().len(), 2);
+        assert_eq!(cut.cues()[1], Cue::new(1.0, 1.5, "M"));
+        assert_eq!(track.trimmed(9.0), track);
+    }
 
     fn seg(start_s: f64, end_s: f64, symbol: &str, line: usize) -> Segment {
         Segment {

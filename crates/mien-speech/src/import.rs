@@ -61,6 +61,9 @@ pub struct Imported {
     pub format: InputFormat,
     /// Notes for the user (which tier was chosen, parts of the file skipped).
     pub notes: Vec<String>,
+    /// The frame rate the file counts its times in (Papagayo, Moho), where it does: a
+    /// track may run past its audio by up to one such frame (see [`check_duration`](crate::check_duration)).
+    pub frame_rate: Option<f64>,
 }
 
 /// The default frame rate of Moho switch files without `--fps` (Rhubarb's default).
@@ -93,6 +96,7 @@ pub fn import(bytes: &[u8], options: &ImportOptions) -> Result<Imported, ImportE
         clip_end_s,
         set,
         mut notes,
+        frame_rate,
     } = parsed;
     let clip_end_s = match (clip_end_s, options.audio) {
         (end, Some(audio)) if audio.duration_s.is_finite() => {
@@ -125,6 +129,7 @@ pub fn import(bytes: &[u8], options: &ImportOptions) -> Result<Imported, ImportE
         origins,
         format,
         notes,
+        frame_rate,
     })
 }
 

@@ -29,7 +29,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let voices = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/voices");
     let line = Voice::from_files(
         &voices.join("en_greeting.wav"),
-        &voices.join("en_greeting.TextGrid"),
+        Some(&voices.join("en_greeting.TextGrid")),
         &VoiceOptions::default(),
     )?;
     for warning in &line.warnings {

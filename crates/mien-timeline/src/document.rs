@@ -159,7 +159,8 @@ impl From<RawPoint> for EmotionPoint {
 pub(crate) struct RawVoice {
     pub start_s: Located<f64>,
     pub audio: Located<String>,
-    pub cues: Located<String>,
+    #[serde(default)]
+    pub cues: Option<Located<String>>,
     #[serde(default)]
     pub tier: Option<String>,
     #[serde(default)]

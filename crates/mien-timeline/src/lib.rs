@@ -42,4 +42,4 @@ pub use mien_core::{checked_frame_count, frame_count};
 pub use problem::{MAX_PROBLEMS, Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
 pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
-pub use voice_build::{BuiltVoice, VoiceError, VoiceFiles, VoiceOptions};
+pub use voice_build::{AUDIO_ONLY_FPS, BuiltVoice, CueFile, VoiceError, VoiceFiles, VoiceOptions};

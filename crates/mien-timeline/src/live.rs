@@ -28,7 +28,7 @@ use mien_files::FileAccess;
 use crate::curve::Curve;
 use crate::document::{Ease, Layer};
 use crate::timeline::{Character, Envelope, Timeline, Track, Voice};
-use crate::voice_build::{BuiltVoice, VoiceError, VoiceFiles, VoiceOptions, build_voice};
+use crate::voice_build::{BuiltVoice, CueFile, VoiceError, VoiceFiles, VoiceOptions, build_voice};
 
 /// An emotional state to move a track to.
 #[derive(Debug, Clone, PartialEq)]
@@ -385,10 +385,11 @@ impl Timeline {
 
 impl Voice {
     /// Builds a voice line (starting at 0; [`Character::start_voice`] places it) from
-    /// its recording and cue file on disk, wherever they are.
+    /// its recording and cue file on disk, wherever they are; without a cue file the
+    /// audio-only analyser times the recording.
     pub fn from_files(
         audio: &Path,
-        cues: &Path,
+        cues: Option<&Path>,
         options: &VoiceOptions,
     ) -> Result<BuiltVoice, VoiceError> {
         Voice::from_files_with(audio, cues, options, &FileAccess::unrestricted())
@@ -398,7 +399,7 @@ impl Voice {
     /// of bounded size, inside its sandbox if it has one.
     pub fn from_files_with(
         audio: &Path,
-        cues: &Path,
+        cues: Option<&Path>,
         options: &VoiceOptions,
         access: &FileAccess,
     ) -> Result<BuiltVoice, VoiceError> {
@@ -412,13 +413,16 @@ impl Voice {
                 })
         };
         let audio_bytes = read("audio file", audio, MAX_BINARY_BYTES)?;
-        let cue_bytes = read("cue file", cues, MAX_TEXT_BYTES)?;
+        let cue_bytes = cues
+            .map(|path| read("cue file", path, MAX_TEXT_BYTES).map(|bytes| (path, bytes)))
+            .transpose()?;
         Voice::from_bytes(
             &VoiceFiles {
                 audio_path: audio,
                 audio: &audio_bytes,
-                cues_path: cues,
-                cues: &cue_bytes,
+                cues: cue_bytes
+                    .as_ref()
+                    .map(|(path, bytes)| CueFile { path, bytes }),
             },
             options,
         )

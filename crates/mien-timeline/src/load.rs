@@ -20,7 +20,7 @@ use crate::file_message::file_message;
 use crate::located::{Located, with_numbering};
 use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
 use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
-use crate::voice_build::{VoiceError, VoiceFiles, VoiceOptions, build_voice};
+use crate::voice_build::{CueFile, VoiceError, VoiceFiles, VoiceOptions, build_voice};
 use mien_core::{checked_frame_count, frame_count};
 
 /// The timeline format's version.
@@ -671,13 +671,16 @@ impl Checker {
             None => 1.0,
         };
         let audio = self.read_up_to(&v.audio, "audio file", MAX_BINARY_BYTES);
-        let cues = self.read(&v.cues, "cue file");
-        let ((audio_path, audio_bytes), (cue_path, cue_bytes)) = (audio?, cues?);
+        let cues = match &v.cues {
+            Some(c) => Some(Some(self.read(c, "cue file")?)),
+            None => Some(None),
+        };
+        let (audio_path, audio_bytes) = audio?;
+        let cues = cues?;
         let files = VoiceFiles {
             audio_path: &audio_path,
             audio: &audio_bytes,
-            cues_path: &cue_path,
-            cues: &cue_bytes,
+            cues: cues.as_ref().map(|(path, bytes)| CueFile { path, bytes }),
         };
         let options = VoiceOptions {
             gain,
@@ -694,8 +697,9 @@ impl Checker {
                     .location
                     .as_ref()
                     .map(|l| (l.line, l.column.unwrap_or(1)));
+                let at = v.cues.as_ref().map_or(v.audio.id, |c| c.id);
                 self.external.push((
-                    v.cues.id,
+                    at,
                     Problem {
                         file: shown(&path),
                         position,
@@ -705,7 +709,10 @@ impl Checker {
                 None
             }
             Err(e @ VoiceError::Duration { .. }) => {
-                self.problem(&v.cues, e.to_string());
+                match &v.cues {
+                    Some(c) => self.problem(c, e.to_string()),
+                    None => self.problem(&v.audio, e.to_string()),
+                }
                 None
             }
             Err(e) => {

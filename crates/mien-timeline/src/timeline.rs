@@ -35,8 +35,8 @@ pub struct Voice {
     pub gain: f64,
     /// The recording.
     pub audio: PathBuf,
-    /// The cue file.
-    pub cues: PathBuf,
+    /// The cue file, or `None` for a recording timed by the audio-only analyser.
+    pub cues: Option<PathBuf>,
     /// The coarticulated mouth motion, in clip time.
     pub motion: SpeechMotion,
 }

@@ -1,31 +1,47 @@
 //! Building a voice clip from its recording and cue file: decoding, importing the
-//! cues, checking they fit the audio, mapping to visemes and coarticulating.
+//! cues (or, for a recording alone, running the audio-only analyser), checking they fit
+//! the audio, mapping to visemes and coarticulating.
 //!
 //! Shared by the timeline loader and by live control, so a voice line started live
 //! moves the mouth exactly as the same line in a timeline file.
 
+use std::collections::BTreeMap;
+use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use mien_files::{FileError, shown};
 use mien_speech::{
-    AudioInfo, CoarticulationParams, DecodeError, DurationError, ImportError, ImportOptions,
-    SpeechMotion, VisemeMaps, check_duration, decode_with_hint, import,
+    AnalysisError, AudioFallbackParams, AudioInfo, CoarticulationParams, CueTrack, DecodeError,
+    DecodedAudio, DurationError, ImportError, ImportOptions, Imported, InputFormat, SpeechMotion,
+    VisemeMaps, analyse_fallback, check_cue_duration, decode_with_hint, import,
 };
 
 use crate::timeline::{DEFAULT_FPS, Voice};
 
-/// A voice line's two files, already read into memory.
+/// A voice line's files, already read into memory.
 #[derive(Debug, Clone, Copy)]
 pub struct VoiceFiles<'a> {
     /// The recording's path (its extension hints the audio format; problems name it).
     pub audio_path: &'a Path,
     /// The recording's bytes (WAV, MP3, Ogg Vorbis or FLAC).
     pub audio: &'a [u8],
-    /// The cue file's path (its extension hints the cue format; problems name it).
-    pub cues_path: &'a Path,
-    /// The cue file's bytes (any format `mien lipsync` reads).
-    pub cues: &'a [u8],
+    /// The cue file, or `None` for a recording alone (the audio-only analyser times it).
+    pub cues: Option<CueFile<'a>>,
 }
+
+/// A cue file, already read into memory.
+#[derive(Debug, Clone, Copy)]
+pub struct CueFile<'a> {
+    /// Its path (its extension hints the cue format; problems name it).
+    pub path: &'a Path,
+    /// Its bytes (any format `mien lipsync` reads).
+    pub bytes: &'a [u8],
+}
+
+/// The frame rate the audio-only analyser times a recording at: cue boundaries to
+/// 10 ms, whatever the timeline's own rate.
+pub const AUDIO_ONLY_FPS: f64 = 100.0;
 
 /// How a voice clip is built from its files.
 #[derive(Debug, Clone, PartialEq)]
@@ -88,6 +104,14 @@ pub enum VoiceError {
         /// The reason, with the line and column where known.
         source: ImportError,
     },
+    /// The audio-only analyser could not time the recording.
+    #[error("`{}`: the audio-only analyser cannot time it: {source}", shown(path))]
+    Analysis {
+        /// The recording's path.
+        path: PathBuf,
+        /// The reason.
+        source: AnalysisError,
+    },
     /// The cue track does not fit the recording.
     #[error("`{}` against `{}`: {source}", shown(cues), shown(audio))]
     Duration {
@@ -103,6 +127,57 @@ pub enum VoiceError {
     Gain(f64),
 }
 
+/// The most recordings whose audio-only timing is kept in memory.
+const AUDIO_ONLY_CACHE_ENTRIES: usize = 256;
+
+/// The audio-only analyser's viseme track of a recording, computed once per recording
+/// (by its bytes) in this process: a timeline that plays one line twice, or a game that
+/// loads many timelines sharing lines, analyses each recording once.
+fn audio_only_track(audio: &[u8], decoded: &DecodedAudio) -> Result<CueTrack, AnalysisError> {
+    type Cache = BTreeMap<(usize, u64), CueTrack>;
+    static CACHE: Mutex<Cache> = Mutex::new(BTreeMap::new());
+    let mut hasher = std::hash::DefaultHasher::new();
+    audio.hash(&mut hasher);
+    let key = (audio.len(), hasher.finish());
+    if let Some(track) = CACHE.lock().ok().and_then(|c| c.get(&key).cloned()) {
+        return Ok(track);
+    }
+    let fallback = analyse_fallback(decoded, AUDIO_ONLY_FPS, &AudioFallbackParams::builtin())?;
+    let track = fallback.cue_track(decoded.duration_s());
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= AUDIO_ONLY_CACHE_ENTRIES {
+            cache.clear();
+        }
+        cache.insert(key, track.clone());
+    }
+    Ok(track)
+}
+
+/// Reads a voice's cue file into a cue track, timed against its recording.
+fn import_cues(
+    cues: &CueFile<'_>,
+    decoded: &DecodedAudio,
+    options: &VoiceOptions,
+) -> Result<Imported, VoiceError> {
+    let import_options = ImportOptions {
+        file_name: shown(cues.path),
+        format: None,
+        set: None,
+        tier: options.tier.clone(),
+        audio: Some(AudioInfo {
+            sample_rate_hz: decoded.sample_rate,
+            duration_s: decoded.duration_s(),
+        }),
+        fps: None,
+        // A Moho switch file counts frames of the animation: the timeline's rate.
+        default_fps: Some(options.fps),
+    };
+    import(cues.bytes, &import_options).map_err(|source| VoiceError::Cues {
+        path: cues.path.to_path_buf(),
+        source,
+    })
+}
+
 /// Builds the clip of `files` under `options`, starting at `start_s`. The gain is
 /// taken as given (callers check it where they can say where it came from).
 pub(crate) fn build_voice(
@@ -115,39 +190,43 @@ pub(crate) fn build_voice(
         path: files.audio_path.to_path_buf(),
         source,
     })?;
-    let import_options = ImportOptions {
-        file_name: shown(files.cues_path),
-        format: None,
-        set: None,
-        tier: options.tier.clone(),
-        audio: Some(AudioInfo {
-            sample_rate_hz: decoded.sample_rate,
-            duration_s: decoded.duration_s(),
-        }),
-        fps: None,
-        // A Moho switch file counts frames of the animation: the timeline's rate.
-        default_fps: Some(options.fps),
-    };
-    let imported = import(files.cues, &import_options).map_err(|source| VoiceError::Cues {
-        path: files.cues_path.to_path_buf(),
-        source,
-    })?;
     let mut warnings = Vec::new();
-    match check_duration(
-        decoded.duration_s(),
-        imported.track.duration_s(),
-        options.fps,
-    ) {
-        Ok(None) => {}
-        Ok(Some(w)) => warnings.push(format!("{}: {w}", shown(files.cues_path))),
-        Err(source) => {
-            return Err(VoiceError::Duration {
-                cues: files.cues_path.to_path_buf(),
-                audio: files.audio_path.to_path_buf(),
-                source,
-            });
+    let imported = match files.cues {
+        Some(cues) => {
+            let imported = import_cues(&cues, &decoded, options)?;
+            match check_cue_duration(
+                decoded.duration_s(),
+                imported.track.duration_s(),
+                options.fps,
+                imported.frame_rate,
+            ) {
+                Ok(None) => {}
+                Ok(Some(w)) => warnings.push(format!("{}: {w}", shown(cues.path))),
+                Err(source) => {
+                    return Err(VoiceError::Duration {
+                        cues: cues.path.to_path_buf(),
+                        audio: files.audio_path.to_path_buf(),
+                        source,
+                    });
+                }
+            }
+            imported
         }
-    }
+        None => {
+            let track =
+                audio_only_track(files.audio, &decoded).map_err(|source| VoiceError::Analysis {
+                    path: files.audio_path.to_path_buf(),
+                    source,
+                })?;
+            Imported {
+                origins: vec![None; track.cues().len()],
+                track,
+                format: InputFormat::Native,
+                notes: Vec::new(),
+                frame_rate: None,
+            }
+        }
+    };
     let mapped = VisemeMaps::builtin().map(&imported);
     warnings.extend(mapped.unknown.iter().map(ToString::to_string));
     Ok(BuiltVoice {
@@ -156,7 +235,7 @@ pub(crate) fn build_voice(
             duration_s: decoded.duration_s().max(imported.track.duration_s()),
             gain: options.gain,
             audio: files.audio_path.to_path_buf(),
-            cues: files.cues_path.to_path_buf(),
+            cues: files.cues.map(|c| c.path.to_path_buf()),
             motion: SpeechMotion::new(&mapped.track, &CoarticulationParams::builtin()),
         },
         warnings,

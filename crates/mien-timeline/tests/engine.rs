@@ -196,7 +196,7 @@ fn live_commands_take_effect() {
     let dir = voices();
     let voice = Voice::from_files(
         &dir.join("en_greeting.wav"),
-        &dir.join("en_greeting.TextGrid"),
+        Some(&dir.join("en_greeting.TextGrid")),
         &VoiceOptions::default(),
     )
     .unwrap()

@@ -11,6 +11,8 @@
 
 use mien_core::Viseme;
 
+use crate::{Cue, CueTrack, SymbolSet};
+
 use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS};
 use super::frames::{check_input, frame_count, frame_time_s};
 use super::params::{AudioFallbackParams, Shape};
@@ -44,6 +46,45 @@ impl FallbackTrack {
     /// The time of frame `i` in seconds.
     pub fn time_s(&self, i: usize) -> f64 {
         frame_time_s(i, self.fps)
+    }
+
+    /// The frames' visemes as a timed track of the `viseme` set, for a clip of
+    /// `duration_s`: each run of frames with one viseme becomes one cue, from halfway to
+    /// the frame before it to halfway to the frame after it (the clip's ends at its
+    /// ends); `sil` becomes silence. It can be saved as a cue file, corrected by hand and
+    /// read back like any other.
+    pub fn cue_track(&self, duration_s: f64) -> CueTrack {
+        let mut cues: Vec<Cue> = Vec::new();
+        let n = self.frames.len();
+        let mut start = 0;
+        while start < n {
+            let viseme = self.frames[start].viseme;
+            let mut end = start + 1;
+            while end < n && self.frames[end].viseme == viseme {
+                end += 1;
+            }
+            let start_s = if start == 0 {
+                0.0
+            } else {
+                cues.last().map_or(0.0, |c| c.end_s)
+            };
+            let end_s = if end == n {
+                duration_s.max(start_s)
+            } else {
+                ((end as f64 - 0.5) / self.fps).clamp(start_s, duration_s.max(start_s))
+            };
+            let symbol = if viseme == Viseme::Sil {
+                ""
+            } else {
+                viseme.name()
+            };
+            cues.push(Cue::new(start_s, end_s, symbol));
+            start = end;
+        }
+        // Contiguous from zero and finite by construction.
+        CueTrack::new(SymbolSet::Viseme, cues).unwrap_or_else(|_| {
+            CueTrack::new(SymbolSet::Viseme, Vec::new()).expect("an empty track is valid")
+        })
     }
 }
 
@@ -251,6 +292,52 @@ pub fn analyse_fallback(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn runs_of_frames_become_contiguous_cues() {
+        let frame = |viseme| FallbackFrame {
+            jaw_open: 0.0,
+            lip_open: 0.0,
+            viseme,
+        };
+        let track = FallbackTrack {
+            fps: 10.0,
+            frames: vec![
+                frame(Viseme::Sil),
+                frame(Viseme::Aa),
+                frame(Viseme::Aa),
+                frame(Viseme::PP),
+                frame(Viseme::Sil),
+            ],
+        };
+        let cues = track.cue_track(0.42);
+        let spans: Vec<(f64, f64, &str)> = cues
+            .cues()
+            .iter()
+            .map(|c| (c.start_s, c.end_s, c.symbol.as_str()))
+            .collect();
+        assert_eq!(
+            spans,
+            vec![
+                (0.0, 0.05, ""),
+                (0.05, 0.25, "aa"),
+                (0.25, 0.35, "PP"),
+                (0.35, 0.42, "")
+            ]
+        );
+        assert_eq!(cues.set(), SymbolSet::Viseme);
+        // Read back as a cue file, it is the same track.
+        let text = crate::to_native_json(&cues);
+        let back = crate::import(
+            text.as_bytes(),
+            &crate::ImportOptions {
+                file_name: "a.json".into(),
+                ..crate::ImportOptions::default()
+            },
+        )
+        .unwrap();
+        assert_eq!(back.track, cues);
+    }
 
     /// A vowel-like buzz: harmonics of `f0` shaped by two formants.
     fn vowel(rate: u32, secs: f64, f0: f64, formants: [f64; 2], amp: f64) -> Vec<f32> {

@@ -133,6 +133,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
         clip_end_s: None,
         set: SetHint::Fixed(SymbolSet::Arpabet),
         notes,
+        frame_rate: None,
     })
 }
 

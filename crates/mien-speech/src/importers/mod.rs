@@ -39,6 +39,8 @@ pub(crate) struct Parsed {
     pub clip_end_s: Option<f64>,
     pub set: SetHint,
     pub notes: Vec<String>,
+    /// The frame rate the file's times are counted in, for formats that count frames.
+    pub frame_rate: Option<f64>,
 }
 
 /// Phoneme sets a TextGrid or similar may hold.

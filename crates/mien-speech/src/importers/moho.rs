@@ -116,6 +116,7 @@ pub(crate) fn parse(bytes: &[u8], fps: Option<f64>) -> ParseResult<Parsed> {
         clip_end_s: None,
         set: SetHint::Detect(SETS),
         notes: Vec::new(),
+        frame_rate: Some(fps),
     })
 }
 

@@ -101,6 +101,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
         clip_end_s,
         set: SetHint::Fixed(document.set),
         notes: Vec::new(),
+        frame_rate: None,
     })
 }
 

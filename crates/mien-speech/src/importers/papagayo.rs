@@ -238,6 +238,7 @@ pub(crate) fn parse(bytes: &[u8], voice: Option<&str>, fps: Option<f64>) -> Pars
         clip_end_s: Some(last_frame as f64 / fps),
         set: SetHint::Detect(SETS),
         notes,
+        frame_rate: Some(fps),
     })
 }
 

@@ -112,6 +112,7 @@ pub(crate) fn parse(bytes: &[u8], audio_end_s: Option<f64>) -> ParseResult<Parse
         clip_end_s: None,
         set: SetHint::Fixed(SymbolSet::Polly),
         notes,
+        frame_rate: None,
     })
 }
 

@@ -98,6 +98,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
         clip_end_s: Some(end),
         set: SetHint::Detect(SHAPES),
         notes: Vec::new(),
+        frame_rate: None,
     })
 }
 

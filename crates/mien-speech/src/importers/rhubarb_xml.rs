@@ -114,6 +114,7 @@ pub(crate) fn parse(bytes: &[u8]) -> ParseResult<Parsed> {
         clip_end_s,
         set: SetHint::Fixed(SymbolSet::Rhubarb),
         notes: Vec::new(),
+        frame_rate: None,
     })
 }
 

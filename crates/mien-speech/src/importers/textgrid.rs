@@ -572,6 +572,7 @@ fn choose(tiers: Vec<Tier>, wanted: Option<&str>, xmax: f64) -> ParseResult<Pars
         clip_end_s: Some(xmax),
         set: SetHint::Detect(PHONEMIC),
         notes,
+        frame_rate: None,
     })
 }
 

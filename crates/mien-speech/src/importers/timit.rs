@@ -83,6 +83,7 @@ pub(crate) fn parse(bytes: &[u8], sample_rate_hz: Option<u32>) -> ParseResult<Pa
         clip_end_s: None,
         set: SetHint::Fixed(SymbolSet::Timit),
         notes: Vec::new(),
+        frame_rate: None,
     })
 }
 

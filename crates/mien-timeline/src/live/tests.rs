@@ -269,7 +269,7 @@ fn greeting() -> Voice {
     let dir = assets();
     Voice::from_files(
         &dir.join("en_greeting.wav"),
-        &dir.join("en_greeting.TextGrid"),
+        Some(&dir.join("en_greeting.TextGrid")),
         &VoiceOptions::default(),
     )
     .unwrap()
@@ -321,8 +321,10 @@ fn files<'a>(audio: &'a [u8], cues: &'a [u8]) -> VoiceFiles<'a> {
     VoiceFiles {
         audio_path: Path::new("line.wav"),
         audio,
-        cues_path: Path::new("line.TextGrid"),
-        cues,
+        cues: Some(CueFile {
+            path: Path::new("line.TextGrid"),
+            bytes: cues,
+        }),
     }
 }
 
@@ -333,7 +335,7 @@ fn voice_files_that_cannot_be_used_say_why() {
     let cues = std::fs::read(dir.join("en_greeting.TextGrid")).unwrap();
     let missing = Voice::from_files(
         &dir.join("no_such.wav"),
-        &dir.join("en_greeting.TextGrid"),
+        Some(&dir.join("en_greeting.TextGrid")),
         &VoiceOptions::default(),
     );
     assert!(matches!(
@@ -364,5 +366,25 @@ fn voice_files_that_cannot_be_used_say_why() {
         Err(VoiceError::Gain(_))
     ));
     let built = Voice::from_bytes(&files(&audio, &cues), &options).unwrap();
-    assert_eq!(built.voice.cues, Path::new("line.TextGrid"));
+    assert_eq!(
+        built.voice.cues.as_deref(),
+        Some(Path::new("line.TextGrid"))
+    );
+    // A recording alone: the audio-only analyser times it, and the mouth moves.
+    let alone = Voice::from_bytes(
+        &VoiceFiles {
+            audio_path: Path::new("line.wav"),
+            audio: &audio,
+            cues: None,
+        },
+        &options,
+    )
+    .unwrap();
+    assert_eq!(alone.voice.cues, None);
+    let mut frame = mien_core::Frame::NEUTRAL;
+    let opened = (0..200).any(|i| {
+        alone.voice.motion.sample(i as f64 * 0.01, &mut frame);
+        frame[mien_core::Channel::OpenCloseJaw] < -5.0
+    });
+    assert!(opened, "the jaw opens while the line is spoken");
 }

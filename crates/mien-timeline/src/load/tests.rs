@@ -567,14 +567,14 @@ fn live_voices_are_read_through_the_file_access() {
     let access = FileAccess::sandboxed(Sandbox::new(&inside).unwrap());
     let ok = Voice::from_files_with(
         &inside.join("voices/en_greeting.wav"),
-        &inside.join("voices/en_greeting.TextGrid"),
+        Some(&inside.join("voices/en_greeting.TextGrid")),
         &VoiceOptions::default(),
         &access,
     );
     assert!(ok.is_ok());
     let err = Voice::from_files_with(
         &dir.join("en_greeting.wav"),
-        &inside.join("voices/en_greeting.TextGrid"),
+        Some(&inside.join("voices/en_greeting.TextGrid")),
         &VoiceOptions::default(),
         &access,
     )

@@ -41,7 +41,7 @@ fn voice(start_s: f64, tsv: &str, gain: f64) -> Voice {
         duration_s: mapped.track.duration_s(),
         gain,
         audio: PathBuf::from("line.wav"),
-        cues: PathBuf::from("line.tsv"),
+        cues: Some(PathBuf::from("line.tsv")),
         motion: SpeechMotion::new(&mapped.track, &CoarticulationParams::builtin()),
     }
 }

@@ -1,0 +1,173 @@
+//! End-to-end tests of audio-only lip-sync beyond frames: the analyser's result saved
+//! as a cue file and read back, viseme tracks without cues, flags that do not apply,
+//! voices in timelines with only a recording, and cue files that run past their audio.
+
+mod support;
+
+use support::{mien, root, scratch, stderr, stdout};
+
+fn voice(name: &str) -> String {
+    root()
+        .join("assets/voices")
+        .join(name)
+        .display()
+        .to_string()
+}
+
+#[test]
+fn the_audio_only_track_round_trips_as_a_cue_file() {
+    let dir = scratch("audio-only-cues");
+    let wav = voice("en_bread.wav");
+    let out = mien(&["lipsync", "--audio", &wav, "--cues", "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(doc["version"], 1);
+    assert_eq!(doc["set"], "viseme");
+    // The schema shipped for the format allows exactly these fields and sets.
+    let schema: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(root().join("assets/speech/cues.schema.json")).unwrap(),
+    )
+    .unwrap();
+    let sets = schema["properties"]["set"]["enum"].as_array().unwrap();
+    assert!(sets.contains(&doc["set"]));
+    let cues = doc["cues"].as_array().unwrap();
+    assert!(cues.len() > 5, "the line has several mouth shapes");
+    assert!(cues.iter().any(|c| c["symbol"] != ""), "and speech");
+    let file = dir.join("bread.json");
+    std::fs::write(&file, &out.stdout).unwrap();
+    // Read back through --phonemes: the same viseme track as audio-only --visemes.
+    let from_file = mien(&[
+        "lipsync",
+        "--phonemes",
+        &file.display().to_string(),
+        "--visemes",
+        "--format",
+        "json",
+    ]);
+    assert!(from_file.status.success(), "{}", stderr(&from_file));
+    let direct = mien(&["lipsync", "--audio", &wav, "--visemes", "--format", "json"]);
+    assert!(direct.status.success(), "{}", stderr(&direct));
+    assert_eq!(stdout(&from_file), stdout(&direct));
+    // Byte-identical run to run.
+    let again = mien(&["lipsync", "--audio", &wav, "--cues", "--format", "json"]);
+    assert_eq!(again.stdout, out.stdout);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_flag_that_does_not_apply_is_an_error() {
+    let wav = voice("en_bread.wav");
+    let grid = voice("en_bread.TextGrid");
+    for (args, flag) in [
+        (
+            vec!["lipsync", "--audio", &wav, "--tier", "phones"],
+            "--tier",
+        ),
+        (vec!["lipsync", "--audio", &wav, "--strict"], "--strict"),
+        (
+            vec!["lipsync", "--audio", &wav, "--loudness-jaw"],
+            "--loudness-jaw",
+        ),
+        (
+            vec!["lipsync", "--audio", &wav, "--trim-cues"],
+            "--trim-cues",
+        ),
+        (
+            vec![
+                "lipsync",
+                "--phonemes",
+                &grid,
+                "--visemes",
+                "--audio",
+                &wav,
+                "--loudness-jaw",
+            ],
+            "--loudness-jaw",
+        ),
+    ] {
+        let out = mien(&args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = stderr(&out);
+        assert!(
+            err.contains(&format!("{flag} does not apply")),
+            "{args:?}: {err}"
+        );
+        assert!(out.stdout.is_empty());
+    }
+}
+
+#[test]
+fn a_timeline_voice_with_only_audio_checks_plays_and_bakes() {
+    let dir = scratch("audio-only-timeline");
+    let timeline = dir.join("line.ron");
+    std::fs::write(
+        &timeline,
+        format!(
+            r#"(version: 1, fps: 30, duration_s: 2.5, characters: [(name: "Mia",
+                tracks: [(keys: [(time_s: 0, mix: {{"joy": 60}})])],
+                voices: [(start_s: 0.0, audio: "{}")])])"#,
+            voice("en_bread.wav")
+        ),
+    )
+    .unwrap();
+    let t = timeline.display().to_string();
+    let check = mien(&["check", &t]);
+    assert!(check.status.success(), "{}", stderr(&check));
+    assert!(
+        stdout(&check).contains("timed by the audio-only analyser"),
+        "{}",
+        stdout(&check)
+    );
+    let play = mien(&["play", &t]);
+    assert!(play.status.success(), "{}", stderr(&play));
+    let text = stdout(&play);
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let jaw = header.iter().position(|h| *h == "OpenCloseJaw").unwrap();
+    let open = text
+        .lines()
+        .skip(1)
+        .filter(|row| row.split(',').nth(jaw).unwrap().parse::<f64>().unwrap() < -5.0)
+        .count();
+    assert!(
+        open > 10,
+        "the mouth moves with the recording ({open} open frames)"
+    );
+    let bake = mien(&["bake", &t, "--out", &dir.join("out").display().to_string()]);
+    assert!(bake.status.success(), "{}", stderr(&bake));
+    assert!(dir.join("out/animation.glb").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn cues_past_their_audio_are_refused_or_trimmed() {
+    let dir = scratch("audio-only-trim");
+    // en_bread.wav lasts 2.4 s; these cues run to 3 s.
+    let tsv = dir.join("long.tsv");
+    std::fs::write(&tsv, "0.00\tX\n0.50\tB\n1.20\tC\n2.00\tA\n3.00\tX\n").unwrap();
+    let (t, wav) = (tsv.display().to_string(), voice("en_bread.wav"));
+    let refused = mien(&["lipsync", "--phonemes", &t, "--audio", &wav]);
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(
+        stderr(&refused).contains("--trim-cues"),
+        "{}",
+        stderr(&refused)
+    );
+    let trimmed = mien(&[
+        "lipsync",
+        "--phonemes",
+        &t,
+        "--audio",
+        &wav,
+        "--trim-cues",
+        "--visemes",
+        "--format",
+        "json",
+    ]);
+    assert!(trimmed.status.success(), "{}", stderr(&trimmed));
+    let rows: serde_json::Value = serde_json::from_slice(&trimmed.stdout).unwrap();
+    let end = rows.as_array().unwrap().last().unwrap()["end"]
+        .as_f64()
+        .unwrap();
+    assert!(end <= 2.41, "the track ends with the audio: {end}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
