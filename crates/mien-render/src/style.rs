@@ -99,9 +99,15 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
         let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         [v[0] / l, v[1] / l, v[2] / l]
     };
-    // The key light comes from the upper front, a little from the image's left;
-    // the fill from the other side, lower and weaker.
-    let key = unit([-0.42, 0.55, 0.72]);
+    // The realistic key light comes from the upper front, a little from the
+    // image's left; the fill from the other side, lower and weaker. The
+    // drawing's tone bands follow a frontal key from a little above, so they
+    // mark only form shadows (under the nose, lips and chin, the sides of the
+    // head) and leave both halves of a face at rest alike.
+    let key = match view.style {
+        Style::Realistic => unit([-0.42, 0.55, 0.72]),
+        Style::Drawing => unit([0.0, 0.42, 0.91]),
+    };
     let fill = unit([0.65, 0.05, 0.6]);
     let (style, bands, outline, specular) = match view.style {
         Style::Realistic => (0.0, 3.0, 0.0, 0.35),

@@ -14,7 +14,7 @@ use crate::obj::ObjMesh;
 /// How far (cm) the closing of the lips reaches from the lip line into the lips.
 const LIP_CLOSE_REACH: f32 = 1.0;
 /// How far (cm) the upper lid edges are raised at neutral, at the middle of the eye.
-const EYE_OPEN_UP: f32 = 0.20;
+const EYE_OPEN_UP: f32 = 0.06;
 /// How far (cm) the lower lid edges are lowered at neutral.
 const EYE_OPEN_DOWN: f32 = 0.07;
 /// How far (cm) the opening of the eyes reaches from the lid edge.
@@ -207,8 +207,9 @@ fn close_lips(pos: &mut [Vec3], upper: &[u32], lower: &[u32]) {
     }
 }
 
-/// Opens an eye a little wider than the canonical mesh: the upper lid edge rises and the
-/// lower one drops, most at the middle of the eye, with the lids around following.
+/// Opens an eye a little wider than the canonical mesh (so the upper lid rests at the top
+/// of the iris): the upper lid edge rises and the lower one drops, most at the middle of
+/// the eye, with the lids around following.
 fn open_eye(pos: &mut [Vec3], up: &[u32], lo: &[u32]) {
     let up_line = Curve::new(up.iter().map(|&i| pos[i as usize]).collect());
     let lo_line = Curve::new(lo.iter().map(|&i| pos[i as usize]).collect());

@@ -6,6 +6,7 @@ use glam::Vec3;
 use crate::anatomy::Anatomy;
 use crate::math::{bump, ellipse_bump};
 use crate::model::Tag;
+use crate::targets::eyes::lower_lid_lift;
 use crate::targets::regions::{across_lip, left_half, lip_weight, lips_weight, moves_with_lips};
 
 /// Falloff round the left mouth corner with different reaches toward the midline and
@@ -32,12 +33,17 @@ fn around_corner(
     )
 }
 
+/// How far (cm) the left mouth corner moves in `mouthSmileLeft`: 1.4 up, 1.0 out and 0.9
+/// back, about 2 cm in all.
+const SMILE_CORNER: Vec3 = Vec3::new(1.0, 1.4, -0.9);
+
 /// `mouthSmileLeft`: the left corner goes up, out and back. Along the lips the lift grows
 /// with the square of the distance from the midline (so the two smiles together bend the
-/// mouth line into a curve), the lower lip thins a little, and the cheek above bunches.
+/// mouth line into a curve), the lower lip thins a little, the cheek above bunches up and
+/// forward and pushes the lower lid up.
 pub fn smile(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     let xo = a.corner_outer.x;
-    let around = around_corner(a, p, t, 2.2, 2.4, 3.0, 1.8);
+    let around = around_corner(a, p, t, 1.5, 3.0, 3.4, 2.4);
     let along = if p.x <= xo {
         (p.x / xo).powi(2) * left_half(p.x)
     } else {
@@ -47,22 +53,23 @@ pub fn smile(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     let cheek = if moves_with_lips(t) && p.z > 1.0 {
         ellipse_bump(
             p.x - (a.corner_outer.x + 1.0),
-            p.y - (a.corner_outer.y + 1.6),
-            1.9,
-            1.7,
+            p.y - (a.corner_outer.y + 2.0),
+            2.3,
+            2.6,
         )
     } else {
         0.0
     };
     let thin = 0.15 * across_lip(a, p, false) * lip_weight(a, p, t, false, 0.3);
-    Vec3::new(0.55, 0.80, -0.35) * w
-        + Vec3::new(0.05, 0.22, 0.28) * cheek
+    SMILE_CORNER * w
+        + Vec3::new(0.05, 0.45, 0.35) * cheek
         + Vec3::new(0.0, thin * w, 0.0)
+        + lower_lid_lift(a, p, t, 0.22)
 }
 
 /// `mouthFrownLeft`: the left corner is pulled down.
 pub fn frown(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    Vec3::new(0.15, -0.90, -0.08) * around_corner(a, p, t, 2.5, 2.0, 1.4, 2.6)
+    Vec3::new(0.20, -1.00, -0.08) * around_corner(a, p, t, 2.6, 2.2, 1.6, 2.8)
 }
 
 /// `mouthDimpleLeft`: the left corner is pulled back and a little out.
@@ -72,7 +79,7 @@ pub fn dimple(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
 
 /// `mouthStretchLeft`: the left corner is pulled out and down; the lower lip stretches.
 pub fn stretch(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    let w = around_corner(a, p, t, 2.4, 2.0, 1.6, 2.2);
+    let w = around_corner(a, p, t, 2.8, 2.6, 1.8, 2.4);
     let low = lip_weight(a, p, t, false, 0.6) * left_half(p.x);
-    Vec3::new(0.50, -0.22, -0.15) * w + Vec3::new(0.0, -0.10, 0.0) * low
+    Vec3::new(0.85, -0.30, -0.20) * w + Vec3::new(0.0, -0.15, 0.0) * low
 }

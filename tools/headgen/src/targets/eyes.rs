@@ -47,23 +47,49 @@ pub fn wide(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
         a,
         p,
         t,
-        |x| Vec3::new(0.0, 0.55 * lid_open(a, x), 0.0),
+        |x| Vec3::new(0.0, 0.50 * lid_open(a, x), 0.0),
         1.3,
-        |x| Vec3::new(0.0, -0.12 * lid_open(a, x), 0.0),
+        |x| Vec3::new(0.0, -0.10 * lid_open(a, x), 0.0),
         0.7,
     )
 }
 
-/// `eyeSquintLeft`: the lower lid rises and the skin under it bunches up; the upper
-/// lid drops slightly.
+/// The left lower lid pushed up by the cheek: its edge rises `share` of the opening,
+/// the skin below following for 1.2 cm (for smiles and the cheek raiser).
+pub fn lower_lid_lift(a: &Anatomy, p: Vec3, t: &Tag, share: f32) -> Vec3 {
+    lids(
+        a,
+        p,
+        t,
+        |_| Vec3::ZERO,
+        1.0,
+        |x| -lid_gap(a, x) * share,
+        1.2,
+    )
+}
+
+/// How far (cm) the left lower lid edge rises at `x` in `eyeSquintLeft`: up to a
+/// straight line just above the chord between the eye's corners, staying below the
+/// upper lid.
+fn squint_rise(a: &Anatomy, x: f32) -> f32 {
+    let (x0, x1) = (a.eye.upper.x_min(), a.eye.upper.x_max());
+    let (y0, y1) = (a.eye.upper.at(x0).y, a.eye.upper.at(x1).y);
+    let f = ((x - x0) / (x1 - x0)).clamp(0.0, 1.0);
+    let line = y0 + (y1 - y0) * f + 0.06;
+    let up = a.eye.upper.at(x).y - 0.35 * a.eye_gap(x);
+    (line.min(up) - a.eye.lower.at(x).y).max(0.0)
+}
+
+/// `eyeSquintLeft`: the lower lid rises and straightens and the skin under it bunches
+/// up; the upper lid drops slightly.
 pub fn squint(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     let d = lids(
         a,
         p,
         t,
-        |x| lid_gap(a, x) * 0.16,
+        |x| lid_gap(a, x) * 0.12,
         0.7,
-        |x| -lid_gap(a, x) * 0.52,
+        |x| Vec3::new(0.0, squint_rise(a, x), 0.0),
         1.1,
     );
     let mut extra = Vec3::ZERO;

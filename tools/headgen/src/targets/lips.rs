@@ -71,7 +71,7 @@ pub fn shrug_lower(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     } else {
         smoothstep(a.chin.y, a.chin.y + 2.5, p.y)
     };
-    Vec3::new(0.0, 0.28, 0.22) * (v * bump(p.x, 3.0))
+    Vec3::new(0.0, 0.45, 0.28) * (v * bump(p.x, 3.0))
 }
 
 /// `mouthShrugUpper`: the upper lip pushes up and forward (the lower lip follows a little).
@@ -95,23 +95,25 @@ pub fn press(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
         return Vec3::ZERO;
     }
     let s = seam_y(a, p.x);
-    Vec3::new(0.08, -0.35 * (p.y - s).clamp(-1.2, 1.2), -0.08) * w
+    Vec3::new(0.08, -0.55 * (p.y - s).clamp(-1.2, 1.2), -0.12) * w
 }
 
 /// `mouthLowerDownLeft`: the left half of the lower lip is pulled down off the teeth.
 pub fn lower_down(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    let w = lip_weight(a, p, t, false, 0.9) * left_half(p.x) * corner_taper(a, p.x);
-    Vec3::new(0.0, -0.42, 0.06) * w
+    let w = lip_weight(a, p, t, false, 1.1) * left_half(p.x) * corner_taper(a, p.x);
+    Vec3::new(0.0, -0.65, 0.10) * w
 }
 
 /// `mouthUpperUpLeft`: the left half of the upper lip is raised off the teeth; the nose
 /// wing above lifts a little.
 pub fn upper_up(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    let w = lip_weight(a, p, t, true, 0.9) * left_half(p.x) * corner_taper(a, p.x);
+    let w = lip_weight(a, p, t, true, 1.1) * left_half(p.x) * corner_taper(a, p.x);
+    // Most at the lip's middle-outer thirds.
+    let thirds = 0.8 + 0.2 * smoothstep(0.0, 0.8, p.x.abs());
     let wing = if is_face(t) && p.z > 2.0 {
-        ellipse_bump(p.x - a.nose_wing.x, p.y - a.nose_wing.y, 0.9, 0.9)
+        ellipse_bump(p.x - a.nose_wing.x, p.y - a.nose_wing.y, 1.0, 1.0)
     } else {
         0.0
     };
-    Vec3::new(0.0, 0.42, 0.08) * w + Vec3::new(0.0, 0.10, 0.0) * wing
+    Vec3::new(0.0, 0.75, 0.10) * (w * thirds) + Vec3::new(0.0, 0.18, 0.0) * wing
 }

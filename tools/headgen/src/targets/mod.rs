@@ -5,7 +5,7 @@
 mod brows;
 mod cheeks_nose;
 mod corners;
-mod eyes;
+pub mod eyes;
 mod jaw;
 mod lips;
 pub mod regions;
@@ -75,6 +75,15 @@ fn make(name: &str) -> Option<Make> {
         "tongueOut" => Both(tongue::out),
         _ => return None,
     })
+}
+
+/// Extra bends of the normals (added to the displaced head's normals before they are
+/// made unit) for the `…Left` or unsided target of a name: creases finer than the mesh.
+fn bend(name: &str) -> Option<Field> {
+    match name {
+        "noseSneerLeft" => Some(cheeks_nose::sneer_bend),
+        _ => None,
+    }
 }
 
 /// The left twin of a `…Right` name.
@@ -150,7 +159,12 @@ pub fn build(
                     .zip(&d)
                     .map(|(p, d)| *p + *d)
                     .collect();
-                let n = model.normals(&moved, map, !sided);
+                let mut n = model.normals(&moved, map, !sided);
+                if let Some(b) = bend(name) {
+                    for ((n, p), t) in n.iter_mut().zip(&model.positions).zip(&model.tags) {
+                        *n = (*n + b(a, *p, t)).normalize();
+                    }
+                }
                 let nd = n.iter().zip(normals).map(|(a, b)| *a - *b).collect();
                 Target {
                     name,
