@@ -106,7 +106,7 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
     // head) and leave both halves of a face at rest alike.
     let key = match view.style {
         Style::Realistic => unit([-0.42, 0.55, 0.72]),
-        Style::Drawing => unit([0.0, 0.42, 0.91]),
+        Style::Drawing => unit([0.0, 0.6, 0.8]),
     };
     let fill = unit([0.65, 0.05, 0.6]);
     let (style, bands, outline, specular) = match view.style {
