@@ -13,7 +13,8 @@ pub enum Style {
     /// diffuse and a mild specular, on a neutral background.
     #[default]
     Realistic,
-    /// An illustration: flat tones in three bands with dark outlines, on paper.
+    /// An illustration: flat tones in three bands, lit from the front so they mark
+    /// only form shadows, with dark outlines, on paper.
     Drawing,
 }
 
