@@ -65,7 +65,7 @@ pub fn sneer_bend(_: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     }
     let across = bump(p.x, 1.5) * smoothstep(-0.9, 0.9, p.x);
     let dy = p.y - SNEER_CREASE_Y;
-    Vec3::new(0.0, -2.4, -0.8) * (across * bump(dy, 0.7))
+    Vec3::new(0.0, -1.6, -0.5) * (across * bump(dy, 0.7))
         + Vec3::new(0.0, 0.8, 0.0) * (across * bump(dy + 0.75, 0.5))
 }
 
