@@ -1,6 +1,6 @@
 //! Checks the shipped `assets/faces/head.glb` with the `gltf` crate: it loads, names the
 //! 52 ARKit targets on its mesh, is what the generator makes today, and its targets
-//! move what their names say.
+//! move what their names say, by amounts large enough to see.
 
 use std::path::PathBuf;
 
@@ -290,4 +290,63 @@ fn left_and_right_mirror_exactly() {
             }
         }
     }
+}
+
+#[test]
+fn targets_are_large_enough_to_see() {
+    let bytes = std::fs::read(shipped()).unwrap();
+    let (names, prims) = load(&bytes);
+    let idx = |n: &str| names.iter().position(|x| x == n).unwrap();
+    let prim = |m: &str| prims.iter().find(|p| p.material == m).unwrap();
+    let len = |d: [f32; 3]| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    // Largest upward (or, with `sign` −1, downward) move of a primitive's vertices, m.
+    let most_y = |m: &str, t: &str, sign: f32| {
+        prim(m).deltas[idx(t)]
+            .iter()
+            .map(|d| sign * d[1])
+            .fold(0.0f32, f32::max)
+    };
+    // A full smile moves the mouth corner about 2 cm (FACS 12E: 15–25 mm).
+    let lips = prim("lips");
+    let corner = (0..lips.positions.len())
+        .max_by(|&a, &b| lips.positions[a][0].total_cmp(&lips.positions[b][0]))
+        .unwrap();
+    let smile = len(lips.deltas[idx("mouthSmileLeft")][corner]);
+    assert!(
+        (0.017..0.025).contains(&smile),
+        "mouthSmileLeft moves the corner {smile} m"
+    );
+    assert!(lips.deltas[idx("mouthSmileLeft")][corner][1] > 0.012);
+    // The brows rise about 1 cm (1+2E: 8–12 mm) and lower about 5 mm (4: 4–6 mm).
+    let inner = most_y("brows", "browInnerUp", 1.0);
+    let outer = most_y("brows", "browOuterUpLeft", 1.0);
+    let down = most_y("brows", "browDownLeft", -1.0);
+    assert!((0.008..0.012).contains(&inner), "browInnerUp {inner} m");
+    assert!((0.008..0.012).contains(&outer), "browOuterUpLeft {outer} m");
+    assert!((0.004..0.0065).contains(&down), "browDownLeft {down} m");
+    // The upper lid rises a few millimetres (5E: 2–4 mm, shown sclera above the iris),
+    // the upper lip 5–8 mm (10E), the lower lip drops off the teeth.
+    let wide = most_y("skin", "eyeWideLeft", 1.0);
+    assert!((0.003..0.006).contains(&wide), "eyeWideLeft {wide} m");
+    let upper = most_y("lips", "mouthUpperUpLeft", 1.0);
+    assert!(
+        (0.005..0.008).contains(&upper),
+        "mouthUpperUpLeft {upper} m"
+    );
+    let lower = most_y("lips", "mouthLowerDownLeft", -1.0);
+    assert!(lower > 0.005, "mouthLowerDownLeft {lower} m");
+    // The cheek raiser, a smile and the lid tightener push the lower lid up (the lower
+    // lid: the skin that a blink raises); the sneer lifts the nose wing.
+    let skin = prim("skin");
+    let blink = &skin.deltas[idx("eyeBlinkLeft")];
+    for t in ["cheekSquintLeft", "mouthSmileLeft", "eyeSquintLeft"] {
+        let lid = skin.deltas[idx(t)]
+            .iter()
+            .zip(blink)
+            .filter(|(_, b)| b[1] > 0.0)
+            .map(|(d, _)| d[1])
+            .fold(0.0f32, f32::max);
+        assert!(lid > 0.0015, "{t} lifts the lower lid {lid} m");
+    }
+    assert!(most_y("skin", "noseSneerLeft", 1.0) > 0.005);
 }
