@@ -18,7 +18,7 @@ pub fn down(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     let outside = (sp.x_min() - p.x).max(p.x - sp.x_max()).max(0.0);
     let w = v * bump(outside, 1.3);
     let s = s.clamp(0.0, 1.0);
-    Vec3::new(-0.40 * (1.0 - 0.4 * s), -0.55 * (1.0 - 0.3 * s), 0.10) * w
+    Vec3::new(-0.45 * (1.0 - 0.5 * s), -0.60 * (1.0 - 0.55 * s), 0.10) * w
 }
 
 /// `browInnerUp`: both inner brows and the skin between them rise (and draw in a little).
