@@ -96,7 +96,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     for (k, style) in Style::ALL.into_iter().enumerate() {
         if sheets[k].len() > 1 {
             let path = out.join(format!("sheet-{style}.png"));
-            contact_sheet(&sheets[k], 4)?.save_png(&path)?;
+            contact_sheet(&sheets[k], &[], 4)?.save_png(&path)?;
             println!("{}", path.display());
         }
     }

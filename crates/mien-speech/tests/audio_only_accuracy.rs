@@ -1,0 +1,100 @@
+//! The audio-only fallback scored against exact phone timings (the demo voices, made
+//! by espeak-ng with its phoneme events), by Rhubarb's rule: mouth shape and openness
+//! frame by frame at 100 fps, and p/b/m closed within ±50 ms. Prints the table (run with
+//! `--nocapture`) and holds the figures above their floor, so a change to the analyser
+//! that makes them worse fails here.
+
+use std::path::PathBuf;
+
+use mien_speech::{
+    AudioFallbackParams, ImportOptions, LipsyncScore, VisemeMaps, analyse_fallback, decode, import,
+};
+
+const FPS: f64 = 100.0;
+
+fn voices() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/voices")
+}
+
+/// The score of the fallback on one demo line, and of the baseline any analyser must
+/// beat: the mouth closed in the reference's silences and mid-open (`ih`, Rhubarb's B)
+/// whenever it speaks, as a perfect voice-activity detector alone would give.
+fn score(line: &str) -> (LipsyncScore, LipsyncScore) {
+    let audio = std::fs::read(voices().join(format!("{line}.wav"))).unwrap();
+    let grid = std::fs::read(voices().join(format!("{line}.TextGrid"))).unwrap();
+    let decoded = decode(&audio).unwrap();
+    let imported = import(
+        &grid,
+        &ImportOptions {
+            file_name: format!("{line}.TextGrid"),
+            ..ImportOptions::default()
+        },
+    )
+    .unwrap();
+    let reference = VisemeMaps::builtin().map(&imported).track;
+    let fallback = analyse_fallback(&decoded, FPS, &AudioFallbackParams::builtin()).unwrap();
+    let frames: Vec<_> = fallback.frames.iter().map(|f| f.viseme).collect();
+    let constant: Vec<_> = (0..frames.len())
+        .map(|i| match reference.viseme_at(i as f64 / FPS) {
+            Some(mien_core::Viseme::Sil) | None => mien_core::Viseme::Sil,
+            Some(_) => mien_core::Viseme::Ih,
+        })
+        .collect();
+    (
+        LipsyncScore::of_frames(&reference, &frames, FPS),
+        LipsyncScore::of_frames(&reference, &constant, FPS),
+    )
+}
+
+#[test]
+fn the_fallback_on_the_demo_voices() {
+    let mut total = LipsyncScore::default();
+    let mut baseline = LipsyncScore::default();
+    println!("line           frames  exact %  openness %  p/b/m closed");
+    for line in [
+        "en_greeting",
+        "en_bread",
+        "es_greeting",
+        "de_bread",
+        "fr_greeting",
+    ] {
+        let (s, b) = score(line);
+        baseline.add(&b);
+        println!(
+            "{line:<14} {:>6}  {:>7.1}  {:>10.1}  {}/{}",
+            s.frames,
+            s.exact_percent(),
+            s.openness_percent(),
+            s.bilabials_closed,
+            s.bilabials
+        );
+        total.add(&s);
+    }
+    println!(
+        "{:<14} {:>6}  {:>7.1}  {:>10.1}  {}/{} ({:.0} %)",
+        "all",
+        total.frames,
+        total.exact_percent(),
+        total.openness_percent(),
+        total.bilabials_closed,
+        total.bilabials,
+        total.bilabial_percent()
+    );
+    println!(
+        "{:<14} {:>6}  {:>7.1}  {:>10.1}  (closed in silence, mid-open in speech)",
+        "baseline",
+        baseline.frames,
+        baseline.exact_percent(),
+        baseline.openness_percent()
+    );
+    assert!(total.frames > 1000, "every line is scored");
+    assert!(total.exact_percent() > baseline.exact_percent());
+    // Today's figures, as floors: the analyser may only get better.
+    assert!(total.exact_percent() >= FLOOR_EXACT, "{total:?}");
+    assert!(total.openness_percent() >= FLOOR_OPENNESS, "{total:?}");
+}
+
+/// Exact-shape agreement of the fallback today, rounded down.
+const FLOOR_EXACT: f64 = 66.0;
+/// Openness agreement of the fallback today, rounded down.
+const FLOOR_OPENNESS: f64 = 80.0;
