@@ -1,6 +1,7 @@
 //! Rendering the shipped head at 512×512 with a mid-expression frame (a warm
 //! smile while talking) in both styles, and the floor under every render in the
-//! same run: clearing an empty frame and reading it back.
+//! same run: clearing an empty frame and reading it back; and the PNG encoding that
+//! `mien render` adds to every frame.
 //!
 //! The backend is `MIEN_RENDER_BACKEND` (default: auto, a real GPU where there
 //! is one); the adapter is printed first so figures can be compared.
@@ -72,8 +73,61 @@ fn render(c: &mut Criterion) {
                 .expect("the frame clears")
         })
     });
+    // What mien render does with every frame besides drawing it.
+    let image = renderer
+        .render_frame(&scene, &frame, &view)
+        .expect("the frame renders");
+    group.bench_function("png_encode", |b| {
+        b.iter(|| black_box(&image).to_png().expect("the frame encodes"))
+    });
     group.finish();
+
+    // The ratios the renderer is held to: a frame against the floor, and a frame as
+    // `mien render` makes it (drawn, encoded, written) against the frame alone.
+    let per_frame = |f: &mut dyn FnMut()| {
+        for _ in 0..5 {
+            f();
+        }
+        let start = std::time::Instant::now();
+        for _ in 0..RATIO_FRAMES {
+            f();
+        }
+        start.elapsed().as_secs_f64() * 1000.0 / RATIO_FRAMES as f64
+    };
+    let dir = std::env::temp_dir().join(format!("mien-render-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a scratch folder");
+    for style in Style::ALL {
+        let view = View::square(style, SIZE);
+        let floor = per_frame(&mut || {
+            black_box(renderer.render_empty(&view).expect("the frame clears"));
+        });
+        let frame_ms = per_frame(&mut || {
+            black_box(
+                renderer
+                    .render_frame(&scene, &frame, &view)
+                    .expect("renders"),
+            );
+        });
+        let mut i = 0;
+        let end_to_end = per_frame(&mut || {
+            let image = renderer
+                .render_frame(&scene, &frame, &view)
+                .expect("renders");
+            let png = image.to_png().expect("encodes");
+            std::fs::write(dir.join(format!("{i:06}.png")), png).expect("writes");
+            i += 1;
+        });
+        println!(
+            "{style} at {SIZE}²: frame {frame_ms:.1} ms = {:.2}× the floor ({floor:.1} ms); drawn, encoded and written {end_to_end:.1} ms = {:.2}× the frame",
+            frame_ms / floor,
+            end_to_end / frame_ms
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Frames timed for each ratio.
+const RATIO_FRAMES: usize = 40;
 
 criterion_group!(benches, render);
 criterion_main!(benches);
