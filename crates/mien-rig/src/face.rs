@@ -49,7 +49,7 @@ pub enum SourceFormat {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MorphTarget {
     /// The largest vertex displacement of the target, where its positions are
-    /// plain floats (not sparse or quantized); `Some(0.0)` is a target that moves nothing.
+    /// floats, sparse or not (not quantized); `Some(0.0)` is a target that moves nothing.
     pub max_displacement: Option<f32>,
     /// Whether the target also moves normals.
     pub has_normals: bool,
@@ -513,42 +513,70 @@ fn target_names(extras: &gltf::json::Extras) -> Option<Vec<String>> {
     list.iter().map(|v| v.as_str().map(str::to_owned)).collect()
 }
 
-/// The largest displacement of a float `VEC3` accessor, read without trusting
-/// any offset; `None` for sparse, quantized or out-of-range data.
+/// The largest displacement of a float `VEC3` accessor, sparse or not, read without
+/// trusting any offset; `None` for quantized or out-of-range data.
 fn max_displacement(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Option<f32> {
-    if accessor.sparse().is_some()
-        || accessor.data_type() != DataType::F32
-        || accessor.dimensions() != Dimensions::Vec3
-    {
+    if accessor.data_type() != DataType::F32 || accessor.dimensions() != Dimensions::Vec3 {
         return None;
     }
-    let view = accessor.view()?;
-    let buffer = buffers.get(view.buffer().index())?;
-    let view_end = view.offset().checked_add(view.length())?;
-    let view_bytes = buffer.get(view.offset()..view_end)?;
-    let stride = view.stride().unwrap_or(12).max(12);
     let count = accessor.count();
-    if count == 0 {
-        return Some(0.0);
-    }
-    let last_end = accessor
-        .offset()
-        .checked_add((count - 1).checked_mul(stride)?)?
-        .checked_add(12)?;
-    if last_end > view_bytes.len() {
-        return None;
-    }
-    let mut max = 0.0f32;
-    for i in 0..count {
-        let at = accessor.offset() + i * stride;
-        let v = &view_bytes[at..at + 12];
-        let c = |k: usize| f32::from_le_bytes([v[4 * k], v[4 * k + 1], v[4 * k + 2], v[4 * k + 3]]);
-        let length = (c(0) * c(0) + c(1) * c(1) + c(2) * c(2)).sqrt();
-        if length.is_finite() {
-            max = max.max(length);
+    // The dense part: the buffer view's vectors, or zeros when a sparse accessor has none.
+    let mut lengths = match accessor.view() {
+        Some(view) => {
+            let bytes = view_bytes(&view, buffers)?;
+            let stride = view.stride().unwrap_or(12).max(12);
+            (0..count)
+                .map(|i| {
+                    vec3_length(
+                        bytes,
+                        accessor.offset().checked_add(i.checked_mul(stride)?)?,
+                    )
+                })
+                .collect::<Option<Vec<f32>>>()?
+        }
+        None => vec![0.0; count],
+    };
+    if let Some(sparse) = accessor.sparse() {
+        let indices = sparse.indices();
+        let index_bytes = view_bytes(&indices.view(), buffers)?;
+        let index_size = match indices.index_type() {
+            gltf::accessor::sparse::IndexType::U8 => 1,
+            gltf::accessor::sparse::IndexType::U16 => 2,
+            gltf::accessor::sparse::IndexType::U32 => 4,
+        };
+        let values = sparse.values();
+        let value_bytes = view_bytes(&values.view(), buffers)?;
+        for k in 0..sparse.count() {
+            let at = indices.offset().checked_add(k.checked_mul(index_size)?)?;
+            let raw = index_bytes.get(at..at.checked_add(index_size)?)?;
+            let index = match *raw {
+                [a] => usize::from(a),
+                [a, b] => usize::from(u16::from_le_bytes([a, b])),
+                [a, b, c, d] => u32::from_le_bytes([a, b, c, d]) as usize,
+                _ => return None,
+            };
+            let value = vec3_length(
+                value_bytes,
+                values.offset().checked_add(k.checked_mul(12)?)?,
+            )?;
+            *lengths.get_mut(index)? = value;
         }
     }
-    Some(max)
+    Some(lengths.into_iter().fold(0.0f32, f32::max))
+}
+
+/// The bytes of a buffer view, where the buffer holds them.
+fn view_bytes<'b>(view: &gltf::buffer::View<'_>, buffers: &'b [Vec<u8>]) -> Option<&'b [u8]> {
+    let buffer = buffers.get(view.buffer().index())?;
+    buffer.get(view.offset()..view.offset().checked_add(view.length())?)
+}
+
+/// The length of the little-endian `f32` vector at `at` in `bytes` (0 if not finite).
+fn vec3_length(bytes: &[u8], at: usize) -> Option<f32> {
+    let v = bytes.get(at..at.checked_add(12)?)?;
+    let c = |k: usize| f32::from_le_bytes([v[4 * k], v[4 * k + 1], v[4 * k + 2], v[4 * k + 3]]);
+    let length = (c(0) * c(0) + c(1) * c(1) + c(2) * c(2)).sqrt();
+    Some(if length.is_finite() { length } else { 0.0 })
 }
 
 #[cfg(test)]
