@@ -22,10 +22,15 @@ use crate::rules_arg;
 An emotional state is a point (arousal, valence, agency), each about -100..100: arousal is excitement, valence \
 pleasantness, agency self- (+, e.g. anger) versus other-directed (-, e.g. fear).\n\
 A mix of emotions in percent maps to the point sum(strength x the emotion's coordinates) (Equation 1); fuzzy rules \
-on the three dimensions then set each facial action.",
+on the three dimensions then set each facial action.\n\n\
+The rules are the built-in `perceptual` set unless --rules names another: it keeps the paper's model (the same \
+dimensions, memberships, emotions and rule form) with rules for every facial action of the six emotions' FACS \
+prototypes, fitted by `mien fit`, so each emotion at full strength shows its prototype. `--rules arya2009` is the \
+paper's Table 6 unchanged, which has no rules for the nose, the cheeks, the upper lip or the inner brows alone.",
     after_help = "Examples:\n  mien eval --mix joy=92.66,sadness=10.83,anger=1.83,disgust=1.09,surprise=79.74\n  \
 mien eval --point 55,33.3,6.18 --format json\n  mien eval --point -20,-45.5,-60 --explain\n  \
-mien eval --mix surprise=50,anger=50 --blend average\n  mien eval --point 55,33.3,6.18 --rules my-study.ron",
+mien eval --mix surprise=50,anger=50 --blend average\n  mien eval --point 55,33.3,6.18 --rules arya2009\n  \
+mien eval --point 55,33.3,6.18 --rules my-study.ron",
     group(clap::ArgGroup::new("state").required(true).args(["mix", "point"]))
 )]
 pub struct EvalArgs {
@@ -41,8 +46,9 @@ pub struct EvalArgs {
     #[arg(long, value_name = "MODE", default_value = "eu", value_parser = ["eu", "average"])]
     blend: String,
 
-    /// A rule set in RON (default: the embedded assets/rules/arya2009.ron).
-    #[arg(long, value_name = "FILE")]
+    /// A built-in rule set by name (`perceptual`, the default, fitted to the FACS prototypes;
+    /// `arya2009`, the paper's Table 6) or a rule file in RON.
+    #[arg(long, value_name = "NAME|FILE")]
     rules: Option<PathBuf>,
 
     /// Output format.

@@ -6,6 +6,7 @@ mod check;
 mod error;
 mod eval;
 mod face_arg;
+mod fit;
 mod fps_arg;
 mod input_file;
 mod lipsync;
@@ -55,6 +56,7 @@ enum Command {
     // Each command's help text lives on its argument struct; the main job comes first.
     Render(render::RenderArgs),
     Eval(eval::EvalArgs),
+    Fit(fit::FitArgs),
     Lipsync(lipsync::LipsyncArgs),
     Play(play::PlayArgs),
     Check(check::CheckArgs),
@@ -71,6 +73,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
     };
     match cli.command {
         Command::Eval(args) => eval::run(args, &access),
+        Command::Fit(args) => fit::run(args, &access),
         Command::Lipsync(args) => lipsync::run(args, &access),
         Command::Play(args) => play::run(args, &access),
         Command::Check(args) => check::run(args, &access),

@@ -117,6 +117,8 @@ channels! {
     StretchNoseLeft => Nose, Some(61), true, "widens the nostril";
     /// The right nostril widened (FAP 62 stretch_r_nose).
     StretchNoseRight => Nose, Some(62), true, "widens the nostril";
+    /// The chin boss pushed up, raising and pouting the lower lip, as in sadness (FACS AU17; FAP 18 depress_chin).
+    RaiseChin => Lips, Some(18), true, "raises the chin, pushing the lower lip up";
 }
 
 impl Channel {

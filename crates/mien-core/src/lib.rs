@@ -15,10 +15,14 @@
 mod action;
 mod aggregation;
 mod blend;
+mod builtin_rules;
 mod channel;
+mod cholesky;
 mod dimension;
 mod emotion;
 mod evaluation;
+mod fit;
+mod fit_targets;
 mod format_version;
 mod frame;
 mod label;
@@ -30,16 +34,23 @@ pub mod quote;
 mod region;
 mod rule;
 mod rule_file;
+mod rule_file_writer;
 mod rule_set;
 mod viseme;
 
 pub use action::{Action, Target};
 pub use aggregation::Aggregation;
 pub use blend::{BlendError, BlendMode, EmotionState};
+pub use builtin_rules::{
+    BUILTIN_RULE_SETS, DEFAULT_RULE_SET, PERCEPTUAL_BASE_RON, PERCEPTUAL_RON,
+    PERCEPTUAL_TARGETS_RON, names_builtin_rule_set,
+};
 pub use channel::{Channel, ChannelInfo, UnknownChannel};
 pub use dimension::{Dimension, EmotionPoint};
 pub use emotion::{Emotion, EmotionMix, MixError, point_of_percents};
 pub use evaluation::Evaluation;
+pub use fit::{ChannelFit, ChannelTotals, DEFAULT_RIDGE, Fit, FitError, fit, fit_header};
+pub use fit_targets::{Others, TargetRow, TargetsError, targets_from_csv, targets_from_ron};
 pub use format_version::{FORMAT_VERSION, FormatVersion};
 pub use frame::Frame;
 pub use label::{Comparison, Label};
@@ -50,5 +61,6 @@ pub use quote::{escape_control, quote_token, seconds};
 pub use region::{Region, RegionSet, UnknownRegion};
 pub use rule::{Rule, RuleInput};
 pub use rule_file::{ARYA2009_RON, RULE_FILE_VERSION, RuleFileError};
+pub use rule_file_writer::format_nominal;
 pub use rule_set::{Face, RuleSet};
 pub use viseme::{UnknownViseme, Viseme};

@@ -33,6 +33,7 @@ pub struct RuleSet {
     rules: Vec<Rule>,
     aggregation: Aggregation,
     faces: Vec<Face>,
+    given_faces: Vec<Option<Face>>,
     action_of_channel: [Option<Action>; Channel::COUNT],
 }
 
@@ -54,6 +55,7 @@ impl RuleSet {
             rules,
             aggregation,
             faces: Vec::new(),
+            given_faces: Vec::new(),
             action_of_channel: Channel::ALL.map(Action::of_channel),
         };
         let mut evaluation = set.new_evaluation();
@@ -68,7 +70,32 @@ impl RuleSet {
                 })
             })
             .collect();
+        set.given_faces = (0..set.emotions.len())
+            .map(|i| faces.get(i).copied().flatten())
+            .collect();
         set
+    }
+
+    /// The same rule set with each rule's nominal value replaced by `nominals`
+    /// (in rule order); `None` when the count differs or a value is outside -100..100.
+    pub fn with_nominals(&self, nominals: &[f64]) -> Option<RuleSet> {
+        if nominals.len() != self.rules.len() {
+            return None;
+        }
+        let rules = self
+            .rules
+            .iter()
+            .zip(nominals)
+            .map(|(rule, &value)| Rule::new(rule.inputs().to_vec(), rule.target(), value))
+            .collect::<Option<Vec<Rule>>>()?;
+        Some(RuleSet::new(
+            self.name.clone(),
+            self.emotions.clone(),
+            self.memberships,
+            rules,
+            self.aggregation,
+            self.given_faces.clone(),
+        ))
     }
 
     /// The rule set's name.
@@ -99,6 +126,12 @@ impl RuleSet {
     /// The nominal face of the emotion at `index`, for the `average` blend.
     pub fn face(&self, index: usize) -> Option<&Face> {
         self.faces.get(index)
+    }
+
+    /// The nominal face the file gave the emotion at `index`, if it gave one
+    /// (otherwise its face is the EU face at its point).
+    pub fn given_face(&self, index: usize) -> Option<&Face> {
+        self.given_faces.get(index).and_then(Option::as_ref)
     }
 
     /// An evaluation sized for this rule set.

@@ -3,7 +3,9 @@
 
 use std::path::{Path, PathBuf};
 
-use mien_core::{BlendMode, MixRules, RegionSet, RuleSet, point_of_percents};
+use mien_core::{
+    BlendMode, MixRules, RegionSet, RuleSet, names_builtin_rule_set, point_of_percents,
+};
 
 use crate::curve::Curve;
 use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
@@ -185,7 +187,23 @@ impl Checker {
             None => DEFAULT_FPS,
         };
         let rules = match &raw.rules {
-            None => Some(RuleSet::arya2009()),
+            None => Some(RuleSet::default_set()),
+            Some(name) if names_builtin_rule_set(&name.value) => {
+                let set = RuleSet::builtin(&name.value);
+                if set.is_none() {
+                    self.problem(
+                        name,
+                        format!(
+                            "no built-in rule set is called `{}` (built in: {}; a rule file's path needs \
+                             a path separator or the .ron extension, e.g. ./{}.ron)",
+                            mien_core::quote_token(&name.value),
+                            RuleSet::builtin_names(),
+                            mien_core::quote_token(&name.value)
+                        ),
+                    );
+                }
+                set
+            }
             Some(path) => self.read(path, "rule file").and_then(|(resolved, bytes)| {
                 let text = String::from_utf8_lossy(&bytes);
                 match RuleSet::from_ron(&resolved.display().to_string(), &text) {
@@ -221,7 +239,7 @@ impl Checker {
                     }
                 }),
         };
-        let rules_for_check = rules.clone().unwrap_or_else(RuleSet::arya2009);
+        let rules_for_check = rules.clone().unwrap_or_else(RuleSet::default_set);
         if raw.characters.value.is_empty() {
             self.problem(&raw.characters, "a timeline has at least one character");
         }
