@@ -1,0 +1,179 @@
+//! The default rule set through the ARKit rig map: each of the six emotions at full
+//! strength shows its FACS prototype's shapes, mixes show both components, and the
+//! map's gains bring the strongest values to the full shapes.
+
+use std::collections::BTreeMap;
+
+use mien_core::{EmotionMix, RuleSet};
+use mien_rig::{Input, RigMap};
+
+/// The ARKit weights (clamped to 0..1) of the default set at `mix`, and the sums
+/// before clamping.
+fn weights(mix: &str) -> (BTreeMap<String, f64>, BTreeMap<String, f64>) {
+    let rules = RuleSet::default_set();
+    let mix = EmotionMix::parse(mix, rules.emotions()).expect("a valid mix");
+    let mut eval = rules.new_evaluation();
+    rules.evaluate(mix.point(rules.emotions()), &mut eval);
+    let mut raw = BTreeMap::new();
+    for entry in RigMap::arkit52().entries {
+        *raw.entry(entry.target.clone()).or_insert(0.0) += entry.gain * entry.input.read(&eval.frame);
+    }
+    let clamped = raw.iter().map(|(k, v)| (k.clone(), v.clamp(0.0, 1.0))).collect();
+    (clamped, raw)
+}
+
+fn show(mix: &str, w: &BTreeMap<String, f64>) -> String {
+    let moved: Vec<String> = w
+        .iter()
+        .filter(|(_, v)| **v >= 0.05)
+        .map(|(k, v)| format!("{k} {v:.2}"))
+        .collect();
+    format!("{mix}: {}", moved.join(", "))
+}
+
+/// Asserts each of `high` (a shape, or shapes joined by `|` of which the largest
+/// counts) is ≥ `min` and each of `low` < 0.1.
+fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
+    let (w, _) = weights(mix);
+    eprintln!("{}", show(mix, &w));
+    for shape in high {
+        let value = shape
+            .split('|')
+            .map(|s| *w.get(s).unwrap_or_else(|| panic!("no shape {s}")))
+            .fold(0.0, f64::max);
+        assert!(value >= min, "{mix}: {shape} is {value:.3}, not ≥ {min}\n{}", show(mix, &w));
+    }
+    for shape in low {
+        let value = w[*shape];
+        assert!(value < 0.1, "{mix}: {shape} is {value:.3}, not < 0.1\n{}", show(mix, &w));
+    }
+}
+
+#[test]
+fn joy_is_cheeks_raised_and_corners_up() {
+    check(
+        "joy=100",
+        &["cheekSquintLeft", "cheekSquintRight", "mouthSmileLeft", "mouthSmileRight", "eyeSquintLeft"],
+        0.4,
+        &["mouthFrownLeft", "mouthFrownRight", "browDownLeft", "browInnerUp", "noseSneerLeft", "eyeWideLeft"],
+    );
+}
+
+#[test]
+fn sadness_is_inner_brows_up_corners_down_chin_raised() {
+    check(
+        "sadness=100",
+        &["browInnerUp", "mouthFrownLeft", "mouthFrownRight", "mouthShrugLower"],
+        0.4,
+        &["mouthSmileLeft", "mouthSmileRight", "browOuterUpLeft", "eyeWideLeft", "jawOpen", "cheekSquintLeft"],
+    );
+}
+
+#[test]
+fn surprise_is_brows_up_eyes_wide_jaw_dropped() {
+    check(
+        "surprise=100",
+        &["browInnerUp", "browOuterUpLeft", "browOuterUpRight", "eyeWideLeft", "eyeWideRight", "jawOpen"],
+        0.4,
+        &["eyeBlinkLeft", "eyeBlinkRight", "browDownLeft", "browDownRight", "noseSneerLeft", "mouthFrownLeft"],
+    );
+}
+
+#[test]
+fn fear_is_brows_up_and_together_eyes_wide_lips_stretched() {
+    check(
+        "fear=100",
+        &["browInnerUp", "browOuterUpLeft", "browDownLeft", "eyeWideLeft", "eyeWideRight", "mouthStretchLeft", "mouthStretchRight", "jawOpen"],
+        0.4,
+        &["eyeBlinkLeft", "mouthSmileLeft", "noseSneerLeft", "cheekSquintLeft"],
+    );
+}
+
+#[test]
+fn anger_is_brows_down_a_glare_and_a_square_open_mouth() {
+    check(
+        "anger=100",
+        &["browDownLeft", "browDownRight", "eyeWideLeft", "eyeSquintLeft", "eyeSquintRight", "mouthUpperUpLeft", "mouthLowerDownLeft", "jawOpen"],
+        0.4,
+        &["browInnerUp", "browOuterUpLeft", "eyeBlinkLeft", "mouthSmileLeft"],
+    );
+}
+
+#[test]
+fn disgust_is_nose_wrinkled_upper_lip_up_lower_lip_down() {
+    check(
+        "disgust=100",
+        &["noseSneerLeft", "noseSneerRight", "mouthUpperUpLeft", "mouthUpperUpRight", "mouthLowerDownLeft", "mouthLowerDownRight", "browDownLeft"],
+        0.4,
+        &["mouthSmileLeft", "mouthSmileRight", "browInnerUp", "browOuterUpLeft", "eyeWideLeft"],
+    );
+}
+
+#[test]
+fn mixes_show_both_components() {
+    // joy's smile and cheeks with surprise's brows, eyes and jaw.
+    check(
+        "joy=80,surprise=80",
+        &["mouthSmileLeft", "cheekSquintLeft", "browOuterUpLeft", "eyeWideLeft", "jawOpen"],
+        0.3,
+        &["mouthFrownLeft", "browDownLeft"],
+    );
+    // sadness's raised inner brows, frown and chin with anger's lowered brows and raised upper lip.
+    check(
+        "sadness=80,anger=80",
+        &["browInnerUp", "mouthFrownLeft", "mouthShrugLower", "browDownLeft", "mouthUpperUpLeft"],
+        0.3,
+        &["mouthSmileLeft"],
+    );
+    // fear's stretched lips and drawn brows with surprise's high brows, wide eyes and dropped jaw.
+    check(
+        "fear=80,surprise=80",
+        &["mouthStretchLeft", "browDownLeft", "browInnerUp", "browOuterUpLeft", "eyeWideLeft", "jawOpen"],
+        0.3,
+        &["eyeBlinkLeft", "mouthSmileLeft"],
+    );
+    // anger's glare and lowered brows with disgust's wrinkled nose and lips.
+    check(
+        "anger=70,disgust=70",
+        &["browDownLeft", "eyeSquintLeft", "noseSneerLeft", "mouthUpperUpLeft", "mouthLowerDownLeft"],
+        0.3,
+        &["browInnerUp", "mouthSmileLeft"],
+    );
+}
+
+#[test]
+fn the_strongest_values_reach_the_full_shapes() {
+    let rules = RuleSet::default_set();
+    let names: Vec<String> = rules.emotions().iter().map(|e| e.name.clone()).collect();
+    let mut mixes: Vec<String> = names.iter().map(|n| format!("{n}=100")).collect();
+    for (i, a) in names.iter().enumerate() {
+        for b in &names[i + 1..] {
+            mixes.push(format!("{a}=100,{b}=100"));
+        }
+    }
+    let mut strongest: BTreeMap<String, f64> = BTreeMap::new();
+    for mix in &mixes {
+        for (shape, v) in weights(mix).1 {
+            let s = strongest.entry(shape).or_insert(0.0);
+            *s = s.max(v);
+        }
+    }
+    // The shapes the expression layer drives (blinks, gaze, speech-only and viseme
+    // shapes are not for these rules to fill).
+    let map = RigMap::arkit52();
+    for entry in &map.entries {
+        let Input::Channel(channel, _) = entry.input else { continue };
+        let name = entry.target.as_str();
+        let expression = !name.starts_with("eyeLook")
+            && !name.starts_with("eyeBlink")
+            && !matches!(name, "cheekPuff" | "mouthPucker" | "mouthFunnel" | "mouthRollUpper" | "mouthRollLower" | "mouthPressLeft" | "mouthPressRight");
+        if !expression {
+            continue;
+        }
+        let value = strongest[name];
+        assert!(
+            (0.95..=1.3).contains(&value),
+            "{name} (from {channel}) peaks at {value:.3} over the emotions and their mixes; its gains should bring the strongest value to about 1"
+        );
+    }
+}
