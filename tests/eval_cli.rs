@@ -26,8 +26,17 @@ fn close(v: &serde_json::Value, expected: f64, tol: f64) -> bool {
 
 #[test]
 fn json_carries_the_worked_example_at_full_precision() {
-    let v = json(&["eval", "--point", "55,33.3,6.18", "--format", "json"]);
+    let v = json(&[
+        "eval",
+        "--point",
+        "55,33.3,6.18",
+        "--rules",
+        "arya2009",
+        "--format",
+        "json",
+    ]);
     assert_eq!(v["version"], 1);
+    assert_eq!(v["rules"], "arya2009");
     assert_eq!(v["blend"], "eu");
     assert_eq!(v["point"]["agency"], 6.18);
     assert_eq!(v["memberships"]["arousal"]["PM"], 0.8);
@@ -89,6 +98,8 @@ fn explain_lists_every_fired_rule() {
         "eval",
         "--point",
         "-20,-45.5,-60",
+        "--rules",
+        "arya2009",
         "--explain",
         "--format",
         "json",
@@ -108,7 +119,14 @@ fn explain_lists_every_fired_rule() {
     assert_eq!(corner["inputs"][0]["label"], "NM");
     assert!(close(&v["actions"]["LowerRaiseMouthCorner"], -36.4, 1e-9));
 
-    let table = stdout(&mien(&["eval", "--point", "-20,-45.5,-60", "--explain"]));
+    let table = stdout(&mien(&[
+        "eval",
+        "--point",
+        "-20,-45.5,-60",
+        "--rules",
+        "arya2009",
+        "--explain",
+    ]));
     assert!(table.contains("rules fired (21 of 108)"), "{table}");
     assert!(table.contains("agency.OpenCloseJaw.NH"), "{table}");
 }
@@ -119,6 +137,8 @@ fn csv_is_one_header_and_one_numeric_row() {
         "eval",
         "--point",
         "55,33.3,6.18",
+        "--rules",
+        "arya2009",
         "--format",
         "csv",
         "--explain",
@@ -295,6 +315,52 @@ fn bad_input_is_one_line_and_exit_2() {
 }
 
 #[test]
+fn the_default_is_perceptual_and_sets_are_named() {
+    let default = json(&["eval", "--mix", "disgust=100", "--format", "json"]);
+    assert_eq!(default["rules"], "perceptual");
+    let named = json(&[
+        "eval",
+        "--mix",
+        "disgust=100",
+        "--rules",
+        "perceptual",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(default, named);
+    let file = json(&[
+        "eval",
+        "--mix",
+        "disgust=100",
+        "--rules",
+        &format!("{}/assets/rules/perceptual.ron", env!("CARGO_MANIFEST_DIR")),
+        "--format",
+        "json",
+    ]);
+    assert_eq!(default["channels"], file["channels"]);
+    // The paper's Table 6 has no nose rule; the perceptual set wrinkles disgust's nose.
+    let paper = json(&[
+        "eval",
+        "--mix",
+        "disgust=100",
+        "--rules",
+        "arya2009",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(paper["channels"]["RaiseNose"], 0.0);
+    assert!(default["channels"]["RaiseNose"].as_f64().unwrap() > 30.0);
+    let out = mien(&["eval", "--point", "1,2,3", "--rules", "paper"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out)
+            .contains("no built-in rule set is called `paper` (built in: arya2009, perceptual"),
+        "{}",
+        stderr(&out)
+    );
+}
+
+#[test]
 fn help_explains_the_emotion_space() {
     let out = mien(&["eval", "--help"]);
     assert!(out.status.success());
@@ -304,6 +370,14 @@ fn help_explains_the_emotion_space() {
         "{text}"
     );
     assert!(text.contains("Equation 1"), "{text}");
+    assert!(
+        text.contains("The rules are the built-in `perceptual` set unless --rules names another"),
+        "{text}"
+    );
+    assert!(
+        text.contains("`--rules arya2009` is the paper's Table 6 unchanged"),
+        "{text}"
+    );
 }
 
 #[test]

@@ -96,7 +96,8 @@ fn csv_frames_of_a_demo_line() {
             "StretchMouthCornerLeft",
             "StretchMouthCornerRight",
             "LowerRaiseMouthCornerLeft",
-            "LowerRaiseMouthCornerRight"
+            "LowerRaiseMouthCornerRight",
+            "RaiseChin"
         ]
     );
     for (i, row) in rows.iter().enumerate() {

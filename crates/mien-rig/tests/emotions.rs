@@ -16,9 +16,13 @@ fn weights(mix: &str) -> (BTreeMap<String, f64>, BTreeMap<String, f64>) {
     rules.evaluate(mix.point(rules.emotions()), &mut eval);
     let mut raw = BTreeMap::new();
     for entry in RigMap::arkit52().entries {
-        *raw.entry(entry.target.clone()).or_insert(0.0) += entry.gain * entry.input.read(&eval.frame);
+        *raw.entry(entry.target.clone()).or_insert(0.0) +=
+            entry.gain * entry.input.read(&eval.frame);
     }
-    let clamped = raw.iter().map(|(k, v)| (k.clone(), v.clamp(0.0, 1.0))).collect();
+    let clamped = raw
+        .iter()
+        .map(|(k, v)| (k.clone(), v.clamp(0.0, 1.0)))
+        .collect();
     (clamped, raw)
 }
 
@@ -41,11 +45,19 @@ fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
             .split('|')
             .map(|s| *w.get(s).unwrap_or_else(|| panic!("no shape {s}")))
             .fold(0.0, f64::max);
-        assert!(value >= min, "{mix}: {shape} is {value:.3}, not ≥ {min}\n{}", show(mix, &w));
+        assert!(
+            value >= min,
+            "{mix}: {shape} is {value:.3}, not ≥ {min}\n{}",
+            show(mix, &w)
+        );
     }
     for shape in low {
         let value = w[*shape];
-        assert!(value < 0.1, "{mix}: {shape} is {value:.3}, not < 0.1\n{}", show(mix, &w));
+        assert!(
+            value < 0.1,
+            "{mix}: {shape} is {value:.3}, not < 0.1\n{}",
+            show(mix, &w)
+        );
     }
 }
 
@@ -53,9 +65,22 @@ fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
 fn joy_is_cheeks_raised_and_corners_up() {
     check(
         "joy=100",
-        &["cheekSquintLeft", "cheekSquintRight", "mouthSmileLeft", "mouthSmileRight", "eyeSquintLeft"],
+        &[
+            "cheekSquintLeft",
+            "cheekSquintRight",
+            "mouthSmileLeft",
+            "mouthSmileRight",
+            "eyeSquintLeft",
+        ],
         0.4,
-        &["mouthFrownLeft", "mouthFrownRight", "browDownLeft", "browInnerUp", "noseSneerLeft", "eyeWideLeft"],
+        &[
+            "mouthFrownLeft",
+            "mouthFrownRight",
+            "browDownLeft",
+            "browInnerUp",
+            "noseSneerLeft",
+            "eyeWideLeft",
+        ],
     );
 }
 
@@ -63,9 +88,21 @@ fn joy_is_cheeks_raised_and_corners_up() {
 fn sadness_is_inner_brows_up_corners_down_chin_raised() {
     check(
         "sadness=100",
-        &["browInnerUp", "mouthFrownLeft", "mouthFrownRight", "mouthShrugLower"],
+        &[
+            "browInnerUp",
+            "mouthFrownLeft",
+            "mouthFrownRight",
+            "mouthShrugLower",
+        ],
         0.4,
-        &["mouthSmileLeft", "mouthSmileRight", "browOuterUpLeft", "eyeWideLeft", "jawOpen", "cheekSquintLeft"],
+        &[
+            "mouthSmileLeft",
+            "mouthSmileRight",
+            "browOuterUpLeft",
+            "eyeWideLeft",
+            "jawOpen",
+            "cheekSquintLeft",
+        ],
     );
 }
 
@@ -73,9 +110,23 @@ fn sadness_is_inner_brows_up_corners_down_chin_raised() {
 fn surprise_is_brows_up_eyes_wide_jaw_dropped() {
     check(
         "surprise=100",
-        &["browInnerUp", "browOuterUpLeft", "browOuterUpRight", "eyeWideLeft", "eyeWideRight", "jawOpen"],
+        &[
+            "browInnerUp",
+            "browOuterUpLeft",
+            "browOuterUpRight",
+            "eyeWideLeft",
+            "eyeWideRight",
+            "jawOpen",
+        ],
         0.4,
-        &["eyeBlinkLeft", "eyeBlinkRight", "browDownLeft", "browDownRight", "noseSneerLeft", "mouthFrownLeft"],
+        &[
+            "eyeBlinkLeft",
+            "eyeBlinkRight",
+            "browDownLeft",
+            "browDownRight",
+            "noseSneerLeft",
+            "mouthFrownLeft",
+        ],
     );
 }
 
@@ -83,9 +134,23 @@ fn surprise_is_brows_up_eyes_wide_jaw_dropped() {
 fn fear_is_brows_up_and_together_eyes_wide_lips_stretched() {
     check(
         "fear=100",
-        &["browInnerUp", "browOuterUpLeft", "browDownLeft", "eyeWideLeft", "eyeWideRight", "mouthStretchLeft", "mouthStretchRight", "jawOpen"],
+        &[
+            "browInnerUp",
+            "browOuterUpLeft",
+            "browDownLeft",
+            "eyeWideLeft",
+            "eyeWideRight",
+            "mouthStretchLeft",
+            "mouthStretchRight",
+            "jawOpen",
+        ],
         0.4,
-        &["eyeBlinkLeft", "mouthSmileLeft", "noseSneerLeft", "cheekSquintLeft"],
+        &[
+            "eyeBlinkLeft",
+            "mouthSmileLeft",
+            "noseSneerLeft",
+            "cheekSquintLeft",
+        ],
     );
 }
 
@@ -93,9 +158,23 @@ fn fear_is_brows_up_and_together_eyes_wide_lips_stretched() {
 fn anger_is_brows_down_a_glare_and_a_square_open_mouth() {
     check(
         "anger=100",
-        &["browDownLeft", "browDownRight", "eyeWideLeft", "eyeSquintLeft", "eyeSquintRight", "mouthUpperUpLeft", "mouthLowerDownLeft", "jawOpen"],
+        &[
+            "browDownLeft",
+            "browDownRight",
+            "eyeWideLeft",
+            "eyeSquintLeft",
+            "eyeSquintRight",
+            "mouthUpperUpLeft",
+            "mouthLowerDownLeft",
+            "jawOpen",
+        ],
         0.4,
-        &["browInnerUp", "browOuterUpLeft", "eyeBlinkLeft", "mouthSmileLeft"],
+        &[
+            "browInnerUp",
+            "browOuterUpLeft",
+            "eyeBlinkLeft",
+            "mouthSmileLeft",
+        ],
     );
 }
 
@@ -103,9 +182,23 @@ fn anger_is_brows_down_a_glare_and_a_square_open_mouth() {
 fn disgust_is_nose_wrinkled_upper_lip_up_lower_lip_down() {
     check(
         "disgust=100",
-        &["noseSneerLeft", "noseSneerRight", "mouthUpperUpLeft", "mouthUpperUpRight", "mouthLowerDownLeft", "mouthLowerDownRight", "browDownLeft"],
+        &[
+            "noseSneerLeft",
+            "noseSneerRight",
+            "mouthUpperUpLeft",
+            "mouthUpperUpRight",
+            "mouthLowerDownLeft",
+            "mouthLowerDownRight",
+            "browDownLeft",
+        ],
         0.4,
-        &["mouthSmileLeft", "mouthSmileRight", "browInnerUp", "browOuterUpLeft", "eyeWideLeft"],
+        &[
+            "mouthSmileLeft",
+            "mouthSmileRight",
+            "browInnerUp",
+            "browOuterUpLeft",
+            "eyeWideLeft",
+        ],
     );
 }
 
@@ -114,28 +207,53 @@ fn mixes_show_both_components() {
     // joy's smile and cheeks with surprise's brows, eyes and jaw.
     check(
         "joy=80,surprise=80",
-        &["mouthSmileLeft", "cheekSquintLeft", "browOuterUpLeft", "eyeWideLeft", "jawOpen"],
+        &[
+            "mouthSmileLeft",
+            "cheekSquintLeft",
+            "browOuterUpLeft",
+            "eyeWideLeft",
+            "jawOpen",
+        ],
         0.3,
         &["mouthFrownLeft", "browDownLeft"],
     );
     // sadness's raised inner brows, frown and chin with anger's lowered brows and raised upper lip.
     check(
         "sadness=80,anger=80",
-        &["browInnerUp", "mouthFrownLeft", "mouthShrugLower", "browDownLeft", "mouthUpperUpLeft"],
+        &[
+            "browInnerUp",
+            "mouthFrownLeft",
+            "mouthShrugLower",
+            "browDownLeft",
+            "mouthUpperUpLeft",
+        ],
         0.3,
         &["mouthSmileLeft"],
     );
     // fear's stretched lips and drawn brows with surprise's high brows, wide eyes and dropped jaw.
     check(
         "fear=80,surprise=80",
-        &["mouthStretchLeft", "browDownLeft", "browInnerUp", "browOuterUpLeft", "eyeWideLeft", "jawOpen"],
+        &[
+            "mouthStretchLeft",
+            "browDownLeft",
+            "browInnerUp",
+            "browOuterUpLeft",
+            "eyeWideLeft",
+            "jawOpen",
+        ],
         0.3,
         &["eyeBlinkLeft", "mouthSmileLeft"],
     );
     // anger's glare and lowered brows with disgust's wrinkled nose and lips.
     check(
         "anger=70,disgust=70",
-        &["browDownLeft", "eyeSquintLeft", "noseSneerLeft", "mouthUpperUpLeft", "mouthLowerDownLeft"],
+        &[
+            "browDownLeft",
+            "eyeSquintLeft",
+            "noseSneerLeft",
+            "mouthUpperUpLeft",
+            "mouthLowerDownLeft",
+        ],
         0.3,
         &["browInnerUp", "mouthSmileLeft"],
     );
@@ -162,11 +280,22 @@ fn the_strongest_values_reach_the_full_shapes() {
     // shapes are not for these rules to fill).
     let map = RigMap::arkit52();
     for entry in &map.entries {
-        let Input::Channel(channel, _) = entry.input else { continue };
+        let Input::Channel(channel, _) = entry.input else {
+            continue;
+        };
         let name = entry.target.as_str();
         let expression = !name.starts_with("eyeLook")
             && !name.starts_with("eyeBlink")
-            && !matches!(name, "cheekPuff" | "mouthPucker" | "mouthFunnel" | "mouthRollUpper" | "mouthRollLower" | "mouthPressLeft" | "mouthPressRight");
+            && !matches!(
+                name,
+                "cheekPuff"
+                    | "mouthPucker"
+                    | "mouthFunnel"
+                    | "mouthRollUpper"
+                    | "mouthRollLower"
+                    | "mouthPressLeft"
+                    | "mouthPressRight"
+            );
         if !expression {
             continue;
         }

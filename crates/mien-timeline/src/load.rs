@@ -583,3 +583,53 @@ fn rule_problem(e: mien_core::RuleFileError) -> Problem {
         message: e.message,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn timeline(rules: &str) -> String {
+        format!(
+            "(\n    version: 1,\n{rules}    characters: [(name: \"A\", tracks: [(name: \"t\", keys: [(time_s: 0, mix: {{\"disgust\": 100}})])])],\n)\n"
+        )
+    }
+
+    fn load(text: &str) -> Result<Loaded, TimelineError> {
+        Timeline::from_text("t.ron", text, Path::new("."), Path::new("t.ron"))
+    }
+
+    #[test]
+    fn rules_by_name_and_the_perceptual_default() {
+        let default = load(&timeline("")).unwrap().timeline;
+        assert_eq!(default.rules, RuleSet::perceptual());
+        let named = load(&timeline("    rules: \"arya2009\",\n"))
+            .unwrap()
+            .timeline;
+        assert_eq!(named.rules, RuleSet::arya2009());
+        let perceptual = load(&timeline("    rules: \"perceptual\",\n"))
+            .unwrap()
+            .timeline;
+        assert_eq!(perceptual.rules, RuleSet::perceptual());
+    }
+
+    #[test]
+    fn an_unknown_name_is_a_located_problem_and_a_path_is_a_file() {
+        let err = load(&timeline("    rules: \"paper\",\n")).unwrap_err();
+        assert_eq!(err.problems.len(), 1, "{err}");
+        let problem = &err.problems[0];
+        assert_eq!(problem.position, Some((3, 12)), "{problem}");
+        assert!(
+            problem
+                .message
+                .contains("no built-in rule set is called `paper` (built in: arya2009, perceptual"),
+            "{problem}"
+        );
+        let err = load(&timeline("    rules: \"no/such.ron\",\n")).unwrap_err();
+        assert!(
+            err.problems[0]
+                .message
+                .contains("cannot read the rule file"),
+            "{err}"
+        );
+    }
+}

@@ -84,3 +84,40 @@ fn faults_are_located() {
     assert!(e.message.contains("unknown emotion `awe`"), "{e}");
     assert_eq!(csv_error("name\n").line, 1);
 }
+
+#[test]
+fn mutated_targets_never_panic() {
+    let emotions = RuleSet::arya2009().emotions().to_vec();
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut next = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        seed
+    };
+    for (text, csv) in [(crate::PERCEPTUAL_TARGETS_RON, false), (CSV, true)] {
+        for _ in 0..300 {
+            let mut bytes = text.as_bytes().to_vec();
+            for _ in 0..1 + next() % 4 {
+                let at = (next() % bytes.len() as u64) as usize;
+                match next() % 3 {
+                    0 => bytes[at] = b"(){}[],:\"#-.019eZ\n"[(next() % 18) as usize],
+                    1 => {
+                        bytes.remove(at);
+                    }
+                    _ => bytes.insert(at, bytes[at]),
+                }
+            }
+            let mutated = String::from_utf8_lossy(&bytes);
+            // Either rows or a located error; never a panic.
+            let result = if csv {
+                targets_from_csv("m.csv", &mutated, &emotions)
+            } else {
+                targets_from_ron("m.ron", &mutated, &emotions)
+            };
+            if let Err(e) = result {
+                assert!(e.line >= 1 && e.column >= 1, "{e}");
+            }
+        }
+    }
+}
