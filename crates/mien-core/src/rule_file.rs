@@ -1,8 +1,8 @@
 //! Rule files: the RON text of a rule set, validated while it is read.
 //!
 //! Every check runs inside deserialization, so each error carries the line and
-//! column of the value at fault. The embedded default is
-//! `assets/rules/arya2009.ron`.
+//! column of the value at fault. The paper's set, `assets/rules/arya2009.ron`, is
+//! embedded here; the built-in sets by name are in `builtin_rules`.
 
 use std::cell::RefCell;
 use std::collections::{BTreeMap, BTreeSet};
@@ -18,7 +18,7 @@ use crate::{
     RuleInput, RuleSet, Target,
 };
 
-/// The text of the default rule set, the paper's Tables 3 and 6.
+/// The text of the paper's rule set (`arya2009`): its Tables 3 and 6.
 pub const ARYA2009_RON: &str = include_str!("../../../assets/rules/arya2009.ron");
 
 /// The version of the rule-file format this build reads.
@@ -39,7 +39,7 @@ pub struct RuleFileError {
 }
 
 impl RuleSet {
-    /// The default rule set: the paper's Table 3 and Table 6 with the spec's
+    /// The paper's rule set (`arya2009`): its Table 3 and Table 6 with the spec's
     /// default memberships and `sum` aggregation.
     pub fn arya2009() -> RuleSet {
         // The embedded file is checked by the tests; reading it cannot fail.

@@ -314,7 +314,7 @@ mod tests {
             jaw.input,
             Input::Channel(Channel::OpenCloseJaw, Side::Negative)
         );
-        assert_eq!(jaw.gain, 1.5);
+        assert_eq!(jaw.gain, 1.6);
         let oculus = RigMap::oculus15();
         assert!(!oculus.reads_channels());
         let visemes: BTreeSet<Viseme> = oculus

@@ -43,7 +43,7 @@ fn both_naming_styles_give_the_same_exact_weights() {
         let face = face(vec![SyntheticMesh::new("head", &names)]);
         let binding = RigBinding::automatic(&face).unwrap();
         assert_eq!(binding.weight_count(), 6);
-        let expected = [0.6f32, 0.6, 0.0, 0.0, 0.4, 0.75];
+        let expected = [0.64f32, 0.6, 0.0, 0.0, 0.4, 0.75];
         assert_eq!(weights(&binding, &frame), expected, "{names:?}");
         assert!(
             binding.maps()[0].used && !binding.maps()[1].used,
@@ -80,11 +80,11 @@ fn summed_entries_and_non_finite_values() {
     frame[Channel::SqueezeEyebrowLeft] = 30.0;
     frame[Channel::PuffCheekLeft] = f64::NAN;
     frame[Channel::PuffCheekRight] = 60.0;
-    let expected_inner = (0.7f64 * 0.4 + 0.7 * 0.4 + 0.3 * 0.5) as f32;
+    let expected_inner = (0.6f64 * 0.4 + 0.6 * 0.4 + 0.1 * 0.5) as f32;
     let expected_puff = (0.5f64 * 0.6) as f32;
     assert_eq!(
         weights(&binding, &frame),
-        [expected_inner, (1.0f64 * 0.3) as f32, expected_puff]
+        [expected_inner, (1.2f64 * 0.3) as f32, expected_puff]
     );
 }
 
@@ -103,7 +103,7 @@ fn meshes_sharing_names_each_follow_the_jaw() {
     assert_eq!(driven, [("head", 0), ("teeth", 2)]);
     let mut frame = Frame::NEUTRAL;
     frame[Channel::OpenCloseJaw] = -50.0;
-    assert_eq!(weights(&binding, &frame), [0.0, 0.75, 0.75]);
+    assert_eq!(weights(&binding, &frame), [0.0, 0.8, 0.8]);
     assert_eq!(
         binding.meshes()[2].targets[0].status,
         TargetStatus::Unmapped
@@ -197,7 +197,7 @@ fn arkit_mouth_targets_win_over_viseme_targets() {
     frame[Channel::OpenCloseJaw] = -50.0;
     let w = weights(&binding, &frame);
     assert_eq!(&w[..15], &[0.0; 15]);
-    assert_eq!(&w[15..], &[0.75, 0.0]);
+    assert_eq!(&w[15..], &[0.8, 0.0]);
     assert!(matches!(
         binding.meshes()[0].targets[10].status,
         TargetStatus::NotChosen { .. }

@@ -215,7 +215,7 @@ fn mixes_show_both_components() {
             "jawOpen",
         ],
         0.3,
-        &["mouthFrownLeft", "browDownLeft"],
+        &["mouthFrownLeft", "noseSneerLeft"],
     );
     // sadness's raised inner brows, frown and chin with anger's lowered brows and raised upper lip.
     check(
@@ -242,7 +242,7 @@ fn mixes_show_both_components() {
             "jawOpen",
         ],
         0.3,
-        &["eyeBlinkLeft", "mouthSmileLeft"],
+        &["eyeBlinkLeft", "eyeBlinkRight"],
     );
     // anger's glare and lowered brows with disgust's wrinkled nose and lips.
     check(

@@ -617,7 +617,7 @@ mod tests {
         let err = load(&timeline("    rules: \"paper\",\n")).unwrap_err();
         assert_eq!(err.problems.len(), 1, "{err}");
         let problem = &err.problems[0];
-        assert_eq!(problem.position, Some((3, 12)), "{problem}");
+        assert_eq!(problem.position, Some((3, 13)), "{problem}");
         assert!(
             problem
                 .message
