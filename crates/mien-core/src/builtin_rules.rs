@@ -90,6 +90,26 @@ mod tests {
     }
 
     #[test]
+    fn valence_drives_the_mouth_corners() {
+        // The paper's strongest dimensional finding holds in the perceptual set too:
+        // along the valence axis the corners rise with valence (or hold, where the
+        // memberships are flat), with its sign.
+        let rules = RuleSet::perceptual();
+        let mut e = rules.new_evaluation();
+        let mut previous = f64::NEG_INFINITY;
+        for v in (-80..=80).step_by(10) {
+            let v = f64::from(v);
+            rules.evaluate(crate::EmotionPoint::new(0.0, v, 0.0), &mut e);
+            let corner = e.frame[crate::Channel::LowerRaiseMouthCornerLeft];
+            assert!(corner >= previous, "valence {v}: {corner} after {previous}");
+            if v.abs() >= 20.0 {
+                assert_eq!(corner.signum(), v.signum(), "valence {v}: {corner}");
+            }
+            previous = corner;
+        }
+    }
+
+    #[test]
     fn the_base_keeps_the_perceptual_structure() {
         let base = RuleSet::from_ron("perceptual-base.ron", PERCEPTUAL_BASE_RON).unwrap();
         let fitted = RuleSet::perceptual();
