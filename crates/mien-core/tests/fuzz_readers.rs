@@ -45,9 +45,14 @@ fn deep_nesting_in_a_rule_file_is_a_clean_error() {
     let deep = ARYA2009_RON.replacen("table: [", &format!("table: {}", "[".repeat(100_000)), 1);
     // A table row is `( … )`: the reader stops at the second bracket, cleanly.
     let e = RuleSet::from_ron("rules.ron", &deep).unwrap_err();
+    let table_line = ARYA2009_RON
+        .lines()
+        .position(|l| l.contains("table: ["))
+        .expect("the rule file has a table")
+        + 1;
     assert_eq!(
         (e.line, e.message.as_str()),
-        (62, "expected opening `(`"),
+        (table_line, "expected opening `(`"),
         "{e}"
     );
     let deep = DEFAULT_MIX_RON.replacen(

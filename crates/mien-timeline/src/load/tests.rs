@@ -583,3 +583,49 @@ fn live_voices_are_read_through_the_file_access() {
     assert!(err.to_string().contains("leaves the sandbox"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+// Rule sets by name.
+fn timeline_with_rules(rules: &str) -> String {
+    format!(
+        "(\n    version: 1,\n{rules}    characters: [(name: \"A\", tracks: [(name: \"t\", keys: [(time_s: 0, mix: {{\"disgust\": 100}})])])],\n)\n"
+    )
+}
+
+fn load_ron(text: &str) -> Result<Loaded, TimelineError> {
+    Timeline::from_text("t.ron", text, Path::new("."), Path::new("t.ron"))
+}
+
+#[test]
+fn rules_by_name_and_the_perceptual_default() {
+    let default = load_ron(&timeline_with_rules("")).unwrap().timeline;
+    assert_eq!(default.rules, RuleSet::perceptual());
+    let named = load_ron(&timeline_with_rules("    rules: \"arya2009\",\n"))
+        .unwrap()
+        .timeline;
+    assert_eq!(named.rules, RuleSet::arya2009());
+    let perceptual = load_ron(&timeline_with_rules("    rules: \"perceptual\",\n"))
+        .unwrap()
+        .timeline;
+    assert_eq!(perceptual.rules, RuleSet::perceptual());
+}
+
+#[test]
+fn an_unknown_name_is_a_located_problem_and_a_path_is_a_file() {
+    let err = load_ron(&timeline_with_rules("    rules: \"paper\",\n")).unwrap_err();
+    assert_eq!(err.problems.len(), 1, "{err}");
+    let problem = &err.problems[0];
+    assert_eq!(problem.position, Some((3, 13)), "{problem}");
+    assert!(
+        problem
+            .message
+            .contains("no built-in rule set is called `paper` (built in: arya2009, perceptual"),
+        "{problem}"
+    );
+    let err = load_ron(&timeline_with_rules("    rules: \"no/such.ron\",\n")).unwrap_err();
+    assert!(
+        err.problems[0]
+            .message
+            .contains("cannot read the rule file"),
+        "{err}"
+    );
+}
