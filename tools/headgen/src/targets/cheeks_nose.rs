@@ -21,7 +21,7 @@ pub fn puff(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
 /// `cheekSquintLeft`: the apple of the left cheek lifts 6 mm toward the eye and bulges
 /// forward, pushing the lower lid up a third of the opening.
 pub fn squint(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
-    let lid = lower_lid_lift(a, p, t, 0.32);
+    let lid = lower_lid_lift(a, p, t, 0.2);
     if !is_face(t) || p.z < 1.0 {
         return lid;
     }

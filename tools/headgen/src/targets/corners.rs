@@ -64,7 +64,7 @@ pub fn smile(a: &Anatomy, p: Vec3, t: &Tag) -> Vec3 {
     SMILE_CORNER * w
         + Vec3::new(0.05, 0.45, 0.35) * cheek
         + Vec3::new(0.0, thin * w, 0.0)
-        + lower_lid_lift(a, p, t, 0.22)
+        + lower_lid_lift(a, p, t, 0.19)
 }
 
 /// `mouthFrownLeft`: the left corner is pulled down.
