@@ -65,15 +65,19 @@ fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
 fn joy_is_cheeks_raised_and_corners_up() {
     check(
         "joy=100",
+        // AU 6 + 12: the cheeks push the lower lids up; the lid tightener (AU 7,
+        // eyeSquint) and the lip stretcher (AU 20, mouthStretch: fear's) are not joy.
         &[
             "cheekSquintLeft",
             "cheekSquintRight",
             "mouthSmileLeft",
             "mouthSmileRight",
-            "eyeSquintLeft",
         ],
         0.4,
         &[
+            "mouthStretchLeft",
+            "mouthStretchRight",
+            "eyeBlinkLeft",
             "mouthFrownLeft",
             "mouthFrownRight",
             "browDownLeft",
