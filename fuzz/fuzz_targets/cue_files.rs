@@ -6,7 +6,16 @@ use libfuzzer_sys::fuzz_target;
 use mien_speech::{ImportOptions, import};
 
 const NAMES: [&str; 10] = [
-    "a.TextGrid", "a.phn", "a.json", "a.tsv", "a.xml", "a.marks", "a.pgo", "a.dat", "a.txt", "a",
+    "a.TextGrid",
+    "a.phn",
+    "a.json",
+    "a.tsv",
+    "a.xml",
+    "a.marks",
+    "a.pgo",
+    "a.dat",
+    "a.txt",
+    "a",
 ];
 
 fuzz_target!(|data: &[u8]| {
