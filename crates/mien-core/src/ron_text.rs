@@ -9,10 +9,8 @@ use ron::Error as RonError;
 use serde::de::DeserializeOwned;
 
 use crate::LocatedError;
+use crate::limits::MAX_NESTING;
 use crate::quote::{escape_control, quote_token};
-
-/// The deepest nesting of brackets a file may use before it is refused.
-pub const MAX_NESTING: usize = 128;
 
 /// Parses `text` as RON into `T`; `source_name` names the file in errors.
 ///

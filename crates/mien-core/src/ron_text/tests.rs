@@ -165,7 +165,13 @@ fn deep_nesting_is_a_clean_error() {
         "{\"a\":".repeat(100_000),
     ] {
         let e = parse::<ron::Value>("deep.ron", &text).unwrap_err();
-        assert!(e.message.contains("nested more than 128 levels"), "{e}");
+        assert!(
+            e.message.contains(&format!(
+                "nested more than {} levels",
+                crate::limits::MAX_NESTING
+            )),
+            "{e}"
+        );
         let e = error(&format!(
             "(count: 1, ratio: 0.5, mode: blend, pairs: {text}"
         ));
