@@ -32,8 +32,10 @@ mod envelope;
 mod fallback;
 mod features;
 mod frames;
+mod lpc;
 mod params;
 mod smoothing;
+mod viterbi;
 
 pub use decode::{
     DecodeError, DecodedAudio, SUPPORTED_FORMATS, decode, decode_file, decode_path,
@@ -43,8 +45,9 @@ pub use duration::{DurationError, DurationWarning, check_cue_duration, check_dur
 pub use envelope::LoudnessEnvelope;
 pub use fallback::{FALLBACK_NOTE, FallbackFrame, FallbackTrack, analyse_fallback};
 pub use params::{
-    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AudioFallbackParams, Bands, Classify, Envelope,
-    Fraction, Gate, JawScaling, NonNegative, Opening, Positive, Shape, Shapes,
+    AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AudioFallbackParams, Bands, Classify, Closures,
+    Envelope, Formants, Fraction, Gate, JawScaling, NonNegative, Opening, Positive, Shape, Shapes,
+    Smoothing,
 };
 
 /// Why an analysis of decoded audio could not run.

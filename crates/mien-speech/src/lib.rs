@@ -40,10 +40,11 @@ mod viseme_track;
 
 pub use audio::{
     AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AnalysisError, AudioFallbackParams, Bands,
-    Classify, DecodeError, DecodedAudio, DurationError, DurationWarning, Envelope, FALLBACK_NOTE,
-    FallbackFrame, FallbackTrack, Fraction, Gate, JawScaling, LoudnessEnvelope, NonNegative,
-    Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes, analyse_fallback, check_cue_duration,
-    check_duration, decode, decode_file, decode_path, decode_with_hint,
+    Classify, Closures, DecodeError, DecodedAudio, DurationError, DurationWarning, Envelope,
+    FALLBACK_NOTE, FallbackFrame, FallbackTrack, Formants, Fraction, Gate, JawScaling,
+    LoudnessEnvelope, NonNegative, Opening, Positive, SUPPORTED_FORMATS, Shape, Shapes, Smoothing,
+    analyse_fallback, check_cue_duration, check_duration, decode, decode_file, decode_path,
+    decode_with_hint,
 };
 pub use bounds::MAX_SAMPLE_RATE_HZ;
 pub use coarticulation::{

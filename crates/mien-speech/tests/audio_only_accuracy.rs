@@ -3,6 +3,10 @@
 //! frame by frame at 100 fps, and p/b/m closed within ±50 ms. Prints the table (run with
 //! `--nocapture`) and holds the figures above their floor, so a change to the analyser
 //! that makes them worse fails here.
+//!
+//! For tuning, `MIEN_FALLBACK_RON=FILE` scores with other parameters, and
+//! `MIEN_TUNING_DIR=DIR` also scores every `NAME.wav` with a `NAME.TextGrid` in `DIR`
+//! (printed, not held to the floors).
 
 use std::path::PathBuf;
 
@@ -19,9 +23,13 @@ fn voices() -> PathBuf {
 /// The score of the fallback on one demo line, and of the baseline any analyser must
 /// beat: the mouth closed in the reference's silences and mid-open (`ih`, Rhubarb's B)
 /// whenever it speaks, as a perfect voice-activity detector alone would give.
-fn score(line: &str) -> (LipsyncScore, LipsyncScore) {
-    let audio = std::fs::read(voices().join(format!("{line}.wav"))).unwrap();
-    let grid = std::fs::read(voices().join(format!("{line}.TextGrid"))).unwrap();
+fn score(
+    dir: &std::path::Path,
+    line: &str,
+    params: &AudioFallbackParams,
+) -> (LipsyncScore, LipsyncScore) {
+    let audio = std::fs::read(dir.join(format!("{line}.wav"))).unwrap();
+    let grid = std::fs::read(dir.join(format!("{line}.TextGrid"))).unwrap();
     let decoded = decode(&audio).unwrap();
     let imported = import(
         &grid,
@@ -32,7 +40,7 @@ fn score(line: &str) -> (LipsyncScore, LipsyncScore) {
     )
     .unwrap();
     let reference = VisemeMaps::builtin().map(&imported).track;
-    let fallback = analyse_fallback(&decoded, FPS, &AudioFallbackParams::builtin()).unwrap();
+    let fallback = analyse_fallback(&decoded, FPS, params).unwrap();
     let frames: Vec<_> = fallback.frames.iter().map(|f| f.viseme).collect();
     let constant: Vec<_> = (0..frames.len())
         .map(|i| match reference.viseme_at(i as f64 / FPS) {
@@ -46,8 +54,58 @@ fn score(line: &str) -> (LipsyncScore, LipsyncScore) {
     )
 }
 
+/// The parameters to score: the shipped ones, or `MIEN_FALLBACK_RON`'s.
+fn params() -> AudioFallbackParams {
+    match std::env::var("MIEN_FALLBACK_RON") {
+        Ok(path) => {
+            let text = std::fs::read_to_string(&path).unwrap();
+            AudioFallbackParams::from_ron(&path, &text).unwrap()
+        }
+        Err(_) => AudioFallbackParams::builtin(),
+    }
+}
+
+#[test]
+fn the_fallback_on_a_tuning_set() {
+    let Ok(dir) = std::env::var("MIEN_TUNING_DIR") else {
+        return;
+    };
+    let dir = PathBuf::from(dir);
+    let mut names: Vec<String> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| {
+            let name = e.ok()?.file_name().into_string().ok()?;
+            let stem = name.strip_suffix(".wav")?.to_string();
+            dir.join(format!("{stem}.TextGrid"))
+                .exists()
+                .then_some(stem)
+        })
+        .collect();
+    names.sort();
+    let params = params();
+    let (mut total, mut baseline) = (LipsyncScore::default(), LipsyncScore::default());
+    for name in &names {
+        let (s, b) = score(&dir, name, &params);
+        total.add(&s);
+        baseline.add(&b);
+    }
+    println!(
+        "tuning set: {} clips, {} frames: exact {:.1} %, openness {:.1} %, p/b/m {}/{} ({:.0} %); baseline {:.1} / {:.1}",
+        names.len(),
+        total.frames,
+        total.exact_percent(),
+        total.openness_percent(),
+        total.bilabials_closed,
+        total.bilabials,
+        total.bilabial_percent(),
+        baseline.exact_percent(),
+        baseline.openness_percent()
+    );
+}
+
 #[test]
 fn the_fallback_on_the_demo_voices() {
+    let params = params();
     let mut total = LipsyncScore::default();
     let mut baseline = LipsyncScore::default();
     println!("line           frames  exact %  openness %  p/b/m closed");
@@ -58,7 +116,7 @@ fn the_fallback_on_the_demo_voices() {
         "de_bread",
         "fr_greeting",
     ] {
-        let (s, b) = score(line);
+        let (s, b) = score(&voices(), line, &params);
         baseline.add(&b);
         println!(
             "{line:<14} {:>6}  {:>7.1}  {:>10.1}  {}/{}",

@@ -25,7 +25,26 @@ fn run() -> Result<(), String> {
     std::fs::create_dir_all(&out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let engine = espeak::Espeak::new()?;
     println!("espeak-ng {}", engine.version());
-    for line in lines::LINES {
+    let extra = match std::env::var("VOICEGEN_LINES") {
+        Ok(path) => std::fs::read_to_string(&path).map_err(|e| format!("{path}: {e}"))?,
+        Err(_) => String::new(),
+    };
+    let mut owned: Vec<lines::Line> = Vec::new();
+    for row in extra.lines().filter(|l| !l.trim().is_empty()) {
+        let mut cols = row.splitn(3, '\t');
+        match (cols.next(), cols.next(), cols.next()) {
+            (Some(name), Some(voice), Some(text)) => owned.push(lines::Line {
+                name: Box::leak(name.to_string().into_boxed_str()),
+                voice: Box::leak(voice.to_string().into_boxed_str()),
+                text: Box::leak(text.to_string().into_boxed_str()),
+            }),
+            _ => return Err(format!("VOICEGEN_LINES: expected NAME<tab>VOICE<tab>TEXT, found {row:?}")),
+        }
+    }
+    // VOICEGEN_LINES (name, voice and text separated by tabs, one line each) replaces
+    // the demo lines, e.g. to make a tuning set.
+    let chosen: &[lines::Line] = if owned.is_empty() { lines::LINES } else { &owned };
+    for line in chosen {
         let synth = engine.synthesize(line.voice, line.text)?;
         let offset = (LEAD_SILENCE_S * f64::from(synth.sample_rate)).round() as usize;
         let mut samples = vec![0i16; offset];

@@ -17,6 +17,7 @@ use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS};
 use super::frames::{check_input, frame_count, frame_time_s};
 use super::params::{AudioFallbackParams, Shape};
 use super::smoothing::{AttackRelease, percentile};
+use super::viterbi::best_path;
 use super::{AnalysisError, DecodedAudio};
 
 /// The note to show when a clip's mouth motion comes from this fallback.
@@ -117,37 +118,122 @@ impl Gate {
     }
 }
 
-/// The class of an open frame from its features and its level above the reference.
-fn classify(f: &FrameFeatures, below_reference_db: f64, p: &AudioFallbackParams) -> Viseme {
-    let c = &p.classify;
-    let (f1, f2) = (f.low_centroid_hz, f.mid_centroid_hz);
-    if f.band_share[2] > c.fricative_high_share.0
+/// The classes the Viterbi pass chooses among for a speaking frame: the mid-open
+/// default and the four vowel shapes that differ from it.
+const CLASSES: [Viseme; 5] = [Viseme::Ih, Viseme::E, Viseme::Aa, Viseme::Oh, Viseme::Ou];
+
+/// Hz to Bark (Traunmüller 1990).
+fn bark(hz: f64) -> f64 {
+    26.81 * hz / (1960.0 + hz) - 0.53
+}
+
+/// Whether a frame sounds like a fricative.
+fn is_fricative(f: &FrameFeatures, c: &super::params::Classify) -> bool {
+    f.band_share[2] > c.fricative_high_share.0
         || f.zero_crossings_per_s > c.fricative_zero_crossings_per_s.0
-    {
-        Viseme::SS
-    } else if f1 < c.murmur_max_f1_hz.0 && below_reference_db > c.murmur_below_reference_db.0 {
-        if f2 < c.back_f2_hz.0 {
-            Viseme::PP
-        } else {
-            Viseme::Nn
-        }
-    } else if f1 >= c.open_f1_hz.0 {
-        Viseme::Aa
-    } else if f2 >= c.front_f2_hz.0 {
-        if f1 < c.close_f1_hz.0 {
-            Viseme::Ih
-        } else {
-            Viseme::E
-        }
-    } else if f2 < c.back_f2_hz.0 {
-        if f1 < c.close_f1_hz.0 {
-            Viseme::Ou
-        } else {
-            Viseme::Oh
-        }
-    } else {
-        Viseme::E
+}
+
+/// The speaker's formant shift in Bark: the expected median minus the clip's median
+/// over its strong voiced frames, each clamped to the allowed range.
+fn speaker_shift(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+) -> (f64, f64) {
+    let max = c.max_speaker_shift_bark.0;
+    if max <= 0.0 {
+        return (0.0, 0.0);
     }
+    let (mut b1, mut b2) = (Vec::new(), Vec::new());
+    for (f, _) in features.iter().zip(speaking).filter(|(_, s)| **s) {
+        if let Some((f1, f2)) = f.formants
+            && reference - f.level_dbfs <= c.vowel_below_reference_db.0
+            && !is_fricative(f, c)
+        {
+            b1.push(bark(f1));
+            b2.push(bark(f2));
+        }
+    }
+    match (percentile(&b1, 0.5), percentile(&b2, 0.5)) {
+        (Some(m1), Some(m2)) => (
+            (bark(c.speaker_median_hz.0) - m1).clamp(-max, max),
+            (bark(c.speaker_median_hz.1) - m2).clamp(-max, max),
+        ),
+        _ => (0.0, 0.0),
+    }
+}
+
+/// Each class's cost on one speaking frame (see [`super::params::Classify`]).
+fn class_costs(
+    f: &FrameFeatures,
+    below_reference_db: f64,
+    shift: (f64, f64),
+    c: &super::params::Classify,
+) -> [f64; 5] {
+    let default = c.default_cost.0;
+    let Some((f1, f2)) = f.formants else {
+        return [
+            default,
+            f64::MAX / 4.0,
+            f64::MAX / 4.0,
+            f64::MAX / 4.0,
+            f64::MAX / 4.0,
+        ];
+    };
+    let (b1, b2) = (bark(f1) + shift.0, bark(f2) + shift.1);
+    let penalty = c.weak_cost_per_db.0
+        * (below_reference_db - c.vowel_below_reference_db.0).max(0.0)
+        + if is_fricative(f, c) {
+            c.fricative_cost.0
+        } else {
+            0.0
+        };
+    let cost = |(p1, p2): (f64, f64)| {
+        let d1 = b1 - bark(p1);
+        let d2 = c.f2_weight.0 * (b2 - bark(p2));
+        c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
+    };
+    [
+        default,
+        cost(c.e_hz),
+        cost(c.aa_hz),
+        cost(c.oh_hz),
+        cost(c.ou_hz),
+    ]
+}
+
+/// The F2 (Hz) of the nearest frame with formants to `i`, looking `dir` (±1) at most
+/// `reach` frames, among speaking frames.
+fn f2_near(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    i: usize,
+    dir: i64,
+    reach: usize,
+) -> Option<f64> {
+    (0..=reach as i64)
+        .map(|k| i as i64 + dir * k)
+        .take_while(|&j| j >= 0 && (j as usize) < features.len() && speaking[j as usize])
+        .find_map(|j| features[j as usize].formants.map(|(_, f2)| f2))
+}
+
+/// How far F2 falls over `reach` frames toward frame `edge` from the side `dir`
+/// points to (the frame `edge + dir · reach` and beyond is farther away), in Hz.
+fn f2_fall(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    edge: usize,
+    dir: i64,
+    reach: usize,
+) -> Option<f64> {
+    let near = f2_near(features, speaking, edge, dir, reach / 2)?;
+    let far_i = edge as i64 + dir * reach as i64;
+    if far_i < 0 || far_i as usize >= features.len() {
+        return None;
+    }
+    let far = f2_near(features, speaking, far_i as usize, -dir, reach / 2)?;
+    Some(far - near)
 }
 
 /// The shape of an open class (closed classes have none).
@@ -160,7 +246,7 @@ fn shape(v: Viseme, p: &AudioFallbackParams) -> Option<Shape> {
         Viseme::Oh => Some(s.oh),
         Viseme::Ou => Some(s.ou),
         Viseme::SS => Some(s.SS),
-        Viseme::Nn => Some(s.nn),
+        Viseme::Nn | Viseme::DD => Some(s.nn),
         _ => None,
     }
 }
@@ -181,7 +267,12 @@ pub fn analyse_fallback(
 ) -> Result<FallbackTrack, AnalysisError> {
     check_input(audio, fps)?;
     let n = frame_count(audio.duration_s(), fps);
-    let mut extractor = FeatureExtractor::new(audio.sample_rate, params.window_s.0, &params.bands);
+    let mut extractor = FeatureExtractor::new(
+        audio.sample_rate,
+        params.window_s.0,
+        &params.bands,
+        &params.formants,
+    );
     let features: Vec<FrameFeatures> = (0..n)
         .map(|i| extractor.measure(&audio.samples, i, fps))
         .collect();
@@ -214,53 +305,164 @@ pub fn analyse_fallback(
     };
     let gate_level = gate.open_db;
     let range = params.opening.range_db.0;
-    let class_hold = frames_of(params.classify.hold_s.0).max(1);
-
-    // Gate, opening and class per frame.
-    let mut open = Vec::with_capacity(n);
-    let mut classes = Vec::with_capacity(n);
-    let mut openings = Vec::with_capacity(n);
-    let (mut shown, mut candidate, mut candidate_for) = (Viseme::Sil, Viseme::Sil, 0usize);
-    for f in &features {
-        let is_open = gate.step(f.level_dbfs);
-        let opening = if is_open {
-            ((f.level_dbfs - gate_level) / range).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        if is_open {
-            let class = classify(f, reference - f.level_dbfs, params);
-            if class == candidate {
-                candidate_for += 1;
+    let speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
+    let openings: Vec<f64> = features
+        .iter()
+        .zip(&speaking)
+        .map(|(f, &s)| {
+            if s {
+                ((f.level_dbfs - gate_level) / range).clamp(0.0, 1.0)
             } else {
-                (candidate, candidate_for) = (class, 1);
+                0.0
             }
-            // The first class after a closure shows at once; later changes must persist.
-            if shown == Viseme::Sil || candidate_for >= class_hold {
-                shown = candidate;
-            }
-        } else {
-            (shown, candidate, candidate_for) = (Viseme::Sil, Viseme::Sil, 0);
-        }
-        open.push(is_open);
-        openings.push(opening);
-        classes.push(shown);
-    }
+        })
+        .collect();
 
-    // Short shut gaps inside speech are lip closures.
-    let closure_max = frames_of(params.classify.closure_max_s.0);
+    // None: to be classified; Some: decided by the gate and the closure detector.
+    let mut decided: Vec<Option<Viseme>> = speaking
+        .iter()
+        .map(|&s| if s { None } else { Some(Viseme::Sil) })
+        .collect();
+
+    // Shut gaps inside speech, short enough, are a stop's closure: mid-open.
+    let gap_fill = frames_of(params.classify.gap_fill_max_s.0);
     let mut i = 0;
     while i < n {
-        if open[i] {
+        if speaking[i] {
             i += 1;
             continue;
         }
         let start = i;
-        while i < n && !open[i] {
+        while i < n && !speaking[i] {
             i += 1;
         }
-        if start > 0 && i < n && i - start <= closure_max {
-            classes[start..i].iter_mut().for_each(|c| *c = Viseme::PP);
+        if start > 0 && i < n && i - start <= gap_fill {
+            decided[start..i]
+                .iter_mut()
+                .for_each(|d| *d = Some(Viseme::DD));
+        }
+    }
+
+    // Lip closures: dips (or gaps) with F2 falling into them.
+    let cl = &params.closures;
+    let context = frames_of(cl.context_s.0).max(1);
+    let max_len = frames_of(cl.max_s.0).max(1);
+    let levels: Vec<f64> = features
+        .iter()
+        .zip(&speaking)
+        .map(|(f, &s)| if s { f.level_dbfs } else { SILENCE_DBFS })
+        .collect();
+    let in_dip: Vec<bool> = (0..n)
+        .map(|i| {
+            let (lo, hi) = (i.saturating_sub(context), (i + context + 1).min(n));
+            let peak = levels[lo..hi].iter().copied().fold(SILENCE_DBFS, f64::max);
+            levels[i] < peak - cl.dip_db.0
+        })
+        .collect();
+    let mut i = 0;
+    while i < n {
+        if !in_dip[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && in_dip[i] {
+            i += 1;
+        }
+        let end = i;
+        let left = start > 0 && speaking[start - 1];
+        let right = end < n && speaking[end];
+        let len = end - start;
+        let (from, to) = if left && right {
+            if len > max_len {
+                continue;
+            }
+            (start, end)
+        } else if left || right {
+            // The start or end of speech: a short closure just outside it.
+            let edge = frames_of(cl.edge_s.0);
+            if edge == 0 || speaking[start..end].iter().any(|&s| s) {
+                continue;
+            }
+            if right {
+                (end.saturating_sub(edge).max(start), end)
+            } else {
+                (start, (start + edge).min(end))
+            }
+        } else {
+            continue;
+        };
+        let falls: Vec<f64> = [
+            left.then(|| f2_fall(&features, &speaking, start - 1, -1, context))
+                .flatten(),
+            right
+                .then(|| f2_fall(&features, &speaking, end, 1, context))
+                .flatten(),
+        ]
+        .into_iter()
+        .flatten()
+        .collect();
+        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= cl.f2_fall_hz {
+            decided[from..to]
+                .iter_mut()
+                .for_each(|d| *d = Some(Viseme::PP));
+        }
+    }
+
+    // Voiced lip closures: runs of nasal murmur with a low second resonance.
+    let murmur = |i: usize| {
+        speaking[i]
+            && features[i]
+                .formants
+                .is_some_and(|(f1, f2)| f1 < cl.murmur_max_f1_hz.0 && f2 < cl.murmur_max_f2_hz.0)
+            && reference - features[i].level_dbfs > cl.murmur_below_reference_db.0
+            && !is_fricative(&features[i], &params.classify)
+    };
+    let murmur_min = frames_of(cl.murmur_min_s.0).max(1);
+    let mut i = 0;
+    while i < n {
+        if !murmur(i) {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && murmur(i) {
+            i += 1;
+        }
+        if i - start >= murmur_min {
+            decided[start..i]
+                .iter_mut()
+                .for_each(|d| *d = Some(Viseme::PP));
+        }
+    }
+    // The remaining speaking frames: classes by Viterbi over each run.
+    let c = &params.classify;
+    let shift = speaker_shift(&features, &speaking, reference, c);
+    let sm = &params.smoothing;
+    let min_frames = frames_of(sm.min_duration_s.0).max(1);
+    let mut classes: Vec<Viseme> = decided.iter().map(|d| d.unwrap_or(Viseme::Sil)).collect();
+    let mut i = 0;
+    while i < n {
+        if decided[i].is_some() {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && decided[i].is_none() {
+            i += 1;
+        }
+        let costs: Vec<f64> = features[start..i]
+            .iter()
+            .flat_map(|f| class_costs(f, reference - f.level_dbfs, shift, c))
+            .collect();
+        let path = best_path(&costs, CLASSES.len(), sm.switch_cost.0, min_frames);
+        for (k, &s) in path.iter().enumerate() {
+            let f = &features[start + k];
+            classes[start + k] = match CLASSES[s] {
+                Viseme::Ih if is_fricative(f, c) => Viseme::SS,
+                Viseme::Ih if reference - f.level_dbfs > c.vowel_below_reference_db.0 => Viseme::Nn,
+                v => v,
+            };
         }
     }
 
@@ -269,22 +471,24 @@ pub fn analyse_fallback(
     let mut jaw = AttackRelease::new(o.attack_s.0, o.release_s.0, fps);
     let mut lips = AttackRelease::new(o.attack_s.0, o.release_s.0, fps);
     let frames = (0..n)
-        .map(|i| match shape(classes[i], params).filter(|_| open[i]) {
-            Some(s) => FallbackFrame {
-                jaw_open: jaw.step(openings[i] * s.jaw.0).clamp(0.0, 1.0),
-                lip_open: lips.step(openings[i] * s.lips.0).clamp(0.0, 1.0),
-                viseme: classes[i],
-            },
-            None => {
-                jaw.reset(0.0);
-                lips.reset(0.0);
-                FallbackFrame {
-                    jaw_open: 0.0,
-                    lip_open: 0.0,
+        .map(
+            |i| match shape(classes[i], params).filter(|_| speaking[i]) {
+                Some(s) => FallbackFrame {
+                    jaw_open: jaw.step(openings[i] * s.jaw.0).clamp(0.0, 1.0),
+                    lip_open: lips.step(openings[i] * s.lips.0).clamp(0.0, 1.0),
                     viseme: classes[i],
+                },
+                None => {
+                    jaw.reset(0.0);
+                    lips.reset(0.0);
+                    FallbackFrame {
+                        jaw_open: 0.0,
+                        lip_open: 0.0,
+                        viseme: classes[i],
+                    }
                 }
-            }
-        })
+            },
+        )
         .collect();
     Ok(FallbackTrack { fps, frames })
 }
@@ -371,7 +575,7 @@ mod tests {
     }
 
     #[test]
-    fn closed_in_silence_open_in_vowels_and_pp_in_short_gaps() {
+    fn closed_in_silence_open_in_vowels_and_mid_in_short_gaps() {
         let rate = 16_000;
         let silence = |s: f64| vec![0.0f32; (s * f64::from(rate)) as usize];
         let audio = clip(vec![
@@ -389,8 +593,33 @@ mod tests {
         }
         assert!(at(0.6).jaw_open > 0.5, "{:?}", at(0.6));
         assert!(at(1.1).jaw_open > 0.5, "{:?}", at(1.1));
-        assert_eq!(at(0.84).viseme, Viseme::PP);
+        // A short gap between vowels whose formants do not move is a stop's closure
+        // (mid-open), not the lips'.
+        assert_eq!(at(0.84).viseme, Viseme::DD);
         assert_eq!(at(0.84).lip_open, 0.0);
+        assert!(!track.frames.iter().any(|f| f.viseme == Viseme::PP));
+    }
+
+    #[test]
+    fn a_quiet_murmur_with_a_low_second_resonance_closes_the_lips() {
+        let rate = 16_000;
+        let with_murmur = |formants: [f64; 2]| {
+            let audio = clip(vec![
+                vec![0.0; 4000],
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                vowel(rate, 0.08, 120.0, formants, 0.1),
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                vec![0.0; 4000],
+            ]);
+            let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+            // The murmur spans 0.55 .. 0.63 s.
+            track.frames[55..64]
+                .iter()
+                .filter(|f| f.viseme == Viseme::PP)
+                .count()
+        };
+        assert!(with_murmur([250.0, 1000.0]) >= 2, "an m closes the lips");
+        assert_eq!(with_murmur([380.0, 1800.0]), 0, "an n does not");
     }
 
     #[test]
@@ -403,7 +632,7 @@ mod tests {
         };
         assert_eq!(class_of([750.0, 1250.0]), Viseme::Aa);
         assert!(matches!(class_of([400.0, 2300.0]), Viseme::E | Viseme::Ih));
-        assert!(matches!(class_of([300.0, 650.0]), Viseme::Oh | Viseme::Ou));
+        assert!(matches!(class_of([330.0, 850.0]), Viseme::Oh | Viseme::Ou));
         // White-ish noise (a hash of the index) reads as a fricative.
         let noise: Vec<f32> = (0..8000u32)
             .map(|k| ((k.wrapping_mul(2_654_435_761) >> 8) as f32 / 16_777_216.0 - 0.5) * 0.5)

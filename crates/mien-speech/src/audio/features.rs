@@ -1,5 +1,5 @@
-//! Per-frame measurements of a clip: level, band energies, band centroids and
-//! zero-crossing rate, over a Hann window centred on each frame's time.
+//! Per-frame measurements of a clip: level, band energies, band centroids,
+//! zero-crossing rate and LPC formants, over a Hann window centred on each frame's time.
 
 use std::sync::Arc;
 
@@ -7,7 +7,8 @@ use realfft::num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 
 use super::frames::{frame_time_s, sample_at};
-use super::params::Bands;
+use super::lpc::FormantEstimator;
+use super::params::{Bands, Formants};
 
 /// The level reported for digital silence, in dBFS.
 pub(crate) const SILENCE_DBFS: f64 = -200.0;
@@ -25,6 +26,9 @@ pub(crate) struct FrameFeatures {
     pub mid_centroid_hz: f64,
     /// Zero crossings per second within the window.
     pub zero_crossings_per_s: f64,
+    /// The first two formants (Hz) of the window's all-pole model; `None` in silence
+    /// or when no stable model fits.
+    pub formants: Option<(f64, f64)>,
 }
 
 /// Converts a mean square to dBFS.
@@ -63,11 +67,21 @@ pub(crate) struct FeatureExtractor {
     /// Bin ranges of the low, mid and high bands.
     band_bins: [(usize, usize); 3],
     bin_hz: f64,
+    power: Vec<f64>,
+    lpc: FormantEstimator,
+    min_f1_hz: f64,
+    min_spacing_hz: f64,
 }
 
 impl FeatureExtractor {
     /// An extractor for audio at `rate` Hz with a window of `window_s` seconds.
-    pub(crate) fn new(rate: u32, window_s: f64, bands: &Bands) -> FeatureExtractor {
+    /// with formants estimated as `formants` says.
+    pub(crate) fn new(
+        rate: u32,
+        window_s: f64,
+        bands: &Bands,
+        formants: &Formants,
+    ) -> FeatureExtractor {
         let half = ((window_s * f64::from(rate) / 2.0).round() as i64).max(1);
         let n_win = (2 * half + 1) as usize;
         let n_fft = n_win.next_power_of_two();
@@ -93,7 +107,19 @@ impl FeatureExtractor {
             to_bins(bands.mid_hz),
             to_bins(bands.high_hz),
         ];
+        let lpc = FormantEstimator::new(
+            bin_hz,
+            n_bins,
+            rate,
+            formants.max_hz.0,
+            formants.order as usize,
+            formants.pre_emphasis.0,
+        );
         FeatureExtractor {
+            power: vec![0.0; n_bins],
+            lpc,
+            min_f1_hz: formants.min_f1_hz.0,
+            min_spacing_hz: formants.min_spacing_hz.0,
             rate,
             half,
             window,
@@ -145,17 +171,20 @@ impl FeatureExtractor {
                 low_centroid_hz: 0.0,
                 mid_centroid_hz: 0.0,
                 zero_crossings_per_s,
+                formants: None,
             };
         }
         let power = |c: &Complex<f32>| {
             f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
         };
+        for (p, c) in self.power.iter_mut().zip(&self.spectrum) {
+            *p = power(c);
+        }
         let mut band = [0.0f64; 3];
         let mut centroid = [0.0f64; 3];
         for (b, &(lo, hi)) in self.band_bins.iter().enumerate() {
             let mut weighted = 0.0;
-            for (k, c) in self.spectrum.iter().enumerate().take(hi).skip(lo) {
-                let p = power(c);
+            for (k, &p) in self.power.iter().enumerate().take(hi).skip(lo) {
                 band[b] += p;
                 weighted += p * k as f64 * self.bin_hz;
             }
@@ -177,6 +206,9 @@ impl FeatureExtractor {
             low_centroid_hz: centroid[0],
             mid_centroid_hz: centroid[1],
             zero_crossings_per_s,
+            formants: self
+                .lpc
+                .formants(&self.power, self.min_f1_hz, self.min_spacing_hz),
         }
     }
 }
@@ -193,6 +225,16 @@ mod tests {
         }
     }
 
+    fn formants() -> Formants {
+        Formants {
+            max_hz: crate::audio::params::Positive(4000.0),
+            order: 10,
+            pre_emphasis: crate::audio::params::Fraction(0.9),
+            min_f1_hz: crate::audio::params::Positive(180.0),
+            min_spacing_hz: crate::audio::params::Positive(150.0),
+        }
+    }
+
     fn tone(freq: f64, rate: u32, secs: f64, amp: f64) -> Vec<f32> {
         (0..(secs * f64::from(rate)) as usize)
             .map(|n| {
@@ -205,7 +247,7 @@ mod tests {
     #[test]
     fn a_tone_lands_in_its_band_at_its_level() {
         let rate = 16_000;
-        let mut fx = FeatureExtractor::new(rate, 0.03, &bands());
+        let mut fx = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
         let low = fx.measure(&tone(300.0, rate, 0.5, 0.5), 15, 60.0);
         // RMS of a 0.5 sine: 0.5/sqrt(2) → about -9 dBFS.
         assert!((low.level_dbfs - -9.03).abs() < 0.2, "{}", low.level_dbfs);
@@ -222,7 +264,7 @@ mod tests {
 
     #[test]
     fn silence_and_edges_are_quiet_not_errors() {
-        let mut fx = FeatureExtractor::new(8000, 0.03, &bands());
+        let mut fx = FeatureExtractor::new(8000, 0.03, &bands(), &formants());
         let f = fx.measure(&[0.0; 100], 0, 60.0);
         assert_eq!(f.level_dbfs, SILENCE_DBFS);
         assert_eq!(f.band_share, [0.0; 3]);

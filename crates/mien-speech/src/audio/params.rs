@@ -26,8 +26,14 @@ pub struct AudioFallbackParams {
     pub opening: Opening,
     /// The frequency bands the classifier compares.
     pub bands: Bands,
+    /// How formants are estimated.
+    pub formants: Formants,
     /// How a frame's class is chosen.
     pub classify: Classify,
+    /// Where the lips close.
+    pub closures: Closures,
+    /// The Viterbi pass over classes.
+    pub smoothing: Smoothing,
     /// Jaw and lip opening of each class at full loudness.
     pub shapes: Shapes,
     /// The loudness envelope that may scale jaw activity of cue-driven speech.
@@ -77,8 +83,26 @@ pub struct Bands {
     pub high_hz: (f64, f64),
 }
 
-/// Thresholds of the coarse classifier. The low and mid bands' spectral centroids
-/// stand in for the first and second formants (F1, F2).
+/// How the formants are estimated: an all-pole model of the spectrum below a cut-off.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Formants {
+    /// The model covers the spectrum up to this frequency (Hz).
+    pub max_hz: Positive,
+    /// The number of poles (two per formant, plus two for the source's slope).
+    pub order: u32,
+    /// The first-difference pre-emphasis coefficient (0..1).
+    pub pre_emphasis: Fraction,
+    /// F1 is the first envelope peak at or above this frequency (Hz).
+    pub min_f1_hz: Positive,
+    /// F2 is the next peak at least this far above F1 (Hz).
+    pub min_spacing_hz: Positive,
+}
+
+/// The costs by which a speaking frame's class is chosen. Each vowel class has a
+/// prototype `(F1, F2)`; its cost grows with the Bark distance of the frame's formants
+/// from it, and the mid-open default (`ih`, Rhubarb's B) costs a constant, so the
+/// default wins wherever the evidence for a vowel is weak.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Classify {
@@ -86,24 +110,71 @@ pub struct Classify {
     pub fricative_high_share: Fraction,
     /// ... or whose zero-crossing rate exceeds this (per second).
     pub fricative_zero_crossings_per_s: Positive,
-    /// A voiced frame with F1 below this and a level more than `murmur_below_reference_db`
-    /// under the reference is a nasal or voiced closure: `PP` (closed) when F2 is below
-    /// `back_f2_hz`, otherwise `nn`.
+    /// The added cost of any vowel on a fricative frame.
+    pub fricative_cost: NonNegative,
+    /// Frames more than this many dB below the reference are weak (consonants) ...
+    pub vowel_below_reference_db: Positive,
+    /// ... and each further dB adds this much to every vowel's cost.
+    pub weak_cost_per_db: NonNegative,
+    /// The cost of the mid-open default.
+    pub default_cost: NonNegative,
+    /// The cost of one Bark of distance from a vowel prototype.
+    pub cost_per_bark: Positive,
+    /// The weight of F2's Bark distance against F1's.
+    pub f2_weight: NonNegative,
+    /// Prototype `(F1, F2)` in Hz of the open vowel (`aa`).
+    pub aa_hz: (f64, f64),
+    /// ... of the front mid vowel (`E`).
+    pub e_hz: (f64, f64),
+    /// ... of the rounded mid vowel (`oh`).
+    pub oh_hz: (f64, f64),
+    /// ... of the rounded close vowel (`ou`).
+    pub ou_hz: (f64, f64),
+    /// The speaker's median `(F1, F2)` expected by the prototypes, in Hz; the clip's own
+    /// median is shifted onto it (in Bark, at most `max_speaker_shift_bark`).
+    pub speaker_median_hz: (f64, f64),
+    /// See `speaker_median_hz` (0: no speaker normalisation).
+    pub max_speaker_shift_bark: NonNegative,
+    /// A shut gap inside speech up to this long (seconds) that is not a lip closure is
+    /// a stop's closure, shown mid-open (`DD`); a longer one is `sil`.
+    pub gap_fill_max_s: NonNegative,
+}
+
+/// Where the lips close: energy dips and short gaps with the second formant falling
+/// into them (the labial locus is low) on the sides that have speech.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Closures {
+    /// A dip or gap longer than this (seconds) is not a closure.
+    pub max_s: Positive,
+    /// A frame this many dB below the loudest frame within `context_s` is in a dip.
+    pub dip_db: Positive,
+    /// How far either side (seconds) the dip's surroundings and the F2 transitions reach.
+    pub context_s: Positive,
+    /// F2 must fall by at least this much (Hz, mean of the sides with speech) over
+    /// `context_s` into the dip.
+    pub f2_fall_hz: f64,
+    /// At the start or end of speech, a closure of this length (seconds) is shown just
+    /// outside it when F2 moves as it would out of (into) a labial closure.
+    pub edge_s: NonNegative,
+    /// A nasal murmur (the lips closed on a voiced `m`): F1 below this (Hz) ...
     pub murmur_max_f1_hz: Positive,
-    /// See `murmur_max_f1_hz`.
+    /// ... F2 below this (Hz; an `n` or `ng` holds it higher) ...
+    pub murmur_max_f2_hz: Positive,
+    /// ... and the level more than this many dB below the reference ...
     pub murmur_below_reference_db: Positive,
-    /// F1 from which a vowel is open (`aa`).
-    pub open_f1_hz: Positive,
-    /// F1 below which a vowel is close (`ih` when front, `ou` when back).
-    pub close_f1_hz: Positive,
-    /// F2 from which a vowel is front (`E`, `ih`).
-    pub front_f2_hz: Positive,
-    /// F2 below which a vowel is back and rounded (`oh`, `ou`); between the two: `E`.
-    pub back_f2_hz: Positive,
-    /// A shut gap inside speech up to this long (seconds) is a lip closure (`PP`), longer is `sil`.
-    pub closure_max_s: NonNegative,
-    /// A new class must persist this long (seconds) before it is shown.
-    pub hold_s: NonNegative,
+    /// ... for at least this long (seconds).
+    pub murmur_min_s: NonNegative,
+}
+
+/// The Viterbi pass over the speaking frames' classes.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Smoothing {
+    /// The cost of changing class.
+    pub switch_cost: NonNegative,
+    /// A class, once entered, lasts at least this long (seconds).
+    pub min_duration_s: NonNegative,
 }
 
 /// Jaw and lip opening of one class at full loudness, each 0..1.
