@@ -12,6 +12,7 @@ use std::path::PathBuf;
 
 use mien_speech::{
     AudioFallbackParams, ImportOptions, LipsyncScore, VisemeMaps, analyse_fallback, decode, import,
+    shape_of,
 };
 
 const FPS: f64 = 100.0;
@@ -48,6 +49,22 @@ fn score(
             Some(_) => mien_core::Viseme::Ih,
         })
         .collect();
+    if let Ok(path) = std::env::var("MIEN_CONFUSION_OUT") {
+        // Tuning aid: append "truth predicted" shape letters per scored frame.
+        let mut text = String::new();
+        for (i, &v) in frames.iter().enumerate() {
+            if let Some(t) = reference.viseme_at(i as f64 / FPS) {
+                text.push_str(&format!("{line} {i} {} {}\n", shape_of(t), shape_of(v)));
+            }
+        }
+        use std::io::Write;
+        let mut f = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(path)
+            .unwrap();
+        f.write_all(text.as_bytes()).unwrap();
+    }
     (
         LipsyncScore::of_frames(&reference, &frames, FPS),
         LipsyncScore::of_frames(&reference, &constant, FPS),

@@ -295,9 +295,17 @@ pub fn analyse_fallback(
         });
     };
     let frames_of = |secs: f64| (secs * fps).round() as usize;
+    // The noise floor over every frame, digital silence counted at the absolute floor.
+    let all_levels: Vec<f64> = features
+        .iter()
+        .map(|f| f.level_dbfs.max(g.floor_dbfs))
+        .collect();
+    let noise = percentile(&all_levels, g.noise_percentile.0).unwrap_or(g.floor_dbfs);
+    let open_db = (reference - g.open_below_reference_db.0).max(noise + g.above_noise_db.0);
+    let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
     let mut gate = Gate {
-        open_db: reference - g.open_below_reference_db.0,
-        close_db: reference - g.close_below_reference_db.0,
+        open_db,
+        close_db: (reference - g.close_below_reference_db.0).max(open_db - hysteresis),
         floor_dbfs: g.floor_dbfs,
         hold_frames: frames_of(g.hold_s.0),
         open: false,

@@ -54,6 +54,12 @@ pub struct Gate {
     pub floor_dbfs: f64,
     /// How long the gate stays open after the level falls, in seconds.
     pub hold_s: NonNegative,
+    /// Which percentile of all frames' levels (digital silence counted at `floor_dbfs`)
+    /// is the clip's noise floor (0..1).
+    pub noise_percentile: Fraction,
+    /// The gate's levels stay at least this many dB above the noise floor (the close
+    /// level keeps its hysteresis below the open level).
+    pub above_noise_db: NonNegative,
 }
 
 /// From level to opening.
