@@ -167,9 +167,12 @@ fn the_fallback_on_the_demo_voices() {
     // Today's figures, as floors: the analyser may only get better.
     assert!(total.exact_percent() >= FLOOR_EXACT, "{total:?}");
     assert!(total.openness_percent() >= FLOOR_OPENNESS, "{total:?}");
+    assert!(total.bilabial_percent() >= FLOOR_BILABIAL, "{total:?}");
 }
 
 /// Exact-shape agreement of the fallback today, rounded down.
-const FLOOR_EXACT: f64 = 66.0;
+const FLOOR_EXACT: f64 = 75.0;
 /// Openness agreement of the fallback today, rounded down.
-const FLOOR_OPENNESS: f64 = 80.0;
+const FLOOR_OPENNESS: f64 = 85.0;
+/// Share of p/b/m the fallback closes today, rounded down.
+const FLOOR_BILABIAL: f64 = 85.0;

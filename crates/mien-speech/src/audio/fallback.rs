@@ -89,30 +89,47 @@ impl FallbackTrack {
     }
 }
 
-/// The noise gate's state machine.
+/// The noise gate's state machine. Besides the levels, it shuts fast when the level
+/// falls far below its recent peak (the end of a word, even in a reverberant room), and
+/// then opens again only on a new onset: a rise above the lowest level since it shut.
 struct Gate {
     open_db: f64,
     close_db: f64,
     floor_dbfs: f64,
     hold_frames: usize,
+    release_drop_db: f64,
+    peak_decay_db: f64,
+    reopen_rise_db: f64,
     open: bool,
     below_for: usize,
+    peak: f64,
+    trough: f64,
 }
 
 impl Gate {
     fn step(&mut self, level: f64) -> bool {
         if level <= self.floor_dbfs {
             self.open = false;
+            self.trough = level;
         } else if !self.open {
-            self.open = level > self.open_db;
+            self.trough = self.trough.min(level);
+            self.open = level > self.open_db && level >= self.trough + self.reopen_rise_db;
             self.below_for = 0;
-        } else if level < self.close_db {
-            self.below_for += 1;
-            if self.below_for > self.hold_frames {
-                self.open = false;
-            }
+            self.peak = level;
         } else {
-            self.below_for = 0;
+            self.peak = level.max(self.peak - self.peak_decay_db);
+            if level < self.peak - self.release_drop_db {
+                self.open = false;
+                self.trough = level;
+            } else if level < self.close_db {
+                self.below_for += 1;
+                if self.below_for > self.hold_frames {
+                    self.open = false;
+                    self.trough = level;
+                }
+            } else {
+                self.below_for = 0;
+            }
         }
         self.open
     }
@@ -295,12 +312,12 @@ pub fn analyse_fallback(
         });
     };
     let frames_of = |secs: f64| (secs * fps).round() as usize;
-    // The noise floor over every frame, digital silence counted at the absolute floor.
-    let all_levels: Vec<f64> = features
-        .iter()
-        .map(|f| f.level_dbfs.max(g.floor_dbfs))
-        .collect();
-    let noise = percentile(&all_levels, g.noise_percentile.0).unwrap_or(g.floor_dbfs);
+    // The noise floor over every frame (digital silence is no noise); one too close to
+    // the reference is no floor but the speech itself (a clip without pauses).
+    let all_levels: Vec<f64> = features.iter().map(|f| f.level_dbfs).collect();
+    let noise = percentile(&all_levels, g.noise_percentile.0)
+        .filter(|&l| l < reference - g.noise_within_db.0)
+        .unwrap_or(SILENCE_DBFS);
     let open_db = (reference - g.open_below_reference_db.0).max(noise + g.above_noise_db.0);
     let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
     let mut gate = Gate {
@@ -308,8 +325,13 @@ pub fn analyse_fallback(
         close_db: (reference - g.close_below_reference_db.0).max(open_db - hysteresis),
         floor_dbfs: g.floor_dbfs,
         hold_frames: frames_of(g.hold_s.0),
+        release_drop_db: g.release_drop_db.0,
+        peak_decay_db: g.peak_decay_db_per_s.0 / fps,
+        reopen_rise_db: g.reopen_rise_db.0,
         open: false,
         below_for: 0,
+        peak: SILENCE_DBFS,
+        trough: SILENCE_DBFS,
     };
     let gate_level = gate.open_db;
     let range = params.opening.range_db.0;
@@ -606,6 +628,32 @@ mod tests {
         assert_eq!(at(0.84).viseme, Viseme::DD);
         assert_eq!(at(0.84).lip_open, 0.0);
         assert!(!track.frames.iter().any(|f| f.viseme == Viseme::PP));
+    }
+
+    #[test]
+    fn the_mouth_closes_soon_after_speech_even_with_a_reverberant_tail() {
+        let rate = 16_000;
+        let mut samples = vec![0.0f32; 4000];
+        samples.extend(vowel(rate, 0.4, 120.0, [750.0, 1200.0], 0.5));
+        // A tail decaying by 30 dB over 0.5 s, far above the gate's levels throughout.
+        let tail = vowel(rate, 0.5, 120.0, [750.0, 1200.0], 0.5);
+        samples.extend(
+            tail.iter()
+                .enumerate()
+                .map(|(k, s)| s * 10f32.powf(-1.5 * k as f32 / tail.len() as f32) * 0.3),
+        );
+        samples.extend(vec![0.0f32; 4000]);
+        let track =
+            analyse_fallback(&clip(vec![samples]), 100.0, &AudioFallbackParams::builtin()).unwrap();
+        // Speech ends at 0.65 s; by 0.8 s the mouth is shut.
+        assert!(track.frames[50].jaw_open > 0.3);
+        assert!(
+            track.frames[80..]
+                .iter()
+                .all(|f| f.jaw_open == 0.0 && f.viseme == Viseme::Sil),
+            "{:?}",
+            &track.frames[65..90]
+        );
     }
 
     #[test]

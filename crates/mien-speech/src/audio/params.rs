@@ -54,12 +54,21 @@ pub struct Gate {
     pub floor_dbfs: f64,
     /// How long the gate stays open after the level falls, in seconds.
     pub hold_s: NonNegative,
-    /// Which percentile of all frames' levels (digital silence counted at `floor_dbfs`)
-    /// is the clip's noise floor (0..1).
+    /// Which percentile of all frames' levels is the clip's noise floor (0..1).
     pub noise_percentile: Fraction,
+    /// A noise floor less than this many dB below the reference is ignored.
+    pub noise_within_db: Positive,
     /// The gate's levels stay at least this many dB above the noise floor (the close
     /// level keeps its hysteresis below the open level).
     pub above_noise_db: NonNegative,
+    /// An open gate shuts at once when the level falls this many dB below its recent
+    /// peak ...
+    pub release_drop_db: Positive,
+    /// ... a peak that decays by this many dB a second ...
+    pub peak_decay_db_per_s: NonNegative,
+    /// ... and, so shut, opens again only when the level rises this many dB above its
+    /// lowest since.
+    pub reopen_rise_db: NonNegative,
 }
 
 /// From level to opening.
