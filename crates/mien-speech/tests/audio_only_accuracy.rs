@@ -175,4 +175,4 @@ const FLOOR_EXACT: f64 = 75.0;
 /// Openness agreement of the fallback today, rounded down.
 const FLOOR_OPENNESS: f64 = 85.0;
 /// Share of p/b/m the fallback closes today, rounded down.
-const FLOOR_BILABIAL: f64 = 85.0;
+const FLOOR_BILABIAL: f64 = 95.0;

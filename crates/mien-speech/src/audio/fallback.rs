@@ -674,7 +674,7 @@ mod tests {
                 .filter(|f| f.viseme == Viseme::PP)
                 .count()
         };
-        assert!(with_murmur([250.0, 1000.0]) >= 2, "an m closes the lips");
+        assert!(with_murmur([220.0, 1000.0]) >= 2, "an m closes the lips");
         assert_eq!(with_murmur([380.0, 1800.0]), 0, "an n does not");
     }
 
