@@ -38,12 +38,20 @@ fn run() -> Result<(), String> {
                 voice: Box::leak(voice.to_string().into_boxed_str()),
                 text: Box::leak(text.to_string().into_boxed_str()),
             }),
-            _ => return Err(format!("VOICEGEN_LINES: expected NAME<tab>VOICE<tab>TEXT, found {row:?}")),
+            _ => {
+                return Err(format!(
+                    "VOICEGEN_LINES: expected NAME<tab>VOICE<tab>TEXT, found {row:?}"
+                ));
+            }
         }
     }
     // VOICEGEN_LINES (name, voice and text separated by tabs, one line each) replaces
     // the demo lines, e.g. to make a tuning set.
-    let chosen: &[lines::Line] = if owned.is_empty() { lines::LINES } else { &owned };
+    let chosen: &[lines::Line] = if owned.is_empty() {
+        lines::LINES
+    } else {
+        &owned
+    };
     for line in chosen {
         let synth = engine.synthesize(line.voice, line.text)?;
         let offset = (LEAD_SILENCE_S * f64::from(synth.sample_rate)).round() as usize;

@@ -1,13 +1,17 @@
 //! The audio-only fallback: jaw and lip opening and a coarse viseme per frame, from the
-//! audio's energy and spectrum alone, for voice clips that have no cue file.
+//! audio alone, for voice clips that have no cue file.
 //!
-//! Per frame: a noise gate relative to the clip's own level decides whether the mouth
-//! may open (with hysteresis and a hold); the level above the gate sets how far; the
-//! high band's share and the zero-crossing rate mark fricatives (`SS`), and the low and
-//! mid bands' centroids, rough stand-ins for the first two formants, pick a vowel class
-//! (`aa`, `E`, `ih`, `oh`, `ou`) or a quiet voiced closure (`PP` closed, `nn`). A class
-//! must persist a little before it shows. While the gate is shut the mouth is closed:
-//! `PP` for a short gap inside speech (a stop closure), `sil` otherwise.
+//! Per frame: a noise gate relative to the clip's own level and noise floor decides
+//! whether the mouth may open, and shuts fast when the level falls far below its
+//! recent peak (the end of speech); the level above the gate sets how far. The lips
+//! close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance (an
+//! `m`), or an energy dip or short gap with the second formant falling into it. Other
+//! short gaps inside speech are a stop's closure, shown mid-open (`DD`); long ones are
+//! `sil`. The remaining speaking frames are classed by cost, from their LPC formants
+//! (F1 for openness, F2 for rounding and spreading): the mid-open default (`ih`,
+//! or `SS` on a fricative, `nn` when weak) unless a vowel prototype (`aa`, `E`, `oh`,
+//! `ou`) is near, smoothed by a Viterbi pass with a switching cost and minimum durations.
+//! Everything is deterministic; every tuned figure is in `assets/speech/audio_fallback.ron`.
 
 use mien_core::Viseme;
 
