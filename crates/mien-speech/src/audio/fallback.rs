@@ -469,6 +469,31 @@ pub fn analyse_fallback(
                 .for_each(|d| *d = Some(Viseme::PP));
         }
     }
+    // A lip closure found spans the stop gap next to it (an m running into a p or b, a
+    // b's voice bar before its silence), up to the longest closure.
+    let extendable = |d: Option<Viseme>| d == Some(Viseme::DD);
+    let mut i = 0;
+    while i < n {
+        if decided[i] != Some(Viseme::PP) {
+            i += 1;
+            continue;
+        }
+        let mut start = i;
+        while i < n && decided[i] == Some(Viseme::PP) {
+            i += 1;
+        }
+        let mut end = i;
+        while start > 0 && end - start < max_len && extendable(decided[start - 1]) {
+            start -= 1;
+            decided[start] = Some(Viseme::PP);
+        }
+        while end < n && end - start < max_len && extendable(decided[end]) {
+            decided[end] = Some(Viseme::PP);
+            end += 1;
+        }
+        i = end;
+    }
+
     // The remaining speaking frames: classes by Viterbi over each run.
     let c = &params.classify;
     let shift = speaker_shift(&features, &speaking, reference, c);
