@@ -4,15 +4,8 @@ use mien_core::limits::{MAX_FPS, MAX_TIME_S};
 
 use super::{AnalysisError, DecodedAudio};
 
-/// Tolerance added before flooring `duration · fps`, so that a clip whose length is a
-/// whole number of frames keeps its last frame despite rounding.
-const FRAME_EPSILON: f64 = 1e-9;
-
-/// The number of frames of a clip lasting `duration_s` at `fps`: `floor(d · fps + 1e-9) + 1`.
-pub(crate) fn frame_count(duration_s: f64, fps: f64) -> usize {
-    // Both were validated as finite and non-negative / positive.
-    (duration_s * fps + FRAME_EPSILON).floor() as usize + 1
-}
+/// The number of frames of a clip: mien's one frame rule, `floor(d · fps + 1e-9) + 1`.
+pub(crate) use mien_core::frame_count;
 
 /// The time of frame `i` in seconds.
 pub(crate) fn frame_time_s(i: usize, fps: f64) -> f64 {
