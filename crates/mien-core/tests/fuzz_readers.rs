@@ -5,20 +5,8 @@
 mod mutations;
 
 use mien_core::{ARYA2009_RON, DEFAULT_MIX_RON, MixRules, RuleSet};
-use mutations::{apply, check_error, config, mutations};
+use mutations::{WRONG_SHAPES, apply, check_error, config, mutations};
 use proptest::prelude::*;
-
-/// Files of the wrong shape: the top value, a field's value, a struct name.
-const WRONG_SHAPES: &[&str] = &[
-    "3",
-    "[]",
-    "\"text\"",
-    "()",
-    "Name(version: 1)",
-    "(version: 1, colour: 3)",
-    "(version: [])",
-    "(version: 1, version: 1)",
-];
 
 proptest! {
     #![proptest_config(config())]

@@ -9,7 +9,7 @@ use mien_speech::{
     AUDIO_FALLBACK_RON, AudioFallbackParams, COARTICULATION_RON, CoarticulationParams,
     VISEME_TARGETS_RON, VisemeMaps,
 };
-use mutations::{apply, check_error, config, mutations};
+use mutations::{WRONG_SHAPES, apply, check_error, config, mutations};
 use proptest::prelude::*;
 
 /// The shipped viseme maps.
@@ -35,18 +35,6 @@ const MAPS: [(&str, &str); 6] = [
         "timit.ron",
         include_str!("../../../assets/speech/timit.ron"),
     ),
-];
-
-/// Files of the wrong shape: the top value, a field's value, a struct name.
-const WRONG_SHAPES: &[&str] = &[
-    "3",
-    "[]",
-    "\"text\"",
-    "()",
-    "Name(version: 1)",
-    "(version: 1, colour: 3)",
-    "(version: [])",
-    "(version: 1, version: 1)",
 ];
 
 proptest! {

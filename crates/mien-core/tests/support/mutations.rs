@@ -175,3 +175,15 @@ pub fn config() -> ProptestConfig {
         ..ProptestConfig::default()
     }
 }
+
+/// Files of the wrong shape: the top value, a field's value, a struct name.
+pub const WRONG_SHAPES: &[&str] = &[
+    "3",
+    "[]",
+    "\"text\"",
+    "()",
+    "Name(version: 1)",
+    "(version: 1, colour: 3)",
+    "(version: [])",
+    "(version: 1, version: 1)",
+];
