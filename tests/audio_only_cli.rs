@@ -4,15 +4,7 @@
 
 mod support;
 
-use support::{mien, root, scratch, stderr, stdout};
-
-fn voice(name: &str) -> String {
-    root()
-        .join("assets/voices")
-        .join(name)
-        .display()
-        .to_string()
-}
+use support::{mien, root, scratch, stderr, stdout, voice};
 
 #[test]
 fn the_audio_only_track_round_trips_as_a_cue_file() {

@@ -2,18 +2,10 @@
 
 mod support;
 
-use support::{mien, root};
+use support::{mien, root, voice};
 
 use std::path::Path;
 use std::process::Output;
-
-fn voice(name: &str) -> String {
-    root()
-        .join("assets/voices")
-        .join(name)
-        .display()
-        .to_string()
-}
 
 fn ok(args: &[&str]) -> Output {
     let out = mien(args);

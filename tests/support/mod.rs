@@ -19,6 +19,15 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// The path of the demo voice file `name` (in `assets/voices/`), as an argument.
+pub fn voice(name: &str) -> String {
+    root()
+        .join("assets/voices")
+        .join(name)
+        .display()
+        .to_string()
+}
+
 /// A fresh, empty scratch folder for one test.
 pub fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("mien-test-{name}-{}", std::process::id()));
