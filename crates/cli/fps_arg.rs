@@ -1,6 +1,9 @@
-//! Frame-rate arguments (`--fps`, `--cue-fps`): a number in (0, 1000].
+//! Frame-rate arguments (`--fps`, `--cue-fps`): a number in (0, 1000], and the frame
+//! count a run at such a rate may produce.
 
 use mien_core::{limits, quote_token};
+
+use crate::error::CliError;
 
 /// Parses a frame rate, refusing anything that is not a number in (0, [`limits::MAX_FPS`]].
 pub fn parse(s: &str) -> Result<f64, String> {
@@ -12,6 +15,17 @@ pub fn parse(s: &str) -> Result<f64, String> {
             limits::MAX_FPS
         )),
     }
+}
+
+/// The number of frames of `duration_s` at `fps`, refused past the frames one run may produce.
+pub fn checked_frame_count(duration_s: f64, fps: f64) -> Result<usize, CliError> {
+    mien_core::checked_frame_count(duration_s, fps).ok_or_else(|| {
+        CliError::input(format!(
+            "{} at {fps} fps is over the limit of {} frames a run may produce (24 hours at 60 fps); use a lower --fps",
+            mien_core::seconds(duration_s),
+            mien_core::limits::MAX_FRAMES
+        ))
+    })
 }
 
 #[cfg(test)]

@@ -150,7 +150,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
             )
         })?;
         eprintln!("mien: note: {FALLBACK_NOTE}");
-        lipsync_frames::checked_count(decoded.duration_s(), fps)?;
+        crate::fps_arg::checked_frame_count(decoded.duration_s(), fps)?;
         let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
             .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
         let text = if args.cues || args.visemes {

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use mien_core::{Channel, Frame, RegionSet, Viseme, checked_frame_count, lip_aperture};
+use mien_core::{Channel, Frame, RegionSet, Viseme, lip_aperture};
 use mien_speech::{
     CoarticulationParams, FallbackTrack, LoudnessEnvelope, SpeechMotion, fallback_mouth,
 };
@@ -19,17 +19,6 @@ pub fn mouth_channels() -> impl Iterator<Item = Channel> {
         .filter(|c| RegionSet::MOUTH.contains(c.region()))
 }
 
-/// The number of frames of `duration_s` at `fps`, refused past the frames one run may produce.
-pub fn checked_count(duration_s: f64, fps: f64) -> Result<usize, CliError> {
-    checked_frame_count(duration_s, fps).ok_or_else(|| {
-        CliError::input(format!(
-            "{} at {fps} fps is over the limit of {} frames a run may produce (24 hours at 60 fps); use a lower --fps",
-            mien_core::seconds(duration_s),
-            mien_core::limits::MAX_FRAMES
-        ))
-    })
-}
-
 /// Samples `motion` at every frame; with `envelope`, the jaw opens by the loudness too.
 ///
 /// The contacts are enforced once, on the finished frame (after the loudness has
@@ -39,7 +28,7 @@ pub fn from_motion(
     fps: f64,
     envelope: Option<&LoudnessEnvelope>,
 ) -> Result<Vec<Frame>, CliError> {
-    let count = checked_count(motion.duration_s(), fps)?;
+    let count = crate::fps_arg::checked_frame_count(motion.duration_s(), fps)?;
     Ok((0..count)
         .map(|i| {
             let t = i as f64 / fps;

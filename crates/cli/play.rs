@@ -65,7 +65,7 @@ pub fn run(args: PlayArgs, access: &FileAccess) -> Result<(), CliError> {
     let timeline = timeline_arg::load(&args.timeline, access)?;
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let fps = args.fps.unwrap_or(timeline.fps);
-    crate::lipsync_frames::checked_count(timeline.duration_s, fps)?;
+    crate::fps_arg::checked_frame_count(timeline.duration_s, fps)?;
     let write = |w: &mut dyn Write| -> std::io::Result<()> {
         match args.format {
             PlayFormat::Csv => write_csv(w, &timeline, index, fps),
