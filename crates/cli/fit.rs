@@ -67,14 +67,18 @@ pub fn run(args: FitArgs, access: &mien_files::FileAccess) -> Result<(), CliErro
     let base = rules_arg::load(Some(&args.rules), access)?;
     let text = input_file::read_text(access, &args.targets, "the targets file")?;
     let name = shown(&args.targets);
-    let csv = args
+    let extension = args
         .targets
         .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("csv"));
-    let rows = if csv {
-        targets_from_csv(&name, &text, base.emotions())
-    } else {
-        targets_from_ron(&name, &text, base.emotions())
+        .map(|e| e.to_string_lossy().to_ascii_lowercase());
+    let rows = match extension.as_deref() {
+        Some("csv") => targets_from_csv(&name, &text, base.emotions()),
+        Some("ron") => targets_from_ron(&name, &text, base.emotions()),
+        _ => {
+            return Err(CliError::input(format!(
+                "{name}: a targets file is RON (.ron) or CSV (.csv), named so"
+            )));
+        }
     }
     .map_err(CliError::input)?;
     access.check_write(&args.out).map_err(CliError::input)?;
