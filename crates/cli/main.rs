@@ -18,6 +18,8 @@ mod play;
 mod render;
 mod rig;
 mod rules_arg;
+#[allow(dead_code)] // the batch commands (experiment, lines) take it; they land next
+mod shard;
 mod timeline_arg;
 
 use std::io::Write;
