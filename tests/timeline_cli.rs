@@ -272,3 +272,36 @@ fn a_json_timeline_plays_like_its_ron_twin() {
     assert_eq!(String::from_utf8(out_a.stdout).unwrap().lines().count(), 32);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn rules_on_the_command_line_replace_the_timelines() {
+    let six = timeline("six-emotions.ron");
+    let default = mien(&["play", &six]);
+    assert!(default.status.success(), "{}", stderr(&default));
+    let named = mien(&["play", &six, "--rules", "perceptual"]);
+    assert_eq!(named.stdout, default.stdout, "perceptual is the default");
+    let paper = mien(&["play", &six, "--rules", "arya2009"]);
+    assert!(paper.status.success(), "{}", stderr(&paper));
+    assert_ne!(
+        paper.stdout, default.stdout,
+        "the paper's set moves the face otherwise"
+    );
+    let rule_file = root()
+        .join("assets/rules/arya2009.ron")
+        .display()
+        .to_string();
+    let from_file = mien(&["play", &six, "--rules", &rule_file]);
+    assert_eq!(
+        from_file.stdout, paper.stdout,
+        "the file is the built-in set"
+    );
+    for command in ["play", "check", "bake", "render"] {
+        let out = mien(&[command, &six, "--rules", "paper"]);
+        assert_eq!(out.status.code(), Some(2), "{command}");
+        assert!(
+            stderr(&out).contains("built in: arya2009, perceptual"),
+            "{command}: {}",
+            stderr(&out)
+        );
+    }
+}

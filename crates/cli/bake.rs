@@ -33,6 +33,12 @@ pub struct BakeArgs {
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
 
+    /// The rule set, replacing the timeline's `rules`: a built-in set by name (`perceptual`,
+    /// the default, fitted to the FACS prototypes; `arya2009`, the paper's Table 6) or a
+    /// rule file in RON.
+    #[arg(long, value_name = "NAME|FILE")]
+    rules: Option<PathBuf>,
+
     /// The face (glTF .glb or .gltf), for every character baked.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,
@@ -101,7 +107,7 @@ pub fn write_outputs(
 
 /// Runs `mien bake`.
 pub fn run(args: BakeArgs, access: &FileAccess) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline, access)?;
+    let timeline = timeline_arg::load(&args.timeline, args.rules.as_deref(), access)?;
     let picked = timeline_arg::character_indices(&timeline, &args.character)?;
     let prefixes = timeline_arg::output_prefixes(&timeline, &picked);
     let mut faces = Vec::new();

@@ -17,11 +17,17 @@ pub struct CheckArgs {
     /// The timeline (RON, or JSON for .json).
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
+
+    /// The rule set, replacing the timeline's `rules`: a built-in set by name (`perceptual`,
+    /// the default, fitted to the FACS prototypes; `arya2009`, the paper's Table 6) or a
+    /// rule file in RON.
+    #[arg(long, value_name = "NAME|FILE")]
+    rules: Option<PathBuf>,
 }
 
 /// Runs `mien check`.
 pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline, access)?;
+    let timeline = timeline_arg::load(&args.timeline, args.rules.as_deref(), access)?;
     // Every character's face, as bake and render would load and bind it.
     let mut faces = Vec::new();
     for c in &timeline.characters {

@@ -39,6 +39,12 @@ pub struct PlayArgs {
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
 
+    /// The rule set, replacing the timeline's `rules`: a built-in set by name (`perceptual`,
+    /// the default, fitted to the FACS prototypes; `arya2009`, the paper's Table 6) or a
+    /// rule file in RON.
+    #[arg(long, value_name = "NAME|FILE")]
+    rules: Option<PathBuf>,
+
     /// Output format.
     #[arg(long, value_enum, default_value_t)]
     format: PlayFormat,
@@ -62,7 +68,7 @@ pub struct PlayArgs {
 
 /// Runs `mien play`.
 pub fn run(args: PlayArgs, access: &FileAccess) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline, access)?;
+    let timeline = timeline_arg::load(&args.timeline, args.rules.as_deref(), access)?;
     let index = timeline_arg::character_index(&timeline, args.character.as_deref())?;
     let fps = args.fps.unwrap_or(timeline.fps);
     crate::fps_arg::checked_frame_count(timeline.duration_s, fps)?;

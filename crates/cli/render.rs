@@ -46,6 +46,12 @@ pub struct RenderArgs {
     #[arg(value_name = "TIMELINE")]
     timeline: PathBuf,
 
+    /// The rule set, replacing the timeline's `rules`: a built-in set by name (`perceptual`,
+    /// the default, fitted to the FACS prototypes; `arya2009`, the paper's Table 6) or a
+    /// rule file in RON.
+    #[arg(long, value_name = "NAME|FILE")]
+    rules: Option<PathBuf>,
+
     /// A character to render (repeatable; default: every character, side by side).
     #[arg(long, value_name = "NAME")]
     character: Vec<String>,
@@ -83,7 +89,7 @@ fn parse_style(s: &str) -> Result<Style, String> {
 
 /// Runs `mien render`.
 pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
-    let timeline = timeline_arg::load(&args.timeline, access)?;
+    let timeline = timeline_arg::load(&args.timeline, args.rules.as_deref(), access)?;
     let picked = timeline_arg::character_indices(&timeline, &args.character)?;
     let prefixes = timeline_arg::output_prefixes(&timeline, &picked);
     let mut faces = Vec::new();

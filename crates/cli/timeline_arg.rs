@@ -6,12 +6,18 @@ use mien_files::FileAccess;
 use mien_timeline::{LoadOptions, Timeline, TimelineError};
 
 use crate::error::CliError;
+use crate::rules_arg;
 
 /// Loads the timeline at `path` and every file it names through `access` (so a sandbox
 /// holds for all of them), printing its warnings; every problem becomes one error line.
-pub fn load(path: &Path, access: &FileAccess) -> Result<Timeline, CliError> {
+/// `rules` (a command's `--rules NAME|FILE`) replaces the timeline's own rule set.
+pub fn load(path: &Path, rules: Option<&Path>, access: &FileAccess) -> Result<Timeline, CliError> {
     let options = LoadOptions {
         access: access.clone(),
+        rules: match rules {
+            Some(value) => Some(rules_arg::load(Some(value), access)?),
+            None => None,
+        },
     };
     match Timeline::load_with(path, &options) {
         Ok(loaded) => {

@@ -50,12 +50,15 @@ pub struct Loaded {
 ///     Err(e) => eprintln!("{e}"),
 /// }
 /// ```
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct LoadOptions {
     /// Where the timeline and the files it names may be read: everywhere (the
     /// default), or only inside a sandbox. A character's face is not read by the
     /// loader, but its path is checked against the sandbox too.
     pub access: FileAccess,
+    /// A rule set that replaces the timeline's own `rules` (a command's `--rules`);
+    /// the timeline's emotions and mixes are checked against it.
+    pub rules: Option<RuleSet>,
 }
 
 impl LoadOptions {
@@ -63,6 +66,7 @@ impl LoadOptions {
     pub fn sandboxed(sandbox: Sandbox) -> LoadOptions {
         LoadOptions {
             access: FileAccess::sandboxed(sandbox),
+            rules: None,
         }
     }
 }
@@ -130,6 +134,7 @@ impl Timeline {
         let mut checker = Checker {
             base: base.to_path_buf(),
             access: options.access.clone(),
+            rules: options.rules.clone(),
             located: Vec::new(),
             external: Vec::new(),
             warnings: Vec::new(),
@@ -203,6 +208,8 @@ fn time_problem(what: &str, t: f64) -> Option<String> {
 struct Checker {
     base: PathBuf,
     access: FileAccess,
+    /// The rule set that replaces the timeline's own, if a command gave one.
+    rules: Option<RuleSet>,
     located: Vec<(usize, String)>,
     /// Problems inside other files, with the number of the value naming the file.
     external: Vec<(usize, Problem)>,
@@ -328,6 +335,7 @@ impl Checker {
             None => DEFAULT_FPS,
         };
         let rules = match &raw.rules {
+            _ if self.rules.is_some() => self.rules.clone(),
             None => Some(RuleSet::default_set()),
             Some(name) if names_builtin_rule_set(&name.value) => {
                 let set = RuleSet::builtin(&name.value);
