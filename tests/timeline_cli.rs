@@ -13,7 +13,13 @@ fn timeline(name: &str) -> String {
 
 #[test]
 fn the_example_timelines_check() {
-    for name in ["greeting.ron", "cutscene.ron", "dampening.ron"] {
+    for name in [
+        "greeting.ron",
+        "cutscene.ron",
+        "dampening.ron",
+        "six-emotions.ron",
+        "mixed-emotions.ron",
+    ] {
         let out = mien(&["check", &timeline(name)]);
         assert!(out.status.success(), "{name}: {}", stderr(&out));
         let text = String::from_utf8(out.stdout).unwrap();

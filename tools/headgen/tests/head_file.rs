@@ -317,13 +317,14 @@ fn targets_are_large_enough_to_see() {
         "mouthSmileLeft moves the corner {smile} m"
     );
     assert!(lips.deltas[idx("mouthSmileLeft")][corner][1] > 0.012);
-    // The brows rise about 1 cm (1+2E: 8–12 mm) and lower about 5 mm (4: 4–6 mm).
+    // The brows rise about 1 cm (1+2E: 8–12 mm) and lower about 7 mm at the inner end
+    // (4E; less does not read as a frown at a contact sheet's size, in either style).
     let inner = most_y("brows", "browInnerUp", 1.0);
     let outer = most_y("brows", "browOuterUpLeft", 1.0);
     let down = most_y("brows", "browDownLeft", -1.0);
     assert!((0.008..0.012).contains(&inner), "browInnerUp {inner} m");
     assert!((0.008..0.012).contains(&outer), "browOuterUpLeft {outer} m");
-    assert!((0.004..0.0065).contains(&down), "browDownLeft {down} m");
+    assert!((0.006..0.008).contains(&down), "browDownLeft {down} m");
     // The upper lid rises a few millimetres (5E: 2–4 mm, shown sclera above the iris),
     // the upper lip 5–8 mm (10E), the lower lip drops off the teeth.
     let wide = most_y("skin", "eyeWideLeft", 1.0);

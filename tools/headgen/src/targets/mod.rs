@@ -82,6 +82,7 @@ fn make(name: &str) -> Option<Make> {
 fn bend(name: &str) -> Option<Field> {
     match name {
         "noseSneerLeft" => Some(cheeks_nose::sneer_bend),
+        "browDownLeft" => Some(brows::down_bend),
         _ => None,
     }
 }
