@@ -77,6 +77,49 @@ pub(crate) struct RawCharacter {
     pub voices: List<RawVoice, Voices>,
     #[serde(default)]
     pub dampening: List<RawEnvelope, Envelopes>,
+    #[serde(default)]
+    pub gaze: Option<RawGaze>,
+}
+
+/// A gaze track: where the eyes look and how much of the time (see `timelines/gaze.ron`).
+#[derive(Debug, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    rename = "gaze",
+    expecting = "a gaze track: (seed: …, keys: [(time_s: …, direct: …, target: viewer), ...])"
+)]
+pub(crate) struct RawGaze {
+    #[serde(default)]
+    pub seed: u64,
+    pub keys: Located<List<RawGazeKey, Keys>>,
+}
+
+/// One key of a gaze track; `direct` and `target` default to the previous key's.
+#[derive(Debug, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    rename = "gaze_key",
+    expecting = "a gaze key: (time_s: …, direct: 0..100, target: viewer | character(\"…\") | point(yaw_deg: …, pitch_deg: …))"
+)]
+pub(crate) struct RawGazeKey {
+    pub time_s: Located<f64>,
+    #[serde(default)]
+    pub direct: Option<Located<f64>>,
+    #[serde(default)]
+    pub target: Option<RawGazeTarget>,
+}
+
+/// What a gaze key looks at, as written.
+#[derive(Debug, Deserialize)]
+#[serde(
+    rename_all = "snake_case",
+    rename = "gaze_target",
+    expecting = "a gaze target: viewer, character(\"…\") or point(yaw_deg: …, pitch_deg: …)"
+)]
+pub(crate) enum RawGazeTarget {
+    Viewer,
+    Character(Located<String>),
+    Point { yaw_deg: f64, pitch_deg: f64 },
 }
 
 /// An emotion track.

@@ -16,8 +16,11 @@ use mien_core::{
 use mien_files::{FileAccess, Sandbox, shown};
 
 use crate::curve::Curve;
-use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
+use crate::document::{
+    RawCharacter, RawEnvelope, RawGaze, RawGazeTarget, RawTimeline, RawTrack, RawVoice,
+};
 use crate::file_message::file_message;
+use crate::gaze::{Direction, Gaze, GazeKey, GazeModel, GazeTarget};
 use crate::located::{Located, with_numbering};
 use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
 use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
@@ -413,7 +416,19 @@ impl Checker {
             }
             characters.push(self.character(c, &rules_for_check, blend, fps, given));
         }
-        let end = characters.iter().map(Character::end_s).fold(0.0, f64::max);
+        // Gaze keys count toward the length; their tracks are scheduled once it is known.
+        let gaze_end = raw
+            .characters
+            .value
+            .iter()
+            .filter_map(|c| c.gaze.as_ref())
+            .flat_map(|g| g.keys.value.iter().map(|k| k.time_s.value))
+            .filter(|&t| time_problem("", t).is_none())
+            .fold(0.0, f64::max);
+        let end = characters
+            .iter()
+            .map(Character::end_s)
+            .fold(gaze_end, f64::max);
         // An invalid duration_s is a problem already; the timeline is not built then.
         let duration_s = match &raw.duration_s {
             Some(_) => given,
@@ -446,6 +461,12 @@ impl Checker {
                         seconds(duration_s)
                     ),
                 ),
+            }
+        }
+        let names: Vec<String> = characters.iter().map(|c| c.name.clone()).collect();
+        for (i, c) in raw.characters.value.iter().enumerate() {
+            if let Some(g) = &c.gaze {
+                characters[i].gaze = self.gaze(g, i, &names, duration_s.unwrap_or(end));
             }
         }
         Some(Timeline {
@@ -783,6 +804,113 @@ impl Checker {
             regions,
             curve,
         }
+    }
+}
+
+impl Checker {
+    /// The gaze track of character `me` (of `names`), scheduled to cover `0..=end_s`.
+    fn gaze(&mut self, g: &RawGaze, me: usize, names: &[String], end_s: f64) -> Option<Gaze> {
+        let model = GazeModel::builtin();
+        if g.keys.value.is_empty() {
+            self.problem(&g.keys, "a gaze track has at least one key");
+        }
+        let mut keys: Vec<GazeKey> = Vec::new();
+        let mut valid = true;
+        for key in g.keys.value.iter() {
+            let time = key.time_s.value;
+            if let Some(message) = time_problem("key time", time) {
+                self.problem(&key.time_s, message);
+                valid = false;
+                continue;
+            }
+            if let Some(p) = keys.last().map(|k| k.time_s)
+                && time <= p
+            {
+                self.problem(
+                    &key.time_s,
+                    format!(
+                        "gaze key at {} is not after the previous key at {} (keys are in time order)",
+                        seconds(time),
+                        seconds(p)
+                    ),
+                );
+                valid = false;
+                continue;
+            }
+            let mut next = keys
+                .last()
+                .cloned()
+                .unwrap_or_else(|| GazeKey::viewer(time, 100.0));
+            next.time_s = time;
+            if let Some(d) = &key.direct {
+                if (0.0..=100.0).contains(&d.value) {
+                    next.direct_percent = d.value;
+                } else {
+                    self.problem(
+                        d,
+                        format!(
+                            "direct {} is outside 0..100 (the percent of time at the target)",
+                            d.value
+                        ),
+                    );
+                    valid = false;
+                }
+            }
+            match &key.target {
+                None => {}
+                Some(RawGazeTarget::Viewer) => {
+                    next.target = GazeTarget::Viewer;
+                    next.direction = Direction::VIEWER;
+                }
+                Some(RawGazeTarget::Character(name)) => {
+                    match names.iter().position(|n| *n == name.value) {
+                        Some(j) if j == me => {
+                            self.problem(name, "a character does not look at itself");
+                            valid = false;
+                        }
+                        Some(j) => {
+                            // Later characters stand to this one's own left (positive yaw).
+                            let side = if j > me { 1.0 } else { -1.0 };
+                            next.target = GazeTarget::Character(name.value.clone());
+                            next.direction = Direction {
+                                yaw_deg: side * model.character_yaw_deg,
+                                pitch_deg: 0.0,
+                            };
+                        }
+                        None => {
+                            self.problem(
+                                name,
+                                format!(
+                                    "no character `{}` to look at (the timeline has: {})",
+                                    quote_token(&name.value),
+                                    names.join(", ")
+                                ),
+                            );
+                            valid = false;
+                        }
+                    }
+                }
+                Some(RawGazeTarget::Point { yaw_deg, pitch_deg }) => {
+                    if !(yaw_deg.abs() <= 90.0 && pitch_deg.abs() <= 90.0) {
+                        self.problem(
+                            &key.time_s,
+                            "a gaze point's yaw_deg and pitch_deg are degrees within ±90",
+                        );
+                        valid = false;
+                    }
+                    next.target = GazeTarget::Point(Direction {
+                        yaw_deg: *yaw_deg,
+                        pitch_deg: *pitch_deg,
+                    });
+                    next.direction = Direction {
+                        yaw_deg: *yaw_deg,
+                        pitch_deg: *pitch_deg,
+                    };
+                }
+            }
+            keys.push(next);
+        }
+        (valid && !keys.is_empty()).then(|| Gaze::new(&model, g.seed, keys, end_s))
     }
 }
 

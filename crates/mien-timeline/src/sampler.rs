@@ -8,6 +8,7 @@ use mien_core::{
 use mien_speech::Contacts;
 
 use crate::document::Layer;
+use crate::gaze::GazeSample;
 use crate::timeline::{Character, Timeline};
 
 /// One sampled frame of a character.
@@ -35,6 +36,7 @@ pub struct Sampler {
     envelope_cursors: Vec<usize>,
     expression: Frame,
     speech: Frame,
+    gaze: GazeSample,
 }
 
 impl Sampler {
@@ -58,6 +60,7 @@ impl Sampler {
             envelope_cursors: vec![0; character.envelopes.len()],
             expression: Frame::NEUTRAL,
             speech: Frame::NEUTRAL,
+            gaze: GazeSample::AT_VIEWER,
         }
     }
 
@@ -76,6 +79,12 @@ impl Sampler {
     /// before its contacts are enforced (they are enforced on the mixed face).
     pub fn speech(&self) -> &Frame {
         &self.speech
+    }
+
+    /// The eyes at the last sampled time: on the gaze track's target or not, and the
+    /// key in force (looking straight at the viewer for a character without a track).
+    pub fn gaze(&self) -> &GazeSample {
+        &self.gaze
     }
 
     /// Samples `character` at `t` into `out`.
@@ -118,6 +127,13 @@ impl Sampler {
                 self.expression.channels[channel.index()] =
                     self.evaluations[i].frame.channels[channel.index()];
             }
+        }
+        // The gaze track, on the expression layer: the eyes, the lids following them, blinks.
+        if let Some(gaze) = &character.gaze {
+            self.gaze = gaze.sample(t);
+            gaze.apply(&self.gaze, &mut self.expression);
+        } else {
+            self.gaze = GazeSample::AT_VIEWER;
         }
         // The speech layer: the voice clip playing at t.
         self.speech = Frame::NEUTRAL;

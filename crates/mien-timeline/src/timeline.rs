@@ -8,6 +8,7 @@ use mien_speech::SpeechMotion;
 
 use crate::curve::Curve;
 use crate::document::Layer;
+use crate::gaze::Gaze;
 
 /// The frame rate when a timeline gives none.
 pub const DEFAULT_FPS: f64 = 60.0;
@@ -75,6 +76,8 @@ pub struct Character {
     pub voices: Vec<Voice>,
     /// Dampening envelopes; gains on the same layer and region multiply.
     pub envelopes: Vec<Envelope>,
+    /// The gaze track, where the character has one (else the eyes are the expression's).
+    pub gaze: Option<Gaze>,
 }
 
 impl Character {
@@ -87,6 +90,7 @@ impl Character {
             tracks: Vec::new(),
             voices: Vec::new(),
             envelopes: Vec::new(),
+            gaze: None,
         }
     }
 
@@ -95,7 +99,15 @@ impl Character {
         let tracks = self.tracks.iter().filter_map(|t| t.curve.end_s());
         let voices = self.voices.iter().map(Voice::end_s);
         let envelopes = self.envelopes.iter().filter_map(|e| e.curve.end_s());
-        tracks.chain(voices).chain(envelopes).fold(0.0, f64::max)
+        let gaze = self
+            .gaze
+            .iter()
+            .flat_map(|g| g.keys.iter().map(|k| k.time_s));
+        tracks
+            .chain(voices)
+            .chain(envelopes)
+            .chain(gaze)
+            .fold(0.0, f64::max)
     }
 }
 

@@ -629,3 +629,45 @@ fn an_unknown_name_is_a_located_problem_and_a_path_is_a_file() {
         "{err}"
     );
 }
+
+#[test]
+fn gaze_tracks_load_and_their_faults_are_placed() {
+    let loaded = Timeline::load(&root().join("timelines/gaze.ron")).unwrap();
+    let ana = &loaded.timeline.characters[0];
+    let gaze = ana.gaze.as_ref().unwrap();
+    assert_eq!(gaze.seed, 1);
+    assert_eq!(gaze.keys[1].target.label(), "Ben");
+    // Ben stands to Ana's own left (later in the timeline), Ana to Ben's right.
+    assert!(gaze.keys[1].direction.yaw_deg > 0.0);
+    let ben = loaded.timeline.characters[1].gaze.as_ref().unwrap();
+    assert!(ben.keys[0].direction.yaw_deg < 0.0);
+    let one = |gaze: &str| {
+        format!(
+            "(version: 1, duration_s: 2, characters: [(name: \"A\", gaze: {gaze}), (name: \"B\")])"
+        )
+    };
+    for (gaze, expected) in [
+        (
+            "(keys: [(time_s: 0, direct: 120)])",
+            "direct 120 is outside 0..100",
+        ),
+        (
+            "(keys: [(time_s: 0, target: character(\"Zed\"))])",
+            "no character `Zed`",
+        ),
+        (
+            "(keys: [(time_s: 0, target: character(\"A\"))])",
+            "does not look at itself",
+        ),
+        (
+            "(keys: [(time_s: 1), (time_s: 0.5)])",
+            "not after the previous key",
+        ),
+        ("(keys: [])", "at least one key"),
+        ("(keys: [(time_s: 0, looking: 3)])", "looking"),
+    ] {
+        let p = problems(&one(gaze), false);
+        assert!(p.len() == 1 && p[0].contains(expected), "{gaze}: {p:?}");
+        assert!(p[0].starts_with("t.ron:1:"), "{p:?}");
+    }
+}

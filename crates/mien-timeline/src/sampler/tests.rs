@@ -372,3 +372,44 @@ fn contacts_reweight_the_visemes_once() {
         "the clip ramps into and out of its closures: {ramps}"
     );
 }
+
+#[test]
+fn a_gaze_track_moves_the_eyes_of_the_mixed_face_over_the_expression_s_lids() {
+    let text = r#"(version: 1, duration_s: 20, characters: [(name: "A",
+        tracks: [(keys: [(time_s: 0, mix: {"surprise": 80})])],
+        gaze: (seed: 4, keys: [(time_s: 0, direct: 0)]))])"#;
+    let timeline = Timeline::from_text(
+        "t.ron",
+        text,
+        std::path::Path::new("."),
+        std::path::Path::new("t.ron"),
+    )
+    .unwrap()
+    .timeline;
+    let mut plain = timeline.clone();
+    plain.characters[0].gaze = None;
+    let (c, p) = (&timeline.characters[0], &plain.characters[0]);
+    let (mut with, mut without) = (Sampler::new(&timeline, c), Sampler::new(&plain, p));
+    let (mut a, mut b) = (SampledFrame::default(), SampledFrame::default());
+    let mut moved = 0;
+    for i in 0..1200 {
+        let t = i as f64 / 60.0;
+        with.sample(&timeline, c, t, &mut a);
+        without.sample(&plain, p, t, &mut b);
+        assert!(!with.gaze().on_target && without.gaze().on_target);
+        if a.frame.channels[Channel::YawEyeballLeft.index()] != 0.0 {
+            moved += 1;
+        }
+        // Surprise widens the lids; looking level with no blink, they stay as wide.
+        let g = with.gaze();
+        if g.blink == 0.0 && g.direction.pitch_deg == 0.0 {
+            let lid = Channel::CloseEyelidTopLeft.index();
+            assert_eq!(a.frame.channels[lid], b.frame.channels[lid]);
+        }
+    }
+    assert!(
+        moved > 1000,
+        "the eyes are off the viewer: {moved} of 1200 frames"
+    );
+    assert!(b.frame.channels[Channel::CloseEyelidTopLeft.index()] < 0.0);
+}
