@@ -2,9 +2,12 @@
 
 mod atomic_file;
 mod bake;
+mod batch_items;
 mod check;
 mod error;
 mod eval;
+mod experiment;
+mod experiment_design;
 mod face_arg;
 mod fit;
 mod fps_arg;
@@ -18,7 +21,6 @@ mod play;
 mod render;
 mod rig;
 mod rules_arg;
-#[allow(dead_code)] // the batch commands (experiment, lines) take it; they land next
 mod shard;
 mod timeline_arg;
 
@@ -64,6 +66,7 @@ enum Command {
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
     Rig(rig::RigArgs),
+    Experiment(experiment::ExperimentArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -82,6 +85,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Bake(args) => bake::run(args, &access),
         Command::Render(args) => render::run(args, &access),
         Command::Rig(args) => rig::run(args, &access),
+        Command::Experiment(args) => experiment::run(args, &access),
     }
 }
 

@@ -299,6 +299,11 @@ impl OutputFolder {
         Ok(())
     }
 
+    /// The outputs written so far in this run, in path order.
+    pub fn staged_files(&self) -> Vec<String> {
+        self.staged.keys().cloned().collect()
+    }
+
     /// Where the output `rel` of this run lies until the commit (for outside programs
     /// that read what the run wrote; `rel` may be a pattern such as `frames/%06d.png`).
     pub fn staged_path_of(&self, rel: &str) -> PathBuf {

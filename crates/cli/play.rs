@@ -90,6 +90,17 @@ pub fn run(args: PlayArgs, access: &FileAccess) -> Result<(), CliError> {
     }
 }
 
+/// Columns a log adds to `mien play`'s: tags in front, layers and gaze behind.
+#[derive(Debug, Clone, Default)]
+pub struct ExtraColumns {
+    /// Constant columns before `time` (name, value), as an experiment tags its trials.
+    pub tags: Vec<(String, String)>,
+    /// The speech and expression layers before mixing and dampening (`speech:…`, `expression:…`).
+    pub layers: bool,
+    /// The gaze state: `gaze:direct` (1 on the gaze target, else 0) and `gaze:target`.
+    pub gaze: bool,
+}
+
 /// Every frame of one character as CSV (as `mien bake` also writes it), streamed row by row.
 pub fn write_csv(
     w: &mut dyn Write,
@@ -97,8 +108,34 @@ pub fn write_csv(
     index: usize,
     fps: f64,
 ) -> std::io::Result<()> {
+    write_csv_with(w, timeline, index, fps, &ExtraColumns::default())
+}
+
+/// A CSV field: as it is, or quoted when it holds a comma, a quote or a line break.
+pub fn csv_field(text: &str) -> String {
+    if text.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", text.replace('"', "\"\""))
+    } else {
+        text.to_owned()
+    }
+}
+
+/// [`write_csv`] with `extra` columns.
+pub fn write_csv_with(
+    w: &mut dyn Write,
+    timeline: &Timeline,
+    index: usize,
+    fps: f64,
+    extra: &ExtraColumns,
+) -> std::io::Result<()> {
     let character = &timeline.characters[index];
-    let mut row = String::from("time");
+    let mut tags = String::new();
+    let mut row = String::new();
+    for (name, value) in &extra.tags {
+        let _ = write!(row, "{},", csv_field(name));
+        let _ = write!(tags, "{},", csv_field(value));
+    }
+    row.push_str("time");
     for c in Channel::ALL {
         let _ = write!(row, ",{c}");
     }
@@ -114,6 +151,19 @@ pub fn write_csv(
             let _ = write!(row, ",track.{}.rule:{}", track.name, rule.id());
         }
     }
+    if extra.layers {
+        for layer in ["speech", "expression"] {
+            for c in Channel::ALL {
+                let _ = write!(row, ",{layer}:{c}");
+            }
+            for v in Viseme::ALL {
+                let _ = write!(row, ",{layer}:viseme.{v}");
+            }
+        }
+    }
+    if extra.gaze {
+        row.push_str(",gaze:direct,gaze:target");
+    }
     row.push('\n');
     w.write_all(row.as_bytes())?;
     let mut sampler = Sampler::new(timeline, character);
@@ -122,6 +172,7 @@ pub fn write_csv(
         let t = i as f64 / fps;
         sampler.sample(timeline, character, t, &mut frame);
         row.clear();
+        row.push_str(&tags);
         let _ = write!(row, "{t}");
         for v in frame.frame.channels {
             let _ = write!(row, ",{v}");
@@ -136,6 +187,24 @@ pub fn write_csv(
             for s in &eval.strengths {
                 let _ = write!(row, ",{s}");
             }
+        }
+        if extra.layers {
+            for layer in [sampler.speech(), sampler.expression()] {
+                for v in layer.channels {
+                    let _ = write!(row, ",{v}");
+                }
+                for v in layer.visemes {
+                    let _ = write!(row, ",{v}");
+                }
+            }
+        }
+        if extra.gaze {
+            let gaze = sampler.gaze();
+            let target = character
+                .gaze
+                .as_ref()
+                .map_or("viewer", |g| g.key(gaze).target.label());
+            let _ = write!(row, ",{},{}", u8::from(gaze.on_target), csv_field(target));
         }
         row.push('\n');
         w.write_all(row.as_bytes())?;

@@ -10,8 +10,18 @@ use crate::error::CliError;
 /// Loads the timeline at `path` and every file it names through `access` (so a sandbox
 /// holds for all of them), printing its warnings; every problem becomes one error line.
 pub fn load(path: &Path, access: &FileAccess) -> Result<Timeline, CliError> {
+    load_with_rules(path, access, None)
+}
+
+/// [`load`], with `rules` (when given) replacing the timeline's rule set.
+pub fn load_with_rules(
+    path: &Path,
+    access: &FileAccess,
+    rules: Option<mien_core::RuleSet>,
+) -> Result<Timeline, CliError> {
     let options = LoadOptions {
         access: access.clone(),
+        rules,
     };
     match Timeline::load_with(path, &options) {
         Ok(loaded) => {

@@ -9,7 +9,7 @@
 use std::collections::BTreeMap;
 
 use mien_core::{BlendMode, EmotionPoint};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::bounded::{Characters, EnvelopeKeys, Envelopes, Keys, List, Regions, Tracks, Voices};
 use crate::located::Located;
@@ -211,7 +211,7 @@ pub(crate) struct RawVoice {
 }
 
 /// Which layer a dampening envelope scales.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
 #[serde(
     rename_all = "snake_case",
     rename = "layer",

@@ -14,6 +14,7 @@ mod schedule;
 use mien_core::{Channel, Frame};
 
 pub use model::{DEFAULT_GAZE_RON, GazeModel};
+pub use rng::SplitMix64;
 pub use schedule::{Direction, GazeSample};
 use schedule::{Schedule, ScheduleKey};
 

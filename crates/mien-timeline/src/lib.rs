@@ -37,7 +37,9 @@ pub use engine::{
     Command, DEFAULT_CAPACITY, Engine, EngineError, EngineFrame, EngineOptions, EngineStats,
     MAX_TRACK_POINTS, Mode, RejectedCommand,
 };
-pub use gaze::{DEFAULT_GAZE_RON, Direction, Gaze, GazeKey, GazeModel, GazeSample, GazeTarget};
+pub use gaze::{
+    DEFAULT_GAZE_RON, Direction, Gaze, GazeKey, GazeModel, GazeSample, GazeTarget, SplitMix64,
+};
 pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
 pub use load::{LoadOptions, Loaded, TIMELINE_VERSION};
 pub use mien_core::{checked_frame_count, frame_count};

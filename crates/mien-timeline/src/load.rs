@@ -53,12 +53,14 @@ pub struct Loaded {
 ///     Err(e) => eprintln!("{e}"),
 /// }
 /// ```
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct LoadOptions {
     /// Where the timeline and the files it names may be read: everywhere (the
     /// default), or only inside a sandbox. A character's face is not read by the
     /// loader, but its path is checked against the sandbox too.
     pub access: FileAccess,
+    /// A rule set that replaces the timeline's `rules` (an experiment's level sets one).
+    pub rules: Option<RuleSet>,
 }
 
 impl LoadOptions {
@@ -66,6 +68,7 @@ impl LoadOptions {
     pub fn sandboxed(sandbox: Sandbox) -> LoadOptions {
         LoadOptions {
             access: FileAccess::sandboxed(sandbox),
+            rules: None,
         }
     }
 }
@@ -133,6 +136,7 @@ impl Timeline {
         let mut checker = Checker {
             base: base.to_path_buf(),
             access: options.access.clone(),
+            rules: options.rules.clone(),
             located: Vec::new(),
             external: Vec::new(),
             warnings: Vec::new(),
@@ -206,6 +210,8 @@ fn time_problem(what: &str, t: f64) -> Option<String> {
 struct Checker {
     base: PathBuf,
     access: FileAccess,
+    /// The rule set that replaces the timeline's, if any.
+    rules: Option<RuleSet>,
     located: Vec<(usize, String)>,
     /// Problems inside other files, with the number of the value naming the file.
     external: Vec<(usize, Problem)>,
@@ -331,6 +337,7 @@ impl Checker {
             None => DEFAULT_FPS,
         };
         let rules = match &raw.rules {
+            _ if self.rules.is_some() => self.rules.clone(),
             None => Some(RuleSet::default_set()),
             Some(name) if names_builtin_rule_set(&name.value) => {
                 let set = RuleSet::builtin(&name.value);

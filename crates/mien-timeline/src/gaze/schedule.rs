@@ -130,17 +130,33 @@ impl Schedule {
             segments: Vec::new(),
             at: keys.first().map_or(Direction::VIEWER, |k| k.target),
         };
-        let end_s = end_s.max(0.0) + model.cycle_max_s;
+        // Each key's span (to the next key, the last one's to end_s) is cut into whole
+        // cycles, so the share over a key's span is its `direct` exactly; past end_s
+        // the last key in force goes on for one more long cycle's worth.
+        let end_s = end_s.max(0.0);
         let mut t = 0.0;
-        let mut k = 0;
-        while t < end_s && !keys.is_empty() {
-            while k + 1 < keys.len() && keys[k + 1].time_s <= t {
-                k += 1;
+        for (k, key) in keys.iter().enumerate() {
+            let span_end = keys.get(k + 1).map_or(end_s, |n| n.time_s.min(end_s));
+            if span_end <= t {
+                continue;
             }
-            let key = keys[k];
-            let next_key = keys.get(k + 1).map_or(f64::INFINITY, |n| n.time_s);
-            t = builder.cycle(t, next_key, key, k);
+            for len in builder.cycle_lengths(key.direct, span_end - t) {
+                let end = (t + len).min(span_end);
+                builder.cycle(t, end, *key, k);
+                t = end;
+            }
+            t = span_end;
         }
+        if let Some(k) = keys.iter().rposition(|key| key.time_s <= end_s).or(Some(0))
+            && let Some(key) = keys.get(k)
+        {
+            let tail = model.cycle_max_s.max(model.cycle_s(key.direct));
+            for len in builder.cycle_lengths(key.direct, tail) {
+                builder.cycle(t, t + len, *key, k);
+                t += len;
+            }
+        }
+        let end_s = t;
         let mut blinks = Vec::new();
         let mut rng = SplitMix64::new(seed, 2);
         let spread = (model.blink_mean_interval_s - model.blink_min_interval_s).max(0.0);
@@ -228,21 +244,47 @@ impl Builder<'_> {
         }
     }
 
-    /// One cycle from `t` (ending at `next_key` at the latest): a look at the target,
-    /// then the time away; returns its end.
-    fn cycle(&mut self, t: f64, next_key: f64, key: ScheduleKey, k: usize) -> f64 {
+    /// The lengths of the cycles that fill a span of `span_s` at share `direct`: as
+    /// many as keep each between the shortest that fits a look and a glance and the
+    /// longest that keeps the share within the window's error, with seeded jitter.
+    fn cycle_lengths(&mut self, direct: f64, span_s: f64) -> Vec<f64> {
+        let m = self.model;
+        let d = direct.clamp(0.0, 1.0);
+        let shortest = if d > 0.0 && d < 1.0 {
+            (m.min_away_s / (1.0 - d)).max(m.min_direct_s / d)
+        } else {
+            m.min_away_s
+        };
+        let longest = m.cycle_s(d).max(shortest);
+        let most = ((span_s / shortest).ceil() as usize).max(1);
+        let wanted = (span_s / (longest * (1.0 - m.cycle_jitter))).ceil() as usize;
+        let count = wanted.clamp(1, most);
+        let weights: Vec<f64> = (0..count)
+            .map(|_| 1.0 - m.cycle_jitter * self.rng.unit())
+            .collect();
+        // Each gets the shortest length and a seeded share of the rest, so none is
+        // shorter than `shortest` nor (by the count) longer than `longest`; a span
+        // that does not hold `count` of the shortest is cut evenly (each a little
+        // shorter than the shortest, never longer).
+        if span_s < shortest * count as f64 {
+            return vec![span_s / count as f64; count];
+        }
+        let total: f64 = weights.iter().sum();
+        let rest = span_s - shortest * count as f64;
+        weights
+            .iter()
+            .map(|w| shortest + rest * w / total)
+            .collect()
+    }
+
+    /// One cycle from `t` to `end`: a look at the target, then the time away.
+    fn cycle(&mut self, t: f64, end: f64, key: ScheduleKey, k: usize) {
         let m = self.model;
         let d = key.direct.clamp(0.0, 1.0);
-        let mut len = m.cycle_s(d) * (1.0 - m.cycle_jitter * self.rng.unit());
-        if d > 0.0 && d < 1.0 {
-            len = len.max(m.min_away_s / (1.0 - d)).max(m.min_direct_s / d);
-        }
-        let cut = t + len > next_key;
-        let end = (t + len).min(next_key);
         let len = end - t;
         let mut direct_len = d * len;
-        if cut && d > 0.0 && d < 1.0 && len - direct_len < m.min_away_s {
-            // A cycle cut short by the next key: too short to look away and back.
+        if d > 0.0 && d < 1.0 && len - direct_len < 0.5 * m.min_away_s {
+            // Too short to look away and back.
             direct_len = if d >= 0.5 || len < m.min_away_s {
                 len
             } else {
@@ -268,7 +310,6 @@ impl Builder<'_> {
         if direct_len < len {
             self.away(t + direct_len, end, key.target, d > 0.0, k);
         }
-        end
     }
 
     /// Averted glances from `a` to `b` around `target`, back on it at `b` when `back`.

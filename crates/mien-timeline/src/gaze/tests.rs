@@ -40,6 +40,19 @@ proptest! {
     }
 
     #[test]
+    fn a_short_stimulus_as_a_whole_matches_direct(
+        seed in any::<u64>(),
+        direct in 0.0f64..=100.0,
+        duration_s in 1.5f64..5.0,
+    ) {
+        let model = GazeModel::builtin();
+        let gaze = Gaze::constant(&model, seed, direct, duration_s);
+        let frames = on_target_frames(&gaze, duration_s);
+        let share = frames.iter().filter(|&&f| f).count() as f64 / frames.len() as f64 * 100.0;
+        prop_assert!((share - direct).abs() <= 10.0, "seed {seed}, {duration_s} s: {share} % for {direct}");
+    }
+
+    #[test]
     fn frames_are_the_same_in_any_order(seed in any::<u64>(), direct in 0.0f64..=100.0) {
         let model = GazeModel::builtin();
         let gaze = Gaze::constant(&model, seed, direct, 10.0);

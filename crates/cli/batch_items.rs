@@ -1,0 +1,374 @@
+//! Resumable batches: many items (an experiment's trials, a set of voice lines) written
+//! into one output folder, each whole or not at all, by one process or by many sharing
+//! the folder (cluster job arrays).
+//!
+//! The folder holds a marker, `.mien-batch`, with the command and a fingerprint of what
+//! the batch is made from (an experiment's resolved design). A run:
+//!
+//! 1. [`Batch::open`]: creates the folder, or resumes one with the same fingerprint; a
+//!    folder with another fingerprint is refused unless `force` (then every item is
+//!    redone); a non-empty folder mien did not mark is refused unless `force`, and even
+//!    then the batch's own top-level files may not already be there.
+//! 2. [`Batch::complete`]: an item is complete when its record (`.mien-item.json`, with
+//!    the fingerprint and every file's size and SHA-256) matches the files on disk;
+//!    complete items are skipped.
+//! 3. [`Batch::write_item`]: writes an item's files through an [`OutputFolder`] on the
+//!    item's own subfolder (staged, then renamed into place with its record; a run
+//!    killed half way leaves a staging folder that the next run removes, and an item
+//!    whose files do not match its record, which the next run redoes). A user's file in
+//!    an item's folder is never replaced.
+//! 4. [`Batch::write_file`]: top-level files (an index of all items), replaced whole.
+//!
+//! Items written by different processes touch different subfolders, so shards that
+//! split the items (see [`crate::shard`]) never collide; top-level files are written
+//! whole under a temporary name, so two processes writing the same bytes do no harm.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+use mien_files::{FileAccess, shown};
+use sha2::{Digest, Sha256};
+
+use crate::atomic_file;
+use crate::error::CliError;
+use crate::output_folder::OutputFolder;
+
+/// The marker file of a batch folder.
+pub const BATCH_MARKER: &str = ".mien-batch";
+
+/// The record of a complete item, inside its folder.
+pub const ITEM_RECORD: &str = ".mien-item.json";
+
+/// The batch marker's format version.
+const BATCH_VERSION: u32 = 1;
+
+/// The batch marker: which command writes the folder, from what.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Marker {
+    version: u32,
+    command: String,
+    fingerprint: String,
+}
+
+/// One file of a complete item.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ItemFile {
+    /// The path inside the item's folder, `/`-separated.
+    pub path: String,
+    /// Its size in bytes.
+    pub bytes: u64,
+    /// The SHA-256 of its bytes, in lowercase hex.
+    pub sha256: String,
+}
+
+/// The record of a complete item.
+#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ItemRecord {
+    version: u32,
+    fingerprint: String,
+    files: Vec<ItemFile>,
+}
+
+/// An open batch folder.
+pub struct Batch {
+    root: PathBuf,
+    command: &'static str,
+    fingerprint: String,
+    access: FileAccess,
+}
+
+/// The SHA-256 of `bytes`, in lowercase hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    let digest = Sha256::digest(bytes);
+    let mut hex = String::with_capacity(64);
+    for b in digest {
+        use std::fmt::Write as _;
+        let _ = write!(hex, "{b:02x}");
+    }
+    hex
+}
+
+impl Batch {
+    /// Opens `root` for the batch `fingerprint` of `command`, creating it or resuming it
+    /// (see the module's documentation); `top_files` are the top-level files the batch
+    /// writes, which a foreign folder opened with `force` must not already hold.
+    pub fn open(
+        root: &Path,
+        command: &'static str,
+        fingerprint: &str,
+        force: bool,
+        access: &FileAccess,
+        top_files: &[&str],
+    ) -> Result<Batch, CliError> {
+        access.check_write(root).map_err(CliError::input)?;
+        let marker_path = root.join(BATCH_MARKER);
+        let wanted = Marker {
+            version: BATCH_VERSION,
+            command: command.to_owned(),
+            fingerprint: fingerprint.to_owned(),
+        };
+        match std::fs::symlink_metadata(root) {
+            Ok(m) if !m.is_dir() && !(m.file_type().is_symlink() && root.is_dir()) => {
+                return Err(CliError::input(format!(
+                    "{} exists and is not a folder",
+                    shown(root)
+                )));
+            }
+            Ok(_) => match read_marker(&marker_path) {
+                Some(found) if found == wanted => {}
+                Some(found) if found.command == command => {
+                    if !force {
+                        return Err(CliError::input(format!(
+                            "{} holds the results of a different {command} (its design or stimuli changed); \
+                             pass --force to redo every item there, or choose another --out",
+                            shown(root)
+                        )));
+                    }
+                }
+                Some(found) => {
+                    return Err(CliError::input(format!(
+                        "{} holds the results of `mien {}`; choose another --out",
+                        shown(root),
+                        found.command
+                    )));
+                }
+                None if marker_path.exists() => {
+                    return Err(CliError::input(format!(
+                        "{} is not a marker mien wrote; remove it to write into this folder",
+                        shown(&marker_path)
+                    )));
+                }
+                None => {
+                    if !is_empty(root)? {
+                        if !force {
+                            return Err(CliError::input(format!(
+                                "{} exists and mien did not write it (it has no {BATCH_MARKER}); pass --force \
+                                 to add mien's files to it (nothing else in it is touched), or choose another --out",
+                                shown(root)
+                            )));
+                        }
+                        if let Some(taken) = top_files.iter().find(|f| root.join(f).exists()) {
+                            return Err(CliError::input(format!(
+                                "{} exists and mien did not write it; mien never replaces it: move it away or choose another --out",
+                                shown(&root.join(taken))
+                            )));
+                        }
+                    }
+                }
+            },
+            Err(_) => std::fs::create_dir_all(root)
+                .map_err(|e| CliError::input(format!("cannot create {}: {e}", shown(root))))?,
+        }
+        if read_marker(&marker_path).as_ref() != Some(&wanted) {
+            let mut text = serde_json::to_string_pretty(&wanted).map_err(CliError::internal)?;
+            text.push('\n');
+            atomic_file::replace(&marker_path, text.as_bytes())?;
+        }
+        Ok(Batch {
+            root: root.to_path_buf(),
+            command,
+            fingerprint: fingerprint.to_owned(),
+            access: access.clone(),
+        })
+    }
+
+    /// The batch at `root` when it exists with this fingerprint, opened to read only
+    /// (for a dry run).
+    pub fn existing(root: &Path, command: &'static str, fingerprint: &str) -> Option<Batch> {
+        let marker = read_marker(&root.join(BATCH_MARKER))?;
+        (marker.command == command && marker.fingerprint == fingerprint).then(|| Batch {
+            root: root.to_path_buf(),
+            command,
+            fingerprint: fingerprint.to_owned(),
+            access: FileAccess::unrestricted(),
+        })
+    }
+
+    /// The folder's path.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// The files of the item in subfolder `rel` when it is complete: its record is this
+    /// batch's and every file it lists is on disk with the recorded bytes.
+    pub fn complete(&self, rel: &str) -> Option<Vec<ItemFile>> {
+        let dir = self.root.join(rel);
+        let bytes = std::fs::read(dir.join(ITEM_RECORD)).ok()?;
+        let record: ItemRecord = serde_json::from_slice(&bytes).ok()?;
+        if record.version != BATCH_VERSION || record.fingerprint != self.fingerprint {
+            return None;
+        }
+        for file in &record.files {
+            let meta = std::fs::symlink_metadata(dir.join(&file.path)).ok()?;
+            if !meta.is_file() || meta.len() != file.bytes {
+                return None;
+            }
+            let bytes = std::fs::read(dir.join(&file.path)).ok()?;
+            if sha256_hex(&bytes) != file.sha256 {
+                return None;
+            }
+        }
+        Some(record.files)
+    }
+
+    /// Writes the item in subfolder `rel`: `fill` writes its files into the item's
+    /// output folder (paths relative to it), then the record is added and everything is
+    /// put in place. Returns the item's files.
+    pub fn write_item(
+        &self,
+        rel: &str,
+        fill: impl FnOnce(&mut OutputFolder) -> Result<(), CliError>,
+    ) -> Result<Vec<ItemFile>, CliError> {
+        let dir = self.root.join(rel);
+        let mut out = OutputFolder::open(&dir, self.command, false, &self.access)?;
+        fill(&mut out)?;
+        let mut files = Vec::new();
+        for path in out.staged_files() {
+            let bytes = std::fs::read(out.staged_path_of(&path)).map_err(|e| {
+                CliError::internal(format!("cannot read {}: {e}", shown(&dir.join(&path))))
+            })?;
+            files.push(ItemFile {
+                sha256: sha256_hex(&bytes),
+                bytes: bytes.len() as u64,
+                path,
+            });
+        }
+        let record = ItemRecord {
+            version: BATCH_VERSION,
+            fingerprint: self.fingerprint.clone(),
+            files: files.clone(),
+        };
+        let mut text = serde_json::to_string_pretty(&record).map_err(CliError::internal)?;
+        text.push('\n');
+        out.write(ITEM_RECORD, text.as_bytes())?;
+        out.commit()?;
+        Ok(files)
+    }
+
+    /// Replaces the top-level file `rel` whole with `bytes`.
+    pub fn write_file(&self, rel: &str, bytes: &[u8]) -> Result<(), CliError> {
+        atomic_file::replace(&self.root.join(rel), bytes)
+    }
+
+    /// Streams the top-level file `rel`, replacing it whole when it is written.
+    pub fn write_file_with(
+        &self,
+        rel: &str,
+        fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    ) -> Result<(), CliError> {
+        let path = self.root.join(rel);
+        atomic_file::write_with(&path, |w| {
+            fill(w).map_err(|e| CliError::internal(format!("cannot write {}: {e}", shown(&path))))
+        })
+    }
+}
+
+fn read_marker(path: &Path) -> Option<Marker> {
+    let bytes = std::fs::read(path).ok()?;
+    let marker: Marker = serde_json::from_slice(&bytes).ok()?;
+    (marker.version == BATCH_VERSION).then_some(marker)
+}
+
+/// Whether `root` holds nothing but another process's marker being written.
+fn is_empty(root: &Path) -> Result<bool, CliError> {
+    let entries = std::fs::read_dir(root)
+        .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(root))))?;
+    let temporary = format!(".{BATCH_MARKER}.mien-tmp-");
+    Ok(entries
+        .filter_map(Result::ok)
+        .all(|e| e.file_name().to_string_lossy().starts_with(&temporary)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("mien-batch-{name}-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        dir
+    }
+
+    fn open(dir: &Path, fingerprint: &str, force: bool) -> Result<Batch, CliError> {
+        Batch::open(
+            dir,
+            "experiment",
+            fingerprint,
+            force,
+            &FileAccess::unrestricted(),
+            &["index.csv"],
+        )
+    }
+
+    #[test]
+    fn items_are_complete_only_as_recorded() {
+        let dir = scratch("items");
+        let batch = open(&dir, "a", false).unwrap();
+        assert!(batch.complete("items/one").is_none());
+        let files = batch
+            .write_item("items/one", |out| out.write("log.csv", b"1,2\n"))
+            .unwrap();
+        assert_eq!(files.len(), 1);
+        assert_eq!(files[0].sha256, sha256_hex(b"1,2\n"));
+        assert_eq!(files[0].bytes, 4);
+        // The FIPS 180-2 test vector.
+        assert_eq!(
+            sha256_hex(b"abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+        );
+        assert_eq!(batch.complete("items/one"), Some(files));
+        // An edited file makes the item incomplete; the edit is the user's and stays.
+        std::fs::write(dir.join("items/one/log.csv"), "edited").unwrap();
+        assert!(batch.complete("items/one").is_none());
+        assert!(
+            batch
+                .write_item("items/one", |out| out.write("log.csv", b"x"))
+                .is_err()
+        );
+        assert_eq!(
+            std::fs::read_to_string(dir.join("items/one/log.csv")).unwrap(),
+            "edited"
+        );
+        // A failed item leaves nothing.
+        let failed = batch.write_item("items/two", |_| Err(CliError::internal("disk full")));
+        assert!(failed.is_err() && !dir.join("items/two").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn another_fingerprint_needs_force_and_redoes_every_item() {
+        let dir = scratch("fingerprint");
+        let batch = open(&dir, "a", false).unwrap();
+        batch.write_item("i", |out| out.write("f", b"1")).unwrap();
+        assert!(open(&dir, "b", false).is_err());
+        let again = open(&dir, "b", true).unwrap();
+        assert!(again.complete("i").is_none());
+        again.write_item("i", |out| out.write("f", b"2")).unwrap();
+        assert!(again.complete("i").is_some());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_foreign_folder_needs_force_and_keeps_its_files() {
+        let dir = scratch("foreign");
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(dir.join("notes.txt"), "mine").unwrap();
+        assert!(open(&dir, "a", false).is_err());
+        std::fs::write(dir.join("index.csv"), "mine").unwrap();
+        assert!(
+            open(&dir, "a", true).is_err(),
+            "a top-level file of the user's"
+        );
+        std::fs::remove_file(dir.join("index.csv")).unwrap();
+        let batch = open(&dir, "a", true).unwrap();
+        batch.write_file("index.csv", b"all").unwrap();
+        assert_eq!(
+            std::fs::read_to_string(dir.join("notes.txt")).unwrap(),
+            "mine"
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
