@@ -365,3 +365,65 @@ fn a_changed_design_bad_input_and_foreign_folders_are_refused() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn renders_and_bakes_land_in_each_trial_and_resume_to_the_same_bytes() {
+    let dir = scratch("experiment-render");
+    let stimulus = root().join("experiments/stimuli/bread.ron");
+    let design = dir.join("styles.ron");
+    let text = format!(
+        "(version: 1, name: \"styles\", stimuli: [(name: \"bread\", timeline: {:?})],
+          conditions: [(name: \"real\"), (name: \"draw\", style: drawing)],
+          outputs: [channels, frames, glb], render: (size: 32))",
+        stimulus.display().to_string()
+    );
+    std::fs::write(&design, &text).unwrap();
+    let out = dir.join("out");
+    let (design_s, out_s) = (design.to_str().unwrap(), out.to_str().unwrap());
+    run_ok(&["experiment", design_s, "--out", out_s]);
+    let trial = out.join("trials/bread__draw");
+    let (_, rows) = csv(&trial.join("channels.csv"));
+    let frames = std::fs::read_dir(trial.join("frames")).unwrap().count();
+    assert_eq!(frames, rows.len(), "one image per logged frame");
+    assert!(trial.join("animation.glb").exists());
+    assert_ne!(
+        std::fs::read(trial.join("frames/000080.png")).unwrap(),
+        std::fs::read(out.join("trials/bread__real/frames/000080.png")).unwrap(),
+        "the level's style"
+    );
+    let (mh, manifest) = csv(&out.join("manifest.csv"));
+    assert_eq!(
+        manifest[1][column(&mh, "frames")],
+        "trials/bread__draw/frames/"
+    );
+    assert_eq!(manifest[1][column(&mh, "glb_sha256")].len(), 64);
+    let before = tree(&out);
+    std::fs::remove_file(trial.join("frames/000007.png")).unwrap();
+    let note = run_ok(&["experiment", design_s, "--out", out_s]);
+    assert!(note.contains("1 written, 1 already complete"), "{note}");
+    assert!(tree(&out) == before, "the redone trial has the same bytes");
+
+    // A movie needs ffmpeg: without it the run says so and writes nothing.
+    std::fs::write(&design, text.replace("frames, glb", "render")).unwrap();
+    let movie = dir.join("movie");
+    let run = mien(&["experiment", design_s, "--out", movie.to_str().unwrap()]);
+    if std::process::Command::new("ffmpeg")
+        .arg("-version")
+        .output()
+        .is_ok()
+    {
+        assert!(run.status.success(), "{}", stderr(&run));
+        assert!(movie.join("trials/bread__real/movie.mp4").exists());
+        let (ch, conditions) = csv(&movie.join("conditions.csv"));
+        assert!(
+            conditions
+                .iter()
+                .any(|r| r[column(&ch, "movie")] == "trials/bread__real/movie.mp4")
+        );
+    } else {
+        assert_eq!(run.status.code(), Some(1));
+        assert!(stderr(&run).contains("needs ffmpeg"), "{}", stderr(&run));
+        assert!(!movie.exists());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

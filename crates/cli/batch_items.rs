@@ -187,11 +187,6 @@ impl Batch {
         })
     }
 
-    /// The folder's path.
-    pub fn root(&self) -> &Path {
-        &self.root
-    }
-
     /// The files of the item in subfolder `rel` when it is complete: its record is this
     /// batch's and every file it lists is on disk with the recorded bytes.
     pub fn complete(&self, rel: &str) -> Option<Vec<ItemFile>> {

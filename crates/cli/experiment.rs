@@ -10,6 +10,7 @@ use std::path::{Path, PathBuf};
 use indicatif::{ProgressBar, ProgressStyle};
 use mien_core::{RuleSet, names_builtin_rule_set};
 use mien_files::{FileAccess, shown};
+use mien_render::{RenderOptions, Renderer, View};
 use mien_timeline::{Curve, Ease, Envelope, Gaze, GazeModel, SplitMix64, Timeline};
 
 use crate::batch_items::{Batch, ItemFile, sha256_hex};
@@ -17,7 +18,7 @@ use crate::error::CliError;
 use crate::experiment_design::{Design, Factor, Level, Output, Trial};
 use crate::play::{self, ExtraColumns, csv_field};
 use crate::shard::{Shard, ShardSource};
-use crate::{face_arg, input_file, output_folder, rules_arg, timeline_arg, write_stdout};
+use crate::{face_arg, input_file, output_folder, render, rules_arg, timeline_arg, write_stdout};
 
 /// The top-level files of an experiment folder.
 const TOP_FILES: [&str; 3] = ["design.json", "conditions.csv", "manifest.csv"];
@@ -95,6 +96,12 @@ pub fn run(args: ExperimentArgs, access: &FileAccess) -> Result<(), CliError> {
         return dry_run(&resolved, &out_path, args.shard);
     }
     let (shard, source) = Shard::resolve(args.shard)?;
+    if resolved.design.outputs.contains(&Output::Render) && !render::have_ffmpeg() {
+        return Err(CliError::internal(
+            "the design asks for `render` (frames and movie.mp4), and movie.mp4 needs ffmpeg, which is not on the PATH: \
+             install ffmpeg, or ask for `frames` (the PNG frames alone) instead",
+        ));
+    }
     let batch = Batch::open(
         &out_path,
         "experiment",
@@ -117,13 +124,25 @@ pub fn run(args: ExperimentArgs, access: &FileAccess) -> Result<(), CliError> {
             .progress_chars("=> "),
     );
     progress.set_message(format!("experiment {}", resolved.design.name));
+    let renders = resolved
+        .design
+        .outputs
+        .iter()
+        .any(|o| matches!(o, Output::Frames | Output::Render));
+    let mut renderer: Option<Renderer> = None;
     let (mut written, mut skipped) = (0, 0);
     for trial in &mine {
         let rel = trial_folder(trial);
         if batch.complete(&rel).is_some() {
             skipped += 1;
         } else {
-            write_trial(&batch, &resolved, trial, access)?;
+            if renderer.is_none() && renders {
+                renderer = Some(
+                    Renderer::new(&RenderOptions::default())
+                        .map_err(|e| CliError::internal(e.to_string()))?,
+                );
+            }
+            write_trial(&batch, &resolved, trial, renderer.as_ref(), access)?;
             written += 1;
         }
         progress.inc(1);
@@ -153,6 +172,11 @@ pub fn run(args: ExperimentArgs, access: &FileAccess) -> Result<(), CliError> {
         eprintln!(
             "mien: all {done} trials are complete; wrote {}",
             shown(&out_path.join("manifest.csv"))
+        );
+    } else if shard.is_whole() {
+        eprintln!(
+            "mien: {done} of {} trials are complete; rerun to finish the rest",
+            resolved.trials.len()
         );
     } else {
         eprintln!(
@@ -335,6 +359,16 @@ fn trial_timeline(resolved: &Resolved, trial: &Trial) -> (Timeline, usize) {
     (timeline, stimulus.character)
 }
 
+/// The render style of a trial: the last factor's level that sets one, else the design's.
+fn style_of(resolved: &Resolved, trial: &Trial) -> mien_render::Style {
+    levels(resolved, trial)
+        .iter()
+        .rev()
+        .find_map(|l| l.style)
+        .unwrap_or(resolved.design.render.style)
+        .style()
+}
+
 /// The gaze seed of a stimulus: its character's gaze track's, else the design's.
 fn gaze_seed(resolved: &Resolved, stimulus: &Stimulus) -> u64 {
     stimulus.timeline.characters[stimulus.character]
@@ -363,6 +397,7 @@ fn write_trial(
     batch: &Batch,
     resolved: &Resolved,
     trial: &Trial,
+    renderer: Option<&Renderer>,
     access: &FileAccess,
 ) -> Result<(), CliError> {
     let (timeline, index) = trial_timeline(resolved, trial);
@@ -372,6 +407,11 @@ fn write_trial(
         gaze: true,
     };
     let outputs = &resolved.design.outputs;
+    let renderer = renderer.filter(|_| {
+        outputs
+            .iter()
+            .any(|o| matches!(o, Output::Frames | Output::Render))
+    });
     batch.write_item(&trial_folder(trial), |out| {
         out.write_with("channels.csv", |w| {
             play::write_csv_with(w, &timeline, index, timeline.fps, &extra)
@@ -390,10 +430,17 @@ fn write_trial(
             .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
             out.write("animation.glb", &glb)?;
         }
-        if outputs.contains(&Output::Render) {
-            return Err(CliError::input(
-                "`outputs: [render]` is not available in this build of mien experiment; use channels and glb",
-            ));
+        if let Some(renderer) = renderer {
+            let character = &timeline.characters[index];
+            let face = face_arg::load_for(character, None, &[], access)?;
+            let scene = render::load_scene(renderer, &face, access)?;
+            let view = View::square(style_of(resolved, trial), resolved.design.render.size);
+            render::render_frames(&timeline, &[index], renderer, &[scene], &view, out, &[])?;
+            if outputs.contains(&Output::Render)
+                && !render::encode_movie(&timeline, out, "movie.mp4")?
+            {
+                return Err(CliError::internal("ffmpeg is needed for movie.mp4"));
+            }
         }
         Ok(())
     })?;

@@ -130,7 +130,9 @@ impl StyleName {
 pub enum Output {
     /// `channels.csv`, the tagged per-frame log (always written).
     Channels,
-    /// `frames/` and `movie.mp4` with the voice.
+    /// `frames/`, the trial rendered as PNG images.
+    Frames,
+    /// `frames/` and `movie.mp4` with the voice (needs ffmpeg).
     Render,
     /// `animation.glb`, the face with the trial baked onto it.
     Glb,

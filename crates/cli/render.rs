@@ -10,13 +10,13 @@ use std::sync::Arc;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use mien_core::Frame;
-use mien_render::{Image, RenderOptions, Renderer, Style, View, contact_sheet};
+use mien_render::{FaceScene, Image, RenderOptions, Renderer, Style, View, contact_sheet};
 use mien_timeline::{Engine, EngineOptions, ManualClock, Mode, Timeline};
 
 use mien_files::{FileAccess, shown};
 
 use crate::error::CliError;
-use crate::face_arg::{self, FaceSource, SHIPPED_HEAD_GLB};
+use crate::face_arg::{self, BoundFace, FaceSource, SHIPPED_HEAD_GLB};
 use crate::output_folder::{self, OutputFolder};
 use crate::{bake, timeline_arg};
 
@@ -99,12 +99,7 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
         Renderer::new(&RenderOptions::default()).map_err(|e| CliError::internal(e.to_string()))?;
     let mut scenes = Vec::new();
     for face in &faces {
-        let scene = match &face.source {
-            FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
-            FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
-        }
-        .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
-        scenes.push(scene);
+        scenes.push(load_scene(&renderer, face, access)?);
     }
     let out_path = args
         .out
@@ -130,8 +125,94 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             }
         })
         .collect();
+    let names: Vec<String> = picked
+        .iter()
+        .map(|&i| mien_core::escape_control(&timeline.characters[i].name))
+        .collect();
+    let view = View::square(args.style, args.size);
+    let rendered = render_frames(
+        &timeline,
+        &picked,
+        &renderer,
+        &scenes,
+        &view,
+        &mut out,
+        &contact_indices,
+    )?;
+    let (frames, sheet, labels) = (rendered.frames, rendered.sheet, rendered.labels);
+    let columns = if picked.len() > 1 {
+        CONTACT_COLUMNS.div_ceil(2)
+    } else {
+        CONTACT_COLUMNS
+    };
+    let contact =
+        contact_sheet(&sheet, &labels, columns).map_err(|e| CliError::internal(e.to_string()))?;
+    let contact_png = contact
+        .to_png()
+        .map_err(|e| CliError::internal(e.to_string()))?;
+    out.write("contact.png", &contact_png)?;
+    for (k, &index) in picked.iter().enumerate() {
+        bake::write_outputs(
+            &mut out,
+            &prefixes[k],
+            &timeline,
+            index,
+            &faces[k],
+            &frames[k],
+        )?;
+    }
+    encode_movie(&timeline, &mut out, "preview.mp4")?;
+    out.commit()?;
+    eprintln!(
+        "mien: rendered {count} frames of {} ({} style, {}×{} each) into {}; look at {}",
+        names.join(", "),
+        args.style,
+        args.size,
+        args.size,
+        shown(&out_path),
+        shown(&out_path.join("contact.png"))
+    );
+    Ok(())
+}
+
+/// The renderer's scene of a bound face (the shipped head, or a face file).
+pub fn load_scene(
+    renderer: &Renderer,
+    face: &BoundFace,
+    access: &FileAccess,
+) -> Result<FaceScene, CliError> {
+    match &face.source {
+        FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
+        FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
+    }
+    .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))
+}
+
+/// What [`render_frames`] made: each character's frames, and the contact sheet's images
+/// with their labels.
+pub struct RenderedFrames {
+    /// The frames of each picked character, in order.
+    pub frames: Vec<Vec<Frame>>,
+    /// The images of the frames at the contact indices.
+    pub sheet: Vec<Image>,
+    /// Their times, as the contact sheet labels them.
+    pub labels: Vec<String>,
+}
+
+/// Renders every frame of the `picked` characters of `timeline` side by side (each
+/// with its scene) into `out` as `frames/000000.png` …, streaming from one timeline
+/// engine per character, with a progress bar on a terminal.
+pub fn render_frames(
+    timeline: &Timeline,
+    picked: &[usize],
+    renderer: &Renderer,
+    scenes: &[FaceScene],
+    view: &View,
+    out: &mut OutputFolder,
+    contact_indices: &[usize],
+) -> Result<RenderedFrames, CliError> {
     let mut engines = Vec::new();
-    for &index in &picked {
+    for &index in picked {
         let mut options = EngineOptions::new(Mode::Offline);
         options.character = index;
         engines.push(
@@ -143,6 +224,7 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
         .iter()
         .map(|&i| mien_core::escape_control(&timeline.characters[i].name))
         .collect();
+    let count = timeline.frame_count();
     let progress = ProgressBar::new(count as u64);
     progress.set_style(
         ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} frames ({eta})")
@@ -150,7 +232,6 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             .progress_chars("=> "),
     );
     progress.set_message(format!("rendering {}", names.join(", ")));
-    let view = View::square(args.style, args.size);
     let mut frames: Vec<Vec<Frame>> = vec![Vec::with_capacity(count); picked.len()];
     let mut sheet: Vec<Image> = Vec::new();
     let mut labels: Vec<String> = Vec::new();
@@ -169,7 +250,7 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             let frame = engine_frame.sampled.frame;
             images.push(
                 renderer
-                    .render_frame(&scenes[k], &frame, &view)
+                    .render_frame(&scenes[k], &frame, view)
                     .map_err(|e| CliError::internal(e.to_string()))?,
             );
             frames[k].push(frame);
@@ -205,39 +286,11 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             "the engines delivered fewer than the timeline's {count} frames"
         )));
     }
-    let columns = if picked.len() > 1 {
-        CONTACT_COLUMNS.div_ceil(2)
-    } else {
-        CONTACT_COLUMNS
-    };
-    let contact =
-        contact_sheet(&sheet, &labels, columns).map_err(|e| CliError::internal(e.to_string()))?;
-    let contact_png = contact
-        .to_png()
-        .map_err(|e| CliError::internal(e.to_string()))?;
-    out.write("contact.png", &contact_png)?;
-    for (k, &index) in picked.iter().enumerate() {
-        bake::write_outputs(
-            &mut out,
-            &prefixes[k],
-            &timeline,
-            index,
-            &faces[k],
-            &frames[k],
-        )?;
-    }
-    preview(&timeline, &mut out)?;
-    out.commit()?;
-    eprintln!(
-        "mien: rendered {count} frames of {} ({} style, {}×{} each) into {}; look at {}",
-        names.join(", "),
-        args.style,
-        args.size,
-        args.size,
-        shown(&out_path),
-        shown(&out_path.join("contact.png"))
-    );
-    Ok(())
+    Ok(RenderedFrames {
+        frames,
+        sheet,
+        labels,
+    })
 }
 
 /// The characters' images of one frame side by side, left to right in timeline order.
@@ -267,14 +320,25 @@ fn frame_name(i: usize) -> String {
     format!("frames/{i:06}.png")
 }
 
-/// Encodes `preview.mp4` from the frames with every voice of the timeline, when ffmpeg is on the PATH.
-fn preview(timeline: &Timeline, out: &mut OutputFolder) -> Result<(), CliError> {
-    if Command::new("ffmpeg").arg("-version").output().is_err() {
+/// Whether ffmpeg is on the PATH.
+pub fn have_ffmpeg() -> bool {
+    Command::new("ffmpeg").arg("-version").output().is_ok()
+}
+
+/// Encodes the movie `rel` from the frames with every voice of the timeline, when
+/// ffmpeg is on the PATH (else says so and returns `false`). The encoding is bit-exact,
+/// so the same frames and voices give the same file.
+pub fn encode_movie(
+    timeline: &Timeline,
+    out: &mut OutputFolder,
+    rel: &str,
+) -> Result<bool, CliError> {
+    if !have_ffmpeg() {
         eprintln!(
-            "mien: note: ffmpeg is not on the PATH, so there is no preview.mp4 (the frames are in {})",
+            "mien: note: ffmpeg is not on the PATH, so there is no {rel} (the frames are in {})",
             shown(&out.root().join("frames"))
         );
-        return Ok(());
+        return Ok(false);
     }
     let voices: Vec<_> = timeline.characters.iter().flat_map(|c| &c.voices).collect();
     let mut cmd = Command::new("ffmpeg");
@@ -309,17 +373,27 @@ fn preview(timeline: &Timeline, out: &mut OutputFolder) -> Result<(), CliError> 
             "aac",
         ]);
     }
-    cmd.args(["-c:v", "libx264", "-pix_fmt", "yuv420p", "-t"])
+    cmd.args(["-c:v", "libx264", "-pix_fmt", "yuv420p", "-threads", "1"])
+        .args([
+            "-fflags",
+            "+bitexact",
+            "-flags",
+            "+bitexact",
+            "-map_metadata",
+            "-1",
+            "-t",
+        ])
         .arg(timeline.duration_s.to_string())
-        .arg(out.external("preview.mp4")?);
+        .arg(out.external(rel)?);
     let result = cmd
         .output()
         .map_err(|e| CliError::internal(format!("ffmpeg: {e}")))?;
     if !result.status.success() {
         return Err(CliError::internal(format!(
-            "ffmpeg could not encode preview.mp4: {}",
+            "ffmpeg could not encode {rel}: {}",
             String::from_utf8_lossy(&result.stderr).trim()
         )));
     }
-    out.adopt("preview.mp4")
+    out.adopt(rel)?;
+    Ok(true)
 }
