@@ -111,7 +111,7 @@ impl Batch {
             fingerprint: fingerprint.to_owned(),
         };
         match std::fs::symlink_metadata(root) {
-            Ok(m) if !m.is_dir() && !(m.file_type().is_symlink() && root.is_dir()) => {
+            Ok(m) if !(m.is_dir() || m.file_type().is_symlink() && root.is_dir()) => {
                 return Err(CliError::input(format!(
                     "{} exists and is not a folder",
                     shown(root)
