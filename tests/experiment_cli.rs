@@ -404,7 +404,10 @@ fn renders_and_bakes_land_in_each_trial_and_resume_to_the_same_bytes() {
     assert!(tree(&out) == before, "the redone trial has the same bytes");
 
     // A movie needs ffmpeg: without it the run says so and writes nothing.
-    std::fs::write(&design, text.replace("frames, glb", "render")).unwrap();
+    let one = text
+        .replace("frames, glb", "render")
+        .replace(", (name: \"draw\", style: drawing)", "");
+    std::fs::write(&design, one).unwrap();
     let movie = dir.join("movie");
     let run = mien(&["experiment", design_s, "--out", movie.to_str().unwrap()]);
     if std::process::Command::new("ffmpeg")

@@ -29,7 +29,6 @@ use std::path::{Path, PathBuf};
 use mien_files::{FileAccess, shown};
 use sha2::{Digest, Sha256};
 
-use crate::atomic_file;
 use crate::error::CliError;
 use crate::output_folder::OutputFolder;
 
@@ -162,10 +161,11 @@ impl Batch {
             Err(_) => std::fs::create_dir_all(root)
                 .map_err(|e| CliError::input(format!("cannot create {}: {e}", shown(root))))?,
         }
+        remove_stale_temporaries(root);
         if read_marker(&marker_path).as_ref() != Some(&wanted) {
             let mut text = serde_json::to_string_pretty(&wanted).map_err(CliError::internal)?;
             text.push('\n');
-            atomic_file::replace(&marker_path, text.as_bytes())?;
+            write_shared(&marker_path, text.as_bytes())?;
         }
         Ok(Batch {
             root: root.to_path_buf(),
@@ -243,21 +243,69 @@ impl Batch {
         Ok(files)
     }
 
-    /// Replaces the top-level file `rel` whole with `bytes`.
+    /// Replaces the top-level file `rel` whole with `bytes` (see [`write_shared`]).
     pub fn write_file(&self, rel: &str, bytes: &[u8]) -> Result<(), CliError> {
-        atomic_file::replace(&self.root.join(rel), bytes)
+        write_shared(&self.root.join(rel), bytes)
     }
 
-    /// Streams the top-level file `rel`, replacing it whole when it is written.
+    /// [`Batch::write_file`] with the bytes from `fill`.
     pub fn write_file_with(
         &self,
         rel: &str,
         fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
     ) -> Result<(), CliError> {
         let path = self.root.join(rel);
-        atomic_file::write_with(&path, |w| {
-            fill(w).map_err(|e| CliError::internal(format!("cannot write {}: {e}", shown(&path))))
-        })
+        let mut bytes = Vec::new();
+        fill(&mut bytes)
+            .map_err(|e| CliError::internal(format!("cannot write {}: {e}", shown(&path))))?;
+        write_shared(&path, &bytes)
+    }
+}
+
+/// Writes `path` whole with `bytes` where several processes, on several machines, may
+/// write the same file at once: nothing is written when it already holds these bytes,
+/// and the temporary file's name is unique to this host, process and moment (process
+/// ids repeat across machines and containers, where mien is often process 1).
+pub fn write_shared(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
+    if std::fs::read(path).is_ok_and(|old| old == bytes) {
+        return Ok(());
+    }
+    let host = std::fs::read_to_string("/proc/sys/kernel/hostname")
+        .ok()
+        .or_else(|| std::env::var("HOSTNAME").ok())
+        .unwrap_or_default();
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_nanos());
+    let name = path
+        .file_name()
+        .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
+    let unique = sha256_hex(format!("{host}/{}/{nanos}", std::process::id()).as_bytes());
+    let temp = path.with_file_name(format!(".{name}.mien-tmp-{}", &unique[..16]));
+    let result = std::fs::write(&temp, bytes).and_then(|()| std::fs::rename(&temp, path));
+    result.map_err(|e| {
+        let _ = std::fs::remove_file(&temp);
+        CliError::internal(format!("cannot write {}: {e}", shown(path)))
+    })
+}
+
+/// Removes the temporary files of top-level writes that a killed run left (those over a
+/// minute old: a write takes milliseconds, and a younger one may be another shard's).
+fn remove_stale_temporaries(root: &Path) {
+    let Ok(entries) = std::fs::read_dir(root) else {
+        return;
+    };
+    for entry in entries.filter_map(Result::ok) {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let old = entry
+            .metadata()
+            .and_then(|m| m.modified())
+            .ok()
+            .and_then(|t| t.elapsed().ok())
+            .is_some_and(|age| age.as_secs() >= 60);
+        if name.starts_with('.') && name.contains(".mien-tmp-") && old {
+            let _ = std::fs::remove_file(entry.path());
+        }
     }
 }
 
