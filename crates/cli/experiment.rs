@@ -498,7 +498,7 @@ fn write_manifest(
     for f in &resolved.factors {
         let _ = write!(header, ",{}", csv_field(&f.name.0));
     }
-    header.push_str(",log,log_sha256,glb,glb_sha256,movie,movie_sha256,frames,frames_sha256,mien,rules,seed,gaze_seed\n");
+    header.push_str(",log,log_sha256,glb,glb_sha256,movie,movie_sha256,frames,frames_sha256,mien_version,rule_set,design_seed,gaze_seed\n");
     w.write_all(header.as_bytes())?;
     for (trial, files) in resolved.trials.iter().zip(records) {
         let mut row = format!("{}", trial.index);

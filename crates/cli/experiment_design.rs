@@ -316,9 +316,9 @@ impl Design {
             if let Some(twice) = duplicate(f.levels.iter().map(|l| &l.name.0)) {
                 return fail(format!("`{}` has level `{twice}` twice", f.name.0));
             }
-            if ["trial", "stimulus", "time", "index"].contains(&f.name.0.as_str()) {
+            if is_reserved_column(&f.name.0) {
                 return fail(format!(
-                    "a factor may not be called `{}` (a column of its own in the logs)",
+                    "a factor may not be called `{}` (a column of its own in the logs, the manifest or the conditions file)",
                     f.name.0
                 ));
             }
@@ -382,6 +382,32 @@ impl Design {
         }
         trials
     }
+}
+
+/// Whether `name` is a column the logs, `manifest.csv` or `conditions.csv` have anyway.
+fn is_reserved_column(name: &str) -> bool {
+    const FIXED: [&str; 14] = [
+        "trial",
+        "stimulus",
+        "time",
+        "index",
+        "log",
+        "glb",
+        "movie",
+        "frames",
+        "mien_version",
+        "rule_set",
+        "design_seed",
+        "gaze_seed",
+        "in_this_shard",
+        "done",
+    ];
+    FIXED.contains(&name)
+        || name.ends_with("_sha256")
+        || name == "LipAperture"
+        || name.starts_with("viseme.")
+        || name.starts_with("track.")
+        || name.parse::<mien_core::Channel>().is_ok()
 }
 
 fn duplicate<'a>(names: impl Iterator<Item = &'a String>) -> Option<&'a String> {
@@ -448,6 +474,11 @@ mod tests {
             assert!(e.starts_with(&format!("d.ron:{line}:")), "{e}");
             assert!(e.contains(expected), "{e}");
         }
+        let reserved = DESIGN.replace("name: \"gaze\"", "name: \"OpenCloseJaw\"");
+        let e = Design::parse("d.ron", &reserved, false)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("may not be called `OpenCloseJaw`"), "{e}");
         let twice = DESIGN.replace("name: \"line2\"", "name: \"greeting\"");
         let e = Design::parse("d.ron", &twice, false)
             .unwrap_err()
