@@ -91,6 +91,9 @@ pub(crate) struct RawCharacter {
 pub(crate) struct RawGaze {
     #[serde(default)]
     pub seed: u64,
+    /// A gaze model file instead of the built-in `assets/gaze.ron`.
+    #[serde(default)]
+    pub model: Option<Located<String>>,
     pub keys: Located<List<RawGazeKey, Keys>>,
 }
 

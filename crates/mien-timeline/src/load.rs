@@ -817,7 +817,20 @@ impl Checker {
 impl Checker {
     /// The gaze track of character `me` (of `names`), scheduled to cover `0..=end_s`.
     fn gaze(&mut self, g: &RawGaze, me: usize, names: &[String], end_s: f64) -> Option<Gaze> {
-        let model = GazeModel::builtin();
+        let model = match &g.model {
+            None => GazeModel::builtin(),
+            Some(path) => {
+                let (resolved, bytes) = self.read(path, "gaze model")?;
+                let text = String::from_utf8_lossy(&bytes);
+                match GazeModel::from_ron(&shown(&resolved), &text) {
+                    Ok(model) => model,
+                    Err(e) => {
+                        self.external.push((path.id, rule_problem(e)));
+                        return None;
+                    }
+                }
+            }
+        };
         if g.keys.value.is_empty() {
             self.problem(&g.keys, "a gaze track has at least one key");
         }

@@ -665,9 +665,33 @@ fn gaze_tracks_load_and_their_faults_are_placed() {
         ),
         ("(keys: [])", "at least one key"),
         ("(keys: [(time_s: 0, looking: 3)])", "looking"),
+        (
+            "(model: \"missing.ron\", keys: [(time_s: 0)])",
+            "gaze model",
+        ),
     ] {
         let p = problems(&one(gaze), false);
         assert!(p.len() == 1 && p[0].contains(expected), "{gaze}: {p:?}");
         assert!(p[0].starts_with("t.ron:1:"), "{p:?}");
     }
+    // A model of one's own: a copy of assets/gaze.ron with changes, or a fault in it.
+    let dir = scratch("gaze-model");
+    let model =
+        crate::gaze::DEFAULT_GAZE_RON.replace("glance_max_deg: 15.0", "glance_max_deg: 8.0");
+    std::fs::write(dir.join("calm.ron"), &model).unwrap();
+    std::fs::write(
+        dir.join("bad.ron"),
+        model.replace("cycle_jitter: 0.45", "cycle_jitter: 2"),
+    )
+    .unwrap();
+    let text = |file: &str| {
+        format!(
+            "(version: 1, duration_s: 2, characters: [(name: \"A\", gaze: (model: \"{file}\", keys: [(time_s: 0, direct: 50)]))])"
+        )
+    };
+    let loaded = Timeline::from_text("t.ron", &text("calm.ron"), &dir, Path::new("t.ron")).unwrap();
+    let gaze = loaded.timeline.characters[0].gaze.as_ref().unwrap();
+    assert_eq!(gaze.model().glance_max_deg, 8.0);
+    let e = Timeline::from_text("t.ron", &text("bad.ron"), &dir, Path::new("t.ron")).unwrap_err();
+    assert!(e.problems[0].to_string().contains("cycle_jitter"), "{e:?}");
 }
