@@ -39,13 +39,14 @@ const GREETING_JSON: &str = r#"{
 
 /// The seeds: every example timeline, and the JSON twin.
 fn seeds() -> Vec<(String, bool)> {
-    let mut seeds: Vec<(String, bool)> = ["greeting.ron", "cutscene.ron", "dampening.ron"]
-        .iter()
-        .map(|name| {
-            let text = std::fs::read_to_string(support::timelines().join(name)).unwrap();
-            (text, false)
-        })
-        .collect();
+    let mut seeds: Vec<(String, bool)> =
+        ["greeting.ron", "cutscene.ron", "dampening.ron", "gaze.ron"]
+            .iter()
+            .map(|name| {
+                let text = std::fs::read_to_string(support::timelines().join(name)).unwrap();
+                (text, false)
+            })
+            .collect();
     seeds.push((GREETING_JSON.to_owned(), true));
     seeds
 }
