@@ -12,12 +12,22 @@ use crate::rules_arg;
 /// holds for all of them), printing its warnings; every problem becomes one error line.
 /// `rules` (a command's `--rules NAME|FILE`) replaces the timeline's own rule set.
 pub fn load(path: &Path, rules: Option<&Path>, access: &FileAccess) -> Result<Timeline, CliError> {
+    let rules = match rules {
+        Some(value) => Some(rules_arg::load(Some(value), access)?),
+        None => None,
+    };
+    load_with_rules(path, access, rules)
+}
+
+/// [`load`], with `rules` (when given) replacing the timeline's rule set.
+pub fn load_with_rules(
+    path: &Path,
+    access: &FileAccess,
+    rules: Option<mien_core::RuleSet>,
+) -> Result<Timeline, CliError> {
     let options = LoadOptions {
         access: access.clone(),
-        rules: match rules {
-            Some(value) => Some(rules_arg::load(Some(value), access)?),
-            None => None,
-        },
+        rules,
     };
     match Timeline::load_with(path, &options) {
         Ok(loaded) => {

@@ -21,6 +21,7 @@ mod curve;
 mod document;
 mod engine;
 mod file_message;
+mod gaze;
 mod live;
 mod load;
 mod located;
@@ -35,6 +36,9 @@ pub use document::{Ease, Layer};
 pub use engine::{
     Command, DEFAULT_CAPACITY, Engine, EngineError, EngineFrame, EngineOptions, EngineStats,
     MAX_TRACK_POINTS, Mode, RejectedCommand,
+};
+pub use gaze::{
+    DEFAULT_GAZE_RON, Direction, Gaze, GazeKey, GazeModel, GazeSample, GazeTarget, SplitMix64,
 };
 pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
 pub use load::{LoadOptions, Loaded, TIMELINE_VERSION};
