@@ -131,9 +131,9 @@ struct Report<'a> {
     explain: bool,
 }
 
-/// One fired rule, for `--explain`.
+/// One fired rule, for `--explain` (and the studio's table).
 #[derive(Serialize)]
-struct FiredRule<'a> {
+pub(crate) struct FiredRule<'a> {
     id: &'a str,
     inputs: Vec<FiredInput>,
     strength: f64,
@@ -150,30 +150,36 @@ struct FiredInput {
     membership: f64,
 }
 
+/// The rules of `rules` that fired in `eval` (strength above 0), in rule-set order,
+/// with their memberships, strength, nominal value and output.
+pub(crate) fn fired_rules<'a>(rules: &'a RuleSet, eval: &Evaluation) -> Vec<FiredRule<'a>> {
+    rules
+        .rules()
+        .iter()
+        .zip(&eval.strengths)
+        .filter(|(_, s)| **s > 0.0)
+        .map(|(rule, &strength)| FiredRule {
+            id: rule.id(),
+            inputs: rule
+                .inputs()
+                .iter()
+                .map(|i| FiredInput {
+                    dimension: i.dimension.name(),
+                    comparison: i.comparison,
+                    label: i.label.name(),
+                    membership: i.membership(&eval.memberships),
+                })
+                .collect(),
+            strength,
+            nominal: rule.nominal(),
+            output: rule.nominal() * strength,
+        })
+        .collect()
+}
+
 impl Report<'_> {
     fn fired(&self) -> Vec<FiredRule<'_>> {
-        self.rules
-            .rules()
-            .iter()
-            .zip(&self.eval.strengths)
-            .filter(|(_, s)| **s > 0.0)
-            .map(|(rule, &strength)| FiredRule {
-                id: rule.id(),
-                inputs: rule
-                    .inputs()
-                    .iter()
-                    .map(|i| FiredInput {
-                        dimension: i.dimension.name(),
-                        comparison: i.comparison,
-                        label: i.label.name(),
-                        membership: i.membership(&self.eval.memberships),
-                    })
-                    .collect(),
-                strength,
-                nominal: rule.nominal(),
-                output: rule.nominal() * strength,
-            })
-            .collect()
+        fired_rules(self.rules, self.eval)
     }
 
     /// The mix's normalised weights, as the `average` blend uses them.

@@ -20,6 +20,7 @@ mod rig;
 mod rules_arg;
 #[allow(dead_code)] // the batch commands (experiment, lines) take it; they land next
 mod shard;
+mod studio;
 mod timeline_arg;
 
 use std::io::Write;
@@ -64,6 +65,7 @@ enum Command {
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
     Rig(rig::RigArgs),
+    Studio(studio::StudioArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -82,6 +84,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Bake(args) => bake::run(args, &access),
         Command::Render(args) => render::run(args, &access),
         Command::Rig(args) => rig::run(args, &access),
+        Command::Studio(args) => studio::run(args, &access),
     }
 }
 

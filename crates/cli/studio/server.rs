@@ -1,0 +1,325 @@
+//! The studio's HTTP server (tiny_http): the routes answered from the shared state, a
+//! thread that reloads the state when a watched file changes, and server-sent events
+//! that tell the page so.
+
+use std::io::{Read, Write};
+use std::net::SocketAddr;
+use std::path::Path;
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
+use std::time::Duration;
+
+use mien_core::limits::MAX_BINARY_BYTES;
+
+use crate::error::CliError;
+use crate::studio::compute::Work;
+use crate::studio::info::info_json;
+use crate::studio::protocol::{MAX_BODY_BYTES, StateRequest};
+use crate::studio::routes::{Route, host_allowed, route};
+use crate::studio::session::{Content, Sources, StudioFace};
+
+/// How often the watcher looks at the files' modification times.
+const WATCH_INTERVAL: Duration = Duration::from_millis(250);
+/// How long an event stream waits before it sends a keep-alive comment.
+const KEEP_ALIVE: Duration = Duration::from_secs(15);
+/// The threads that answer requests (event streams get their own).
+const WORKERS: usize = 4;
+
+/// What the routes read: the face, and the content with its working copy.
+pub struct Studio {
+    sources: Sources,
+    face: StudioFace,
+    state: Mutex<State>,
+    reloaded: Condvar,
+}
+
+/// The part that a reload replaces.
+struct State {
+    content: Content,
+    work: Work,
+    generation: u64,
+    error: Option<String>,
+}
+
+/// An answer to one request.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Reply {
+    /// The HTTP status.
+    pub status: u16,
+    /// The media type of the body.
+    pub content_type: &'static str,
+    /// The body.
+    pub body: Vec<u8>,
+}
+
+impl Reply {
+    fn ok(content_type: &'static str, body: Vec<u8>) -> Reply {
+        Reply {
+            status: 200,
+            content_type,
+            body,
+        }
+    }
+
+    fn json(body: String) -> Reply {
+        Reply::ok("application/json", body.into_bytes())
+    }
+
+    fn error(status: u16, message: impl Into<String>) -> Reply {
+        let mut body = message.into();
+        body.push('\n');
+        Reply {
+            status,
+            content_type: "text/plain; charset=utf-8",
+            body: body.into_bytes(),
+        }
+    }
+}
+
+impl Studio {
+    /// Loads everything `sources` names; bad input is an error (exit 2).
+    pub fn load(sources: Sources) -> Result<Studio, CliError> {
+        let content = Content::load(&sources)?;
+        let face = crate::studio::session::load_face(&sources, content.timeline.as_ref())?;
+        let work = Work::new(&content);
+        Ok(Studio {
+            sources,
+            face,
+            state: Mutex::new(State {
+                content,
+                work,
+                generation: 0,
+                error: None,
+            }),
+            reloaded: Condvar::new(),
+        })
+    }
+
+    fn lock(&self) -> MutexGuard<'_, State> {
+        // A panic while holding the lock leaves the state as it was: keep serving it.
+        self.state.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// Reloads the content when a watched file changed; returns whether it did.
+    pub fn reload_if_changed(&self) -> bool {
+        if !self.lock().content.changed_on_disk() {
+            return false;
+        }
+        let loaded = Content::load(&self.sources);
+        let mut state = self.lock();
+        match loaded {
+            Ok(mut content) => {
+                content.keep_broken_rule_files(&state.content, &self.sources);
+                state.work = Work::new(&content);
+                state.content = content;
+                state.error = None;
+            }
+            Err(e) => {
+                eprintln!("mien: studio: the files did not reload: {e}");
+                state.error = Some(e.to_string());
+                // Do not try the same broken files again until they change once more.
+                state.content.mark_all_seen();
+            }
+        }
+        state.generation += 1;
+        drop(state);
+        self.reloaded.notify_all();
+        true
+    }
+
+    /// The answer to `method target` with `body`, or `None` for the event stream.
+    pub fn handle(&self, method: &str, target: &str, body: &[u8]) -> Option<Reply> {
+        let reply = match route(method, target) {
+            Route::NotFound => Reply::error(404, "not found"),
+            Route::WrongMethod => Reply::error(405, "method not allowed"),
+            Route::Events => return None,
+            Route::Asset(asset) => Reply::ok(asset.content_type, asset.bytes.to_vec()),
+            Route::Face => Reply::ok("model/gltf-binary", self.face.glb.clone()),
+            Route::Voice(i) => self.voice(i),
+            Route::Info => {
+                let state = self.lock();
+                match info_json(
+                    &state.content,
+                    &self.face,
+                    state.generation,
+                    state.error.as_deref(),
+                ) {
+                    Ok(json) => Reply::json(json),
+                    Err(e) => Reply::error(500, e.to_string()),
+                }
+            }
+            Route::Frame | Route::Curves => {
+                let request = match StateRequest::parse(body) {
+                    Ok(r) => r,
+                    Err(e) => return Some(Reply::error(400, e)),
+                };
+                let mut state = self.lock();
+                let State { content, work, .. } = &mut *state;
+                let answer = if route(method, target) == Route::Frame {
+                    work.frame_json(content, &self.face, &request)
+                } else {
+                    work.curves_json(content, &request)
+                };
+                match answer {
+                    Ok(json) => Reply::json(json),
+                    Err(e) => Reply::error(400, e),
+                }
+            }
+        };
+        Some(reply)
+    }
+
+    /// The recording of voice clip `i`, read from disk as the timeline names it.
+    fn voice(&self, i: usize) -> Reply {
+        let audio = {
+            let state = self.lock();
+            let voices = state
+                .content
+                .timeline
+                .as_ref()
+                .map(|t| &t.characters[0].voices[..])
+                .unwrap_or_default();
+            match voices.get(i) {
+                Some(v) => v.audio.clone(),
+                None => return Reply::error(404, "not found"),
+            }
+        };
+        match self.sources.access.read(&audio, MAX_BINARY_BYTES, "the voice's audio") {
+            Ok(bytes) => Reply::ok(audio_type(&audio), bytes),
+            Err(e) => Reply::error(404, e.to_string()),
+        }
+    }
+
+    /// Waits until the generation is past `seen` or `timeout` passes; returns the generation.
+    fn wait_for_reload(&self, seen: u64, timeout: Duration) -> u64 {
+        let state = self.lock();
+        let (state, _) = self
+            .reloaded
+            .wait_timeout_while(state, timeout, |s| s.generation == seen)
+            .unwrap_or_else(|e| e.into_inner());
+        state.generation
+    }
+
+    fn generation(&self) -> u64 {
+        self.lock().generation
+    }
+}
+
+/// The media type of a recording, by its extension.
+fn audio_type(path: &Path) -> &'static str {
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default();
+    match ext.as_str() {
+        "wav" => "audio/wav",
+        "mp3" => "audio/mpeg",
+        "ogg" => "audio/ogg",
+        "flac" => "audio/flac",
+        _ => "application/octet-stream",
+    }
+}
+
+/// Serves `studio` on `server` until the process ends.
+pub fn serve(studio: Arc<Studio>, server: tiny_http::Server, addr: SocketAddr) -> Result<(), CliError> {
+    let server = Arc::new(server);
+    {
+        let studio = Arc::clone(&studio);
+        std::thread::spawn(move || {
+            loop {
+                std::thread::sleep(WATCH_INTERVAL);
+                studio.reload_if_changed();
+            }
+        });
+    }
+    let loopback = addr.ip().is_loopback();
+    let mut workers = Vec::new();
+    for _ in 0..WORKERS {
+        let server = Arc::clone(&server);
+        let studio = Arc::clone(&studio);
+        workers.push(std::thread::spawn(move || {
+            while let Ok(request) = server.recv() {
+                answer(&studio, request, addr.port(), loopback);
+            }
+        }));
+    }
+    for w in workers {
+        w.join()
+            .map_err(|_| CliError::internal("a studio server thread failed"))?;
+    }
+    Ok(())
+}
+
+/// Answers one request (an event stream on a thread of its own).
+fn answer(studio: &Arc<Studio>, mut request: tiny_http::Request, port: u16, loopback: bool) {
+    let host = request
+        .headers()
+        .iter()
+        .find(|h| h.field.equiv("Host"))
+        .map(|h| h.value.as_str().to_owned());
+    if !host_allowed(host.as_deref(), port, loopback) {
+        let _ = request.respond(to_response(Reply::error(403, "this server answers only as 127.0.0.1 or localhost")));
+        return;
+    }
+    let mut body = Vec::new();
+    if request.method() == &tiny_http::Method::Post {
+        let read = request
+            .as_reader()
+            .take(MAX_BODY_BYTES + 1)
+            .read_to_end(&mut body);
+        if read.is_err() || body.len() as u64 > MAX_BODY_BYTES {
+            let _ = request.respond(to_response(Reply::error(413, "the request body is too large")));
+            return;
+        }
+    }
+    let method = request.method().as_str().to_owned();
+    let target = request.url().to_owned();
+    match studio.handle(&method, &target, &body) {
+        Some(reply) => {
+            let _ = request.respond(to_response(reply));
+        }
+        None => {
+            let studio = Arc::clone(studio);
+            std::thread::spawn(move || events(&studio, request));
+        }
+    }
+}
+
+/// A reply as tiny_http's response.
+fn to_response(reply: Reply) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
+    let header = |name: &str, value: &str| {
+        tiny_http::Header::from_bytes(name.as_bytes(), value.as_bytes()).expect("a valid header")
+    };
+    tiny_http::Response::from_data(reply.body)
+        .with_status_code(reply.status)
+        .with_header(header("Content-Type", reply.content_type))
+        .with_header(header("Cache-Control", "no-store"))
+        .with_header(header("X-Content-Type-Options", "nosniff"))
+}
+
+/// The event stream: `reload` with the new generation whenever the files reload.
+fn events(studio: &Studio, request: tiny_http::Request) {
+    let mut out = request.into_writer();
+    let head = "HTTP/1.1 200 OK\r\nContent-Type: text/event-stream\r\nCache-Control: no-store\r\n\
+                Connection: close\r\n\r\n";
+    let mut seen = studio.generation();
+    if out
+        .write_all(head.as_bytes())
+        .and_then(|()| write!(out, "event: hello\ndata: {seen}\n\n"))
+        .and_then(|()| out.flush())
+        .is_err()
+    {
+        return;
+    }
+    loop {
+        let now = studio.wait_for_reload(seen, KEEP_ALIVE);
+        let sent = if now == seen {
+            out.write_all(b": keep-alive\n\n")
+        } else {
+            seen = now;
+            write!(out, "event: reload\ndata: {now}\n\n")
+        };
+        if sent.and_then(|()| out.flush()).is_err() {
+            return;
+        }
+    }
+}

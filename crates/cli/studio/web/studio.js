@@ -1,0 +1,809 @@
+// mien studio: the page draws and sends its controls' state; every number (channels,
+// morph weights, the Expression Units and the fired rules) comes from the server, which
+// computes it with mien's own code. Nothing here models emotions.
+
+import * as THREE from "/vendor/three.module.js";
+
+const $ = (id) => document.getElementById(id);
+
+// ---------------------------------------------------------------- state
+
+const state = {
+  info: null,
+  rules: 0, // index into info.rule_sets
+  t: 0,
+  mode: "timeline", // "timeline" (follow its tracks), "point" or "mix"
+  point: [0, 0, 0], // arousal, valence, agency
+  mix: {}, // emotion -> percent
+  dampening: {}, // "layer/region" -> gain
+  style: "realistic",
+  track: 0,
+  playing: false,
+};
+const stats = { answers: 0, renders: 0, requests: 0 };
+window.studioStats = stats;
+let lastAnswer = null;
+let curves = null;
+
+// ---------------------------------------------------------------- server
+
+async function post(path, body) {
+  const response = await fetch(path, {
+    method: "POST",
+    headers: { "Content-Type": "application/json" },
+    body: JSON.stringify(body),
+  });
+  const text = await response.text();
+  if (!response.ok) throw new Error(text.trim());
+  return JSON.parse(text);
+}
+
+function requestBody(withTime) {
+  const body = { rules: state.rules };
+  if (withTime) body.t = state.t;
+  if (state.mode === "point" || !state.info.timeline) {
+    if (state.mode === "mix") body.mix = { ...state.mix };
+    else body.point = [...state.point];
+  } else if (state.mode === "mix") {
+    body.mix = { ...state.mix };
+  }
+  body.dampening = Object.entries(state.dampening)
+    .filter(([, g]) => g !== 1)
+    .map(([key, gain]) => {
+      const [layer, region] = key.split("/");
+      return { layer, region, gain };
+    });
+  return body;
+}
+
+// One frame request in flight at a time; a change while it is out sends the newest
+// state when it comes back, so dragging never queues stale frames.
+let inFlight = false;
+let pending = false;
+function update() {
+  if (!state.info) return;
+  if (inFlight) {
+    pending = true;
+    return;
+  }
+  inFlight = true;
+  pending = false;
+  stats.requests++;
+  post("/api/frame", requestBody(true))
+    .then((answer) => {
+      stats.answers++;
+      lastAnswer = answer;
+      showError(null);
+      showAnswer(answer);
+    })
+    .catch((e) => showError(e.message))
+    .finally(() => {
+      inFlight = false;
+      if (pending) update();
+    });
+}
+
+let curvesTimer = 0;
+function updateCurves() {
+  if (!state.info || !state.info.timeline) return;
+  clearTimeout(curvesTimer);
+  curvesTimer = setTimeout(() => {
+    post("/api/curves", requestBody(false))
+      .then((c) => {
+        curves = c;
+        drawPad();
+        drawPlot();
+      })
+      .catch((e) => showError(e.message));
+  }, 60);
+}
+
+function showError(message) {
+  const banner = $("error");
+  const reloadError = state.info && state.info.error;
+  const ruleError = state.info && state.info.rule_sets[state.rules] && state.info.rule_sets[state.rules].error;
+  const text = [message, reloadError, ruleError].filter(Boolean).join("\n");
+  banner.hidden = !text;
+  banner.textContent = text;
+}
+
+// ---------------------------------------------------------------- the face
+
+const view = $("face-view");
+const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+renderer.outputColorSpace = THREE.SRGBColorSpace;
+view.appendChild(renderer.domElement);
+const scene = new THREE.Scene();
+const camera = new THREE.PerspectiveCamera(THREE.MathUtils.radToDeg(0.28), 1, 0.01, 100);
+let faceMeshes = []; // { mesh, outline, gltfMesh }
+let faceLoaded = false;
+
+// The looks of `mien render` (crates/mien-render/src/style.rs and shaders/face.wgsl):
+// the same lights, colours and shading, in linear RGB.
+const unit = (v) => new THREE.Vector3(...v).normalize();
+const LOOK = {
+  realistic: { background: [0.56, 0.57, 0.58], key: unit([-0.42, 0.55, 0.72]), style: 0, specular: 0.35 },
+  drawing: { background: [0.96, 0.94, 0.89], key: unit([0.0, 0.6, 0.8]), style: 1, specular: 0 },
+};
+const shared = {
+  eye: { value: new THREE.Vector3() },
+  keyDirection: { value: LOOK.realistic.key.clone() },
+  keyColour: { value: new THREE.Vector3(1.55, 1.47, 1.38) },
+  fillDirection: { value: unit([0.65, 0.05, 0.6]) },
+  fillColour: { value: new THREE.Vector3(0.32, 0.35, 0.42) },
+  sky: { value: new THREE.Vector3(0.26, 0.27, 0.3) },
+  ground: { value: new THREE.Vector3(0.13, 0.11, 0.1) },
+  ink: { value: new THREE.Vector3(0.018, 0.012, 0.01) },
+  styleParams: { value: new THREE.Vector4(0, 3, 0, 0.35) },
+  viewport: { value: new THREE.Vector2(512, 512) },
+};
+
+const VERTEX = /* glsl */ `
+#include <common>
+#include <morphtarget_pars_vertex>
+uniform vec4 styleParams;
+uniform vec2 viewport;
+uniform float outline;
+varying vec3 vWorld;
+varying vec3 vNormal;
+void main() {
+  #include <beginnormal_vertex>
+  #include <morphnormal_vertex>
+  #include <begin_vertex>
+  #include <morphtarget_vertex>
+  vec4 world = modelMatrix * vec4(transformed, 1.0);
+  vec3 n = normalize(mat3(modelMatrix) * objectNormal);
+  vWorld = world.xyz;
+  vNormal = n;
+  vec4 clip = projectionMatrix * viewMatrix * world;
+  if (outline > 0.5) {
+    // Back faces pushed out along the normal by a fixed width in pixels.
+    vec4 dc = projectionMatrix * viewMatrix * vec4(n, 0.0);
+    vec2 dir = (dc.xy * clip.w - clip.xy * dc.w) * viewport;
+    float len = length(dir);
+    dir = len > 1e-12 ? dir / len : vec2(0.0);
+    vec2 offset = dir * styleParams.z * 2.0 / viewport;
+    clip.xy += offset * clip.w;
+  }
+  gl_Position = clip;
+}`;
+
+const FRAGMENT = /* glsl */ `
+uniform vec3 eye;
+uniform vec3 keyDirection;
+uniform vec3 keyColour;
+uniform vec3 fillDirection;
+uniform vec3 fillColour;
+uniform vec3 sky;
+uniform vec3 ground;
+uniform vec3 ink;
+uniform vec4 styleParams;
+uniform vec3 baseColour;
+uniform float roughness;
+uniform float outline;
+varying vec3 vWorld;
+varying vec3 vNormal;
+
+vec3 realistic(vec3 n, vec3 v, vec3 base) {
+  vec3 wrap = vec3(0.45, 0.28, 0.22);
+  vec3 k = clamp((vec3(dot(n, keyDirection)) + wrap) / (1.0 + wrap), 0.0, 1.0);
+  vec3 f = clamp((vec3(dot(n, fillDirection)) + wrap) / (1.0 + wrap), 0.0, 1.0);
+  vec3 hemi = mix(ground, sky, n.y * 0.5 + 0.5);
+  vec3 diffuse = base * (keyColour * k * k + fillColour * f * f + hemi);
+  float r = clamp(roughness, 0.05, 1.0);
+  vec3 h = normalize(keyDirection + v);
+  float shininess = mix(90.0, 6.0, r);
+  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
+  float spec = pow(max(dot(n, h), 0.0), shininess) * styleParams.w * (1.15 - r) * fresnel
+      * (shininess + 8.0) / 8.0;
+  float rim = pow(1.0 - max(dot(n, v), 0.0), 4.0) * 0.06;
+  vec3 colour = diffuse + keyColour * spec + sky * rim;
+  return colour / (1.0 + 0.12 * colour);
+}
+
+vec3 drawing(vec3 n, vec3 base) {
+  float light = dot(n, keyDirection) * 0.5 + 0.5;
+  float bands = max(styleParams.y, 1.0);
+  float band = clamp(floor(light * bands + 0.15), 0.0, bands - 1.0) / max(bands - 1.0, 1.0);
+  float tone = mix(0.68, 1.0, band);
+  vec3 lifted = mix(base, vec3(1.0, 0.97, 0.92), 0.12);
+  return lifted * tone;
+}
+
+void main() {
+  if (outline > 0.5) {
+    gl_FragColor = vec4(ink, 1.0);
+  } else {
+    vec3 n = normalize(vNormal);
+    if (!gl_FrontFacing) n = -n;
+    vec3 v = normalize(eye - vWorld);
+    vec3 c = styleParams.x < 0.5 ? realistic(n, v, baseColour) : drawing(n, baseColour);
+    gl_FragColor = vec4(c, 1.0);
+  }
+  #include <colorspace_fragment>
+}`;
+
+function faceMaterial(original, outline) {
+  const colour = original && original.color ? original.color : new THREE.Color(0.8, 0.8, 0.8);
+  return new THREE.ShaderMaterial({
+    uniforms: {
+      ...shared,
+      baseColour: { value: new THREE.Vector3(colour.r, colour.g, colour.b) },
+      roughness: { value: original && original.roughness !== undefined ? original.roughness : 1 },
+      outline: { value: outline ? 1 : 0 },
+    },
+    vertexShader: VERTEX,
+    fragmentShader: FRAGMENT,
+    side: outline ? THREE.BackSide : original && original.side === THREE.DoubleSide ? THREE.DoubleSide : THREE.FrontSide,
+  });
+}
+
+async function loadFace(info) {
+  const bytes = await (await fetch(info.face.url)).arrayBuffer();
+  const loader = new THREE.GLTFLoader();
+  const gltf = await new Promise((resolve, reject) => loader.parse(bytes, "", resolve, reject));
+  scene.clear();
+  faceMeshes = [];
+  gltf.scene.updateMatrixWorld(true);
+  gltf.scene.traverse((object) => {
+    if (!object.isMesh) return;
+    const association = gltf.parser.associations.get(object);
+    const gltfMesh = association ? association.meshes : undefined;
+    const original = object.material;
+    object.material = faceMaterial(original, false);
+    const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
+    outline.morphTargetInfluences = object.morphTargetInfluences;
+    outline.morphTargetDictionary = object.morphTargetDictionary;
+    outline.visible = false;
+    object.add(outline);
+    faceMeshes.push({ mesh: object, outline, gltfMesh });
+  });
+  scene.add(gltf.scene);
+  frame(info);
+  faceLoaded = true;
+}
+
+// The portrait framing of `mien render` (crates/mien-render/src/camera.rs): the box of
+// every vertex a driven target moves, grown by the head around it, seen from the front.
+function frame(info) {
+  const driven = new Set(info.face.meshes.map((m) => m[0]));
+  const expression = new THREE.Box3();
+  const points = [];
+  const p = new THREE.Vector3();
+  const d = new THREE.Vector3();
+  for (const { mesh, gltfMesh } of faceMeshes) {
+    const position = mesh.geometry.attributes.position;
+    const targets = mesh.geometry.morphAttributes.position || [];
+    const relative = mesh.geometry.morphTargetsRelative;
+    for (let i = 0; i < position.count; i++) {
+      p.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld);
+      points.push(p.clone());
+      if (!driven.has(gltfMesh)) continue;
+      for (const target of targets) {
+        d.fromBufferAttribute(target, i);
+        const moved = relative ? d.lengthSq() > 0 : !d.equals(p);
+        if (moved) {
+          const rest = new THREE.Vector3().fromBufferAttribute(position, i);
+          const end = relative ? rest.clone().add(d) : d.clone();
+          expression.expandByPoint(rest.applyMatrix4(mesh.matrixWorld));
+          expression.expandByPoint(end.applyMatrix4(mesh.matrixWorld));
+        }
+      }
+    }
+  }
+  const whole = new THREE.Box3().setFromPoints(points);
+  let box = whole;
+  const size = Math.max(expression.max.y - expression.min.y, expression.max.x - expression.min.x);
+  if (!expression.isEmpty() && size > 1e-6 && Number.isFinite(size)) {
+    const cx = (expression.min.x + expression.max.x) / 2;
+    const bottom = expression.min.y;
+    const top = expression.max.y + 1.0 * size;
+    box = expression.clone();
+    for (const q of points) {
+      if (q.y >= bottom && q.y <= top && Math.abs(q.x - cx) <= 0.8 * size) box.expandByPoint(q);
+    }
+    box.min.y -= 0.04 * (box.max.y - box.min.y);
+  }
+  const centre = box.getCenter(new THREE.Vector3());
+  const half = box.getSize(new THREE.Vector3()).multiplyScalar(0.5);
+  const fit = Math.max(half.y, half.x, 1e-6) * 1.08;
+  const distance = fit / Math.tan(0.14);
+  camera.position.set(centre.x, centre.y, centre.z + half.z + distance);
+  camera.lookAt(centre.x, centre.y, centre.z + half.z);
+  const reach = Math.max(...whole.getSize(new THREE.Vector3()).toArray()) + fit;
+  camera.near = Math.max(distance * 0.05, 1e-4) * 0.9;
+  camera.far = distance + reach * 3;
+  camera.updateProjectionMatrix();
+  shared.eye.value.copy(camera.position);
+}
+
+function applyWeights(weights) {
+  for (const { mesh, gltfMesh } of faceMeshes) {
+    const influences = mesh.morphTargetInfluences;
+    if (!influences) continue;
+    influences.fill(0);
+    const slot = state.info.face.meshes.find((m) => m[0] === gltfMesh);
+    if (!slot) continue;
+    const [, offset, count] = slot;
+    for (let i = 0; i < count && i < influences.length; i++) influences[i] = weights[offset + i];
+  }
+}
+
+function render() {
+  const size = Math.max(64, Math.round(view.clientWidth || 512));
+  const look = LOOK[state.style];
+  renderer.setSize(size, size, false);
+  const dpr = renderer.getPixelRatio();
+  shared.viewport.value.set(size * dpr, size * dpr);
+  shared.keyDirection.value.copy(look.key);
+  const outlineWidth = Math.max((size * dpr) / 128, 1.5);
+  shared.styleParams.value.set(look.style, 3, look.style ? outlineWidth : 0, look.specular);
+  for (const { outline } of faceMeshes) outline.visible = state.style === "drawing";
+  renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
+  renderer.render(scene, camera);
+  stats.renders++;
+}
+
+// ---------------------------------------------------------------- showing an answer
+
+function showAnswer(answer) {
+  if (faceLoaded) {
+    applyWeights(answer.weights);
+    render();
+    document.body.dataset.ready = "true";
+  }
+  const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
+  if (track && state.mode === "timeline") {
+    state.point = [...track.point];
+    $("agency").value = String(Math.round(track.point[2]));
+    $("agency-value").textContent = track.point[2].toFixed(0);
+  }
+  drawPad(track ? track.point : null);
+  showTable(answer);
+  $("ron").textContent = answer.dampening_ron;
+  $("time").textContent = `${answer.t.toFixed(2)} s`;
+  drawPlot();
+}
+
+function fmt(v, digits = 2) {
+  return Number(v).toFixed(digits);
+}
+
+function showTable(answer) {
+  const info = state.info;
+  const pick = $("track");
+  if (answer.tracks.length > 1) {
+    $("track-pick").hidden = false;
+    const names = answer.tracks.map((t) => t.name).join("\n");
+    if (pick.dataset.names !== names) {
+      pick.dataset.names = names;
+      pick.replaceChildren(...answer.tracks.map((t, i) => new Option(t.name, String(i))));
+      pick.value = String(state.track);
+    }
+  } else {
+    $("track-pick").hidden = true;
+  }
+  const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
+  const rows = [];
+  rows.push(`<table><thead><tr><th>action</th><th class="num">value</th><th></th></tr></thead><tbody>`);
+  if (track) {
+    info.actions.forEach((name, i) => {
+      const v = track.actions[i];
+      const w = Math.min(Math.abs(v), 100) * 0.6;
+      rows.push(
+        `<tr data-action="${name}"><td>${name}</td><td class="num">${fmt(v)}</td>` +
+          `<td><span class="bar${v < 0 ? " neg" : ""}" style="width:${w}px"></span></td></tr>`,
+      );
+    });
+  }
+  rows.push(`<tr><td>LipAperture</td><td class="num">${fmt(answer.LipAperture)}</td><td></td></tr>`);
+  rows.push("</tbody></table>");
+  if (track) {
+    rows.push(`<h3>Rules fired (${track.fired.length})</h3>`);
+    rows.push(
+      `<table class="fired"><thead><tr><th>rule</th><th>memberships</th><th class="num">strength</th><th class="num">output</th></tr></thead><tbody>`,
+    );
+    for (const r of track.fired) {
+      const m = r.inputs
+        .map((i) => `${i.dimension} ${{ below: "<", above: ">" }[i.comparison] || ""}${i.label} ${fmt(i.membership, 3)}`)
+        .join(", ");
+      rows.push(
+        `<tr><td>${escapeHtml(r.id)}</td><td>${escapeHtml(m)}</td><td class="num">${fmt(r.strength, 3)}</td><td class="num">${fmt(r.output)}</td></tr>`,
+      );
+    }
+    rows.push("</tbody></table>");
+  }
+  $("eu-table").innerHTML = rows.join("");
+}
+
+function escapeHtml(text) {
+  return String(text).replace(/[&<>"']/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;", "'": "&#39;" })[c]);
+}
+
+// ---------------------------------------------------------------- the pad
+
+const pad = $("pad");
+const SVG = "http://www.w3.org/2000/svg";
+function svg(tag, attrs, parent) {
+  const el = document.createElementNS(SVG, tag);
+  for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, v);
+  if (parent) parent.appendChild(el);
+  return el;
+}
+
+// Valence runs left to right, arousal bottom to top, both -100..100.
+const padX = (valence) => valence;
+const padY = (arousal) => -arousal;
+
+function drawPad(shown) {
+  if (!state.info) return;
+  const point = shown || state.point;
+  pad.replaceChildren();
+  for (let g = -100; g <= 100; g += 50) {
+    svg("line", { x1: g, y1: -100, x2: g, y2: 100, class: g === 0 ? "axis" : "grid" }, pad);
+    svg("line", { x1: -100, y1: g, x2: 100, y2: g, class: g === 0 ? "axis" : "grid" }, pad);
+  }
+  const labels = [
+    [96, -3, "end", "valence +"],
+    [-96, -3, "start", "valence −"],
+    [3, -95, "start", "arousal +"],
+    [3, 101, "start", "arousal −"],
+  ];
+  for (const [x, y, anchor, text] of labels) {
+    svg("text", { x, y, "text-anchor": anchor, class: "label" }, pad).textContent = text;
+  }
+  if (curves && curves.points[state.track] && state.info.timeline) {
+    const d = curves.points[state.track]
+      .map(([a, v], i) => `${i ? "L" : "M"}${padX(v).toFixed(2)},${padY(a).toFixed(2)}`)
+      .join("");
+    svg("path", { d, class: "path" }, pad);
+  }
+  const rules = state.info.rule_sets[state.rules];
+  for (const e of rules ? rules.emotions : []) {
+    const g = svg("g", { class: "emotion", "data-emotion": e.name }, pad);
+    const [a, v] = e.point;
+    svg("circle", { cx: padX(v), cy: padY(a), r: 2.2 }, g);
+    svg("text", { x: padX(v) + 3.5, y: padY(a) + 2.5 }, g).textContent = e.name;
+  }
+  svg("circle", { cx: padX(point[1]), cy: padY(point[0]), r: 4.5, class: "point", "data-testid": "pad-point" }, pad);
+  $("point-text").textContent = `arousal ${fmt(point[0], 1)}  valence ${fmt(point[1], 1)}  agency ${fmt(point[2], 1)}`;
+}
+
+function padPoint(event) {
+  const r = pad.getBoundingClientRect();
+  const x = ((event.clientX - r.left) / r.width) * 220 - 110;
+  const y = ((event.clientY - r.top) / r.height) * 220 - 110;
+  const clamp = (v) => Math.max(-100, Math.min(100, v));
+  return { valence: clamp(x), arousal: clamp(-y) };
+}
+
+function setManual(mode) {
+  state.mode = mode;
+  if (state.info.timeline) {
+    $("source").hidden = false;
+    $("source-text").textContent =
+      mode === "mix" ? "The mix holds the emotion (the voice still plays)." : "The pad holds the emotion (the voice still plays).";
+  }
+}
+
+pad.addEventListener("pointerdown", (event) => {
+  pad.setPointerCapture(event.pointerId);
+  movePoint(event);
+});
+pad.addEventListener("pointermove", (event) => {
+  if (pad.hasPointerCapture(event.pointerId)) movePoint(event);
+});
+function movePoint(event) {
+  const { valence, arousal } = padPoint(event);
+  if (state.mode !== "point") {
+    // Leaving the timeline or a mix: the pad starts from the point shown.
+    setManual("point");
+  }
+  state.point = [arousal, valence, Number($("agency").value)];
+  clearMixSliders();
+  drawPad();
+  update();
+  updateCurves();
+}
+$("agency").addEventListener("input", () => {
+  const agency = Number($("agency").value);
+  $("agency-value").textContent = String(agency);
+  if (state.mode !== "point") setManual("point");
+  state.point = [state.point[0], state.point[1], agency];
+  clearMixSliders();
+  update();
+  updateCurves();
+});
+
+$("follow").addEventListener("click", () => {
+  state.mode = "timeline";
+  $("source").hidden = true;
+  clearMixSliders();
+  update();
+  updateCurves();
+});
+
+// ---------------------------------------------------------------- mix sliders
+
+function buildMix() {
+  const box = $("mix");
+  const rules = state.info.rule_sets[state.rules];
+  box.replaceChildren();
+  state.mix = {};
+  for (const e of rules.emotions) {
+    const label = document.createElement("label");
+    label.innerHTML = `<span></span><input type="range" min="0" max="100" step="1" value="0"><output>0</output>`;
+    label.querySelector("span").textContent = e.name;
+    const input = label.querySelector("input");
+    input.dataset.testid = `mix-${e.name}`;
+    input.setAttribute("data-testid", `mix-${e.name}`);
+    input.addEventListener("input", () => {
+      label.querySelector("output").textContent = input.value;
+      state.mix[e.name] = Number(input.value);
+      setManual("mix");
+      update();
+      updateCurves();
+    });
+    box.appendChild(label);
+  }
+}
+
+function clearMixSliders() {
+  for (const input of $("mix").querySelectorAll("input")) {
+    input.value = "0";
+    input.nextElementSibling.textContent = "0";
+  }
+  state.mix = {};
+}
+
+// ---------------------------------------------------------------- dampening
+
+function buildDampening() {
+  const table = $("dampening");
+  table.replaceChildren();
+  const head = table.insertRow();
+  head.insertCell().textContent = "region";
+  for (const layer of state.info.layers) head.insertCell().textContent = layer;
+  for (const region of state.info.regions) {
+    const row = table.insertRow();
+    row.insertCell().textContent = region;
+    for (const layer of state.info.layers) {
+      const key = `${layer}/${region}`;
+      if (state.dampening[key] === undefined) state.dampening[key] = 1;
+      const cell = row.insertCell();
+      const input = document.createElement("input");
+      Object.assign(input, { type: "range", min: "0", max: "1", step: "0.01", value: String(state.dampening[key]) });
+      input.setAttribute("data-testid", `dampen-${layer}-${region}`);
+      input.setAttribute("aria-label", `${layer} ${region}`);
+      const out = document.createElement("output");
+      out.textContent = fmt(state.dampening[key]);
+      input.addEventListener("input", () => {
+        state.dampening[key] = Number(input.value);
+        out.textContent = fmt(input.value);
+        update();
+        updateCurves();
+      });
+      cell.append(input, " ", out);
+    }
+  }
+}
+
+$("copy-ron").addEventListener("click", async () => {
+  const text = lastAnswer ? lastAnswer.dampening_ron : "";
+  try {
+    await navigator.clipboard.writeText(text);
+    $("status").textContent = "Copied the dampening as timeline RON.";
+  } catch {
+    const range = document.createRange();
+    range.selectNodeContents($("ron"));
+    getSelection().removeAllRanges();
+    getSelection().addRange(range);
+    $("status").textContent = "Selected the RON below: copy it with Ctrl-C.";
+  }
+});
+
+// ---------------------------------------------------------------- channel plot
+
+function buildPlotChoices() {
+  const select = $("plot-channels");
+  const wanted = new Set(["OpenCloseJaw", "LowerRaiseMouthCornerLeft", "LowerRaiseEyebrowInnerLeft"]);
+  select.replaceChildren(...state.info.channels.map((c) => {
+    const o = new Option(c, c);
+    o.selected = wanted.has(c);
+    return o;
+  }));
+  select.addEventListener("change", drawPlot);
+}
+
+const PLOT_COLOURS = ["#3568a8", "#2f8a56", "#a8328e", "#8a6a2f", "#5b5b5b", "#c23b22"];
+function drawPlot() {
+  const canvas = $("channel-plot");
+  if (!curves || !state.info.timeline) return;
+  const ctx = canvas.getContext("2d");
+  const w = canvas.width;
+  const h = canvas.height;
+  const duration = Math.max(state.info.timeline.duration_s, 1e-9);
+  const x = (t) => 40 + ((w - 50) * t) / duration;
+  const y = (v) => h / 2 - ((h / 2 - 14) * v) / 100;
+  ctx.clearRect(0, 0, w, h);
+  ctx.font = "11px system-ui, sans-serif";
+  ctx.strokeStyle = "#ddd";
+  ctx.fillStyle = "#888";
+  for (const v of [-100, -50, 0, 50, 100]) {
+    ctx.beginPath();
+    ctx.moveTo(40, y(v));
+    ctx.lineTo(w - 10, y(v));
+    ctx.stroke();
+    ctx.fillText(String(v), 4, y(v) + 4);
+  }
+  const series = [["LipAperture", curves.LipAperture, "#c23b22"]];
+  const chosen = [...$("plot-channels").selectedOptions].map((o) => o.value);
+  chosen.forEach((name, k) => {
+    const i = state.info.channels.indexOf(name);
+    if (i >= 0) series.push([name, curves.channels[i], PLOT_COLOURS[k % (PLOT_COLOURS.length - 1)]]);
+  });
+  series.forEach(([name, values, colour], k) => {
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = name === "LipAperture" ? 2 : 1.3;
+    ctx.beginPath();
+    values.forEach((v, i) => (i ? ctx.lineTo(x(curves.times[i]), y(v)) : ctx.moveTo(x(curves.times[i]), y(v))));
+    ctx.stroke();
+    ctx.fillStyle = colour;
+    ctx.fillText(name, 46 + (k % 3) * 180, 12 + Math.floor(k / 3) * 12);
+  });
+  ctx.strokeStyle = "#000";
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(x(state.t), 0);
+  ctx.lineTo(x(state.t), h);
+  ctx.stroke();
+}
+
+// ---------------------------------------------------------------- timeline and audio
+
+const scrub = $("scrub");
+let audio = null; // { context, buffers: [{ start_s, buffer }] }
+let playing = null; // { sources, startedAt (clock), from (t) }
+
+async function loadVoices(timeline) {
+  const Context = window.AudioContext || window.webkitAudioContext;
+  if (!Context || timeline.voices.length === 0) return;
+  const context = new Context();
+  const buffers = [];
+  for (const voice of timeline.voices) {
+    try {
+      const bytes = await (await fetch(voice.url)).arrayBuffer();
+      buffers.push({ start_s: voice.start_s, buffer: await context.decodeAudioData(bytes) });
+    } catch (e) {
+      showError(`voice ${voice.url}: ${e.message || e}`);
+    }
+  }
+  audio = { context, buffers };
+}
+
+function clockNow() {
+  return audio ? audio.context.currentTime : performance.now() / 1000;
+}
+
+function startPlayback() {
+  const timeline = state.info.timeline;
+  if (state.t >= timeline.duration_s - 1e-6) state.t = 0;
+  const sources = [];
+  if (audio) {
+    audio.context.resume();
+    const now = audio.context.currentTime + 0.03;
+    for (const { start_s, buffer } of audio.buffers) {
+      const offset = state.t - start_s;
+      if (offset >= buffer.duration) continue;
+      const source = audio.context.createBufferSource();
+      source.buffer = buffer;
+      source.connect(audio.context.destination);
+      source.start(now + Math.max(0, -offset), Math.max(0, offset));
+      sources.push(source);
+    }
+    playing = { sources, startedAt: now, from: state.t };
+  } else {
+    playing = { sources, startedAt: clockNow(), from: state.t };
+  }
+  state.playing = true;
+  $("play").textContent = "❚❚ Pause";
+  requestAnimationFrame(tick);
+}
+
+function stopPlayback() {
+  if (playing) for (const s of playing.sources) s.stop();
+  playing = null;
+  state.playing = false;
+  $("play").textContent = "▶ Play";
+}
+
+function tick() {
+  if (!playing) return;
+  const timeline = state.info.timeline;
+  const t = Math.max(playing.from, playing.from + clockNow() - playing.startedAt);
+  state.t = Math.min(t, timeline.duration_s);
+  scrub.value = String(state.t);
+  update();
+  if (state.t >= timeline.duration_s) {
+    stopPlayback();
+    return;
+  }
+  requestAnimationFrame(tick);
+}
+
+$("play").addEventListener("click", () => (state.playing ? stopPlayback() : startPlayback()));
+scrub.addEventListener("input", () => {
+  state.t = Number(scrub.value);
+  if (state.playing) {
+    stopPlayback();
+    startPlayback();
+  }
+  update();
+});
+
+// ---------------------------------------------------------------- controls and start
+
+$("style").addEventListener("change", () => {
+  state.style = $("style").value;
+  if (faceLoaded) render();
+});
+$("rule-set").addEventListener("change", () => {
+  state.rules = Number($("rule-set").value);
+  buildMix();
+  if (state.mode === "mix") state.mode = state.info.timeline ? "timeline" : "point";
+  drawPad();
+  update();
+  updateCurves();
+});
+$("track").addEventListener("change", () => {
+  state.track = Number($("track").value);
+  drawPad();
+  if (lastAnswer) showAnswer(lastAnswer);
+});
+window.addEventListener("resize", () => faceLoaded && render());
+
+function applyInfo(info) {
+  const previous = state.info && state.info.rule_sets[state.rules] ? state.info.rule_sets[state.rules].label : null;
+  state.info = info;
+  const kept = info.rule_sets.findIndex((r) => r.label === previous);
+  state.rules = kept >= 0 ? kept : 0;
+  $("rule-set").replaceChildren(
+    ...info.rule_sets.map((r, i) => new Option(r.error ? `${r.label} (error)` : r.label, String(i))),
+  );
+  $("rule-set").value = String(state.rules);
+  buildMix();
+  buildDampening();
+  if (info.timeline) {
+    $("timeline").hidden = false;
+    $("plots").hidden = false;
+    scrub.max = String(info.timeline.duration_s);
+    scrub.step = String(1 / info.timeline.fps);
+    state.t = Math.min(state.t, info.timeline.duration_s);
+  } else {
+    state.mode = "point";
+  }
+  showError(null);
+}
+
+async function start() {
+  const info = await (await fetch("/api/info")).json();
+  applyInfo(info);
+  if (info.timeline) buildPlotChoices();
+  drawPad();
+  await loadFace(info);
+  update();
+  updateCurves();
+  if (info.timeline) loadVoices(info.timeline);
+  const events = new EventSource("/events");
+  events.addEventListener("reload", async () => {
+    const fresh = await (await fetch("/api/info")).json();
+    applyInfo(fresh);
+    $("status").textContent = fresh.error ? "The files changed and did not reload." : "Reloaded: a file changed.";
+    drawPad();
+    update();
+    updateCurves();
+  });
+}
+
+start().catch((e) => showError(`the studio did not start: ${e.message || e}`));
