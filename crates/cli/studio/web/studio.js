@@ -20,7 +20,14 @@ const state = {
   track: 0,
   playing: false,
 };
-const stats = { answers: 0, renders: 0, requests: 0 };
+// For tests and the curious: counts, the last answer, and whether nothing is due.
+const stats = {
+  answers: 0,
+  renders: 0,
+  requests: 0,
+  last: null,
+  idle: () => !inFlight && !pending && !curvesDue,
+};
 window.studioStats = stats;
 let lastAnswer = null;
 let curves = null;
@@ -73,6 +80,7 @@ function update() {
     .then((answer) => {
       stats.answers++;
       lastAnswer = answer;
+      stats.last = answer;
       showError(null);
       showAnswer(answer);
     })
@@ -84,18 +92,26 @@ function update() {
 }
 
 let curvesTimer = 0;
+let curvesDue = false;
 function updateCurves() {
   if (!state.info || !state.info.timeline) return;
   clearTimeout(curvesTimer);
+  curvesDue = true;
   curvesTimer = setTimeout(() => {
     post("/api/curves", requestBody(false))
       .then((c) => {
         curves = c;
-        drawPad();
+        drawPad(lastShownPoint());
         drawPlot();
       })
-      .catch((e) => showError(e.message));
+      .catch((e) => showError(e.message))
+      .finally(() => (curvesDue = false));
   }, 60);
+}
+
+function lastShownPoint() {
+  if (!lastAnswer || !lastAnswer.tracks.length) return null;
+  return lastAnswer.tracks[Math.min(state.track, lastAnswer.tracks.length - 1)].point;
 }
 
 function showError(message) {
@@ -246,8 +262,9 @@ async function loadFace(info) {
   scene.clear();
   faceMeshes = [];
   gltf.scene.updateMatrixWorld(true);
-  gltf.scene.traverse((object) => {
-    if (!object.isMesh) return;
+  const meshes = [];
+  gltf.scene.traverse((object) => object.isMesh && meshes.push(object));
+  for (const object of meshes) {
     const association = gltf.parser.associations.get(object);
     const gltfMesh = association ? association.meshes : undefined;
     const original = object.material;
@@ -258,7 +275,7 @@ async function loadFace(info) {
     outline.visible = false;
     object.add(outline);
     faceMeshes.push({ mesh: object, outline, gltfMesh });
-  });
+  }
   scene.add(gltf.scene);
   frame(info);
   faceLoaded = true;
@@ -402,14 +419,14 @@ function showTable(answer) {
   if (track) {
     rows.push(`<h3>Rules fired (${track.fired.length})</h3>`);
     rows.push(
-      `<table class="fired"><thead><tr><th>rule</th><th>memberships</th><th class="num">strength</th><th class="num">output</th></tr></thead><tbody>`,
+      `<table class="fired"><thead><tr><th>rule (memberships)</th><th class="num">strength</th><th class="num">output</th></tr></thead><tbody>`,
     );
     for (const r of track.fired) {
       const m = r.inputs
         .map((i) => `${i.dimension} ${{ below: "<", above: ">" }[i.comparison] || ""}${i.label} ${fmt(i.membership, 3)}`)
         .join(", ");
       rows.push(
-        `<tr><td>${escapeHtml(r.id)}</td><td>${escapeHtml(m)}</td><td class="num">${fmt(r.strength, 3)}</td><td class="num">${fmt(r.output)}</td></tr>`,
+        `<tr><td>${escapeHtml(r.id)}<span class="inputs">${escapeHtml(m)}</span></td><td class="num">${fmt(r.strength, 3)}</td><td class="num">${fmt(r.output)}</td></tr>`,
       );
     }
     rows.push("</tbody></table>");

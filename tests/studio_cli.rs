@@ -1,0 +1,166 @@
+//! End-to-end tests of `mien studio` without a browser: what it serves, what it
+//! refuses, what it computes, and its errors for bad input.
+
+mod studio_support;
+mod support;
+
+use studio_support::Studio;
+use support::{mien, root, scratch};
+
+#[test]
+fn serves_its_page_the_face_and_the_voice_by_id_and_nothing_else() {
+    let studio = Studio::start(&["timelines/greeting.ron"]);
+    let (status, page) = studio.request("GET", "/", "");
+    assert_eq!(status, 200);
+    assert!(page.contains(r#"data-testid="face-view""#), "{page}");
+    assert_eq!(studio.request("GET", "/studio.js", "").0, 200);
+    assert_eq!(studio.request("GET", "/vendor/three.module.js", "").0, 200);
+    let (status, face) = studio.request("GET", "/face", "");
+    assert_eq!(status, 200);
+    assert!(face.starts_with("glTF"));
+    let (status, voice) = studio.request("GET", "/voice/0", "");
+    assert_eq!(status, 200);
+    assert!(voice.starts_with("RIFF"), "the greeting's WAV");
+    assert_eq!(studio.request("GET", "/voice/1", "").0, 404, "the greeting has one voice");
+    for target in [
+        "/../../etc/passwd",
+        "/%2e%2e/%2e%2e/etc/passwd",
+        "/..%2F..%2Fetc%2Fpasswd",
+        "/voice/../../../etc/passwd",
+        "/voice/0/../../../../etc/passwd",
+        "/voice/%2e%2e%2fgreeting.ron",
+        "/timelines/greeting.ron",
+        "/assets/voices/en_greeting.wav",
+        "/face/..%2f..%2fCargo.toml",
+    ] {
+        let (status, body) = studio.request("GET", target, "");
+        assert_eq!(status, 404, "{target}: {body}");
+        assert!(!body.contains("root:") && !body.contains("version"), "{target}: {body}");
+    }
+    assert_eq!(studio.request("PUT", "/face", "").0, 405);
+    assert_eq!(
+        studio.request_as("attacker.example:80", "GET", "/", "").0,
+        403,
+        "a page elsewhere that points its name here is refused"
+    );
+}
+
+#[test]
+fn computes_frames_with_the_library_and_refuses_bad_state() {
+    let studio = Studio::start(&["timelines/greeting.ron"]);
+    let (status, info) = studio.request("GET", "/api/info", "");
+    assert_eq!(status, 200);
+    let info: serde_json::Value = serde_json::from_str(&info).unwrap();
+    assert_eq!(info["timeline"]["duration_s"], 4.5);
+    assert_eq!(info["timeline"]["voices"][0]["url"], "/voice/0");
+    let labels: Vec<&str> = info["rule_sets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["label"].as_str().unwrap())
+        .collect();
+    assert_eq!(labels[..3], ["the timeline's (perceptual)", "arya2009", "perceptual"]);
+
+    // The point (55, 33.3, 6.18) with the paper's rules: the jaw as `mien eval` has it.
+    let arya = labels.iter().position(|l| *l == "arya2009").unwrap();
+    let body = format!(r#"{{"rules":{arya},"point":[55,33.3,6.18]}}"#);
+    let (status, frame) = studio.request("POST", "/api/frame", &body);
+    assert_eq!(status, 200, "{frame}");
+    let frame: serde_json::Value = serde_json::from_str(&frame).unwrap();
+    let eval = mien(&["eval", "--point", "55,33.3,6.18", "--rules", "arya2009", "--format", "json", "--explain"]);
+    let eval: serde_json::Value = serde_json::from_slice(&eval.stdout).unwrap();
+    let actions = info["actions"].as_array().unwrap();
+    for (i, name) in actions.iter().enumerate() {
+        assert_eq!(
+            frame["tracks"][0]["actions"][i], eval["actions"][name.as_str().unwrap()],
+            "{name}"
+        );
+    }
+    assert_eq!(frame["tracks"][0]["fired"], eval["fired"]);
+    // Deterministic: the same state gives the same numbers.
+    assert_eq!(studio.request("POST", "/api/frame", &body).1, studio.request("POST", "/api/frame", &body).1);
+
+    // Dampening the speech layer's mouth narrows the opening at the same time.
+    let curves = studio.request("POST", "/api/curves", r#"{"rules":0}"#).1;
+    let curves: serde_json::Value = serde_json::from_str(&curves).unwrap();
+    let lips = curves["LipAperture"].as_array().unwrap();
+    let widest = (0..lips.len())
+        .max_by(|&a, &b| lips[a].as_f64().unwrap().total_cmp(&lips[b].as_f64().unwrap()))
+        .unwrap();
+    let t = curves["times"][widest].as_f64().unwrap();
+    let open = |dampening: &str| {
+        let body = format!(r#"{{"rules":0,"t":{t},"dampening":[{dampening}]}}"#);
+        let frame: serde_json::Value =
+            serde_json::from_str(&studio.request("POST", "/api/frame", &body).1).unwrap();
+        frame["LipAperture"].as_f64().unwrap()
+    };
+    let full = open("");
+    let damped = open(r#"{"layer":"speech","region":"jaw","gain":0.2},{"layer":"speech","region":"lips","gain":0.2}"#);
+    assert!(full > 10.0 && damped < full - 5.0, "{full} → {damped}");
+
+    for (body, says) in [
+        (r#"{"rules":99}"#, "no rule set 99"),
+        (r#"{"rules":0,"point":[1,2]}"#, "the request"),
+        (r#"{"rules":0,"mix":{"glee":50}}"#, "glee"),
+        (r#"{"rules":0,"dampening":[{"layer":"speech","region":"lips","gain":-1}]}"#, "outside 0..1"),
+    ] {
+        let (status, text) = studio.request("POST", "/api/frame", body);
+        assert_eq!(status, 400, "{body}: {text}");
+        assert!(text.contains(says), "{body}: {text}");
+    }
+}
+
+#[test]
+fn rule_files_beside_the_timeline_join_the_picker_and_reload_when_they_change() {
+    let dir = scratch("studio-reload");
+    let timeline = std::fs::read_to_string(root().join("timelines/greeting.ron"))
+        .unwrap()
+        .replace("../assets/voices/", &format!("{}/assets/voices/", root().display()));
+    std::fs::write(dir.join("greeting.ron"), timeline).unwrap();
+    let rules = std::fs::read_to_string(root().join("assets/rules/arya2009.ron")).unwrap();
+    std::fs::write(dir.join("study.ron"), &rules).unwrap();
+    let path = dir.join("greeting.ron");
+    let studio = Studio::start(&[path.to_str().unwrap()]);
+    let info = || -> serde_json::Value {
+        serde_json::from_str(&studio.request("GET", "/api/info", "").1).unwrap()
+    };
+    let first = info();
+    let study = first["rule_sets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .position(|r| r["label"] == "study.ron")
+        .expect("the rule file beside the timeline is offered");
+    // Break the file: the picker keeps the last good set and says what is wrong.
+    std::fs::write(dir.join("study.ron"), "(version: 1, oops").unwrap();
+    let mut reloaded = first.clone();
+    for _ in 0..100 {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        reloaded = info();
+        if reloaded["generation"] != first["generation"] {
+            break;
+        }
+    }
+    assert_ne!(reloaded["generation"], first["generation"], "the change was seen");
+    let entry = reloaded["rule_sets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["label"] == "study.ron")
+        .expect("still offered");
+    assert!(entry["error"].as_str().unwrap().contains("study.ron"), "{entry}");
+    let body = format!(r#"{{"rules":{study},"point":[55,33.3,6.18]}}"#);
+    assert_eq!(studio.request("POST", "/api/frame", &body).0, 200);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_input_is_exit_2_with_a_message() {
+    let out = mien(&["studio", "no-such-timeline.ron"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no-such-timeline.ron"));
+    let out = mien(&["studio", "--face", "Cargo.toml"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = mien(&["studio", "--listen", "not-an-address"]);
+    assert_eq!(out.status.code(), Some(2));
+}
