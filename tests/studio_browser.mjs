@@ -94,7 +94,7 @@ try {
     return n;
   };
   const table = () => page.locator('[data-testid="eu-table"]').innerText();
-  const answers = () => page.evaluate(() => window.studioStats.answers);
+  const shown = () => page.evaluate(() => window.studioStats.shown);
   // Waits until the page has the answer to the state it has now (no request out or due).
   const settled = async () => {
     await page.waitForFunction(() => window.studioStats.idle(), null, { timeout: 10000 });
@@ -114,18 +114,44 @@ try {
   const at = (valence, arousal) => [pad.x + ((valence + 110) / 220) * pad.width, pad.y + ((110 - arousal) / 220) * pad.height];
   await page.mouse.move(...at(-40, 70));
   await page.mouse.down();
-  const startAnswers = await answers();
-  const started = Date.now();
-  const steps = 60;
-  for (let i = 0; i <= steps; i++) {
-    const k = i / steps;
+  for (let i = 0; i <= 20; i++) {
+    const k = i / 20;
     await page.mouse.move(...at(-40 + 110 * k, 70 - 120 * k));
-    await page.waitForTimeout(16);
   }
   await page.mouse.up();
   await settled();
-  const seconds = (Date.now() - started) / 1000;
-  const rate = ((await answers()) - startAnswers) / seconds;
+  // The update rate: a drag at 60 pointer moves a second for two seconds, sent inside
+  // the page (the test's own mouse events come slower on a busy machine).
+  const { rate, seconds } = await page.evaluate(async () => {
+    const pad = document.querySelector('[data-testid="emotion-point"]');
+    const r = pad.getBoundingClientRect();
+    const at = (k) => ({
+      clientX: r.left + r.width * (0.2 + 0.6 * k),
+      clientY: r.top + r.height * (0.3 + 0.5 * Math.sin(k * 6.28) * 0.5),
+      pointerId: 7,
+      bubbles: true,
+    });
+    const s = window.studioStats;
+    pad.dispatchEvent(new PointerEvent("pointerdown", at(0)));
+    const shown = s.shown;
+    const started = performance.now();
+    await new Promise((done) => {
+      let i = 0;
+      const timer = setInterval(() => {
+        i++;
+        pad.dispatchEvent(new PointerEvent("pointermove", at(i / 120)));
+        if (i >= 120) {
+          clearInterval(timer);
+          done();
+        }
+      }, 1000 / 60);
+    });
+    const seconds = (performance.now() - started) / 1000;
+    const rate = (s.shown - shown) / seconds;
+    pad.dispatchEvent(new PointerEvent("pointerup", at(1)));
+    return { rate, seconds };
+  });
+  await settled();
   console.log(`dragging: ${rate.toFixed(1)} face updates a second over ${seconds.toFixed(2)} s`);
   check(rate >= 20, `dragging updates the face at least 20 times a second (${rate.toFixed(1)})`);
   const afterDrag = await pixels();
@@ -173,6 +199,7 @@ try {
     await page.locator(`[data-testid="dampen-speech-${region}"]`).evaluate((el) => {
       el.value = "0.2";
       el.dispatchEvent(new Event("input", { bubbles: true }));
+      el.dispatchEvent(new Event("change", { bubbles: true }));
     });
   }
   await settled();
@@ -184,7 +211,7 @@ try {
   check(ron.includes('(layer: speech, regions: ["jaw"], keys: [(time_s: 0.0, gain: 0.2)])'), "the dampening is shown as timeline RON");
 
   // Mix sliders place the point by Equation 1.
-  const mix = page.locator('[data-testid^="mix-"]').first();
+  const mix = page.locator('[data-testid="mix-sadness"]');
   await mix.evaluate((el) => {
     el.value = "100";
     el.dispatchEvent(new Event("input", { bubbles: true }));

@@ -22,7 +22,10 @@ fn browser() -> Result<(PathBuf, PathBuf), String> {
         .unwrap_or_else(|| root().join("target/studio-browser"))
         .join("node_modules/playwright-core");
     if !chromium.is_file() {
-        return Err(format!("no Chromium at {} (apt-get install chromium)", chromium.display()));
+        return Err(format!(
+            "no Chromium at {} (apt-get install chromium)",
+            chromium.display()
+        ));
     }
     if !playwright.join("package.json").is_file() {
         return Err(format!(

@@ -21,7 +21,11 @@ fn serves_its_page_the_face_and_the_voice_by_id_and_nothing_else() {
     let (status, voice) = studio.request("GET", "/voice/0", "");
     assert_eq!(status, 200);
     assert!(voice.starts_with("RIFF"), "the greeting's WAV");
-    assert_eq!(studio.request("GET", "/voice/1", "").0, 404, "the greeting has one voice");
+    assert_eq!(
+        studio.request("GET", "/voice/1", "").0,
+        404,
+        "the greeting has one voice"
+    );
     for target in [
         "/../../etc/passwd",
         "/%2e%2e/%2e%2e/etc/passwd",
@@ -35,7 +39,10 @@ fn serves_its_page_the_face_and_the_voice_by_id_and_nothing_else() {
     ] {
         let (status, body) = studio.request("GET", target, "");
         assert_eq!(status, 404, "{target}: {body}");
-        assert!(!body.contains("root:") && !body.contains("version"), "{target}: {body}");
+        assert!(
+            !body.contains("root:") && !body.contains("version"),
+            "{target}: {body}"
+        );
     }
     assert_eq!(studio.request("PUT", "/face", "").0, 405);
     assert_eq!(
@@ -59,7 +66,10 @@ fn computes_frames_with_the_library_and_refuses_bad_state() {
         .iter()
         .map(|r| r["label"].as_str().unwrap())
         .collect();
-    assert_eq!(labels[..3], ["the timeline's (perceptual)", "arya2009", "perceptual"]);
+    assert_eq!(
+        labels[..3],
+        ["the timeline's (perceptual)", "arya2009", "perceptual"]
+    );
 
     // The point (55, 33.3, 6.18) with the paper's rules: the jaw as `mien eval` has it.
     let arya = labels.iter().position(|l| *l == "arya2009").unwrap();
@@ -67,25 +77,43 @@ fn computes_frames_with_the_library_and_refuses_bad_state() {
     let (status, frame) = studio.request("POST", "/api/frame", &body);
     assert_eq!(status, 200, "{frame}");
     let frame: serde_json::Value = serde_json::from_str(&frame).unwrap();
-    let eval = mien(&["eval", "--point", "55,33.3,6.18", "--rules", "arya2009", "--format", "json", "--explain"]);
+    let eval = mien(&[
+        "eval",
+        "--point",
+        "55,33.3,6.18",
+        "--rules",
+        "arya2009",
+        "--format",
+        "json",
+        "--explain",
+    ]);
     let eval: serde_json::Value = serde_json::from_slice(&eval.stdout).unwrap();
     let actions = info["actions"].as_array().unwrap();
     for (i, name) in actions.iter().enumerate() {
         assert_eq!(
-            frame["tracks"][0]["actions"][i], eval["actions"][name.as_str().unwrap()],
+            frame["tracks"][0]["actions"][i],
+            eval["actions"][name.as_str().unwrap()],
             "{name}"
         );
     }
     assert_eq!(frame["tracks"][0]["fired"], eval["fired"]);
     // Deterministic: the same state gives the same numbers.
-    assert_eq!(studio.request("POST", "/api/frame", &body).1, studio.request("POST", "/api/frame", &body).1);
+    assert_eq!(
+        studio.request("POST", "/api/frame", &body).1,
+        studio.request("POST", "/api/frame", &body).1
+    );
 
     // Dampening the speech layer's mouth narrows the opening at the same time.
     let curves = studio.request("POST", "/api/curves", r#"{"rules":0}"#).1;
     let curves: serde_json::Value = serde_json::from_str(&curves).unwrap();
     let lips = curves["LipAperture"].as_array().unwrap();
     let widest = (0..lips.len())
-        .max_by(|&a, &b| lips[a].as_f64().unwrap().total_cmp(&lips[b].as_f64().unwrap()))
+        .max_by(|&a, &b| {
+            lips[a]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&lips[b].as_f64().unwrap())
+        })
         .unwrap();
     let t = curves["times"][widest].as_f64().unwrap();
     let open = |dampening: &str| {
@@ -95,14 +123,19 @@ fn computes_frames_with_the_library_and_refuses_bad_state() {
         frame["LipAperture"].as_f64().unwrap()
     };
     let full = open("");
-    let damped = open(r#"{"layer":"speech","region":"jaw","gain":0.2},{"layer":"speech","region":"lips","gain":0.2}"#);
+    let damped = open(
+        r#"{"layer":"speech","region":"jaw","gain":0.2},{"layer":"speech","region":"lips","gain":0.2}"#,
+    );
     assert!(full > 10.0 && damped < full - 5.0, "{full} → {damped}");
 
     for (body, says) in [
         (r#"{"rules":99}"#, "no rule set 99"),
         (r#"{"rules":0,"point":[1,2]}"#, "the request"),
         (r#"{"rules":0,"mix":{"glee":50}}"#, "glee"),
-        (r#"{"rules":0,"dampening":[{"layer":"speech","region":"lips","gain":-1}]}"#, "outside 0..1"),
+        (
+            r#"{"rules":0,"dampening":[{"layer":"speech","region":"lips","gain":-1}]}"#,
+            "outside 0..1",
+        ),
     ] {
         let (status, text) = studio.request("POST", "/api/frame", body);
         assert_eq!(status, 400, "{body}: {text}");
@@ -115,7 +148,10 @@ fn rule_files_beside_the_timeline_join_the_picker_and_reload_when_they_change() 
     let dir = scratch("studio-reload");
     let timeline = std::fs::read_to_string(root().join("timelines/greeting.ron"))
         .unwrap()
-        .replace("../assets/voices/", &format!("{}/assets/voices/", root().display()));
+        .replace(
+            "../assets/voices/",
+            &format!("{}/assets/voices/", root().display()),
+        );
     std::fs::write(dir.join("greeting.ron"), timeline).unwrap();
     let rules = std::fs::read_to_string(root().join("assets/rules/arya2009.ron")).unwrap();
     std::fs::write(dir.join("study.ron"), &rules).unwrap();
@@ -141,14 +177,20 @@ fn rule_files_beside_the_timeline_join_the_picker_and_reload_when_they_change() 
             break;
         }
     }
-    assert_ne!(reloaded["generation"], first["generation"], "the change was seen");
+    assert_ne!(
+        reloaded["generation"], first["generation"],
+        "the change was seen"
+    );
     let entry = reloaded["rule_sets"]
         .as_array()
         .unwrap()
         .iter()
         .find(|r| r["label"] == "study.ron")
         .expect("still offered");
-    assert!(entry["error"].as_str().unwrap().contains("study.ron"), "{entry}");
+    assert!(
+        entry["error"].as_str().unwrap().contains("study.ron"),
+        "{entry}"
+    );
     let body = format!(r#"{{"rules":{study},"point":[55,33.3,6.18]}}"#);
     assert_eq!(studio.request("POST", "/api/frame", &body).0, 200);
     let _ = std::fs::remove_dir_all(&dir);

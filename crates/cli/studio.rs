@@ -82,7 +82,10 @@ pub fn run(args: StudioArgs, access: &FileAccess) -> Result<(), CliError> {
     })?;
     let wanted = SocketAddr::new(args.listen, args.port);
     let server = tiny_http::Server::http(wanted).map_err(|e| {
-        CliError::input(format!("--listen {} --port {}: cannot listen there: {e}", args.listen, args.port))
+        CliError::input(format!(
+            "--listen {} --port {}: cannot listen there: {e}",
+            args.listen, args.port
+        ))
     })?;
     let addr = server
         .server_addr()

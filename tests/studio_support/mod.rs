@@ -33,7 +33,10 @@ impl Studio {
             .read_line(&mut line)
             .expect("mien studio prints its URL");
         let url = line.trim().to_owned();
-        assert!(url.starts_with("http://127.0.0.1:") && url.ends_with('/'), "{url:?}");
+        assert!(
+            url.starts_with("http://127.0.0.1:") && url.ends_with('/'),
+            "{url:?}"
+        );
         let host = url
             .trim_start_matches("http://")
             .trim_end_matches('/')

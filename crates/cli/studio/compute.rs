@@ -173,7 +173,10 @@ impl Work {
             t,
             channels: sampled.frame.channels.to_vec(),
             lip_aperture: sampled.lip_aperture,
-            visemes: Viseme::ALL.iter().map(|&v| sampled.frame.viseme(v)).collect(),
+            visemes: Viseme::ALL
+                .iter()
+                .map(|&v| sampled.frame.viseme(v))
+                .collect(),
             weights,
             tracks,
             dampening_ron: dampening_ron(&request.dampening),
@@ -183,7 +186,11 @@ impl Work {
 
     /// Channels, LipAperture and the tracks' points over the timeline, at its frame
     /// times (every n-th frame of a long one).
-    pub fn curves_json(&mut self, content: &Content, request: &StateRequest) -> Result<String, String> {
+    pub fn curves_json(
+        &mut self,
+        content: &Content,
+        request: &StateRequest,
+    ) -> Result<String, String> {
         self.set(content, request)?;
         let timeline = &self.timeline;
         let character = &timeline.characters[0];

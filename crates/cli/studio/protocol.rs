@@ -142,8 +142,14 @@ mod tests {
         assert_eq!(mix.state(), Override::Mix(vec![("joy".to_owned(), 50.0)]));
         for (body, says) in [
             (&br#"{"rules":0,"t":-1}"#[..], "t -1"),
-            (br#"{"rules":0,"dampening":[{"layer":"speech","region":"lips","gain":2}]}"#, "outside 0..1"),
-            (br#"{"rules":0,"dampening":[{"layer":"speech","region":"ears","gain":1}]}"#, "ears"),
+            (
+                br#"{"rules":0,"dampening":[{"layer":"speech","region":"lips","gain":2}]}"#,
+                "outside 0..1",
+            ),
+            (
+                br#"{"rules":0,"dampening":[{"layer":"speech","region":"ears","gain":1}]}"#,
+                "ears",
+            ),
             (br#"{"rules":0,"colour":1}"#, "colour"),
             (b"not json", "the request"),
         ] {
@@ -155,10 +161,23 @@ mod tests {
     #[test]
     fn the_ron_names_only_the_sliders_that_dampen() {
         let text = dampening_ron(&[
-            Dampen { layer: Layer::Speech, region: Region::Lips, gain: 0.5 },
-            Dampen { layer: Layer::Expression, region: Region::Brows, gain: 1.0 },
+            Dampen {
+                layer: Layer::Speech,
+                region: Region::Lips,
+                gain: 0.5,
+            },
+            Dampen {
+                layer: Layer::Expression,
+                region: Region::Brows,
+                gain: 1.0,
+            },
         ]);
-        assert!(text.contains(r#"(layer: speech, regions: ["lips"], keys: [(time_s: 0.0, gain: 0.5)]),"#), "{text}");
+        assert!(
+            text.contains(
+                r#"(layer: speech, regions: ["lips"], keys: [(time_s: 0.0, gain: 0.5)]),"#
+            ),
+            "{text}"
+        );
         assert!(!text.contains("brows"), "{text}");
     }
 }

@@ -88,9 +88,14 @@ mod tests {
 
     #[test]
     fn each_thing_has_one_path() {
-        assert!(matches!(route("GET", "/"), Route::Asset(a) if a.content_type.starts_with("text/html")));
+        assert!(
+            matches!(route("GET", "/"), Route::Asset(a) if a.content_type.starts_with("text/html"))
+        );
         assert!(matches!(route("GET", "/studio.js"), Route::Asset(_)));
-        assert!(matches!(route("GET", "/vendor/three.module.js"), Route::Asset(_)));
+        assert!(matches!(
+            route("GET", "/vendor/three.module.js"),
+            Route::Asset(_)
+        ));
         assert_eq!(route("GET", "/face"), Route::Face);
         assert_eq!(route("GET", "/voice/0"), Route::Voice(0));
         assert_eq!(route("GET", "/voice/12"), Route::Voice(12));

@@ -15,7 +15,7 @@ use crate::studio::compute::Work;
 use crate::studio::info::info_json;
 use crate::studio::protocol::{MAX_BODY_BYTES, StateRequest};
 use crate::studio::routes::{Route, host_allowed, route};
-use crate::studio::session::{Content, Sources, StudioFace};
+use crate::studio::session::{Content, Sources, StudioFace, Watched};
 
 /// How often the watcher looks at the files' modification times.
 const WATCH_INTERVAL: Duration = Duration::from_millis(250);
@@ -24,18 +24,21 @@ const KEEP_ALIVE: Duration = Duration::from_secs(15);
 /// The threads that answer requests (event streams get their own).
 const WORKERS: usize = 4;
 
-/// What the routes read: the face, and the content with its working copy.
+/// What the routes read: the face, the content, and a working copy each for frames
+/// and curves (so a timeline's curves do not hold up the frames of a drag).
 pub struct Studio {
     sources: Sources,
     face: StudioFace,
     state: Mutex<State>,
     reloaded: Condvar,
+    frames: Mutex<(u64, Work)>,
+    curves: Mutex<(u64, Work)>,
 }
 
 /// The part that a reload replaces.
 struct State {
-    content: Content,
-    work: Work,
+    content: Arc<Content>,
+    watched: Watched,
     generation: u64,
     error: Option<String>,
 }
@@ -80,13 +83,14 @@ impl Studio {
     pub fn load(sources: Sources) -> Result<Studio, CliError> {
         let content = Content::load(&sources)?;
         let face = crate::studio::session::load_face(&sources, content.timeline.as_ref())?;
-        let work = Work::new(&content);
         Ok(Studio {
             sources,
             face,
+            frames: Mutex::new((0, Work::new(&content))),
+            curves: Mutex::new((0, Work::new(&content))),
             state: Mutex::new(State {
-                content,
-                work,
+                watched: content.watched(),
+                content: Arc::new(content),
                 generation: 0,
                 error: None,
             }),
@@ -101,7 +105,7 @@ impl Studio {
 
     /// Reloads the content when a watched file changed; returns whether it did.
     pub fn reload_if_changed(&self) -> bool {
-        if !self.lock().content.changed_on_disk() {
+        if !self.lock().watched.changed() {
             return false;
         }
         let loaded = Content::load(&self.sources);
@@ -109,15 +113,14 @@ impl Studio {
         match loaded {
             Ok(mut content) => {
                 content.keep_broken_rule_files(&state.content, &self.sources);
-                state.work = Work::new(&content);
-                state.content = content;
+                state.watched = content.watched();
+                state.content = Arc::new(content);
                 state.error = None;
             }
             Err(e) => {
                 eprintln!("mien: studio: the files did not reload: {e}");
                 state.error = Some(e.to_string());
-                // Do not try the same broken files again until they change once more.
-                state.content.mark_all_seen();
+                state.watched.mark_seen();
             }
         }
         state.generation += 1;
@@ -152,12 +155,21 @@ impl Studio {
                     Ok(r) => r,
                     Err(e) => return Some(Reply::error(400, e)),
                 };
-                let mut state = self.lock();
-                let State { content, work, .. } = &mut *state;
-                let answer = if route(method, target) == Route::Frame {
-                    work.frame_json(content, &self.face, &request)
+                let (content, generation) = {
+                    let state = self.lock();
+                    (Arc::clone(&state.content), state.generation)
+                };
+                let frame = route(method, target) == Route::Frame;
+                let slot = if frame { &self.frames } else { &self.curves };
+                let mut slot = slot.lock().unwrap_or_else(|e| e.into_inner());
+                if slot.0 != generation {
+                    *slot = (generation, Work::new(&content));
+                }
+                let work = &mut slot.1;
+                let answer = if frame {
+                    work.frame_json(&content, &self.face, &request)
                 } else {
-                    work.curves_json(content, &request)
+                    work.curves_json(&content, &request)
                 };
                 match answer {
                     Ok(json) => Reply::json(json),
@@ -183,7 +195,11 @@ impl Studio {
                 None => return Reply::error(404, "not found"),
             }
         };
-        match self.sources.access.read(&audio, MAX_BINARY_BYTES, "the voice's audio") {
+        match self
+            .sources
+            .access
+            .read(&audio, MAX_BINARY_BYTES, "the voice's audio")
+        {
             Ok(bytes) => Reply::ok(audio_type(&audio), bytes),
             Err(e) => Reply::error(404, e.to_string()),
         }
@@ -220,7 +236,11 @@ fn audio_type(path: &Path) -> &'static str {
 }
 
 /// Serves `studio` on `server` until the process ends.
-pub fn serve(studio: Arc<Studio>, server: tiny_http::Server, addr: SocketAddr) -> Result<(), CliError> {
+pub fn serve(
+    studio: Arc<Studio>,
+    server: tiny_http::Server,
+    addr: SocketAddr,
+) -> Result<(), CliError> {
     let server = Arc::new(server);
     {
         let studio = Arc::clone(&studio);
@@ -257,7 +277,10 @@ fn answer(studio: &Arc<Studio>, mut request: tiny_http::Request, port: u16, loop
         .find(|h| h.field.equiv("Host"))
         .map(|h| h.value.as_str().to_owned());
     if !host_allowed(host.as_deref(), port, loopback) {
-        let _ = request.respond(to_response(Reply::error(403, "this server answers only as 127.0.0.1 or localhost")));
+        let _ = request.respond(to_response(Reply::error(
+            403,
+            "this server answers only as 127.0.0.1 or localhost",
+        )));
         return;
     }
     let mut body = Vec::new();
@@ -267,7 +290,10 @@ fn answer(studio: &Arc<Studio>, mut request: tiny_http::Request, port: u16, loop
             .take(MAX_BODY_BYTES + 1)
             .read_to_end(&mut body);
         if read.is_err() || body.len() as u64 > MAX_BODY_BYTES {
-            let _ = request.respond(to_response(Reply::error(413, "the request body is too large")));
+            let _ = request.respond(to_response(Reply::error(
+                413,
+                "the request body is too large",
+            )));
             return;
         }
     }

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
 use mien_core::limits::MAX_BINARY_BYTES;
-use mien_core::{BlendMode, RuleSet, BUILTIN_RULE_SETS};
+use mien_core::{BUILTIN_RULE_SETS, BlendMode, RuleSet};
 use mien_files::{FileAccess, shown};
 use mien_rig::RigBinding;
 use mien_timeline::Timeline;
@@ -72,7 +72,12 @@ pub fn load_face(sources: &Sources, timeline: Option<&Timeline>) -> Result<Studi
             &sources.maps,
             &sources.access,
         )?,
-        None => face_arg::load(sources.face.as_deref(), None, &sources.maps, &sources.access)?,
+        None => face_arg::load(
+            sources.face.as_deref(),
+            None,
+            &sources.maps,
+            &sources.access,
+        )?,
     };
     let glb = match &bound.source {
         FaceSource::Shipped => SHIPPED_HEAD_GLB.to_vec(),
@@ -126,8 +131,7 @@ impl Content {
             None => None,
             Some(path) => {
                 let mut timeline = timeline_arg::load(path, &sources.access)?;
-                let index =
-                    timeline_arg::character_index(&timeline, sources.character.as_deref())?;
+                let index = timeline_arg::character_index(&timeline, sources.character.as_deref())?;
                 let character = timeline.characters.swap_remove(index);
                 timeline.characters = vec![character];
                 watched.push(path.clone());
@@ -181,7 +185,10 @@ impl Content {
         }
         watched.sort();
         watched.dedup();
-        let watched = watched.into_iter().map(|p| (p.clone(), modified(&p))).collect();
+        let watched = watched
+            .into_iter()
+            .map(|p| (p.clone(), modified(&p)))
+            .collect();
         Ok(Content {
             timeline,
             rule_sets,
@@ -189,17 +196,9 @@ impl Content {
         })
     }
 
-    /// Whether a watched file (or the folder's list of files) changed since this was read.
-    pub fn changed_on_disk(&self) -> bool {
-        self.watched.iter().any(|(p, when)| modified(p) != *when)
-    }
-
-    /// Takes the watched files' modification times as seen now (after a reload that
-    /// failed, so the same broken files are not read again until they change).
-    pub fn mark_all_seen(&mut self) {
-        for (path, when) in &mut self.watched {
-            *when = modified(path);
-        }
+    /// The files (and the folder) whose change reloads this, with their times as read.
+    pub fn watched(&self) -> Watched {
+        Watched(self.watched.clone())
     }
 
     /// Takes over `previous`'s rule sets that are gone from this reading because their
@@ -233,6 +232,25 @@ impl Content {
     /// The blend of the timeline's tracks (`eu` without a timeline).
     pub fn blend(&self) -> BlendMode {
         self.timeline.as_ref().map_or(BlendMode::Eu, |t| t.blend)
+    }
+}
+
+/// Files and their modification times as last seen.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Watched(Vec<(PathBuf, Option<SystemTime>)>);
+
+impl Watched {
+    /// Whether a file (or the folder's list of files) changed since it was seen.
+    pub fn changed(&self) -> bool {
+        self.0.iter().any(|(p, when)| modified(p) != *when)
+    }
+
+    /// Takes the files' modification times as seen now (after a reload that failed, so
+    /// the same broken files are not read again until they change once more).
+    pub fn mark_seen(&mut self) {
+        for (path, when) in &mut self.0 {
+            *when = modified(path);
+        }
     }
 }
 

@@ -23,10 +23,11 @@ const state = {
 // For tests and the curious: counts, the last answer, and whether nothing is due.
 const stats = {
   answers: 0,
+  shown: 0,
   renders: 0,
   requests: 0,
   last: null,
-  idle: () => !inFlight && !pending && !curvesDue,
+  idle: () => inFlight === 0 && !pending && !curvesDue && !showDue,
 };
 window.studioStats = stats;
 let lastAnswer = null;
@@ -63,32 +64,53 @@ function requestBody(withTime) {
   return body;
 }
 
-// One frame request in flight at a time; a change while it is out sends the newest
-// state when it comes back, so dragging never queues stale frames.
-let inFlight = false;
+// At most two frame requests in flight (one computing while the other travels); a
+// change while both are out sends the newest state when one comes back, so dragging
+// never queues stale frames, and an answer older than one already shown is dropped.
+const MAX_IN_FLIGHT = 2;
+let inFlight = 0;
 let pending = false;
+let sentSeq = 0;
+let shownSeq = 0;
 function update() {
   if (!state.info) return;
-  if (inFlight) {
+  if (inFlight >= MAX_IN_FLIGHT) {
     pending = true;
     return;
   }
-  inFlight = true;
+  inFlight++;
   pending = false;
   stats.requests++;
+  const seq = ++sentSeq;
+  const sent = performance.now();
   post("/api/frame", requestBody(true))
     .then((answer) => {
       stats.answers++;
+      stats.roundTripMs = performance.now() - sent;
+      if (seq < shownSeq) return;
+      shownSeq = seq;
       lastAnswer = answer;
       stats.last = answer;
       showError(null);
-      showAnswer(answer);
+      scheduleShow();
     })
     .catch((e) => showError(e.message))
     .finally(() => {
-      inFlight = false;
+      inFlight--;
       if (pending) update();
     });
+}
+
+// The newest answer is drawn at the next animation frame: several answers between two
+// frames are drawn once.
+let showDue = false;
+function scheduleShow() {
+  if (showDue) return;
+  showDue = true;
+  requestAnimationFrame(() => {
+    showDue = false;
+    if (lastAnswer) showAnswer(lastAnswer);
+  });
 }
 
 let curvesTimer = 0;
@@ -126,7 +148,18 @@ function showError(message) {
 // ---------------------------------------------------------------- the face
 
 const view = $("face-view");
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+// Multisampling is left to a real GPU: on a software rasteriser it would cost most of
+// each frame while dragging.
+const renderer = makeRenderer();
+function makeRenderer() {
+  const probe = document.createElement("canvas").getContext("webgl2");
+  const info = probe && probe.getExtension("WEBGL_debug_renderer_info");
+  const name = info ? String(probe.getParameter(info.UNMASKED_RENDERER_WEBGL)) : "";
+  const software = /swiftshader|llvmpipe|software/i.test(name);
+  const lose = probe && probe.getExtension("WEBGL_lose_context");
+  if (lose) lose.loseContext();
+  return new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true });
+}
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.outputColorSpace = THREE.SRGBColorSpace;
 view.appendChild(renderer.domElement);
@@ -347,10 +380,15 @@ function applyWeights(weights) {
   }
 }
 
+let renderedSize = 0;
 function render() {
   const size = Math.max(64, Math.round(view.clientWidth || 512));
   const look = LOOK[state.style];
-  renderer.setSize(size, size, false);
+  if (size !== renderedSize) {
+    // Resizing reallocates the drawing buffer: only when the view's size changed.
+    renderer.setSize(size, size, false);
+    renderedSize = size;
+  }
   const dpr = renderer.getPixelRatio();
   shared.viewport.value.set(size * dpr, size * dpr);
   shared.keyDirection.value.copy(look.key);
@@ -358,18 +396,18 @@ function render() {
   shared.styleParams.value.set(look.style, 3, look.style ? outlineWidth : 0, look.specular);
   for (const { outline } of faceMeshes) outline.visible = state.style === "drawing";
   renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
+  const started = performance.now();
   renderer.render(scene, camera);
+  stats.renderMs = performance.now() - started;
   stats.renders++;
 }
 
 // ---------------------------------------------------------------- showing an answer
 
 function showAnswer(answer) {
-  if (faceLoaded) {
-    applyWeights(answer.weights);
-    render();
-    document.body.dataset.ready = "true";
-  }
+  const started = performance.now();
+  showFace(answer);
+  const faceDone = performance.now();
   const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
   if (track && state.mode === "timeline") {
     state.point = [...track.point];
@@ -377,10 +415,24 @@ function showAnswer(answer) {
     $("agency-value").textContent = track.point[2].toFixed(0);
   }
   drawPad(track ? track.point : null);
+  const padDone = performance.now();
   showTable(answer);
+  const tableDone = performance.now();
   $("ron").textContent = answer.dampening_ron;
   $("time").textContent = `${answer.t.toFixed(2)} s`;
   drawPlot();
+  const end = performance.now();
+  stats.showMs = end - started;
+  stats.parts = { face: faceDone - started, pad: padDone - faceDone, table: tableDone - padDone, plot: end - tableDone };
+  stats.shown++;
+}
+
+function showFace(answer) {
+  if (faceLoaded) {
+    applyWeights(answer.weights);
+    render();
+    document.body.dataset.ready = "true";
+  }
 }
 
 function fmt(v, digits = 2) {
@@ -504,13 +556,28 @@ function setManual(mode) {
   }
 }
 
+let dragging = false;
 pad.addEventListener("pointerdown", (event) => {
-  pad.setPointerCapture(event.pointerId);
+  dragging = true;
+  try {
+    pad.setPointerCapture(event.pointerId);
+  } catch {
+    // A synthetic pointer (a test's) cannot be captured; the drag works without.
+  }
   movePoint(event);
 });
 pad.addEventListener("pointermove", (event) => {
-  if (pad.hasPointerCapture(event.pointerId)) movePoint(event);
+  if (dragging) movePoint(event);
 });
+// The curves (the path and the plots) cost a whole timeline: they follow a control
+// when it is let go, not at every step of a drag.
+for (const end of ["pointerup", "pointercancel"]) {
+  pad.addEventListener(end, () => {
+    if (!dragging) return;
+    dragging = false;
+    updateCurves();
+  });
+}
 function movePoint(event) {
   const { valence, arousal } = padPoint(event);
   if (state.mode !== "point") {
@@ -521,8 +588,8 @@ function movePoint(event) {
   clearMixSliders();
   drawPad();
   update();
-  updateCurves();
 }
+$("agency").addEventListener("change", () => updateCurves());
 $("agency").addEventListener("input", () => {
   const agency = Number($("agency").value);
   $("agency-value").textContent = String(agency);
@@ -530,7 +597,6 @@ $("agency").addEventListener("input", () => {
   state.point = [state.point[0], state.point[1], agency];
   clearMixSliders();
   update();
-  updateCurves();
 });
 
 $("follow").addEventListener("click", () => {
@@ -560,8 +626,8 @@ function buildMix() {
       state.mix[e.name] = Number(input.value);
       setManual("mix");
       update();
-      updateCurves();
     });
+    input.addEventListener("change", () => updateCurves());
     box.appendChild(label);
   }
 }
@@ -599,8 +665,8 @@ function buildDampening() {
         state.dampening[key] = Number(input.value);
         out.textContent = fmt(input.value);
         update();
-        updateCurves();
       });
+      input.addEventListener("change", () => updateCurves());
       cell.append(input, " ", out);
     }
   }
