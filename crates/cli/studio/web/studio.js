@@ -158,7 +158,7 @@ function makeRenderer() {
   const software = /swiftshader|llvmpipe|software/i.test(name);
   const lose = probe && probe.getExtension("WEBGL_lose_context");
   if (lose) lose.loseContext();
-  return new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true });
+  return new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false, desynchronized: true });
 }
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.outputColorSpace = THREE.SRGBColorSpace;
