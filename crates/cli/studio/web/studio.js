@@ -288,6 +288,75 @@ function faceMaterial(original, outline) {
   });
 }
 
+// The drawing style's edge lines (shaders/edges.wgsl): a pass that writes each pixel's
+// normal, distance and material, then ink where the material changes, the surface folds
+// or the depth jumps, away from the silhouette (the outline draws that).
+const EDGES_FRAGMENT = /* glsl */ `
+uniform vec3 eye;
+uniform float materialId;
+varying vec3 vWorld;
+varying vec3 vNormal;
+void main() {
+  vec3 n = normalize(vNormal);
+  if (!gl_FrontFacing) n = -n;
+  gl_FragColor = vec4(n.x, n.y, length(eye - vWorld), materialId);
+}`;
+
+const INK_FRAGMENT = /* glsl */ `
+uniform sampler2D edges;
+uniform vec3 ink;
+uniform vec3 edgeParams; // reach in pixels, depth-jump threshold, crease threshold
+float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
+  vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);
+  if (centre.w < 0.5 || other.w < 0.5) return 0.0;
+  float amount = 0.0;
+  float step = abs(other.w - centre.w);
+  if (step > 0.2) amount = max(amount, 0.7 * smoothstep(0.2, 0.6, step));
+  float near = max(min(centre.z, other.z), 1e-6);
+  float jump = abs(other.z - centre.z) / near;
+  amount = max(amount, smoothstep(edgeParams.y, edgeParams.y * 2.0, jump));
+  float crease = length(other.xy - centre.xy);
+  amount = max(amount, 0.8 * smoothstep(edgeParams.z, edgeParams.z * 1.5, crease));
+  return amount;
+}
+void main() {
+  ivec2 size = textureSize(edges, 0);
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec4 centre = texelFetch(edges, p, 0);
+  int r = int(edgeParams.x);
+  for (int dy = -r - 1; dy <= r + 1; dy++) {
+    for (int dx = -r - 1; dx <= r + 1; dx++) {
+      if (texelFetch(edges, clamp(p + ivec2(dx, dy), ivec2(0), size - 1), 0).w < 0.5) discard;
+    }
+  }
+  float amount = edgeAt(centre, p + ivec2(r, 0), size);
+  amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
+  amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
+  gl_FragColor = vec4(ink, amount);
+  #include <colorspace_fragment>
+}`;
+
+const edgePass = makeEdgePass();
+function makeEdgePass() {
+  const gl = renderer.getContext();
+  const floats = renderer.extensions.has("EXT_color_buffer_float") || renderer.extensions.has("EXT_color_buffer_half_float");
+  if (!floats || !(gl instanceof WebGL2RenderingContext)) return null;
+  const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
+  const material = new THREE.ShaderMaterial({
+    uniforms: { edges: { value: target.texture }, ink: shared.ink, edgeParams: { value: new THREE.Vector3(1, 0.025, 0.55) } },
+    vertexShader: "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }",
+    fragmentShader: INK_FRAGMENT,
+    transparent: true,
+    depthTest: false,
+    depthWrite: false,
+  });
+  const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
+  quad.frustumCulled = false;
+  const overlay = new THREE.Scene();
+  overlay.add(quad);
+  return { target, material, overlay, camera: new THREE.Camera() };
+}
+
 async function loadFace(info) {
   const bytes = await (await fetch(info.face.url)).arrayBuffer();
   const loader = new THREE.GLTFLoader();
@@ -301,13 +370,24 @@ async function loadFace(info) {
     const association = gltf.parser.associations.get(object);
     const gltfMesh = association ? association.meshes : undefined;
     const original = object.material;
+    const materialIndex = gltf.parser.associations.get(original);
     object.material = faceMaterial(original, false);
+    const edges = new THREE.ShaderMaterial({
+      uniforms: {
+        ...shared,
+        materialId: { value: materialIndex && materialIndex.materials !== undefined ? materialIndex.materials + 1 : 0.0 },
+        outline: { value: 0 },
+      },
+      vertexShader: VERTEX,
+      fragmentShader: EDGES_FRAGMENT,
+      side: object.material.side,
+    });
     const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
     outline.morphTargetInfluences = object.morphTargetInfluences;
     outline.morphTargetDictionary = object.morphTargetDictionary;
     outline.visible = false;
     object.add(outline);
-    faceMeshes.push({ mesh: object, outline, gltfMesh });
+    faceMeshes.push({ mesh: object, outline, gltfMesh, surface: object.material, edges });
   }
   scene.add(gltf.scene);
   frame(info);
@@ -397,7 +477,31 @@ function render() {
   for (const { outline } of faceMeshes) outline.visible = state.style === "drawing";
   renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
   const started = performance.now();
-  renderer.render(scene, camera);
+  if (state.style === "drawing" && edgePass) {
+    const px = size * dpr;
+    if (edgePass.target.width !== px) edgePass.target.setSize(px, px);
+    edgePass.material.uniforms.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
+    for (const f of faceMeshes) {
+      f.mesh.material = f.edges;
+      f.outline.visible = false;
+    }
+    renderer.setRenderTarget(edgePass.target);
+    renderer.setClearColor(0x000000, 0);
+    renderer.clear();
+    renderer.render(scene, camera);
+    renderer.setRenderTarget(null);
+    for (const f of faceMeshes) {
+      f.mesh.material = f.surface;
+      f.outline.visible = true;
+    }
+    renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
+    renderer.render(scene, camera);
+    renderer.autoClear = false;
+    renderer.render(edgePass.overlay, edgePass.camera);
+    renderer.autoClear = true;
+  } else {
+    renderer.render(scene, camera);
+  }
   stats.renderMs = performance.now() - started;
   stats.renders++;
 }
