@@ -220,6 +220,17 @@ try {
   const ron = await page.locator('[data-testid="dampening-ron"]').innerText();
   check(ron.includes('(layer: speech, regions: ["jaw"], keys: [(time_s: 0.0, gain: 0.2)])'), "the dampening is shown as timeline RON");
 
+  // Play runs the timeline with its voice on the audio clock.
+  await page.waitForFunction(() => window.studioStats.audio() && window.studioStats.audio().voices === 1, null, { timeout: 20000 });
+  await seek(0.2);
+  await page.locator('[data-testid="play"]').click();
+  await page.waitForTimeout(1000);
+  const audio = await page.evaluate(() => window.studioStats.audio());
+  const played = Number(await scrub.inputValue());
+  await page.locator('[data-testid="play"]').click();
+  await seek(widest);
+  check(played > 0.5 && audio.state === "running" && audio.playing === 1, `Play moves the scrub bar with the voice playing (at ${played.toFixed(2)} s; audio ${JSON.stringify(audio)})`);
+
   // Mix sliders place the point by Equation 1.
   const mix = page.locator('[data-testid="mix-sadness"]');
   await mix.evaluate((el) => {

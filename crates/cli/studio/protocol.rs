@@ -180,4 +180,38 @@ mod tests {
         );
         assert!(!text.contains("brows"), "{text}");
     }
+
+    #[test]
+    fn the_ron_reads_back_as_a_character_s_dampening() {
+        let sliders = [
+            Dampen {
+                layer: Layer::Speech,
+                region: Region::Lips,
+                gain: 0.35,
+            },
+            Dampen {
+                layer: Layer::Expression,
+                region: Region::MouthCorners,
+                gain: 0.0,
+            },
+        ];
+        let text = format!(
+            "(version: 1, duration_s: 1, characters: [(name: \"A\", {})])",
+            dampening_ron(&sliders)
+        );
+        let loaded = mien_timeline::Timeline::from_text(
+            "t.ron",
+            &text,
+            std::path::Path::new("."),
+            std::path::Path::new("t.ron"),
+        )
+        .unwrap_or_else(|e| panic!("{text}\n{e:?}"));
+        let envelopes = &loaded.timeline.characters[0].envelopes;
+        assert_eq!(envelopes.len(), 2);
+        assert_eq!(envelopes[0].layer, Layer::Speech);
+        assert_eq!(
+            envelopes[1].regions,
+            mien_core::RegionSet::of(&[Region::MouthCorners])
+        );
+    }
 }

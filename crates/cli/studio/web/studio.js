@@ -27,6 +27,7 @@ const stats = {
   renders: 0,
   requests: 0,
   last: null,
+  audio: () => (audio ? { state: audio.context.state, voices: audio.buffers.length, playing: playing ? playing.sources.length : 0 } : null),
   idle: () => inFlight === 0 && !pending && !curvesDue && !showDue,
 };
 window.studioStats = stats;
