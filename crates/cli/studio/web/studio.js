@@ -115,6 +115,7 @@ function scheduleShow() {
 }
 
 let curvesTimer = 0;
+let curvesStamp = 0;
 let curvesDue = false;
 function updateCurves() {
   if (!state.info || !state.info.timeline) return;
@@ -124,6 +125,8 @@ function updateCurves() {
     post("/api/curves", requestBody(false))
       .then((c) => {
         curves = c;
+        curves.stamp = ++curvesStamp;
+        plotImage = null;
         drawPad(lastShownPoint());
         drawPlot();
       })
@@ -559,36 +562,64 @@ function showTable(answer) {
     $("track-pick").hidden = true;
   }
   const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
+  // The table is rebuilt when its rows change (another rule set, track or set of fired
+  // rules); otherwise only its numbers change.
+  const key = `${state.rules}/${state.track}/${track ? track.fired.map((r) => r.id).join("|") : ""}`;
+  if (key !== tableKey) {
+    tableKey = key;
+    buildTable(info, track);
+  }
+  const cells = $("eu-table").querySelectorAll("[data-v]");
+  const values = [];
+  if (track) values.push(...track.actions);
+  values.push(answer.LipAperture);
+  const fired = track ? track.fired : [];
+  cells.forEach((cell) => {
+    const [kind, index] = cell.dataset.v.split(":");
+    const n = Number(index);
+    if (kind === "action") cell.textContent = fmt(values[n]);
+    else if (kind === "bar") {
+      const v = values[n];
+      cell.style.width = `${Math.min(Math.abs(v), 100) * 0.6}px`;
+      cell.className = v < 0 ? "bar neg" : "bar";
+    } else if (kind === "strength") cell.textContent = fmt(fired[n].strength, 3);
+    else if (kind === "output") cell.textContent = fmt(fired[n].output);
+    else if (kind === "inputs") cell.textContent = memberships(fired[n]);
+  });
+}
+
+let tableKey = "";
+function buildTable(info, track) {
   const rows = [];
   rows.push(`<table><thead><tr><th>action</th><th class="num">value</th><th></th></tr></thead><tbody>`);
-  if (track) {
-    info.actions.forEach((name, i) => {
-      const v = track.actions[i];
-      const w = Math.min(Math.abs(v), 100) * 0.6;
-      rows.push(
-        `<tr data-action="${name}"><td>${name}</td><td class="num">${fmt(v)}</td>` +
-          `<td><span class="bar${v < 0 ? " neg" : ""}" style="width:${w}px"></span></td></tr>`,
-      );
-    });
-  }
-  rows.push(`<tr><td>LipAperture</td><td class="num">${fmt(answer.LipAperture)}</td><td></td></tr>`);
+  const names = track ? [...info.actions, "LipAperture"] : ["LipAperture"];
+  names.forEach((name, i) => {
+    rows.push(
+      `<tr data-action="${name}"><td>${name}</td><td class="num" data-v="action:${i}"></td>` +
+        `<td>${name === "LipAperture" ? "" : `<span class="bar" data-v="bar:${i}"></span>`}</td></tr>`,
+    );
+  });
   rows.push("</tbody></table>");
   if (track) {
     rows.push(`<h3>Rules fired (${track.fired.length})</h3>`);
     rows.push(
       `<table class="fired"><thead><tr><th>rule (memberships)</th><th class="num">strength</th><th class="num">output</th></tr></thead><tbody>`,
     );
-    for (const r of track.fired) {
-      const m = r.inputs
-        .map((i) => `${i.dimension} ${{ below: "<", above: ">" }[i.comparison] || ""}${i.label} ${fmt(i.membership, 3)}`)
-        .join(", ");
+    track.fired.forEach((r, i) => {
       rows.push(
-        `<tr><td>${escapeHtml(r.id)}<span class="inputs">${escapeHtml(m)}</span></td><td class="num">${fmt(r.strength, 3)}</td><td class="num">${fmt(r.output)}</td></tr>`,
+        `<tr><td>${escapeHtml(r.id)}<span class="inputs" data-v="inputs:${i}"></span></td>` +
+          `<td class="num" data-v="strength:${i}"></td><td class="num" data-v="output:${i}"></td></tr>`,
       );
-    }
+    });
     rows.push("</tbody></table>");
   }
   $("eu-table").innerHTML = rows.join("");
+}
+
+function memberships(rule) {
+  return rule.inputs
+    .map((i) => `${i.dimension} ${{ below: "<", above: ">" }[i.comparison] || ""}${i.label} ${fmt(i.membership, 3)}`)
+    .join(", ");
 }
 
 function escapeHtml(text) {
@@ -610,9 +641,25 @@ function svg(tag, attrs, parent) {
 const padX = (valence) => valence;
 const padY = (arousal) => -arousal;
 
+// The pad's background (grid, emotions, path) is rebuilt only when what it shows
+// changes; a drag only moves the point.
+let padKey = "";
+let padMarker = null;
 function drawPad(shown) {
   if (!state.info) return;
   const point = shown || state.point;
+  const key = `${state.info.generation}/${state.rules}/${state.track}/${curves ? curves.stamp : ""}`;
+  if (key !== padKey || !padMarker) {
+    padKey = key;
+    drawPadBackground();
+    padMarker = svg("circle", { r: 4.5, class: "point", "data-testid": "pad-point" }, pad);
+  }
+  padMarker.setAttribute("cx", padX(point[1]));
+  padMarker.setAttribute("cy", padY(point[0]));
+  $("point-text").textContent = `arousal ${fmt(point[0], 1)}  valence ${fmt(point[1], 1)}  agency ${fmt(point[2], 1)}`;
+}
+
+function drawPadBackground() {
   pad.replaceChildren();
   for (let g = -100; g <= 100; g += 50) {
     svg("line", { x1: g, y1: -100, x2: g, y2: 100, class: g === 0 ? "axis" : "grid" }, pad);
@@ -640,8 +687,6 @@ function drawPad(shown) {
     svg("circle", { cx: padX(v), cy: padY(a), r: 2.2 }, g);
     svg("text", { x: padX(v) + 3.5, y: padY(a) + 2.5 }, g).textContent = e.name;
   }
-  svg("circle", { cx: padX(point[1]), cy: padY(point[0]), r: 4.5, class: "point", "data-testid": "pad-point" }, pad);
-  $("point-text").textContent = `arousal ${fmt(point[0], 1)}  valence ${fmt(point[1], 1)}  agency ${fmt(point[2], 1)}`;
 }
 
 function padPoint(event) {
@@ -801,10 +846,16 @@ function buildPlotChoices() {
     o.selected = wanted.has(c);
     return o;
   }));
-  select.addEventListener("change", drawPlot);
+  select.addEventListener("change", () => {
+    plotImage = null;
+    drawPlot();
+  });
 }
 
 const PLOT_COLOURS = ["#3568a8", "#2f8a56", "#a8328e", "#8a6a2f", "#5b5b5b", "#c23b22"];
+// The chart is drawn once per curves (or choice of channels) into an image; an answer
+// only moves the time cursor over it.
+let plotImage = null;
 function drawPlot() {
   const canvas = $("channel-plot");
   if (!curves || !state.info.timeline) return;
@@ -813,6 +864,21 @@ function drawPlot() {
   const h = canvas.height;
   const duration = Math.max(state.info.timeline.duration_s, 1e-9);
   const x = (t) => 40 + ((w - 50) * t) / duration;
+  if (!plotImage) {
+    drawChart(ctx, w, h, x);
+    plotImage = ctx.getImageData(0, 0, w, h);
+  } else {
+    ctx.putImageData(plotImage, 0, 0);
+  }
+  ctx.strokeStyle = "#000";
+  ctx.lineWidth = 1;
+  ctx.beginPath();
+  ctx.moveTo(x(state.t), 0);
+  ctx.lineTo(x(state.t), h);
+  ctx.stroke();
+}
+
+function drawChart(ctx, w, h, x) {
   const y = (v) => h / 2 - ((h / 2 - 14) * v) / 100;
   ctx.clearRect(0, 0, w, h);
   ctx.font = "11px system-ui, sans-serif";
@@ -840,12 +906,6 @@ function drawPlot() {
     ctx.fillStyle = colour;
     ctx.fillText(name, 46 + (k % 3) * 180, 12 + Math.floor(k / 3) * 12);
   });
-  ctx.strokeStyle = "#000";
-  ctx.lineWidth = 1;
-  ctx.beginPath();
-  ctx.moveTo(x(state.t), 0);
-  ctx.lineTo(x(state.t), h);
-  ctx.stroke();
 }
 
 // ---------------------------------------------------------------- timeline and audio
