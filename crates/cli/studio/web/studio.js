@@ -517,7 +517,9 @@ function showAnswer(answer) {
   showFace(answer);
   const faceDone = performance.now();
   const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
-  if (track && state.mode === "timeline") {
+  // Following the timeline or a mix, the point (and the agency slider) shows where the
+  // state is; a drag then starts from there.
+  if (track && state.mode !== "point") {
     state.point = [...track.point];
     $("agency").value = String(Math.round(track.point[2]));
     $("agency-value").textContent = track.point[2].toFixed(0);
