@@ -206,3 +206,40 @@ fn bad_input_is_exit_2_with_a_message() {
     let out = mien(&["studio", "--listen", "not-an-address"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn rules_replace_the_timeline_s_as_play_s_do() {
+    let studio = Studio::start(&["timelines/greeting.ron", "--rules", "arya2009"]);
+    let info: serde_json::Value =
+        serde_json::from_str(&studio.request("GET", "/api/info", "").1).unwrap();
+    assert_eq!(info["rule_sets"][0]["label"], "the timeline's (arya2009)");
+    let (status, frame) = studio.request("POST", "/api/frame", r#"{"rules":0,"t":2}"#);
+    assert_eq!(status, 200, "{frame}");
+    let frame: serde_json::Value = serde_json::from_str(&frame).unwrap();
+    let play = mien(&[
+        "play",
+        "timelines/greeting.ron",
+        "--rules",
+        "arya2009",
+        "--format",
+        "json",
+        "--fps",
+        "1",
+    ]);
+    assert!(play.status.success());
+    let play: serde_json::Value = serde_json::from_slice(&play.stdout).unwrap();
+    let at_2 = &play["frames"][2];
+    assert_eq!(at_2["time"], 2.0);
+    assert_eq!(
+        frame["LipAperture"], at_2["LipAperture"],
+        "the same frame as `mien play`"
+    );
+    let channels = info["channels"].as_array().unwrap();
+    for (i, name) in channels.iter().enumerate() {
+        assert_eq!(
+            frame["channels"][i],
+            at_2["channels"][name.as_str().unwrap()],
+            "{name}"
+        );
+    }
+}

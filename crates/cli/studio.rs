@@ -56,8 +56,9 @@ pub struct StudioArgs {
     #[arg(long, value_name = "FILE")]
     map: Vec<PathBuf>,
 
-    /// A rule set to pick first: a built-in name or a rule file (its folder's rule files
-    /// join the picker when there is no timeline).
+    /// A rule set (a built-in name or a rule file) that replaces the timeline's, as in
+    /// `mien play --rules`; without a timeline, the one picked first (and its folder's
+    /// rule files join the picker).
     #[arg(long, value_name = "NAME|FILE")]
     rules: Option<PathBuf>,
 

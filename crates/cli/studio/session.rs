@@ -130,7 +130,9 @@ impl Content {
         let timeline = match &sources.timeline {
             None => None,
             Some(path) => {
-                let mut timeline = timeline_arg::load(path, &sources.access)?;
+                // `--rules` replaces the timeline's rule set, as in `mien play --rules`.
+                let mut timeline =
+                    timeline_arg::load(path, sources.rules.as_deref(), &sources.access)?;
                 let index = timeline_arg::character_index(&timeline, sources.character.as_deref())?;
                 let character = timeline.characters.swap_remove(index);
                 timeline.characters = vec![character];
@@ -150,7 +152,7 @@ impl Content {
                 error: None,
             });
         }
-        if let Some(value) = &sources.rules {
+        if let Some(value) = sources.rules.as_ref().filter(|_| timeline.is_none()) {
             rule_sets.push(RuleChoice {
                 label: format!("--rules {}", short_name(&value.to_string_lossy())),
                 rules: rules_arg::load(Some(value), &sources.access)?,
