@@ -22,6 +22,7 @@ mod render;
 mod rig;
 mod rules_arg;
 mod shard;
+mod studio;
 mod timeline_arg;
 
 use std::io::Write;
@@ -67,6 +68,7 @@ enum Command {
     Bake(bake::BakeArgs),
     Rig(rig::RigArgs),
     Experiment(experiment::ExperimentArgs),
+    Studio(studio::StudioArgs),
 }
 
 fn run(cli: Cli) -> Result<(), CliError> {
@@ -86,6 +88,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Render(args) => render::run(args, &access),
         Command::Rig(args) => rig::run(args, &access),
         Command::Experiment(args) => experiment::run(args, &access),
+        Command::Studio(args) => studio::run(args, &access),
     }
 }
 
