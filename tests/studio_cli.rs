@@ -88,13 +88,36 @@ fn computes_frames_with_the_library_and_refuses_bad_state() {
         "--explain",
     ]);
     let eval: serde_json::Value = serde_json::from_slice(&eval.stdout).unwrap();
-    let actions = info["actions"].as_array().unwrap();
-    for (i, name) in actions.iter().enumerate() {
-        assert_eq!(
-            frame["tracks"][0]["actions"][i],
-            eval["actions"][name.as_str().unwrap()],
-            "{name}"
-        );
+    // The table's rows: what the rule set sets, an action's value or a channel's.
+    let targets = frame["tracks"][0]["targets"].as_array().unwrap();
+    // Table 6 has rules for eight of the paper's nine actions (none for the upper lip).
+    assert_eq!(targets.len(), 8, "{targets:?}");
+    for (i, name) in targets.iter().enumerate() {
+        let name = name.as_str().unwrap();
+        let expected = match eval["actions"].get(name) {
+            Some(value) => value,
+            None => &eval["channels"][name],
+        };
+        assert_eq!(&frame["tracks"][0]["actions"][i], expected, "{name}");
+    }
+    // The perceptual set's rows include the channels its rules name directly.
+    let perceptual = labels.iter().position(|l| *l == "perceptual").unwrap();
+    let body_perceptual = format!(r#"{{"rules":{perceptual},"point":[17.3,42.2,12.5]}}"#);
+    let joy: serde_json::Value =
+        serde_json::from_str(&studio.request("POST", "/api/frame", &body_perceptual).1).unwrap();
+    let rows: Vec<&str> = joy["tracks"][0]["targets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t.as_str().unwrap())
+        .collect();
+    for row in [
+        "LowerRaiseMouthCorner",
+        "LiftCheekLeft",
+        "RaiseNose",
+        "RaiseChin",
+    ] {
+        assert!(rows.contains(&row), "{row} in {rows:?}");
     }
     assert_eq!(frame["tracks"][0]["fired"], eval["fired"]);
     // Deterministic: the same state gives the same numbers.

@@ -3,7 +3,7 @@
 //! track held at the page's point or mix, and its dampening plus the sliders'), sampled
 //! by the timeline's [`Sampler`] at the page's time, and bound to the face's morph weights.
 
-use mien_core::{Action, BlendMode, Channel, MixRules, RegionSet, Viseme};
+use mien_core::{Action, BlendMode, Channel, MixRules, RegionSet, RuleSet, Target, Viseme};
 use mien_timeline::{
     Character, Ease, EmotionTarget, Envelope, SampledFrame, Sampler, Timeline, Track,
 };
@@ -22,7 +22,11 @@ pub struct TrackAnswer<'a> {
     name: &'a str,
     /// Arousal, valence, agency.
     point: [f64; 3],
-    /// Every action's value, in `info.actions` order.
+    /// What the rule set's rules set: the paper's actions (in their order), then the
+    /// channels rules name directly (in channel order), e.g. the perceptual set's cheeks,
+    /// nose and chin.
+    targets: Vec<&'static str>,
+    /// Each target's value, in `targets` order.
     actions: Vec<f64>,
     /// The rules that fired.
     fired: Vec<FiredRule<'a>>,
@@ -55,6 +59,18 @@ pub struct CurvesAnswer {
     channels: Vec<Vec<f64>>,
     /// Per track, its point at each time.
     points: Vec<Vec<[f64; 3]>>,
+}
+
+/// What `rules` sets: the paper's actions that some rule sets (in the paper's order),
+/// then the channels rules name directly (in channel order).
+fn rule_targets(rules: &RuleSet) -> Vec<Target> {
+    let set = |t: Target| rules.rules().iter().any(|r| r.target() == t);
+    Action::ALL
+        .iter()
+        .map(|&a| Target::Action(a))
+        .chain(Channel::ALL.iter().map(|&c| Target::Channel(c)))
+        .filter(|&t| set(t))
+        .collect()
 }
 
 /// The character the page's state makes, in a timeline of its own (one character).
@@ -158,6 +174,7 @@ impl Work {
         face.binding
             .weights(&sampled.frame, &mut weights)
             .map_err(|e| e.to_string())?;
+        let targets = rule_targets(&timeline.rules);
         let tracks = character
             .tracks
             .iter()
@@ -165,7 +182,14 @@ impl Work {
             .map(|(track, eval)| TrackAnswer {
                 name: &track.name,
                 point: [eval.point.arousal, eval.point.valence, eval.point.agency],
-                actions: Action::ALL.iter().map(|&a| eval.action(a)).collect(),
+                targets: targets.iter().map(|t| t.name()).collect(),
+                actions: targets
+                    .iter()
+                    .map(|t| match *t {
+                        Target::Action(a) => eval.action(a),
+                        Target::Channel(c) => eval.frame.channels[c as usize],
+                    })
+                    .collect(),
                 fired: fired_rules(&timeline.rules, eval),
             })
             .collect();

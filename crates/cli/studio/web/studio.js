@@ -566,7 +566,7 @@ function showTable(answer) {
   const track = answer.tracks[Math.min(state.track, answer.tracks.length - 1)];
   // The table is rebuilt when its rows change (another rule set, track or set of fired
   // rules); otherwise only its numbers change.
-  const key = `${state.rules}/${state.track}/${track ? track.fired.map((r) => r.id).join("|") : ""}`;
+  const key = `${state.rules}/${state.track}/${track ? track.targets.join("|") + "/" + track.fired.map((r) => r.id).join("|") : ""}`;
   if (key !== tableKey) {
     tableKey = key;
     buildTable(info, track);
@@ -594,7 +594,7 @@ let tableKey = "";
 function buildTable(info, track) {
   const rows = [];
   rows.push(`<table><thead><tr><th>action</th><th class="num">value</th><th></th></tr></thead><tbody>`);
-  const names = track ? [...info.actions, "LipAperture"] : ["LipAperture"];
+  const names = track ? [...track.targets, "LipAperture"] : ["LipAperture"];
   names.forEach((name, i) => {
     rows.push(
       `<tr data-action="${name}"><td>${name}</td><td class="num" data-v="action:${i}"></td>` +
