@@ -40,9 +40,7 @@ fn render(c: &mut Criterion) {
         ..RenderOptions::default()
     })
     .expect("a graphics adapter");
-    let scene = renderer
-        .load_face(&bytes, &binding)
-        .expect("the head renders");
+    let scene = renderer.load(&face, &binding).expect("the head renders");
     let adapter = renderer.adapter();
     eprintln!(
         "adapter: {} on {} ({}), {}x MSAA, morphs on the {:?}; {} vertices",

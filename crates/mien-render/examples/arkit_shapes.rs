@@ -48,11 +48,10 @@ fn main() -> Result<(), Box<dyn Error>> {
         }
     }
     std::fs::create_dir_all(&out)?;
-    let bytes = std::fs::read(&face_path)?;
-    let face = Face::from_slice(&bytes)?;
+    let face = Face::open(face_path.as_ref())?;
     let binding = RigBinding::automatic(&face)?;
     let renderer = Renderer::new(&RenderOptions::default())?;
-    let scene = renderer.load_face(&bytes, &binding)?;
+    let scene = renderer.load(&face, &binding)?;
     // Where each target name lands in the weight buffer.
     let mut slots: Vec<(String, usize)> = Vec::new();
     for (mesh, offset) in binding.driven_meshes() {

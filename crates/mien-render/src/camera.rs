@@ -1,8 +1,97 @@
 //! The camera: a portrait of the head whose meshes carry face targets, seen
-//! from the front (looking along −Z at a face that looks toward +Z), so the
-//! character's left is on the image's right.
+//! from the front (looking along −Z at a face that the geometry has turned to
+//! look toward +Z), so the character's left is on the image's right; or from
+//! another side and distance where an [`Orbit`] asks.
+
+use std::fmt;
+use std::str::FromStr;
 
 use crate::math::{self, Bounds, Mat4, Vec3};
+
+/// Where the camera stands around the framed face: turned by `yaw` and `pitch`
+/// from the front, at `distance` times the portrait's distance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orbit {
+    /// Degrees around the vertical; positive moves the camera toward the
+    /// character's left (the face turns to the image's left). −180..=180.
+    pub yaw_deg: f32,
+    /// Degrees above (positive) or below the face. −89..=89.
+    pub pitch_deg: f32,
+    /// The distance as a multiple of the portrait's (1: the head fills the frame). 0.1..=20.
+    pub distance: f32,
+}
+
+impl Default for Orbit {
+    fn default() -> Self {
+        Orbit::FRONT
+    }
+}
+
+impl Orbit {
+    /// The portrait from the front.
+    pub const FRONT: Orbit = Orbit {
+        yaw_deg: 0.0,
+        pitch_deg: 0.0,
+        distance: 1.0,
+    };
+}
+
+impl fmt::Display for Orbit {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "yaw={},pitch={},distance={}",
+            self.yaw_deg, self.pitch_deg, self.distance
+        )
+    }
+}
+
+/// The error of parsing an [`Orbit`].
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct ParseOrbitError(String);
+
+impl FromStr for Orbit {
+    type Err = ParseOrbitError;
+
+    /// Parses `yaw=30,pitch=-10,distance=1.5` (any of the three, in any order;
+    /// the others keep the front view's).
+    fn from_str(s: &str) -> Result<Orbit, ParseOrbitError> {
+        let mut orbit = Orbit::FRONT;
+        for part in s.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let (key, value) = part.split_once('=').ok_or_else(|| {
+                ParseOrbitError(format!(
+                    "`{part}`: expected key=value, e.g. yaw=30,pitch=10,distance=1.5"
+                ))
+            })?;
+            let number: f32 = value
+                .trim()
+                .parse()
+                .ok()
+                .filter(|v: &f32| v.is_finite())
+                .ok_or_else(|| ParseOrbitError(format!("`{part}`: {value} is not a number")))?;
+            let (slot, range) = match key.trim() {
+                "yaw" => (&mut orbit.yaw_deg, -180.0..=180.0),
+                "pitch" => (&mut orbit.pitch_deg, -89.0..=89.0),
+                "distance" => (&mut orbit.distance, 0.1..=20.0),
+                other => {
+                    return Err(ParseOrbitError(format!(
+                        "unknown camera setting `{other}` (expected yaw, pitch or distance)"
+                    )));
+                }
+            };
+            if !range.contains(&number) {
+                return Err(ParseOrbitError(format!(
+                    "`{part}`: {key} must be within {}..={}",
+                    range.start(),
+                    range.end()
+                )));
+            }
+            *slot = number;
+        }
+        Ok(orbit)
+    }
+}
 
 /// The vertical field of view, a portrait lens (about 85 mm on full frame).
 const FOV_Y: f32 = 0.28;
@@ -57,20 +146,34 @@ pub(crate) struct Camera {
 
 impl Camera {
     /// A camera that frames `face` (a [`portrait`] box) with a small margin in an image of `aspect`
-    /// (width / height), with depth range covering `scene`.
-    pub fn framing(face: &Bounds, scene: &Bounds, aspect: f32) -> Camera {
+    /// (width / height), with depth range covering `scene`, from where `orbit` says.
+    pub fn framing(face: &Bounds, scene: &Bounds, aspect: f32, orbit: &Orbit) -> Camera {
         let centre = face.centre();
         let half = face.half_extent();
         // The face box's front plane is the nearest part; fit it there.
         let fit = half[1].max(half[0] / aspect).max(1e-6) * (1.0 + MARGIN);
         let front = centre[2] + half[2];
         let distance = fit / (FOV_Y / 2.0).tan();
-        let eye = [centre[0], centre[1], front + distance];
         let scene_half = scene.half_extent();
         let reach = scene_half.iter().fold(0.0f32, |a, b| a.max(*b)).max(fit);
-        let near = (eye[2] - scene.max[2]).max(0.0).max(distance * 0.05) * 0.9;
-        let far = (eye[2] - scene.min[2]).max(near + reach) * 1.1 + reach * 0.1;
-        let view = math::look_to(eye, [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]);
+        let (eye, forward, near, far) = if *orbit == Orbit::FRONT {
+            let eye = [centre[0], centre[1], front + distance];
+            let near = (eye[2] - scene.max[2]).max(0.0).max(distance * 0.05) * 0.9;
+            let far = (eye[2] - scene.min[2]).max(near + reach) * 1.1 + reach * 0.1;
+            (eye, [0.0, 0.0, -1.0], near, far)
+        } else {
+            let (yaw, pitch) = (orbit.yaw_deg.to_radians(), orbit.pitch_deg.to_radians());
+            let out = [yaw.sin() * pitch.cos(), pitch.sin(), yaw.cos() * pitch.cos()];
+            let d = (front - centre[2] + distance) * orbit.distance;
+            let eye = math::add(centre, math::scale(out, d));
+            let radius = math::dot(scene_half, scene_half).sqrt().max(fit);
+            let to_scene = math::sub(scene.centre(), eye);
+            let span = math::dot(to_scene, to_scene).sqrt();
+            let near = (span - radius).max(d * 0.05) * 0.9;
+            let far = (span + radius).max(near + reach) * 1.1;
+            (eye, math::scale(out, -1.0), near, far)
+        };
+        let view = math::look_to(eye, forward, [0.0, 1.0, 0.0]);
         let projection = math::perspective(FOV_Y, aspect, near.max(1e-4), far);
         Camera {
             eye,
@@ -154,7 +257,7 @@ mod tests {
         };
         let mut scene = face;
         scene.grow([0.0, 0.0, -0.2]);
-        let camera = Camera::framing(&face, &scene, 1.0);
+        let camera = Camera::framing(&face, &scene, 1.0, &Orbit::FRONT);
         let top = ndc(&camera, [0.0, 1.75, 0.1]);
         assert!(top[1] > 0.85 && top[1] < 1.0, "{top:?}");
         let left = ndc(&camera, [0.08, 1.625, 0.1]);
@@ -167,5 +270,24 @@ mod tests {
             feet[2] > 0.0 && feet[2] < 1.0,
             "the whole scene is within the depth range"
         );
+        // From the character's left, further off: the face's left side is nearer
+        // the image's centre and the whole scene stays in depth.
+        let orbit: Orbit = "yaw=60,distance=2".parse().unwrap();
+        let side = Camera::framing(&face, &scene, 1.0, &orbit);
+        assert!(side.eye[0] > 0.0, "the camera is on the character's left");
+        let nose = ndc(&side, [0.0, 1.6, 0.1]);
+        assert!(nose[0] < 0.0, "the nose points to the image's left: {nose:?}");
+        let feet = ndc(&side, [0.0, 0.0, -0.2]);
+        assert!(feet[2] > 0.0 && feet[2] < 1.0);
+    }
+
+    #[test]
+    fn orbits_parse_and_refuse_nonsense() {
+        let o: Orbit = "pitch=10, yaw=-30".parse().unwrap();
+        assert_eq!((o.yaw_deg, o.pitch_deg, o.distance), (-30.0, 10.0, 1.0));
+        assert_eq!("".parse::<Orbit>().unwrap(), Orbit::FRONT);
+        for bad in ["yaw", "roll=3", "pitch=95", "distance=0", "yaw=abc"] {
+            assert!(bad.parse::<Orbit>().is_err(), "{bad}");
+        }
     }
 }

@@ -1,30 +1,28 @@
-//! Geometry: a glTF face read into world-space triangle lists with their morph
-//! target deltas, materials and the link from the rig binding's weight layout
-//! to each mesh's targets.
+//! Geometry: a face's decoded model (mien-rig reads the glTF, once) laid out
+//! as world-space triangle lists with their morph deltas, texture coordinates,
+//! vertex colours and materials, linked to the rig binding's weight layout, and
+//! turned upright (see [`orientation`](crate::orientation)).
 //!
 //! Node transforms are applied once here (positions and deltas by the node's
 //! matrix, normals and normal deltas by its inverse transpose), so the GPU draws
 //! world-space vertices; skins are ignored (the rest pose is the bind pose).
 
-use std::path::Path;
-
-use gltf::mesh::Mode;
-use mien_core::limits;
-use mien_files::FileAccess;
-use mien_rig::RigBinding;
+use mien_rig::material::{AlphaMode, TextureSlot};
+use mien_rig::model::Primitive as ModelPrimitive;
+use mien_rig::{Face, RigBinding};
 
 use crate::RenderError;
-use crate::math::{self, Bounds, IDENTITY, Mat4, Vec3};
+use crate::math::{self, Bounds, Mat4, Vec3};
+use crate::orientation;
 
-/// How deep a node hierarchy may nest before it is refused as malformed.
-const MAX_NODE_DEPTH: usize = 64;
-
-/// How a primitive's material blends with what is behind it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// How a primitive's material treats alpha.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Blend {
-    /// Opaque (glTF `OPAQUE` and `MASK`).
+    /// Opaque (glTF `OPAQUE`).
     Opaque,
-    /// Alpha-blended over what is behind (glTF `BLEND`).
+    /// Opaque where alpha reaches the cutoff, nothing elsewhere (glTF `MASK`).
+    Mask(f32),
+    /// Alpha-blended over what is behind, drawn after the opaque surfaces (glTF `BLEND`).
     Transparent,
 }
 
@@ -35,13 +33,16 @@ pub(crate) struct Material {
     pub base_colour: [f32; 4],
     /// The roughness factor, 0..1.
     pub roughness: f32,
-    /// Opaque or blended.
+    /// Opaque, masked or blended.
     pub blend: Blend,
     /// Whether both faces are drawn.
     pub double_sided: bool,
     /// The material's identity (its index in the file plus one; 0 for the
     /// default material): the drawing style inks where it changes.
     pub id: u32,
+    /// The base colour texture's index in the face's list of textures the
+    /// renderer uploads ([`Geometry::textures`]), if any.
+    pub texture: Option<usize>,
 }
 
 impl Default for Material {
@@ -52,7 +53,15 @@ impl Default for Material {
             blend: Blend::Opaque,
             double_sided: false,
             id: 0,
+            texture: None,
         }
+    }
+}
+
+impl Material {
+    /// Whether the surface is drawn in the opaque pass.
+    pub fn is_opaque(&self) -> bool {
+        !matches!(self.blend, Blend::Transparent)
     }
 }
 
@@ -63,6 +72,8 @@ pub(crate) enum WeightSource {
     Binding {
         /// The mesh's first weight in the buffer.
         offset: usize,
+        /// The mesh's index in the face.
+        mesh: usize,
     },
     /// Fixed: the node's or mesh's default weights (a mesh the binding does not drive).
     Fixed(Vec<f32>),
@@ -75,6 +86,10 @@ pub(crate) struct Primitive {
     pub positions: Vec<Vec3>,
     /// Rest normals (unit length).
     pub normals: Vec<Vec3>,
+    /// Texture coordinates for the base colour texture, its transform applied.
+    pub uvs: Vec<[f32; 2]>,
+    /// Vertex colours, linear RGBA (white where the file has none).
+    pub colours: Vec<[f32; 4]>,
     /// Triangle list indices, counter-clockwise from the front.
     pub indices: Vec<u32>,
     /// Per target, per vertex: the position delta.
@@ -98,7 +113,9 @@ impl Primitive {
     /// The weight of target `t` for the binding weight buffer `weights`.
     pub fn weight(&self, weights: &[f32], t: usize) -> f32 {
         match &self.weights {
-            WeightSource::Binding { offset } => weights.get(offset + t).copied().unwrap_or(0.0),
+            WeightSource::Binding { offset, .. } => {
+                weights.get(offset + t).copied().unwrap_or(0.0)
+            }
             WeightSource::Fixed(fixed) => fixed.get(t).copied().unwrap_or(0.0),
         }
     }
@@ -113,50 +130,79 @@ impl Primitive {
     }
 }
 
+/// A base colour texture to upload: the face's image, decoded, and how to sample it.
+#[derive(Debug, Clone)]
+pub(crate) struct Texture {
+    /// The decoded image.
+    pub picture: mien_rig::picture::Picture,
+    /// How it is sampled.
+    pub sampler: mien_rig::material::Sampler,
+}
+
 /// A face's geometry: every primitive of every node of the scene.
 #[derive(Debug, Clone)]
 pub(crate) struct Geometry {
     /// The primitives, in node then primitive order.
     pub primitives: Vec<Primitive>,
+    /// The base colour textures the primitives use.
+    pub textures: Vec<Texture>,
     /// The bounds of the primitives whose meshes the binding drives.
     pub face_bounds: Bounds,
     /// The bounds of everything.
     pub scene_bounds: Bounds,
+    /// What loading could not show as the file asks (textures it cannot decode).
+    pub warnings: Vec<String>,
 }
 
 impl Geometry {
-    /// Reads the face in `bytes` (`.glb` or self-contained `.gltf`), linking its
-    /// meshes to `binding`; `resolve` gives the bytes of buffers in other files.
-    pub fn read(
-        bytes: &[u8],
-        binding: &RigBinding,
-        resolve: &mut dyn FnMut(&str) -> Result<Vec<u8>, String>,
-    ) -> Result<Geometry, RenderError> {
-        let glb_or_json = gltf::Gltf::from_slice_without_validation(bytes)
-            .map_err(|e| RenderError::Geometry(e.to_string()))?;
-        let blob = glb_or_json.blob.clone();
-        let mut root = glb_or_json.document.into_json();
-        // mien-rig decides which required extensions a face may use; none of them
-        // changes how geometry is stored.
-        root.extensions_required.clear();
-        let document =
-            gltf::Document::from_json(root).map_err(|e| RenderError::Geometry(e.to_string()))?;
-        let buffers = read_buffers(&document, blob, resolve)?;
-        check_binding(&document, binding)?;
+    /// Lays out `face`'s model for `binding`, upright.
+    pub fn from_face(face: &Face, binding: &RigBinding) -> Result<Geometry, RenderError> {
+        check_binding(face, binding)?;
+        let model = face.model();
+        let mut textures: Vec<Texture> = Vec::new();
+        let mut texture_of: Vec<(usize, Option<usize>)> = Vec::new();
+        let mut warnings = Vec::new();
         let mut primitives = Vec::new();
-        let roots: Vec<gltf::Node> = match document
-            .default_scene()
-            .or_else(|| document.scenes().next())
-        {
-            Some(scene) => scene.nodes().collect(),
-            None => document.nodes().collect(),
-        };
-        for node in roots {
-            visit(&node, &IDENTITY, 0, &buffers, binding, &mut primitives)?;
+        for instance in &model.instances {
+            let bound = binding.meshes().iter().find(|m| m.mesh == instance.mesh);
+            let weights = match bound.and_then(|b| b.offset) {
+                Some(offset) => WeightSource::Binding {
+                    offset,
+                    mesh: instance.mesh,
+                },
+                None => WeightSource::Fixed(instance.weights.clone()),
+            };
+            let Some(source) = model.meshes.get(instance.mesh) else {
+                continue;
+            };
+            for p in source {
+                let gltf_material = model.material_of(p);
+                let slot = gltf_material.base_colour_texture.as_ref();
+                let texture = match slot {
+                    Some(slot) => {
+                        texture_for(face, slot, &mut textures, &mut texture_of, &mut warnings)
+                    }
+                    None => None,
+                };
+                let material = Material {
+                    base_colour: gltf_material.base_colour,
+                    roughness: gltf_material.roughness,
+                    blend: match gltf_material.alpha_mode {
+                        AlphaMode::Opaque => Blend::Opaque,
+                        AlphaMode::Mask { cutoff } => Blend::Mask(cutoff),
+                        AlphaMode::Blend => Blend::Transparent,
+                    },
+                    double_sided: gltf_material.double_sided,
+                    id: p.material.map_or(0, |i| i as u32 + 1),
+                    texture,
+                };
+                primitives.push(place(p, &instance.world, slot, material, &weights));
+            }
         }
         if primitives.is_empty() {
             return Err(RenderError::NothingToDraw);
         }
+        orientation::make_upright(&mut primitives, binding, &model.nodes);
         let mut face_bounds = Bounds::EMPTY;
         let mut scene_bounds = Bounds::EMPTY;
         for p in &primitives {
@@ -174,93 +220,70 @@ impl Geometry {
         }
         Ok(Geometry {
             primitives,
+            textures,
             face_bounds,
             scene_bounds,
-        })
-    }
-
-    /// Reads the face in the file at `path` through `access`, its buffers relative to it.
-    pub fn open(
-        path: &Path,
-        binding: &RigBinding,
-        access: &FileAccess,
-    ) -> Result<Geometry, RenderError> {
-        let bytes = access
-            .read(path, limits::MAX_BINARY_BYTES, "the face")
-            .map_err(|e| RenderError::Io(e.to_string()))?;
-        Geometry::read(&bytes, binding, &mut |uri| {
-            access
-                .read_beside(path, uri, limits::MAX_BINARY_BYTES, "the glTF buffer")
-                .map_err(|e| e.to_string())
+            warnings,
         })
     }
 }
 
-/// The bytes of every buffer: the GLB chunk, data URIs, or files through `resolve`.
-fn read_buffers(
-    document: &gltf::Document,
-    blob: Option<Vec<u8>>,
-    resolve: &mut dyn FnMut(&str) -> Result<Vec<u8>, String>,
-) -> Result<Vec<Vec<u8>>, RenderError> {
-    let mut blob = blob;
-    let mut out = Vec::new();
-    for buffer in document.buffers() {
-        let data = match buffer.source() {
-            gltf::buffer::Source::Bin => blob.take().ok_or_else(|| {
-                RenderError::Geometry(format!(
-                    "buffer {} refers to a GLB binary chunk the file lacks",
-                    buffer.index()
-                ))
-            })?,
-            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
-                let payload = uri.split_once(";base64,").map(|(_, p)| p).ok_or_else(|| {
-                    RenderError::Geometry(format!(
-                        "buffer {}: only base64 data URIs are read",
-                        buffer.index()
-                    ))
-                })?;
-                decode_base64(payload).ok_or_else(|| {
-                    RenderError::Geometry(format!(
-                        "buffer {}: the data URI is not valid base64",
-                        buffer.index()
-                    ))
-                })?
-            }
-            gltf::buffer::Source::Uri(uri) => resolve(uri)
-                .map_err(|e| RenderError::Geometry(format!("buffer {}: {e}", buffer.index())))?,
-        };
-        if data.len() < buffer.length() {
-            return Err(RenderError::Geometry(format!(
-                "buffer {} should hold {} bytes but has {}",
-                buffer.index(),
-                buffer.length(),
-                data.len()
-            )));
-        }
-        out.push(data);
+/// The index of the uploaded texture for `slot`, decoding its first image that
+/// decodes; `None` (and a warning, once) where none does.
+fn texture_for(
+    face: &Face,
+    slot: &TextureSlot,
+    textures: &mut Vec<Texture>,
+    texture_of: &mut Vec<(usize, Option<usize>)>,
+    warnings: &mut Vec<String>,
+) -> Option<usize> {
+    if let Some((_, known)) = texture_of.iter().find(|(t, _)| *t == slot.texture) {
+        return *known;
     }
-    Ok(out)
+    let mut reasons = Vec::new();
+    let mut found = None;
+    for &image in &slot.images {
+        match face.picture(image) {
+            Ok(picture) => {
+                textures.push(Texture {
+                    picture,
+                    sampler: slot.sampler,
+                });
+                found = Some(textures.len() - 1);
+                break;
+            }
+            Err(e) => reasons.push(e),
+        }
+    }
+    if found.is_none() {
+        warnings.push(format!(
+            "texture {} is drawn in its material's colour: {}",
+            slot.texture,
+            if reasons.is_empty() {
+                "it names no image".to_owned()
+            } else {
+                reasons.join("; ")
+            }
+        ));
+    }
+    texture_of.push((slot.texture, found));
+    found
 }
 
 /// Refuses a binding made for a face with other meshes or target counts.
-fn check_binding(document: &gltf::Document, binding: &RigBinding) -> Result<(), RenderError> {
+fn check_binding(face: &Face, binding: &RigBinding) -> Result<(), RenderError> {
     for bound in binding.meshes() {
-        let mesh = document.meshes().nth(bound.mesh).ok_or_else(|| {
+        let mesh = face.meshes().get(bound.mesh).ok_or_else(|| {
             RenderError::BindingMismatch(format!(
                 "it names mesh {}, which the face lacks",
                 bound.mesh
             ))
         })?;
-        let count = mesh
-            .primitives()
-            .map(|p| p.morph_targets().len())
-            .max()
-            .unwrap_or(0);
-        if count != bound.targets.len() {
+        if mesh.target_count != bound.targets.len() {
             return Err(RenderError::BindingMismatch(format!(
                 "{} has {} morph targets in the face but {} in the binding",
                 bound.label,
-                count,
+                mesh.target_count,
                 bound.targets.len()
             )));
         }
@@ -268,122 +291,39 @@ fn check_binding(document: &gltf::Document, binding: &RigBinding) -> Result<(), 
     Ok(())
 }
 
-/// Reads `node` and its children under the parent transform `parent`.
-fn visit(
-    node: &gltf::Node,
-    parent: &Mat4,
-    depth: usize,
-    buffers: &[Vec<u8>],
-    binding: &RigBinding,
-    out: &mut Vec<Primitive>,
-) -> Result<(), RenderError> {
-    if depth > MAX_NODE_DEPTH {
-        return Err(RenderError::Geometry(format!(
-            "the node hierarchy nests deeper than {MAX_NODE_DEPTH} levels (a cycle?)"
-        )));
-    }
-    let world = math::mul(parent, &node.transform().matrix());
-    if let Some(mesh) = node.mesh() {
-        let bound = binding.meshes().iter().find(|m| m.mesh == mesh.index());
-        let weights = match bound.and_then(|b| b.offset) {
-            Some(offset) => WeightSource::Binding { offset },
-            None => WeightSource::Fixed(
-                node.weights()
-                    .or_else(|| mesh.weights())
-                    .map(<[f32]>::to_vec)
-                    .unwrap_or_default(),
-            ),
-        };
-        for primitive in mesh.primitives() {
-            if let Some(p) = read_primitive(&primitive, mesh.index(), &world, buffers, &weights)? {
-                out.push(p);
-            }
-        }
-    }
-    for child in node.children() {
-        visit(&child, &world, depth + 1, buffers, binding, out)?;
-    }
-    Ok(())
-}
-
-/// Reads one primitive into world space; `None` for points and lines.
-fn read_primitive(
-    primitive: &gltf::Primitive,
-    mesh: usize,
+/// `p` placed in the world by `world`, its texture coordinates chosen and
+/// transformed for `slot`.
+fn place(
+    p: &ModelPrimitive,
     world: &Mat4,
-    buffers: &[Vec<u8>],
+    slot: Option<&TextureSlot>,
+    material: Material,
     weights: &WeightSource,
-) -> Result<Option<Primitive>, RenderError> {
-    let where_ = || format!("mesh {mesh} primitive {}", primitive.index());
-    let mode = primitive.mode();
-    if !matches!(
-        mode,
-        Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
-    ) {
-        return Ok(None);
-    }
-    let reader = primitive.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
-    let positions: Vec<Vec3> = reader
-        .read_positions()
-        .ok_or_else(|| RenderError::Geometry(format!("{}: no POSITION attribute", where_())))?
-        .collect();
-    let n = positions.len();
-    let raw: Vec<u32> = match reader.read_indices() {
-        Some(indices) => indices.into_u32().collect(),
-        None => (0..n as u32).collect(),
-    };
-    if let Some(bad) = raw.iter().find(|&&i| i as usize >= n) {
-        return Err(RenderError::Geometry(format!(
-            "{}: index {bad} is beyond its {n} vertices",
-            where_()
-        )));
-    }
-    let mut indices = triangle_list(mode, &raw);
-    let file_normals: Option<Vec<Vec3>> = reader
-        .read_normals()
-        .map(|it| it.collect::<Vec<_>>())
-        .filter(|v| v.len() == n);
-    let rest_normals = match &file_normals {
+) -> Primitive {
+    let n = p.positions.len();
+    let mut indices = p.indices.clone();
+    let rest_normals = match &p.normals {
         Some(normals) => normals.clone(),
-        None => smooth_normals(&positions, &indices),
+        None => smooth_normals(&p.positions, &indices),
     };
-    let mut position_deltas = Vec::new();
-    let mut normal_deltas = Vec::new();
+    let mut position_deltas = Vec::with_capacity(p.targets.len());
+    let mut normal_deltas = Vec::with_capacity(p.targets.len());
     let mut smooth_rest: Option<Vec<Vec3>> = None;
-    for (t, (p, nrm, _)) in reader.read_morph_targets().enumerate() {
-        let dp: Vec<Vec3> = match p {
-            Some(it) => it.collect(),
-            None => vec![[0.0; 3]; n],
-        };
-        if dp.len() != n {
-            return Err(RenderError::Geometry(format!(
-                "{}: morph target {t} has {} positions for {n} vertices",
-                where_(),
-                dp.len()
-            )));
-        }
-        let dn: Vec<Vec3> = match nrm {
-            Some(it) => {
-                let dn: Vec<Vec3> = it.collect();
-                if dn.len() != n {
-                    return Err(RenderError::Geometry(format!(
-                        "{}: morph target {t} has {} normals for {n} vertices",
-                        where_(),
-                        dn.len()
-                    )));
-                }
-                dn
-            }
+    for target in &p.targets {
+        let dp = target.positions.clone();
+        let dn = match &target.normals {
+            Some(dn) => dn.clone(),
             // No normal deltas: the smooth normals of the moved shape less those
             // of the rest shape, so lighting follows the morph.
             None if dp.iter().any(|d| *d != [0.0; 3]) => {
-                let moved: Vec<Vec3> = positions
+                let moved: Vec<Vec3> = p
+                    .positions
                     .iter()
                     .zip(&dp)
                     .map(|(a, b)| math::add(*a, *b))
                     .collect();
                 let before =
-                    smooth_rest.get_or_insert_with(|| smooth_normals(&positions, &indices));
+                    smooth_rest.get_or_insert_with(|| smooth_normals(&p.positions, &indices));
                 let after = smooth_normals(&moved, &indices);
                 after
                     .iter()
@@ -396,11 +336,11 @@ fn read_primitive(
         position_deltas.push(dp);
         normal_deltas.push(dn);
     }
-    // Into world space.
     let (normal_matrix, det) = math::normal_matrix(world);
-    let positions: Vec<Vec3> = positions
+    let positions: Vec<Vec3> = p
+        .positions
         .iter()
-        .map(|p| math::transform_point(world, *p))
+        .map(|v| math::transform_point(world, *v))
         .collect();
     let normals: Vec<Vec3> = rest_normals
         .iter()
@@ -423,57 +363,32 @@ fn read_primitive(
         .zip(&normal_deltas)
         .map(|(p, n)| p.iter().chain(n).any(|d| *d != [0.0; 3]))
         .collect();
-    let material = read_material(&primitive.material());
-    Ok(Some(Primitive {
+    let uvs = match slot.and_then(|s| p.tex_coords.get(s.tex_coord)?.as_ref().map(|uv| (s, uv))) {
+        Some((slot, uv)) => {
+            let [a, b] = slot.transform;
+            uv.iter()
+                .map(|[u, v]| {
+                    [
+                        a[0] * u + a[1] * v + a[2],
+                        b[0] * u + b[1] * v + b[2],
+                    ]
+                })
+                .collect()
+        }
+        None => vec![[0.0; 2]; n],
+    };
+    let colours = p.colours.clone().unwrap_or_else(|| vec![[1.0; 4]; n]);
+    Primitive {
         positions,
         normals,
+        uvs,
+        colours,
         indices,
         position_deltas,
         normal_deltas,
         target_moves,
         material,
         weights: weights.clone(),
-    }))
-}
-
-/// The material's base colour, roughness and blending.
-fn read_material(material: &gltf::Material) -> Material {
-    let pbr = material.pbr_metallic_roughness();
-    let mut base_colour = pbr.base_color_factor();
-    for c in &mut base_colour {
-        if !c.is_finite() {
-            *c = 1.0;
-        }
-        *c = c.clamp(0.0, 1.0);
-    }
-    Material {
-        base_colour,
-        roughness: pbr.roughness_factor().clamp(0.0, 1.0),
-        blend: match material.alpha_mode() {
-            gltf::material::AlphaMode::Blend => Blend::Transparent,
-            _ => Blend::Opaque,
-        },
-        double_sided: material.double_sided(),
-        id: material.index().map_or(0, |i| i as u32 + 1),
-    }
-}
-
-/// The triangles of a list, strip or fan as a list.
-fn triangle_list(mode: Mode, raw: &[u32]) -> Vec<u32> {
-    match mode {
-        Mode::TriangleStrip => (2..raw.len())
-            .flat_map(|i| {
-                if i % 2 == 0 {
-                    [raw[i - 2], raw[i - 1], raw[i]]
-                } else {
-                    [raw[i - 1], raw[i - 2], raw[i]]
-                }
-            })
-            .collect(),
-        Mode::TriangleFan => (2..raw.len())
-            .flat_map(|i| [raw[i - 1], raw[i], raw[0]])
-            .collect(),
-        _ => raw[..raw.len() / 3 * 3].to_vec(),
     }
 }
 
@@ -496,52 +411,9 @@ pub(crate) fn smooth_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> {
         .collect()
 }
 
-/// Decodes standard base64 (padding optional); `None` on any other character.
-fn decode_base64(text: &str) -> Option<Vec<u8>> {
-    let mut out = Vec::with_capacity(text.len() / 4 * 3);
-    let mut acc = 0u32;
-    let mut bits = 0;
-    for &c in text.trim_end_matches('=').as_bytes() {
-        let v = match c {
-            b'A'..=b'Z' => c - b'A',
-            b'a'..=b'z' => c - b'a' + 26,
-            b'0'..=b'9' => c - b'0' + 52,
-            b'+' => 62,
-            b'/' => 63,
-            _ => return None,
-        };
-        acc = (acc << 6) | u32::from(v);
-        bits += 6;
-        if bits >= 8 {
-            bits -= 8;
-            out.push((acc >> bits) as u8);
-        }
-    }
-    Some(out)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn base64_decodes() {
-        assert_eq!(decode_base64("TWFu").unwrap(), b"Man");
-        assert_eq!(decode_base64("TWE=").unwrap(), b"Ma");
-        assert!(decode_base64("T*E=").is_none());
-    }
-
-    #[test]
-    fn strips_and_fans_become_lists() {
-        assert_eq!(
-            triangle_list(Mode::TriangleStrip, &[0, 1, 2, 3]),
-            [0, 1, 2, 2, 1, 3]
-        );
-        assert_eq!(
-            triangle_list(Mode::TriangleFan, &[0, 1, 2, 3]),
-            [1, 2, 0, 2, 3, 0]
-        );
-    }
 
     #[test]
     fn smooth_normals_of_a_ccw_triangle_face_plus_z() {

@@ -6,20 +6,21 @@
 //! A [`Renderer`] owns one device and queue for many frames; a face is loaded
 //! onto it once as a [`FaceScene`] for its [`RigBinding`](mien_rig::RigBinding),
 //! then every frame is a weight buffer (or a [`Frame`](mien_core::Frame)) and a
-//! [`View`]. The camera frames a portrait of the head whose meshes carry the
-//! driven face targets (not the neck or a body below it), seen from the front,
-//! the character's left on the image's right.
+//! [`View`]. The face is turned upright and facing the camera whatever axes
+//! its file uses (from its targets' regions, a head bone or node transforms),
+//! and the camera frames a portrait of the head whose meshes carry the driven
+//! face targets (not the neck or a body below it), seen from the front, the
+//! character's left on the image's right, or from an [`Orbit`].
 //!
 //! ```no_run
 //! use mien_core::{Channel, Frame};
 //! use mien_rig::{Face, RigBinding};
 //! use mien_render::{RenderOptions, Renderer, Style, View};
 //!
-//! let bytes = std::fs::read("assets/faces/head.glb")?;
-//! let face = Face::from_slice(&bytes)?;
+//! let face = Face::open("assets/faces/head.glb".as_ref())?;
 //! let binding = RigBinding::automatic(&face)?;
 //! let renderer = Renderer::new(&RenderOptions::default())?;
-//! let scene = renderer.load_face(&bytes, &binding)?;
+//! let scene = renderer.load(&face, &binding)?;
 //! let mut frame = Frame::NEUTRAL;
 //! frame[Channel::LowerRaiseMouthCornerLeft] = 80.0;
 //! let image = renderer.render_frame(&scene, &frame, &View::square(Style::Drawing, 512))?;
@@ -36,12 +37,14 @@ mod image;
 mod label;
 mod math;
 mod morph;
+mod orientation;
 mod pipelines;
 mod renderer;
 mod scene;
 mod style;
 
 pub use backend::{AdapterSummary, BACKEND_ENV, Backend};
+pub use camera::{Orbit, ParseOrbitError};
 pub use contact_sheet::contact_sheet;
 pub use error::RenderError;
 pub use image::Image;

@@ -22,8 +22,8 @@ pub(crate) fn active_list(primitive: &Primitive, weights: &[f32], out: &mut Vec<
     out[4..8].copy_from_slice(&(primitive.positions.len() as u32).to_le_bytes());
 }
 
-/// The primitive's vertices (position, normal) morphed by `weights`, as the
-/// vertex buffer's bytes; with no weights, the rest shape.
+/// The primitive's vertices (position, normal, texture coordinates, colour)
+/// morphed by `weights`, as the vertex buffer's bytes; with no weights, the rest shape.
 pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>) {
     let mut positions = primitive.positions.clone();
     let mut normals = primitive.normals.clone();
@@ -44,8 +44,14 @@ pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>
         }
     }
     out.clear();
-    for (p, n) in positions.iter().zip(&normals) {
-        for v in p.iter().chain(n) {
+    out.reserve(positions.len() * crate::pipelines::VERTEX_STRIDE as usize);
+    for (((p, n), uv), c) in positions
+        .iter()
+        .zip(&normals)
+        .zip(&primitive.uvs)
+        .zip(&primitive.colours)
+    {
+        for v in p.iter().chain(n).chain(uv).chain(c) {
             out.extend_from_slice(&v.to_le_bytes());
         }
     }
@@ -79,6 +85,8 @@ mod tests {
         Primitive {
             positions: vec![[0.0; 3], [1.0, 0.0, 0.0]],
             normals: vec![[0.0, 0.0, 1.0]; 2],
+            uvs: vec![[0.25, 0.5]; 2],
+            colours: vec![[1.0; 4]; 2],
             indices: vec![],
             position_deltas: vec![
                 vec![[0.0, 1.0, 0.0], [0.0; 3]],
@@ -88,7 +96,7 @@ mod tests {
             normal_deltas: vec![vec![[0.0; 3]; 2]; 3],
             target_moves: vec![true, false, true],
             material: Material::default(),
-            weights: WeightSource::Binding { offset: 1 },
+            weights: WeightSource::Binding { offset: 1, mesh: 0 },
         }
     }
 
@@ -114,7 +122,10 @@ mod tests {
         let floats: Vec<f32> = words(&out).into_iter().map(f32::from_bits).collect();
         assert_eq!(
             floats,
-            [0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.5, 0.0, 0.0, 1.0]
+            [
+                0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0, //
+                1.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0
+            ]
         );
     }
 }

@@ -18,8 +18,9 @@ pub(crate) const EDGE_PARAMS_SIZE: u64 = 32;
 
 /// The size of a primitive's material uniform in bytes.
 pub(crate) const MATERIAL_SIZE: u64 = 32;
-/// The stride of a vertex: position and normal, three floats each.
-pub(crate) const VERTEX_STRIDE: u64 = 24;
+/// The stride of a vertex: position and normal (three floats each), texture
+/// coordinates (two) and colour (four).
+pub(crate) const VERTEX_STRIDE: u64 = 48;
 
 /// Where a primitive's morph targets are applied.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -60,8 +61,8 @@ pub(crate) fn globals_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     })
 }
 
-/// The layout of group 1 on `path`: the material (and, on the GPU path, the
-/// deltas and the active-target list).
+/// The layout of group 1 on `path`: the material, its base colour texture and
+/// sampler (and, on the GPU path, the deltas and the active-target list).
 pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::BindGroupLayout {
     let storage = |binding| wgpu::BindGroupLayoutEntry {
         binding,
@@ -83,6 +84,24 @@ pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::
         },
         count: None,
     }];
+    entries.extend([
+        wgpu::BindGroupLayoutEntry {
+            binding: 3,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        },
+        wgpu::BindGroupLayoutEntry {
+            binding: 4,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        },
+    ]);
     if path == MorphPath::Gpu {
         entries.extend([storage(1), storage(2)]);
     }
@@ -127,6 +146,16 @@ impl Pipelines {
                 format: wgpu::VertexFormat::Float32x3,
                 offset: 12,
                 shader_location: 1,
+            },
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x2,
+                offset: 24,
+                shader_location: 2,
+            },
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x4,
+                offset: 32,
+                shader_location: 3,
             },
         ];
         let buffers = [Some(wgpu::VertexBufferLayout {

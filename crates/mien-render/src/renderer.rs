@@ -1,18 +1,16 @@
 //! The renderer: one device and queue, created once and reused for every frame,
 //! an offscreen colour and depth target, and readback into an [`Image`].
 
-use std::path::Path;
 use std::sync::{Arc, Mutex};
 
 use mien_core::Frame;
-use mien_files::FileAccess;
-use mien_rig::RigBinding;
+use mien_rig::{Face, RigBinding};
 
 use crate::backend::{
     self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT, Gpu,
 };
 use crate::camera::Camera;
-use crate::geometry::{Blend, Geometry};
+use crate::geometry::Geometry;
 use crate::pipelines::{self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines};
 use crate::scene::FaceScene;
 use crate::style::{self, GLOBALS_SIZE, Style, View};
@@ -162,40 +160,21 @@ impl Renderer {
         &self.gpu.summary
     }
 
-    /// Loads the face in `bytes` (`.glb` or self-contained `.gltf`) for
-    /// `binding`, morphing on the GPU where the adapter can.
-    pub fn load_face(&self, bytes: &[u8], binding: &RigBinding) -> Result<FaceScene, RenderError> {
-        self.load_face_with(bytes, binding, MorphChoice::Auto)
+    /// Loads `face` (read by mien-rig, once) for `binding`, morphing on the GPU
+    /// where the adapter can.
+    pub fn load(&self, face: &Face, binding: &RigBinding) -> Result<FaceScene, RenderError> {
+        self.load_with(face, binding, MorphChoice::Auto)
     }
 
-    /// Loads the face in `bytes` for `binding` on the morph path `choice`.
-    pub fn load_face_with(
+    /// Loads `face` for `binding` on the morph path `choice`.
+    pub fn load_with(
         &self,
-        bytes: &[u8],
+        face: &Face,
         binding: &RigBinding,
         choice: MorphChoice,
     ) -> Result<FaceScene, RenderError> {
-        let geometry = Geometry::read(bytes, binding, &mut |_| {
-            Err("the buffer is a separate file; open the face from its path".to_owned())
-        })?;
+        let geometry = Geometry::from_face(face, binding)?;
         self.upload(geometry, binding, choice)
-    }
-
-    /// Loads the face in the file at `path` for `binding`, morphing on the GPU where the adapter can.
-    pub fn open_face(&self, path: &Path, binding: &RigBinding) -> Result<FaceScene, RenderError> {
-        self.open_face_with(path, binding, &FileAccess::unrestricted())
-    }
-
-    /// Loads the face at `path` through `access` (bounded regular files, inside its
-    /// sandbox if any), morphing on the GPU where the adapter can.
-    pub fn open_face_with(
-        &self,
-        path: &Path,
-        binding: &RigBinding,
-        access: &FileAccess,
-    ) -> Result<FaceScene, RenderError> {
-        let geometry = Geometry::open(path, binding, access)?;
-        self.upload(geometry, binding, MorphChoice::Auto)
     }
 
     /// Puts `geometry` on the device for the morph path `choice`.
@@ -230,7 +209,14 @@ impl Renderer {
             .gpu
             .device
             .push_error_scope(wgpu::ErrorFilter::Validation);
-        let scene = FaceScene::upload(&self.gpu.device, layout, geometry, binding, path);
+        let scene = FaceScene::upload(
+            &self.gpu.device,
+            &self.gpu.queue,
+            layout,
+            geometry,
+            binding,
+            path,
+        );
         check(scope, "uploading the face")?;
         Ok(scene)
     }
@@ -328,7 +314,12 @@ impl Renderer {
         };
         let aspect = view.width as f32 / view.height as f32;
         if let Some((scene, weights)) = content {
-            let camera = Camera::framing(&scene.portrait_bounds, &scene.scene_bounds, aspect);
+            let camera = Camera::framing(
+                &scene.portrait_bounds,
+                &scene.scene_bounds,
+                aspect,
+                &view.camera,
+            );
             queue.write_buffer(&self.globals, 0, &style::globals(view, &camera));
             let mut scratch = Vec::new();
             for p in &scene.primitives {
@@ -401,8 +392,7 @@ impl Renderer {
                 .map(|(_, p)| p);
             if let (Some((scene, _)), Some(pipelines)) = (content, pipelines) {
                 pass.set_bind_group(0, &self.globals_group, &[]);
-                let opaque =
-                    |p: &&crate::scene::GpuPrimitive| p.geometry.material.blend == Blend::Opaque;
+                let opaque = |p: &&crate::scene::GpuPrimitive| p.geometry.material.is_opaque();
                 let draw = |pass: &mut wgpu::RenderPass, p: &crate::scene::GpuPrimitive| {
                     pass.set_bind_group(1, &p.bind_group, &[]);
                     pass.set_vertex_buffer(0, p.vertices.slice(..));

@@ -5,7 +5,7 @@ use mien_rig::RigBinding;
 use wgpu::util::DeviceExt;
 
 use crate::camera::{self, Camera};
-use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
+use crate::geometry::{Blend, Geometry, Primitive, Texture, WeightSource};
 use crate::math::Bounds;
 use crate::morph;
 use crate::pipelines::{MATERIAL_SIZE, MorphPath};
@@ -36,6 +36,7 @@ pub struct FaceScene {
     pub(crate) scene_bounds: Bounds,
     pub(crate) expression_bounds: Bounds,
     pub(crate) portrait_bounds: Bounds,
+    pub(crate) warnings: Vec<String>,
 }
 
 /// A rectangle in image pixels: columns `left..right`, rows `top..bottom` (row 0 at the top).
@@ -55,6 +56,7 @@ impl FaceScene {
     /// Uploads `geometry` for `path`, its bind groups made with `layout`.
     pub(crate) fn upload(
         device: &wgpu::Device,
+        queue: &wgpu::Queue,
         layout: &wgpu::BindGroupLayout,
         geometry: Geometry,
         binding: &RigBinding,
@@ -71,7 +73,30 @@ impl FaceScene {
         );
         let mut primitives = Vec::with_capacity(geometry.primitives.len());
         let mut scratch = Vec::new();
+        let white = Texture {
+            picture: mien_rig::picture::Picture {
+                width: 1,
+                height: 1,
+                rgba: vec![255; 4],
+            },
+            sampler: mien_rig::material::Sampler {
+                wrap_s: mien_rig::material::Wrap::Repeat,
+                wrap_t: mien_rig::material::Wrap::Repeat,
+                nearest: false,
+            },
+        };
+        let white = upload_texture(device, queue, &white);
+        let textures: Vec<(wgpu::TextureView, wgpu::Sampler)> = geometry
+            .textures
+            .iter()
+            .map(|t| upload_texture(device, queue, t))
+            .collect();
         for p in geometry.primitives {
+            let (texture_view, sampler) = p
+                .material
+                .texture
+                .and_then(|t| textures.get(t))
+                .unwrap_or(&white);
             morph::vertices(&p, &[], &mut scratch);
             let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("vertices"),
@@ -93,14 +118,14 @@ impl FaceScene {
                 p.material.base_colour[0],
                 p.material.base_colour[1],
                 p.material.base_colour[2],
-                if p.material.blend == Blend::Opaque {
-                    1.0
-                } else {
-                    p.material.base_colour[3]
-                },
+                p.material.base_colour[3],
                 p.material.roughness,
                 p.material.id as f32,
-                0.0,
+                match p.material.blend {
+                    Blend::Opaque => -1.0,
+                    Blend::Transparent => -2.0,
+                    Blend::Mask(cutoff) => cutoff,
+                },
                 0.0,
             ];
             for (chunk, v) in material.chunks_exact_mut(4).zip(values) {
@@ -144,6 +169,14 @@ impl FaceScene {
                                 binding: 2,
                                 resource: active.as_entire_binding(),
                             },
+                            wgpu::BindGroupEntry {
+                                binding: 3,
+                                resource: wgpu::BindingResource::TextureView(texture_view),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 4,
+                                resource: wgpu::BindingResource::Sampler(sampler),
+                            },
                         ],
                     });
                     (Some(active), bind_group)
@@ -152,10 +185,20 @@ impl FaceScene {
                     let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
                         label: Some("primitive"),
                         layout,
-                        entries: &[wgpu::BindGroupEntry {
-                            binding: 0,
-                            resource: material.as_entire_binding(),
-                        }],
+                        entries: &[
+                            wgpu::BindGroupEntry {
+                                binding: 0,
+                                resource: material.as_entire_binding(),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 3,
+                                resource: wgpu::BindingResource::TextureView(texture_view),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 4,
+                                resource: wgpu::BindingResource::Sampler(sampler),
+                            },
+                        ],
                     });
                     (None, bind_group)
                 }
@@ -177,7 +220,14 @@ impl FaceScene {
             scene_bounds: geometry.scene_bounds,
             expression_bounds,
             portrait_bounds,
+            warnings: geometry.warnings,
         }
+    }
+
+    /// What loading could not show as the file asks (a texture in a format mien
+    /// cannot decode is drawn in its material's colour), for the user to see.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
     }
 
     /// The box of every vertex a driven target moves, at rest and at full
@@ -192,6 +242,7 @@ impl FaceScene {
             &self.portrait_bounds,
             &self.scene_bounds,
             view.width as f32 / view.height as f32,
+            &view.camera,
         );
         let mut rect = PixelRect {
             left: f32::INFINITY,
@@ -253,6 +304,103 @@ impl FaceScene {
             .map(|p| p.geometry.positions.len())
             .sum()
     }
+}
+
+/// The most mip levels a texture gets.
+const MAX_MIPS: u32 = 14;
+
+/// Puts `texture` on the device as sRGB with a box-filtered mip chain (made on
+/// the CPU, so it is the same on every adapter), with its sampler.
+fn upload_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &Texture,
+) -> (wgpu::TextureView, wgpu::Sampler) {
+    let picture = &texture.picture;
+    let levels = (32 - picture.width.max(picture.height).leading_zeros()).clamp(1, MAX_MIPS);
+    let gpu = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("base colour"),
+        size: wgpu::Extent3d {
+            width: picture.width,
+            height: picture.height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: levels,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8UnormSrgb,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    let (mut w, mut h) = (picture.width, picture.height);
+    let mut level = picture.rgba.clone();
+    for mip in 0..levels {
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &gpu,
+                mip_level: mip,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            &level,
+            wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(4 * w),
+                rows_per_image: Some(h),
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        if mip + 1 < levels {
+            (level, w, h) = half(&level, w, h);
+        }
+    }
+    let wrap = |w: mien_rig::material::Wrap| match w {
+        mien_rig::material::Wrap::Repeat => wgpu::AddressMode::Repeat,
+        mien_rig::material::Wrap::MirroredRepeat => wgpu::AddressMode::MirrorRepeat,
+        mien_rig::material::Wrap::ClampToEdge => wgpu::AddressMode::ClampToEdge,
+    };
+    let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+        label: Some("base colour"),
+        address_mode_u: wrap(texture.sampler.wrap_s),
+        address_mode_v: wrap(texture.sampler.wrap_t),
+        mag_filter: if texture.sampler.nearest {
+            wgpu::FilterMode::Nearest
+        } else {
+            wgpu::FilterMode::Linear
+        },
+        min_filter: wgpu::FilterMode::Linear,
+        mipmap_filter: wgpu::MipmapFilterMode::Linear,
+        ..wgpu::SamplerDescriptor::default()
+    });
+    (
+        gpu.create_view(&wgpu::TextureViewDescriptor::default()),
+        sampler,
+    )
+}
+
+/// The next mip level of `rgba` (`w` × `h`): each texel the mean of up to four.
+fn half(rgba: &[u8], w: u32, h: u32) -> (Vec<u8>, u32, u32) {
+    let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+    let mut out = Vec::with_capacity((nw * nh * 4) as usize);
+    for y in 0..nh {
+        for x in 0..nw {
+            for c in 0..4 {
+                let mut sum = 0u32;
+                let mut count = 0u32;
+                for (dx, dy) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+                    let (sx, sy) = ((2 * x + dx).min(w - 1), (2 * y + dy).min(h - 1));
+                    sum += u32::from(rgba[((sy * w + sx) * 4 + c) as usize]);
+                    count += 1;
+                }
+                out.push(((sum + count / 2) / count) as u8);
+            }
+        }
+    }
+    (out, nw, nh)
 }
 
 /// The box of every vertex a driven target moves, at rest and at full weight;

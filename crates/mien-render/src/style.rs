@@ -4,7 +4,7 @@
 use std::fmt;
 use std::str::FromStr;
 
-use crate::camera::Camera;
+use crate::camera::{Camera, Orbit};
 
 /// How a face is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -64,8 +64,9 @@ impl FromStr for Style {
     }
 }
 
-/// What one frame is rendered as: the style and the image size in pixels.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// What one frame is rendered as: the style, the image size in pixels and
+/// where the camera stands.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct View {
     /// The style.
     pub style: Style,
@@ -73,15 +74,18 @@ pub struct View {
     pub width: u32,
     /// The image height in pixels.
     pub height: u32,
+    /// The camera around the framed face (the front portrait by default).
+    pub camera: Orbit,
 }
 
 impl View {
-    /// A square image of `size` pixels in `style`.
+    /// A square image of `size` pixels in `style`, the face seen from the front.
     pub fn square(style: Style, size: u32) -> View {
         View {
             style,
             width: size,
             height: size,
+            camera: Orbit::FRONT,
         }
     }
 }

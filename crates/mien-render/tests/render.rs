@@ -47,7 +47,7 @@ static RENDERER: LazyLock<Renderer> = LazyLock::new(|| {
 
 /// The shipped head, loaded once.
 struct Head {
-    bytes: Vec<u8>,
+    face: Face,
     binding: RigBinding,
     scene: FaceScene,
 }
@@ -56,11 +56,9 @@ static HEAD: LazyLock<Head> = LazyLock::new(|| {
     let bytes = std::fs::read(head_path()).expect("the shipped head assets/faces/head.glb");
     let face = Face::from_slice(&bytes).expect("the head loads");
     let binding = RigBinding::automatic(&face).expect("the head binds");
-    let scene = RENDERER
-        .load_face(&bytes, &binding)
-        .expect("the head renders");
+    let scene = RENDERER.load(&face, &binding).expect("the head renders");
     Head {
-        bytes,
+        face,
         binding,
         scene,
     }
@@ -356,7 +354,7 @@ fn the_cpu_morph_path_agrees_with_the_gpu_path() {
         assert_eq!(HEAD.scene.morph_path(), MorphPath::Gpu);
     }
     let cpu = RENDERER
-        .load_face_with(&HEAD.bytes, &HEAD.binding, MorphChoice::Cpu)
+        .load_with(&HEAD.face, &HEAD.binding, MorphChoice::Cpu)
         .unwrap();
     assert_eq!(cpu.morph_path(), MorphPath::Cpu);
     let mut frame = left_smile();
@@ -395,12 +393,8 @@ fn bad_requests_are_errors() {
     let other = SyntheticFace::new(vec![SyntheticMesh::new("head", &["jawOpen"])]).to_glb();
     let other_binding = RigBinding::automatic(&Face::from_slice(&other).unwrap()).unwrap();
     assert!(matches!(
-        RENDERER.load_face(&HEAD.bytes, &other_binding),
+        RENDERER.load(&HEAD.face, &other_binding),
         Err(RenderError::BindingMismatch(_))
-    ));
-    assert!(matches!(
-        RENDERER.load_face(b"not a face", &other_binding),
-        Err(RenderError::Geometry(_))
     ));
 }
 
@@ -411,8 +405,9 @@ fn a_face_without_normals_or_indices_renders() {
         &["jawOpen", "mouthSmileLeft"],
     )])
     .to_glb();
-    let binding = RigBinding::automatic(&Face::from_slice(&glb).unwrap()).unwrap();
-    let scene = RENDERER.load_face(&glb, &binding).unwrap();
+    let face = Face::from_slice(&glb).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
     let view = View::square(Style::Drawing, 64);
     let rest = RENDERER.render(&scene, &[0.0, 0.0], &view).unwrap();
     let empty = RENDERER.render_empty(&view).unwrap();

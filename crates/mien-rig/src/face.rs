@@ -6,15 +6,21 @@ use std::path::Path;
 use mien_core::limits;
 use mien_files::FileAccess;
 
-use gltf::accessor::{DataType, Dimensions};
 use serde_json::Value;
 
 use crate::LoadError;
+use crate::accessor::{self, ViewBytes};
 use crate::container;
+use crate::model::{self, Model};
+use crate::picture::{self, Picture};
 
-/// The glTF extensions a face may require and mien still reads: none of them
-/// changes how buffers, meshes or morph targets are stored.
+/// The glTF extensions a face may require and mien still reads: meshopt
+/// compression and quantization it decodes; the others change nothing of how
+/// meshes and morph targets are stored (textures mien cannot decode are drawn
+/// in their material's colour, with a warning).
 const READABLE_EXTENSIONS: &[&str] = &[
+    "EXT_meshopt_compression",
+    "KHR_meshopt_compression",
     "KHR_lights_punctual",
     "KHR_materials_anisotropy",
     "KHR_materials_clearcoat",
@@ -48,8 +54,9 @@ pub enum SourceFormat {
 /// One morph target of one primitive.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MorphTarget {
-    /// The largest vertex displacement of the target, where its positions are
-    /// floats, sparse or not (not quantized); `Some(0.0)` is a target that moves nothing.
+    /// The largest vertex displacement of the target in the mesh's own units,
+    /// sparse, quantized or compressed alike; `Some(0.0)` is a target that
+    /// moves nothing, `None` one whose deltas cannot be read.
     pub max_displacement: Option<f32>,
     /// Whether the target also moves normals.
     pub has_normals: bool,
@@ -128,6 +135,7 @@ pub struct Face {
     pub(crate) external_images: Vec<(usize, &'static str, Vec<u8>)>,
     meshes: Vec<FaceMesh>,
     nodes: Vec<FaceNode>,
+    model: Model,
     skin_count: usize,
     animation_count: usize,
     warnings: Vec<String>,
@@ -204,10 +212,13 @@ impl Face {
                     .to_owned(),
             )
         })?;
-        let buffers = resolve_buffers(&gltf, parts.bin, &mut resolve)?;
+        let buffers = resolve_buffers(&gltf, &document, parts.bin, &mut resolve)?;
         let mut warnings = Vec::new();
         let external_images = resolve_images(&gltf, &mut resolve, &mut warnings);
-        let meshes = read_meshes(&gltf, &buffers, &mut warnings)?;
+        let views = model::view_bytes(&gltf, &document, &buffers).map_err(LoadError::Invalid)?;
+        let meshes = read_meshes(&gltf, &views, &mut warnings)?;
+        let model = model::read(&gltf, &document, &views).map_err(LoadError::Invalid)?;
+        drop(views);
         if meshes.iter().all(|m| m.target_count == 0) {
             return Err(LoadError::NoMorphTargets);
         }
@@ -234,6 +245,7 @@ impl Face {
             external_images,
             meshes,
             nodes,
+            model,
             skin_count: gltf.skins().len(),
             animation_count: gltf.animations().len(),
             warnings,
@@ -253,6 +265,53 @@ impl Face {
     /// Every node that shows a mesh, in file order.
     pub fn nodes(&self) -> &[FaceNode] {
         &self.nodes
+    }
+
+    /// The face's drawable contents: meshes decoded, nodes with their world
+    /// transforms, materials.
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Decodes image `index` of the file (embedded, in a data URI or in a file
+    /// beside the face) to RGBA; the error says why it cannot be had.
+    pub fn picture(&self, index: usize) -> Result<Picture, String> {
+        let image = self
+            .document
+            .get("images")
+            .and_then(|i| i.get(index))
+            .ok_or_else(|| format!("image {index} does not exist"))?;
+        let mime = image.get("mimeType").and_then(Value::as_str);
+        let uri = image.get("uri").and_then(Value::as_str);
+        let bytes: std::borrow::Cow<'_, [u8]> = if let Some(view) =
+            image.get("bufferView").and_then(Value::as_u64)
+        {
+            let view = self
+                .document
+                .get("bufferViews")
+                .and_then(|v| v.get(view as usize))
+                .ok_or_else(|| format!("image {index} names buffer view {view}, which the file lacks"))?;
+            let field = |name: &str| view.get(name).and_then(Value::as_u64).unwrap_or(0) as usize;
+            let (buffer, offset, length) = (field("buffer"), field("byteOffset"), field("byteLength"));
+            self.buffers
+                .get(buffer)
+                .and_then(|b| b.get(offset..offset.checked_add(length)?))
+                .map(std::borrow::Cow::Borrowed)
+                .ok_or_else(|| format!("image {index}: its buffer view runs past its buffer"))?
+        } else if let Some(uri) = uri.filter(|u| u.starts_with("data:")) {
+            std::borrow::Cow::Owned(
+                container::decode_data_uri(uri)
+                    .ok_or_else(|| format!("image {index}: its data URI is not valid base64"))?,
+            )
+        } else if let Some((_, _, bytes)) = self.external_images.iter().find(|(i, _, _)| *i == index) {
+            std::borrow::Cow::Borrowed(bytes.as_slice())
+        } else {
+            return Err(format!(
+                "image {index} (`{}`) could not be read",
+                uri.map_or_else(|| "no URI".to_owned(), abbreviate)
+            ));
+        };
+        picture::decode(&bytes, mime).map_err(|e| format!("image {index}: {e}"))
     }
 
     /// The number of skins in the file (kept intact on export).
@@ -317,13 +376,34 @@ fn check_position_indices(root: &gltf::json::Root) -> Result<(), LoadError> {
 /// The bytes of every buffer, cut to its `byteLength`.
 fn resolve_buffers(
     gltf: &gltf::Document,
+    document: &serde_json::Map<String, Value>,
     bin: Option<&[u8]>,
     resolve: &mut impl FnMut(&str) -> Result<Vec<u8>, String>,
 ) -> Result<Vec<Vec<u8>>, LoadError> {
     let mut buffers = Vec::new();
     for buffer in gltf.buffers() {
         let index = buffer.index();
+        let fallback = document
+            .get("buffers")
+            .and_then(|b| b.get(index))
+            .and_then(|b| b.get("extensions"))
+            .is_some_and(|e| {
+                crate::meshopt_view::MESHOPT_EXTENSIONS
+                    .iter()
+                    .any(|name| e.get(name).and_then(|x| x.get("fallback")) == Some(&Value::Bool(true)))
+            });
         let (uri, mut data) = match buffer.source() {
+            // The uncompressed stand-in of meshopt streams: never read, its
+            // views are decoded from their streams; kept as zeros for export.
+            gltf::buffer::Source::Bin if fallback && !(index == 0 && bin.is_some()) => {
+                if buffer.length() as u64 > limits::MAX_BINARY_BYTES {
+                    return Err(LoadError::Invalid(format!(
+                        "buffer {index} (a meshopt fallback) claims {} bytes, more than mien reads",
+                        buffer.length()
+                    )));
+                }
+                ("meshopt fallback".to_owned(), vec![0; buffer.length()])
+            }
             gltf::buffer::Source::Bin => {
                 let data = match (index, bin) {
                     (0, Some(bin)) => bin.to_vec(),
@@ -387,7 +467,7 @@ fn resolve_images(
             continue;
         }
         match resolve(uri) {
-            Ok(bytes) => match image_mime(&bytes).or(mime_type.and_then(known_mime)) {
+            Ok(bytes) => match picture::sniff(&bytes).or(mime_type.and_then(known_mime)) {
                 Some(mime) => out.push((image.index(), mime, bytes)),
                 None => warnings.push(format!(
                     "image {} (`{uri}`) is of a kind mien does not know; the bake refers to it by its URI",
@@ -401,21 +481,6 @@ fn resolve_images(
         }
     }
     out
-}
-
-/// The MIME type of image bytes, from their magic number.
-fn image_mime(bytes: &[u8]) -> Option<&'static str> {
-    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
-        Some("image/png")
-    } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
-        Some("image/jpeg")
-    } else if bytes.len() >= 12 && &bytes[..4] == b"RIFF" && &bytes[8..12] == b"WEBP" {
-        Some("image/webp")
-    } else if bytes.starts_with(b"\xABKTX 20\xBB\r\n\x1a\n") {
-        Some("image/ktx2")
-    } else {
-        None
-    }
 }
 
 /// A MIME type glTF images use, as a static string.
@@ -447,7 +512,7 @@ fn abbreviate(uri: &str) -> String {
 /// Reads every mesh: target counts, names and displacements.
 fn read_meshes(
     gltf: &gltf::Document,
-    buffers: &[Vec<u8>],
+    views: &ViewBytes<'_>,
     warnings: &mut Vec<String>,
 ) -> Result<Vec<FaceMesh>, LoadError> {
     let mut meshes = Vec::new();
@@ -460,7 +525,7 @@ fn read_meshes(
             let targets = primitive
                 .morph_targets()
                 .map(|t| MorphTarget {
-                    max_displacement: t.positions().and_then(|a| max_displacement(&a, buffers)),
+                    max_displacement: t.positions().map_or(Some(0.0), |a| max_displacement(&a, views)),
                     has_normals: t.normals().is_some(),
                 })
                 .collect();
@@ -513,70 +578,16 @@ fn target_names(extras: &gltf::json::Extras) -> Option<Vec<String>> {
     list.iter().map(|v| v.as_str().map(str::to_owned)).collect()
 }
 
-/// The largest displacement of a float `VEC3` accessor, sparse or not, read without
-/// trusting any offset; `None` for quantized or out-of-range data.
-fn max_displacement(accessor: &gltf::Accessor<'_>, buffers: &[Vec<u8>]) -> Option<f32> {
-    if accessor.data_type() != DataType::F32 || accessor.dimensions() != Dimensions::Vec3 {
-        return None;
-    }
-    let count = accessor.count();
-    // The dense part: the buffer view's vectors, or zeros when a sparse accessor has none.
-    let mut lengths = match accessor.view() {
-        Some(view) => {
-            let bytes = view_bytes(&view, buffers)?;
-            let stride = view.stride().unwrap_or(12).max(12);
-            (0..count)
-                .map(|i| {
-                    vec3_length(
-                        bytes,
-                        accessor.offset().checked_add(i.checked_mul(stride)?)?,
-                    )
-                })
-                .collect::<Option<Vec<f32>>>()?
-        }
-        None => vec![0.0; count],
-    };
-    if let Some(sparse) = accessor.sparse() {
-        let indices = sparse.indices();
-        let index_bytes = view_bytes(&indices.view(), buffers)?;
-        let index_size = match indices.index_type() {
-            gltf::accessor::sparse::IndexType::U8 => 1,
-            gltf::accessor::sparse::IndexType::U16 => 2,
-            gltf::accessor::sparse::IndexType::U32 => 4,
-        };
-        let values = sparse.values();
-        let value_bytes = view_bytes(&values.view(), buffers)?;
-        for k in 0..sparse.count() {
-            let at = indices.offset().checked_add(k.checked_mul(index_size)?)?;
-            let raw = index_bytes.get(at..at.checked_add(index_size)?)?;
-            let index = match *raw {
-                [a] => usize::from(a),
-                [a, b] => usize::from(u16::from_le_bytes([a, b])),
-                [a, b, c, d] => u32::from_le_bytes([a, b, c, d]) as usize,
-                _ => return None,
-            };
-            let value = vec3_length(
-                value_bytes,
-                values.offset().checked_add(k.checked_mul(12)?)?,
-            )?;
-            *lengths.get_mut(index)? = value;
-        }
-    }
-    Some(lengths.into_iter().fold(0.0f32, f32::max))
-}
-
-/// The bytes of a buffer view, where the buffer holds them.
-fn view_bytes<'b>(view: &gltf::buffer::View<'_>, buffers: &'b [Vec<u8>]) -> Option<&'b [u8]> {
-    let buffer = buffers.get(view.buffer().index())?;
-    buffer.get(view.offset()..view.offset().checked_add(view.length())?)
-}
-
-/// The length of the little-endian `f32` vector at `at` in `bytes` (0 if not finite).
-fn vec3_length(bytes: &[u8], at: usize) -> Option<f32> {
-    let v = bytes.get(at..at.checked_add(12)?)?;
-    let c = |k: usize| f32::from_le_bytes([v[4 * k], v[4 * k + 1], v[4 * k + 2], v[4 * k + 3]]);
-    let length = (c(0) * c(0) + c(1) * c(1) + c(2) * c(2)).sqrt();
-    Some(if length.is_finite() { length } else { 0.0 })
+/// The largest displacement of a target's position accessor, however it is
+/// stored; `None` where it cannot be read.
+fn max_displacement(accessor: &gltf::Accessor<'_>, views: &ViewBytes<'_>) -> Option<f32> {
+    let deltas = accessor::read_vectors::<3>(accessor, views, 0.0).ok()?;
+    Some(
+        deltas
+            .iter()
+            .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+            .fold(0.0f32, f32::max),
+    )
 }
 
 #[cfg(test)]

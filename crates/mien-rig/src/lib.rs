@@ -24,11 +24,16 @@
 //! assert!(baked.starts_with(b"glTF"));
 //! ```
 
+mod accessor;
 mod bake;
 mod binding;
 mod container;
 mod error;
 mod face;
+pub mod material;
+mod meshopt_view;
+pub mod model;
+pub mod picture;
 mod rig_map;
 pub mod synthetic;
 pub mod target_name;

@@ -20,7 +20,8 @@ struct Globals {
 
 struct Material {
     base_colour: vec4<f32>,
-    // x: roughness; y: the material's identity (for the drawing's edge lines)
+    // x: roughness; y: the material's identity (for the drawing's edge lines);
+    // z: alpha: -1 opaque, -2 blended, else the mask's cutoff
     params: vec4<f32>,
 };
 
@@ -38,17 +39,23 @@ struct Morphed {
 
 @group(0) @binding(0) var<uniform> globals: Globals;
 @group(1) @binding(0) var<uniform> material: Material;
+@group(1) @binding(3) var base_texture: texture_2d<f32>;
+@group(1) @binding(4) var base_sampler: sampler;
 
 struct VertexIn {
     @builtin(vertex_index) index: u32,
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) colour: vec4<f32>,
 };
 
 struct VertexOut {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) normal: vec3<f32>,
+    @location(2) uv: vec2<f32>,
+    @location(3) colour: vec4<f32>,
 };
 
 @vertex
@@ -58,6 +65,8 @@ fn vs_surface(v: VertexIn) -> VertexOut {
     out.clip = globals.view_projection * vec4<f32>(m.position, 1.0);
     out.world = m.position;
     out.normal = m.normal;
+    out.uv = v.uv;
+    out.colour = v.colour;
     return out;
 }
 
@@ -77,6 +86,8 @@ fn vs_outline(v: VertexIn) -> VertexOut {
     out.clip = vec4<f32>(clip.xy + offset * clip.w, clip.z, clip.w);
     out.world = m.position;
     out.normal = n;
+    out.uv = v.uv;
+    out.colour = v.colour;
     return out;
 }
 
@@ -112,35 +123,61 @@ fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
     return lifted * tone;
 }
 
-fn shade(in: VertexOut, front: bool) -> vec4<f32> {
+// The surface's base colour and alpha: factor × texture × vertex colour; in the
+// drawing the texture's tones are posterised, so it still reads as a drawing.
+fn base_colour(in: VertexOut) -> vec4<f32> {
+    var texel = textureSample(base_texture, base_sampler, in.uv);
+    if globals.style.x >= 0.5 {
+        texel = vec4<f32>(floor(texel.rgb * 5.0 + 0.5) / 5.0, texel.a);
+    }
+    return material.base_colour * texel * in.colour;
+}
+
+fn shade(in: VertexOut, front: bool, base: vec4<f32>) -> vec4<f32> {
     var n = normalize(in.normal);
     if !front {
         n = -n;
     }
     let v = normalize(globals.eye.xyz - in.world);
-    let base = material.base_colour.rgb;
     var colour: vec3<f32>;
     if globals.style.x < 0.5 {
-        colour = realistic(n, v, base);
+        colour = realistic(n, v, base.rgb);
     } else {
-        colour = drawing(n, base);
+        colour = drawing(n, base.rgb);
     }
-    return vec4<f32>(colour, material.base_colour.a);
+    var alpha = base.a;
+    if material.params.z > -1.5 {
+        alpha = 1.0;
+    }
+    return vec4<f32>(colour, alpha);
+}
+
+// Whether a masked material hides this fragment.
+fn masked(base: vec4<f32>) -> bool {
+    return material.params.z >= 0.0 && base.a < material.params.z;
 }
 
 @fragment
 fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
-    return shade(in, front);
+    let base = base_colour(in);
+    if masked(base) {
+        discard;
+    }
+    return shade(in, front, base);
 }
 
 @fragment
 fn fs_surface_edges(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
+    let base = base_colour(in);
+    if masked(base) {
+        discard;
+    }
     var n = normalize(in.normal);
     if !front {
         n = -n;
     }
     var out: SurfaceOut;
-    out.colour = shade(in, front);
+    out.colour = shade(in, front, base);
     out.edges = vec4<f32>(n.x, n.y, length(globals.eye.xyz - in.world), material.params.y);
     return out;
 }

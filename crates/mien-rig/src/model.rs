@@ -1,0 +1,362 @@
+//! A face's drawable contents, read once from its glTF: every mesh's
+//! primitives with their attributes and morph deltas decoded (plain, sparse,
+//! quantized or meshopt-compressed alike), the nodes that show them with their
+//! world transforms, the named nodes of the scene (a skeleton's head bone
+//! among them) and the materials.
+
+use std::borrow::Cow;
+
+use gltf::mesh::Mode;
+use serde_json::Value;
+
+use crate::accessor::{self, ViewBytes};
+use crate::material::{self, Material};
+use crate::meshopt_view;
+
+/// How deep a node hierarchy may nest before it is refused as malformed.
+const MAX_NODE_DEPTH: usize = 64;
+
+/// A 4×4 matrix, column-major as glTF stores it.
+pub type Matrix = [[f32; 4]; 4];
+
+/// The identity matrix.
+const IDENTITY: Matrix = [
+    [1.0, 0.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+    [0.0, 0.0, 0.0, 1.0],
+];
+
+/// One morph target of a primitive: per vertex, its deltas.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TargetDeltas {
+    /// The position deltas (zeros where the target moves no position).
+    pub positions: Vec<[f32; 3]>,
+    /// The normal deltas, where the file has them.
+    pub normals: Option<Vec<[f32; 3]>>,
+}
+
+/// One triangle primitive of a mesh, its attributes decoded to floats in the
+/// mesh's own space.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Primitive {
+    /// Rest positions.
+    pub positions: Vec<[f32; 3]>,
+    /// Rest normals, where the file has them.
+    pub normals: Option<Vec<[f32; 3]>>,
+    /// Tangents with handedness in `w`, where the file has them.
+    pub tangents: Option<Vec<[f32; 4]>>,
+    /// `TEXCOORD_0` and `TEXCOORD_1`, where the file has them.
+    pub tex_coords: [Option<Vec<[f32; 2]>>; 2],
+    /// `COLOR_0` as linear RGBA, where the file has it.
+    pub colours: Option<Vec<[f32; 4]>>,
+    /// Triangle-list indices, counter-clockwise from the front (strips and fans unrolled).
+    pub indices: Vec<u32>,
+    /// The morph targets, in target order.
+    pub targets: Vec<TargetDeltas>,
+    /// The material's index, or `None` for glTF's default material.
+    pub material: Option<usize>,
+}
+
+/// One node that shows a mesh, with its transform from the scene root.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Instance {
+    /// The node's index.
+    pub node: usize,
+    /// The mesh's index.
+    pub mesh: usize,
+    /// The node's world matrix.
+    pub world: Matrix,
+    /// The morph weights the node (or its mesh) sets by default.
+    pub weights: Vec<f32>,
+}
+
+/// A named node of the scene with its world matrix (bones included).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneNode {
+    /// The node's index.
+    pub index: usize,
+    /// The node's name.
+    pub name: String,
+    /// Its world matrix.
+    pub world: Matrix,
+}
+
+/// The drawable contents of a face.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Model {
+    /// Per mesh of the file, in file order: its triangle primitives (points and
+    /// lines are left out).
+    pub meshes: Vec<Vec<Primitive>>,
+    /// Every node of the scene that shows a mesh, in scene order.
+    pub instances: Vec<Instance>,
+    /// Every named node of the scene.
+    pub nodes: Vec<SceneNode>,
+    /// Every material of the file, in file order.
+    pub materials: Vec<Material>,
+}
+
+impl Model {
+    /// The material of `primitive`: its own, or glTF's default.
+    pub fn material_of(&self, primitive: &Primitive) -> Material {
+        primitive
+            .material
+            .and_then(|m| self.materials.get(m))
+            .cloned()
+            .unwrap_or_default()
+    }
+}
+
+/// The bytes of every buffer view, meshopt streams decoded.
+pub(crate) fn view_bytes<'a>(
+    gltf: &gltf::Document,
+    document: &serde_json::Map<String, Value>,
+    buffers: &'a [Vec<u8>],
+) -> Result<ViewBytes<'a>, String> {
+    let raw = document.get("bufferViews").and_then(Value::as_array);
+    let mut views = Vec::new();
+    for view in gltf.views() {
+        let json = raw.and_then(|r| r.get(view.index()));
+        let compressed = json
+            .map(meshopt_view::compressed)
+            .transpose()
+            .map_err(|e| format!("buffer view {}: {e}", view.index()))?
+            .flatten();
+        let entry = match compressed {
+            Some(c) => {
+                let buffer = buffers.get(c.buffer).ok_or_else(|| {
+                    format!(
+                        "buffer view {}: its compressed stream names buffer {}, which the file lacks",
+                        view.index(),
+                        c.buffer
+                    )
+                })?;
+                let bytes = meshopt_view::decode(&c, buffer).map_err(|e| {
+                    format!(
+                        "buffer view {} (meshopt-compressed): cannot decode {e}",
+                        view.index()
+                    )
+                })?;
+                Some((Cow::Owned(bytes), Some(c.stride)))
+            }
+            None => buffers
+                .get(view.buffer().index())
+                .and_then(|b| b.get(view.offset()..view.offset().checked_add(view.length())?))
+                .map(|b| (Cow::Borrowed(b), view.stride())),
+        };
+        views.push(entry);
+    }
+    Ok(ViewBytes { views })
+}
+
+/// Reads the drawable contents of `gltf` (its buffer views' bytes in `views`).
+pub(crate) fn read(
+    gltf: &gltf::Document,
+    document: &serde_json::Map<String, Value>,
+    views: &ViewBytes<'_>,
+) -> Result<Model, String> {
+    let mut meshes = Vec::new();
+    for mesh in gltf.meshes() {
+        let mut primitives = Vec::new();
+        for primitive in mesh.primitives() {
+            if let Some(p) = read_primitive(&primitive, views).map_err(|e| {
+                format!(
+                    "mesh {} primitive {}: {e}",
+                    mesh.index(),
+                    primitive.index()
+                )
+            })? {
+                primitives.push(p);
+            }
+        }
+        meshes.push(primitives);
+    }
+    let mut model = Model {
+        meshes,
+        materials: material::read_materials(document),
+        ..Model::default()
+    };
+    let roots: Vec<gltf::Node> = match gltf.default_scene().or_else(|| gltf.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => gltf.nodes().collect(),
+    };
+    for node in roots {
+        visit(&node, &IDENTITY, 0, &mut model)?;
+    }
+    Ok(model)
+}
+
+/// Records `node` and its children under the parent transform `parent`.
+fn visit(
+    node: &gltf::Node,
+    parent: &Matrix,
+    depth: usize,
+    model: &mut Model,
+) -> Result<(), String> {
+    if depth > MAX_NODE_DEPTH {
+        return Err(format!(
+            "the node hierarchy nests deeper than {MAX_NODE_DEPTH} levels (a cycle?)"
+        ));
+    }
+    let world = multiply(parent, &node.transform().matrix());
+    if let Some(name) = node.name() {
+        model.nodes.push(SceneNode {
+            index: node.index(),
+            name: name.to_owned(),
+            world,
+        });
+    }
+    if let Some(mesh) = node.mesh() {
+        model.instances.push(Instance {
+            node: node.index(),
+            mesh: mesh.index(),
+            world,
+            weights: node
+                .weights()
+                .or_else(|| mesh.weights())
+                .map(<[f32]>::to_vec)
+                .unwrap_or_default(),
+        });
+    }
+    for child in node.children() {
+        visit(&child, &world, depth + 1, model)?;
+    }
+    Ok(())
+}
+
+/// `a × b`, column-major.
+pub(crate) fn multiply(a: &Matrix, b: &Matrix) -> Matrix {
+    let mut out = [[0.0f32; 4]; 4];
+    for (c, column) in out.iter_mut().enumerate() {
+        for (r, value) in column.iter_mut().enumerate() {
+            *value = (0..4).map(|k| a[k][r] * b[c][k]).sum();
+        }
+    }
+    out
+}
+
+/// Reads one primitive; `None` for points and lines.
+fn read_primitive(
+    primitive: &gltf::Primitive<'_>,
+    views: &ViewBytes<'_>,
+) -> Result<Option<Primitive>, String> {
+    let mode = primitive.mode();
+    if !matches!(
+        mode,
+        Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+    ) {
+        return Ok(None);
+    }
+    let positions: Vec<[f32; 3]> = match primitive.get(&gltf::Semantic::Positions) {
+        Some(a) => accessor::read_vectors(&a, views, 0.0)?,
+        None => return Err("it has no POSITION attribute".to_owned()),
+    };
+    let n = positions.len();
+    let attribute = |semantic: gltf::Semantic| -> Result<Option<gltf::Accessor<'_>>, String> {
+        match primitive.get(&semantic) {
+            Some(a) if a.count() != n => Err(format!(
+                "its {semantic:?} has {} elements for {n} vertices",
+                a.count()
+            )),
+            other => Ok(other),
+        }
+    };
+    let normals = attribute(gltf::Semantic::Normals)?
+        .map(|a| accessor::read_vectors::<3>(&a, views, 0.0))
+        .transpose()?;
+    let tangents = attribute(gltf::Semantic::Tangents)?
+        .map(|a| accessor::read_vectors::<4>(&a, views, 1.0))
+        .transpose()?;
+    let mut tex_coords = [None, None];
+    for (k, slot) in tex_coords.iter_mut().enumerate() {
+        *slot = attribute(gltf::Semantic::TexCoords(k as u32))?
+            .map(|a| accessor::read_vectors::<2>(&a, views, 0.0))
+            .transpose()?;
+    }
+    let colours = attribute(gltf::Semantic::Colors(0))?
+        .map(|a| accessor::read_vectors::<4>(&a, views, 1.0))
+        .transpose()?;
+    let raw: Vec<u32> = match primitive.indices() {
+        Some(a) => accessor::read_indices(&a, views)?,
+        None => (0..n as u32).collect(),
+    };
+    if let Some(bad) = raw.iter().find(|&&i| i as usize >= n) {
+        return Err(format!("index {bad} is beyond its {n} vertices"));
+    }
+    let indices = triangle_list(mode, &raw);
+    let mut targets = Vec::new();
+    for (t, target) in primitive.morph_targets().enumerate() {
+        let read = |a: Option<gltf::Accessor<'_>>| -> Result<Option<Vec<[f32; 3]>>, String> {
+            let Some(a) = a else { return Ok(None) };
+            let v = accessor::read_vectors::<3>(&a, views, 0.0)?;
+            if v.len() != n {
+                return Err(format!(
+                    "morph target {t} has {} deltas for {n} vertices",
+                    v.len()
+                ));
+            }
+            Ok(Some(v))
+        };
+        targets.push(TargetDeltas {
+            positions: read(target.positions())?.unwrap_or_else(|| vec![[0.0; 3]; n]),
+            normals: read(target.normals())?,
+        });
+    }
+    Ok(Some(Primitive {
+        positions,
+        normals,
+        tangents,
+        tex_coords,
+        colours,
+        indices,
+        targets,
+        material: primitive.material().index(),
+    }))
+}
+
+/// The triangles of a list, strip or fan as a list.
+fn triangle_list(mode: Mode, raw: &[u32]) -> Vec<u32> {
+    match mode {
+        Mode::TriangleStrip => (2..raw.len())
+            .flat_map(|i| {
+                if i % 2 == 0 {
+                    [raw[i - 2], raw[i - 1], raw[i]]
+                } else {
+                    [raw[i - 1], raw[i - 2], raw[i]]
+                }
+            })
+            .collect(),
+        Mode::TriangleFan => (2..raw.len())
+            .flat_map(|i| [raw[i - 1], raw[i], raw[0]])
+            .collect(),
+        _ => raw[..raw.len() / 3 * 3].to_vec(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn strips_and_fans_become_lists() {
+        assert_eq!(
+            triangle_list(Mode::TriangleStrip, &[0, 1, 2, 3]),
+            [0, 1, 2, 2, 1, 3]
+        );
+        assert_eq!(
+            triangle_list(Mode::TriangleFan, &[0, 1, 2, 3]),
+            [1, 2, 0, 2, 3, 0]
+        );
+    }
+
+    #[test]
+    fn matrices_multiply_column_major() {
+        let mut translate = IDENTITY;
+        translate[3] = [1.0, 2.0, 3.0, 1.0];
+        let mut scale = IDENTITY;
+        scale[0][0] = 2.0;
+        let m = multiply(&translate, &scale);
+        assert_eq!(m[0][0], 2.0);
+        assert_eq!(m[3], [1.0, 2.0, 3.0, 1.0]);
+    }
+}

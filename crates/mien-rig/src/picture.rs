@@ -1,0 +1,120 @@
+//! A face's images decoded to RGBA: PNG and JPEG through the `image` crate,
+//! KTX2 with Basis Universal (ETC1S or UASTC, as `KHR_texture_basisu` stores
+//! them) through the `basisu` transcoder; anything else is refused by name.
+
+/// The largest side of an image mien decodes.
+const MAX_SIDE: u32 = 8192;
+
+/// A decoded image: 8-bit RGBA rows, top row first, as the file stores its
+/// colours (sRGB for base colours, linear for normal maps).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Picture {
+    /// The width in pixels.
+    pub width: u32,
+    /// The height in pixels.
+    pub height: u32,
+    /// `width × height × 4` bytes.
+    pub rgba: Vec<u8>,
+}
+
+/// The kind of image in `bytes`, from its magic number.
+pub(crate) fn sniff(bytes: &[u8]) -> Option<&'static str> {
+    if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
+        Some("image/png")
+    } else if bytes.starts_with(&[0xFF, 0xD8, 0xFF]) {
+        Some("image/jpeg")
+    } else if bytes.len() >= 12 && &bytes[..4] == b"RIFF" && &bytes[8..12] == b"WEBP" {
+        Some("image/webp")
+    } else if bytes.starts_with(b"\xABKTX 20\xBB\r\n\x1a\n") {
+        Some("image/ktx2")
+    } else if bytes.len() >= 12 && &bytes[4..12] == b"ftypavif" {
+        Some("image/avif")
+    } else {
+        None
+    }
+}
+
+/// Decodes `bytes` (its kind found by its magic number, else `mime`).
+pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
+    let kind = sniff(bytes).or(mime.and_then(|m| {
+        ["image/png", "image/jpeg", "image/ktx2", "image/webp", "image/avif"]
+            .into_iter()
+            .find(|k| *k == m)
+    }));
+    let picture = match kind {
+        Some("image/png") => raster(bytes, image::ImageFormat::Png)?,
+        Some("image/jpeg") => raster(bytes, image::ImageFormat::Jpeg)?,
+        Some("image/ktx2") => basis(bytes)?,
+        Some(other) => {
+            return Err(format!(
+                "it is {other}, which mien does not decode (it reads PNG, JPEG and KTX2 with Basis Universal)"
+            ));
+        }
+        None => {
+            return Err(
+                "it is no image mien knows (it reads PNG, JPEG and KTX2 with Basis Universal)"
+                    .to_owned(),
+            );
+        }
+    };
+    Ok(picture)
+}
+
+/// Decodes a PNG or JPEG.
+fn raster(bytes: &[u8], format: image::ImageFormat) -> Result<Picture, String> {
+    let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(MAX_SIDE);
+    limits.max_image_height = Some(MAX_SIDE);
+    reader.limits(limits);
+    let decoded = reader.decode().map_err(|e| e.to_string())?.to_rgba8();
+    Ok(Picture {
+        width: decoded.width(),
+        height: decoded.height(),
+        rgba: decoded.into_raw(),
+    })
+}
+
+/// Transcodes level 0 of a Basis Universal `.ktx2` to RGBA.
+fn basis(bytes: &[u8]) -> Result<Picture, String> {
+    let texture =
+        basisu::Transcoder::new(bytes).map_err(|e| format!("a KTX2 file mien cannot read ({e:?})"))?;
+    let (width, height) = texture.base_dimensions();
+    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+        return Err(format!(
+            "a KTX2 image of {width}×{height} (mien reads sides of 1..={MAX_SIDE})"
+        ));
+    }
+    let rgba = texture
+        .transcode(0, basisu::TargetFormat::Rgba32, basisu::DecodeFlags::NONE)
+        .map_err(|e| format!("its Basis Universal data does not transcode ({e:?})"))?;
+    if rgba.len() != width as usize * height as usize * 4 {
+        return Err("its transcoded pixels do not fill the image".to_owned());
+    }
+    Ok(Picture {
+        width,
+        height,
+        rgba,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_png_decodes_and_strangers_are_named() {
+        let mut png = Vec::new();
+        let image = image::RgbaImage::from_fn(3, 2, |x, y| image::Rgba([x as u8 * 80, y as u8 * 200, 7, 255]));
+        image
+            .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+            .unwrap();
+        let picture = decode(&png, None).unwrap();
+        assert_eq!((picture.width, picture.height), (3, 2));
+        assert_eq!(&picture.rgba[4 * 4..4 * 5], &[80, 200, 7, 255]);
+        let webp = b"RIFF\0\0\0\0WEBPVP8 ";
+        assert!(decode(webp, None).unwrap_err().contains("image/webp"));
+        assert!(decode(b"\xABKTX 20\xBB\r\n\x1a\n\0\0", None).unwrap_err().contains("KTX2"));
+        assert!(decode(b"hello", Some("image/gif")).unwrap_err().contains("no image"));
+    }
+}
