@@ -10,13 +10,13 @@ use std::sync::Arc;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use mien_core::Frame;
-use mien_render::{Image, RenderOptions, Renderer, Style, View, contact_sheet};
+use mien_render::{Image, Orbit, RenderOptions, Renderer, Style, View, contact_sheet};
 use mien_timeline::{Engine, EngineOptions, ManualClock, Mode, Timeline};
 
 use mien_files::{FileAccess, shown};
 
 use crate::error::CliError;
-use crate::face_arg::{self, FaceSource, SHIPPED_HEAD_GLB};
+use crate::face_arg;
 use crate::output_folder::{self, OutputFolder};
 use crate::{bake, timeline_arg};
 
@@ -35,11 +35,14 @@ The output folder (default out/<timeline stem>/) gets frames/000000.png …, con
 their times, to look at), animation.glb and channels.csv (as `mien bake` writes them: per character in a \
 subfolder when there are several), and preview.mp4 with every voice when ffmpeg is on the PATH. The face is \
 --face, else the character's `face` in the timeline, else the shipped head; --map, else the character's `map`, \
-else the shipped rig maps drive it. MIEN_RENDER_BACKEND=gl|vulkan picks the graphics backend.",
+else the shipped rig maps drive it. Each face is turned upright and toward the camera whatever axes its file \
+uses (from its targets: the eyes above the mouth; else a head bone; else node transforms) and framed on the head; \
+--camera turns or moves the camera from there. MIEN_RENDER_BACKEND=gl|vulkan picks the graphics backend.",
     after_help = "Examples:\n  cargo run --release -- render timelines/greeting.ron\n  \
 mien render timelines/cutscene.ron                # Ana and Ben side by side\n  \
 mien render timelines/cutscene.ron --character Ana --style drawing --size 768\n  \
-mien render timelines/greeting.ron --face my_character.glb --out out/mine"
+mien render timelines/greeting.ron --face my_character.glb --out out/mine\n  \
+mien render timelines/greeting.ron --camera yaw=35,pitch=-10,distance=1.3"
 )]
 pub struct RenderArgs {
     /// The timeline (RON, or JSON for .json).
@@ -63,6 +66,12 @@ pub struct RenderArgs {
     #[arg(long, value_name = "STYLE", default_value = "realistic", value_parser = parse_style)]
     style: Style,
 
+    /// Where the camera stands: yaw and pitch in degrees from the front (yaw
+    /// positive toward the character's left, pitch positive from above) and
+    /// distance as a multiple of the portrait's, e.g. `yaw=30,pitch=10,distance=1.5`.
+    #[arg(long, value_name = "yaw=DEG,pitch=DEG,distance=X", default_value = "yaw=0,pitch=0,distance=1", value_parser = parse_camera, allow_hyphen_values = true)]
+    camera: Orbit,
+
     /// The size in pixels of each character's square of the image.
     #[arg(long, value_name = "PIXELS", default_value_t = 512, value_parser = clap::value_parser!(u32).range(16..=4096))]
     size: u32,
@@ -74,6 +83,10 @@ pub struct RenderArgs {
     /// Add mien's files to an existing folder that mien did not write (nothing else in it is touched, and a file of yours with an output's name is never replaced).
     #[arg(long)]
     force: bool,
+}
+
+fn parse_camera(s: &str) -> Result<Orbit, String> {
+    s.parse().map_err(|e: mien_render::ParseOrbitError| e.to_string())
 }
 
 fn parse_style(s: &str) -> Result<Style, String> {
@@ -99,11 +112,12 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
         Renderer::new(&RenderOptions::default()).map_err(|e| CliError::internal(e.to_string()))?;
     let mut scenes = Vec::new();
     for face in &faces {
-        let scene = match &face.source {
-            FaceSource::Shipped => renderer.load_face(SHIPPED_HEAD_GLB, &face.binding),
-            FaceSource::File(path) => renderer.open_face_with(path, &face.binding, access),
+        let scene = renderer
+            .load(&face.face, &face.binding)
+            .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
+        for w in scene.warnings() {
+            eprintln!("mien: warning: {}: {w}", face.source.label());
         }
-        .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
         scenes.push(scene);
     }
     let out_path = args
@@ -150,7 +164,10 @@ pub fn run(args: RenderArgs, access: &FileAccess) -> Result<(), CliError> {
             .progress_chars("=> "),
     );
     progress.set_message(format!("rendering {}", names.join(", ")));
-    let view = View::square(args.style, args.size);
+    let view = View {
+        camera: args.camera,
+        ..View::square(args.style, args.size)
+    };
     let mut frames: Vec<Vec<Frame>> = vec![Vec::with_capacity(count); picked.len()];
     let mut sheet: Vec<Image> = Vec::new();
     let mut labels: Vec<String> = Vec::new();

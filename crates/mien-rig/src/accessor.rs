@@ -50,7 +50,9 @@ fn component(bytes: &[u8], at: usize, data_type: DataType, normalized: bool) -> 
         (DataType::I16, false) => f32::from(i16::from_le_bytes([b[0], b[1]])),
         (DataType::U16, true) => f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0,
         (DataType::U16, false) => f32::from(u16::from_le_bytes([b[0], b[1]])),
-        (DataType::U32, true) => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f32 / 4_294_967_295.0,
+        (DataType::U32, true) => {
+            u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f32 / 4_294_967_295.0
+        }
         (DataType::U32, false) => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f32,
     })
 }

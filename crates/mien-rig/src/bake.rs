@@ -162,6 +162,22 @@ fn merge_buffers(face: &Face, document: &mut Map<String, Value>) -> Vec<u8> {
                         "byteOffset".to_owned(),
                         json!(offset + offsets.get(buffer).copied().unwrap_or(0)),
                     );
+                    // A meshopt stream names its own buffer: moved the same way.
+                    for name in crate::meshopt_view::MESHOPT_EXTENSIONS {
+                        if let Some(Value::Object(ext)) =
+                            view.get_mut("extensions").and_then(|e| e.get_mut(name))
+                        {
+                            let buffer =
+                                ext.get("buffer").and_then(Value::as_u64).unwrap_or(0) as usize;
+                            let offset =
+                                ext.get("byteOffset").and_then(Value::as_u64).unwrap_or(0) as usize;
+                            ext.insert("buffer".to_owned(), json!(0));
+                            ext.insert(
+                                "byteOffset".to_owned(),
+                                json!(offset + offsets.get(buffer).copied().unwrap_or(0)),
+                            );
+                        }
+                    }
                 }
             }
         }
@@ -170,6 +186,8 @@ fn merge_buffers(face: &Face, document: &mut Map<String, Value>) -> Vec<u8> {
             _ => Map::new(),
         };
         first.remove("uri");
+        // The merged buffer holds real bytes: it is no meshopt fallback.
+        first.remove("extensions");
         document.insert(
             "buffers".to_owned(),
             Value::Array(vec![Value::Object(first)]),

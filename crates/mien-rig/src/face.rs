@@ -290,9 +290,12 @@ impl Face {
                 .document
                 .get("bufferViews")
                 .and_then(|v| v.get(view as usize))
-                .ok_or_else(|| format!("image {index} names buffer view {view}, which the file lacks"))?;
+                .ok_or_else(|| {
+                    format!("image {index} names buffer view {view}, which the file lacks")
+                })?;
             let field = |name: &str| view.get(name).and_then(Value::as_u64).unwrap_or(0) as usize;
-            let (buffer, offset, length) = (field("buffer"), field("byteOffset"), field("byteLength"));
+            let (buffer, offset, length) =
+                (field("buffer"), field("byteOffset"), field("byteLength"));
             self.buffers
                 .get(buffer)
                 .and_then(|b| b.get(offset..offset.checked_add(length)?))
@@ -303,7 +306,9 @@ impl Face {
                 container::decode_data_uri(uri)
                     .ok_or_else(|| format!("image {index}: its data URI is not valid base64"))?,
             )
-        } else if let Some((_, _, bytes)) = self.external_images.iter().find(|(i, _, _)| *i == index) {
+        } else if let Some((_, _, bytes)) =
+            self.external_images.iter().find(|(i, _, _)| *i == index)
+        {
             std::borrow::Cow::Borrowed(bytes.as_slice())
         } else {
             return Err(format!(
@@ -388,9 +393,9 @@ fn resolve_buffers(
             .and_then(|b| b.get(index))
             .and_then(|b| b.get("extensions"))
             .is_some_and(|e| {
-                crate::meshopt_view::MESHOPT_EXTENSIONS
-                    .iter()
-                    .any(|name| e.get(name).and_then(|x| x.get("fallback")) == Some(&Value::Bool(true)))
+                crate::meshopt_view::MESHOPT_EXTENSIONS.iter().any(|name| {
+                    e.get(name).and_then(|x| x.get("fallback")) == Some(&Value::Bool(true))
+                })
             });
         let (uri, mut data) = match buffer.source() {
             // The uncompressed stand-in of meshopt streams: never read, its
@@ -525,7 +530,9 @@ fn read_meshes(
             let targets = primitive
                 .morph_targets()
                 .map(|t| MorphTarget {
-                    max_displacement: t.positions().map_or(Some(0.0), |a| max_displacement(&a, views)),
+                    max_displacement: t
+                        .positions()
+                        .map_or(Some(0.0), |a| max_displacement(&a, views)),
                     has_normals: t.normals().is_some(),
                 })
                 .collect();

@@ -34,6 +34,7 @@ pub mod material;
 mod meshopt_view;
 pub mod model;
 pub mod picture;
+pub mod rewrite;
 mod rig_map;
 pub mod synthetic;
 pub mod target_name;

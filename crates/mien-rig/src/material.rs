@@ -238,7 +238,9 @@ mod tests {
             ],
             "samplers": [{"wrapS": 33071, "magFilter": 9728}]
         });
-        let Value::Object(doc) = doc else { unreachable!() };
+        let Value::Object(doc) = doc else {
+            unreachable!()
+        };
         let materials = read_materials(&doc);
         let skin = &materials[0];
         assert_eq!(skin.base_colour, [0.5, 0.25, 1.0, 0.8]);

@@ -160,11 +160,7 @@ pub(crate) fn read(
         let mut primitives = Vec::new();
         for primitive in mesh.primitives() {
             if let Some(p) = read_primitive(&primitive, views).map_err(|e| {
-                format!(
-                    "mesh {} primitive {}: {e}",
-                    mesh.index(),
-                    primitive.index()
-                )
+                format!("mesh {} primitive {}: {e}", mesh.index(), primitive.index())
             })? {
                 primitives.push(p);
             }

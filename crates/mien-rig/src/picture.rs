@@ -37,9 +37,15 @@ pub(crate) fn sniff(bytes: &[u8]) -> Option<&'static str> {
 /// Decodes `bytes` (its kind found by its magic number, else `mime`).
 pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
     let kind = sniff(bytes).or(mime.and_then(|m| {
-        ["image/png", "image/jpeg", "image/ktx2", "image/webp", "image/avif"]
-            .into_iter()
-            .find(|k| *k == m)
+        [
+            "image/png",
+            "image/jpeg",
+            "image/ktx2",
+            "image/webp",
+            "image/avif",
+        ]
+        .into_iter()
+        .find(|k| *k == m)
     }));
     let picture = match kind {
         Some("image/png") => raster(bytes, image::ImageFormat::Png)?,
@@ -77,8 +83,8 @@ fn raster(bytes: &[u8], format: image::ImageFormat) -> Result<Picture, String> {
 
 /// Transcodes level 0 of a Basis Universal `.ktx2` to RGBA.
 fn basis(bytes: &[u8]) -> Result<Picture, String> {
-    let texture =
-        basisu::Transcoder::new(bytes).map_err(|e| format!("a KTX2 file mien cannot read ({e:?})"))?;
+    let texture = basisu::Transcoder::new(bytes)
+        .map_err(|e| format!("a KTX2 file mien cannot read ({e:?})"))?;
     let (width, height) = texture.base_dimensions();
     if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
         return Err(format!(
@@ -105,7 +111,9 @@ mod tests {
     #[test]
     fn a_png_decodes_and_strangers_are_named() {
         let mut png = Vec::new();
-        let image = image::RgbaImage::from_fn(3, 2, |x, y| image::Rgba([x as u8 * 80, y as u8 * 200, 7, 255]));
+        let image = image::RgbaImage::from_fn(3, 2, |x, y| {
+            image::Rgba([x as u8 * 80, y as u8 * 200, 7, 255])
+        });
         image
             .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
             .unwrap();
@@ -114,7 +122,15 @@ mod tests {
         assert_eq!(&picture.rgba[4 * 4..4 * 5], &[80, 200, 7, 255]);
         let webp = b"RIFF\0\0\0\0WEBPVP8 ";
         assert!(decode(webp, None).unwrap_err().contains("image/webp"));
-        assert!(decode(b"\xABKTX 20\xBB\r\n\x1a\n\0\0", None).unwrap_err().contains("KTX2"));
-        assert!(decode(b"hello", Some("image/gif")).unwrap_err().contains("no image"));
+        assert!(
+            decode(b"\xABKTX 20\xBB\r\n\x1a\n\0\0", None)
+                .unwrap_err()
+                .contains("KTX2")
+        );
+        assert!(
+            decode(b"hello", Some("image/gif"))
+                .unwrap_err()
+                .contains("no image")
+        );
     }
 }

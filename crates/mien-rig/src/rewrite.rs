@@ -1,0 +1,611 @@
+//! A loaded face written again as glTF in the encodings web-delivered faces
+//! use — quantized attributes (`KHR_mesh_quantization`), meshopt-compressed
+//! buffer views (`EXT_meshopt_compression`, encoded with the `meshopt` crate),
+//! sparse morph targets — turned to another up axis, or textured: real faces
+//! for testing every path of the reader and the renderer.
+
+use serde_json::{Value, json};
+
+use crate::Face;
+use crate::container;
+use crate::material::AlphaMode;
+
+/// How [`rewrite`] writes the face.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Rewrite {
+    /// Positions and deltas as normalised shorts, normals as normalised bytes,
+    /// with a node transform that restores their size (`KHR_mesh_quantization`).
+    pub quantize: bool,
+    /// Every vertex and index view compressed with meshopt (`EXT_meshopt_compression`).
+    pub meshopt: bool,
+    /// Morph targets as sparse accessors (only the vertices they move).
+    pub sparse: bool,
+    /// Turn the vertices so that the face's up is −Z and it looks along +Y,
+    /// with no node rotation to undo it.
+    pub minus_z_up: bool,
+    /// A PNG for the first material's base colour texture, mapped by a planar
+    /// projection from the front (the image's top at the top of the head).
+    pub texture_png: Option<Vec<u8>>,
+}
+
+/// The BIN chunk being written and the JSON lists that describe it.
+#[derive(Default)]
+struct Writer {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+    meshopt: bool,
+}
+
+impl Writer {
+    /// Appends a view of `data` (elements of `stride` bytes, `count` of them;
+    /// `encoded` its meshopt stream where compressed) and returns its index.
+    fn view(
+        &mut self,
+        data: &[u8],
+        stride: usize,
+        target: Option<u32>,
+        encoded: Option<(Vec<u8>, &str)>,
+    ) -> usize {
+        let mut view = json!({"buffer": 0, "byteLength": data.len()});
+        match encoded.filter(|_| self.meshopt) {
+            Some((stream, mode)) => {
+                self.bin.resize(self.bin.len().next_multiple_of(4), 0);
+                let offset = self.bin.len();
+                self.bin.extend_from_slice(&stream);
+                // The fallback buffer (1) holds nothing: readers decode the stream.
+                view["buffer"] = json!(1);
+                view["byteOffset"] = json!(0);
+                view["extensions"] = json!({"EXT_meshopt_compression": {
+                    "buffer": 0, "byteOffset": offset, "byteLength": stream.len(),
+                    "byteStride": stride, "count": data.len() / stride, "mode": mode
+                }});
+            }
+            None => {
+                self.bin.resize(self.bin.len().next_multiple_of(4), 0);
+                view["byteOffset"] = json!(self.bin.len());
+                self.bin.extend_from_slice(data);
+            }
+        }
+        if mode_is_attribute(target) {
+            view["byteStride"] = json!(stride);
+        }
+        if let Some(t) = target {
+            view["target"] = json!(t);
+        }
+        self.views.push(view);
+        self.views.len() - 1
+    }
+
+    fn accessor(&mut self, accessor: Value) -> usize {
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+
+    /// Vertex vectors: floats, or normalised shorts/bytes; returns the accessor.
+    fn vectors(&mut self, values: &[[f32; 3]], kind: Quant, min_max: bool) -> usize {
+        let (bytes, stride, component, normalized) = encode_vectors(values, kind);
+        let stream = match kind {
+            Quant::Float => meshopt::encode_vertex_buffer(values).ok(),
+            Quant::Short => meshopt::encode_vertex_buffer(&as_shorts(&bytes)).ok(),
+            Quant::Byte => meshopt::encode_vertex_buffer(&as_bytes4(&bytes)).ok(),
+        };
+        let view = self.view(
+            &bytes,
+            stride,
+            Some(34962),
+            stream.map(|s| (s, "ATTRIBUTES")),
+        );
+        let mut accessor = json!({
+            "bufferView": view, "componentType": component, "count": values.len(), "type": "VEC3"
+        });
+        if normalized {
+            accessor["normalized"] = json!(true);
+        }
+        if min_max {
+            let (lo, hi) = stored_bounds(&bytes, stride, kind);
+            accessor["min"] = json!(lo);
+            accessor["max"] = json!(hi);
+        }
+        self.accessor(accessor)
+    }
+}
+
+fn mode_is_attribute(target: Option<u32>) -> bool {
+    target == Some(34962)
+}
+
+/// How a vector attribute is stored.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Quant {
+    Float,
+    /// Normalised `i16`, padded to 8 bytes.
+    Short,
+    /// Normalised `i8`, padded to 4 bytes.
+    Byte,
+}
+
+/// The bytes, stride, component type and normalisation of `values` stored as `kind`.
+fn encode_vectors(values: &[[f32; 3]], kind: Quant) -> (Vec<u8>, usize, u32, bool) {
+    let mut out = Vec::new();
+    match kind {
+        Quant::Float => {
+            for v in values {
+                for c in v {
+                    out.extend_from_slice(&c.to_le_bytes());
+                }
+            }
+            (out, 12, 5126, false)
+        }
+        Quant::Short => {
+            for v in values {
+                for c in v {
+                    out.extend_from_slice(
+                        &((c.clamp(-1.0, 1.0) * 32767.0).round() as i16).to_le_bytes(),
+                    );
+                }
+                out.extend_from_slice(&[0, 0]);
+            }
+            (out, 8, 5122, true)
+        }
+        Quant::Byte => {
+            for v in values {
+                for c in v {
+                    out.push((c.clamp(-1.0, 1.0) * 127.0).round() as i8 as u8);
+                }
+                out.push(0);
+            }
+            (out, 4, 5120, true)
+        }
+    }
+}
+
+fn as_shorts(bytes: &[u8]) -> Vec<[i16; 4]> {
+    bytes
+        .chunks_exact(8)
+        .map(|c| [0, 1, 2, 3].map(|k| i16::from_le_bytes([c[2 * k], c[2 * k + 1]])))
+        .collect()
+}
+
+fn as_bytes4(bytes: &[u8]) -> Vec<[u8; 4]> {
+    bytes
+        .chunks_exact(4)
+        .map(|c| [c[0], c[1], c[2], c[3]])
+        .collect()
+}
+
+/// The per-component minimum and maximum of the stored values, as glTF's
+/// `min` and `max` give them (normalised values as the floats they stand for).
+fn stored_bounds(bytes: &[u8], stride: usize, kind: Quant) -> ([f32; 3], [f32; 3]) {
+    let mut lo = [f32::INFINITY; 3];
+    let mut hi = [f32::NEG_INFINITY; 3];
+    for e in bytes.chunks_exact(stride) {
+        for k in 0..3 {
+            let v = match kind {
+                Quant::Float => {
+                    f32::from_le_bytes([e[4 * k], e[4 * k + 1], e[4 * k + 2], e[4 * k + 3]])
+                }
+                Quant::Short => {
+                    (f32::from(i16::from_le_bytes([e[2 * k], e[2 * k + 1]])) / 32767.0).max(-1.0)
+                }
+                Quant::Byte => (f32::from(e[k] as i8) / 127.0).max(-1.0),
+            };
+            lo[k] = lo[k].min(v);
+            hi[k] = hi[k].max(v);
+        }
+    }
+    (lo, hi)
+}
+
+/// `v` turned so that +Y goes to −Z and +Z to +Y (when `turn`).
+fn turned(v: [f32; 3], turn: bool) -> [f32; 3] {
+    if turn { [v[0], v[2], -v[1]] } else { v }
+}
+
+/// Writes `face` again as a `.glb` as `options` say: one node per mesh (node
+/// transforms baked into the vertices), its materials' factors and modes, its
+/// target names.
+pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
+    let model = face.model();
+    let mut w = Writer {
+        meshopt: options.meshopt,
+        ..Writer::default()
+    };
+    let mut meshes = Vec::new();
+    let mut nodes = Vec::new();
+    for instance in &model.instances {
+        let Some(source) = model.meshes.get(instance.mesh) else {
+            continue;
+        };
+        let m = &instance.world;
+        let place = |p: [f32; 3], w: f32| -> [f32; 3] {
+            let v =
+                [0, 1, 2].map(|r| m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r] * w);
+            turned(v, options.minus_z_up)
+        };
+        // The mesh's box, for quantization and the planar texture projection.
+        let mut lo = [f32::INFINITY; 3];
+        let mut hi = [f32::NEG_INFINITY; 3];
+        for p in source.iter().flat_map(|p| &p.positions) {
+            let v = place(*p, 1.0);
+            for k in 0..3 {
+                lo[k] = lo[k].min(v[k]);
+                hi[k] = hi[k].max(v[k]);
+            }
+        }
+        let centre = [0, 1, 2].map(|k| (lo[k] + hi[k]) / 2.0);
+        let half = [0, 1, 2]
+            .map(|k| (hi[k] - lo[k]) / 2.0)
+            .into_iter()
+            .fold(1e-6f32, f32::max);
+        let mut primitives = Vec::new();
+        for p in source {
+            let positions: Vec<[f32; 3]> = p.positions.iter().map(|v| place(*v, 1.0)).collect();
+            let stored: Vec<[f32; 3]> = if options.quantize {
+                positions
+                    .iter()
+                    .map(|v| [0, 1, 2].map(|k| (v[k] - centre[k]) / half))
+                    .collect()
+            } else {
+                positions.clone()
+            };
+            let position = w.vectors(
+                &stored,
+                if options.quantize {
+                    Quant::Short
+                } else {
+                    Quant::Float
+                },
+                true,
+            );
+            let mut attributes = json!({"POSITION": position});
+            if let Some(normals) = &p.normals {
+                let normals: Vec<[f32; 3]> = normals.iter().map(|n| unit(place(*n, 0.0))).collect();
+                attributes["NORMAL"] = json!(w.vectors(
+                    &normals,
+                    if options.quantize {
+                        Quant::Byte
+                    } else {
+                        Quant::Float
+                    },
+                    false
+                ));
+            }
+            if options.texture_png.is_some() && p.material == Some(0) {
+                // From the front: u across the character from its right to its
+                // left, v down from the top of the head.
+                let (up, across) = if options.minus_z_up { (2, 0) } else { (1, 0) };
+                let uv: Vec<u8> = positions
+                    .iter()
+                    .flat_map(|v| {
+                        let u = (v[across] - lo[across]) / (hi[across] - lo[across]).max(1e-6);
+                        let t = if options.minus_z_up {
+                            (v[up] - lo[up]) / (hi[up] - lo[up]).max(1e-6)
+                        } else {
+                            1.0 - (v[up] - lo[up]) / (hi[up] - lo[up]).max(1e-6)
+                        };
+                        [u, t].into_iter().flat_map(f32::to_le_bytes)
+                    })
+                    .collect();
+                let values: Vec<[f32; 2]> = uv
+                    .chunks_exact(8)
+                    .map(|c| {
+                        [
+                            f32::from_le_bytes([c[0], c[1], c[2], c[3]]),
+                            f32::from_le_bytes([c[4], c[5], c[6], c[7]]),
+                        ]
+                    })
+                    .collect();
+                let stream = meshopt::encode_vertex_buffer(&values)
+                    .ok()
+                    .map(|s| (s, "ATTRIBUTES"));
+                let view = w.view(&uv, 8, Some(34962), stream);
+                attributes["TEXCOORD_0"] = json!(w.accessor(json!({
+                    "bufferView": view, "componentType": 5126, "count": positions.len(), "type": "VEC2"
+                })));
+            }
+            let mut targets = Vec::new();
+            for t in &p.targets {
+                let deltas: Vec<[f32; 3]> = t
+                    .positions
+                    .iter()
+                    .map(|d| {
+                        let d = place(*d, 0.0);
+                        if options.quantize {
+                            d.map(|c| c / half)
+                        } else {
+                            d
+                        }
+                    })
+                    .collect();
+                let kind = if options.quantize {
+                    Quant::Short
+                } else {
+                    Quant::Float
+                };
+                let accessor = if options.sparse {
+                    let mut moved: Vec<u32> = (0..deltas.len() as u32)
+                        .filter(|&i| deltas[i as usize] != [0.0; 3])
+                        .collect();
+                    // A sparse accessor holds at least one value: a target that
+                    // moves nothing stores vertex 0's zero.
+                    if moved.is_empty() {
+                        moved.push(0);
+                    }
+                    let index_bytes: Vec<u8> = moved.iter().flat_map(|i| i.to_le_bytes()).collect();
+                    let values: Vec<[f32; 3]> = moved.iter().map(|&i| deltas[i as usize]).collect();
+                    let (value_bytes, _, component, normalized) = encode_vectors(&values, kind);
+                    // Sparse values are tightly packed: drop the padding.
+                    let packed: Vec<u8> = match kind {
+                        Quant::Float => value_bytes,
+                        Quant::Short => value_bytes
+                            .chunks_exact(8)
+                            .flat_map(|c| c[..6].to_vec())
+                            .collect(),
+                        Quant::Byte => value_bytes
+                            .chunks_exact(4)
+                            .flat_map(|c| c[..3].to_vec())
+                            .collect(),
+                    };
+                    let indices = w.view(&index_bytes, 4, None, None);
+                    let values_view = w.view(&packed, 1, None, None);
+                    let (lo, hi) = if moved.is_empty() {
+                        ([0.0; 3], [0.0; 3])
+                    } else {
+                        let (l, h) = stored_bounds(
+                            &encode_vectors(&values, kind).0,
+                            match kind {
+                                Quant::Float => 12,
+                                Quant::Short => 8,
+                                Quant::Byte => 4,
+                            },
+                            kind,
+                        );
+                        (
+                            [0, 1, 2].map(|k| l[k].min(0.0)),
+                            [0, 1, 2].map(|k| h[k].max(0.0)),
+                        )
+                    };
+                    let mut a = json!({
+                        "componentType": component, "count": deltas.len(), "type": "VEC3",
+                        "min": lo, "max": hi
+                    });
+                    if !moved.is_empty() {
+                        a["sparse"] = json!({
+                            "count": moved.len(),
+                            "indices": {"bufferView": indices, "componentType": 5125},
+                            "values": {"bufferView": values_view}
+                        });
+                    }
+                    if normalized {
+                        a["normalized"] = json!(true);
+                    }
+                    w.accessor(a)
+                } else {
+                    w.vectors(&deltas, kind, true)
+                };
+                targets.push(json!({"POSITION": accessor}));
+            }
+            let index_bytes: Vec<u8> = p.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+            let stream = meshopt::encode_index_buffer(&p.indices, positions.len())
+                .ok()
+                .map(|s| (s, "TRIANGLES"));
+            let view = w.view(&index_bytes, 4, Some(34963), stream);
+            let indices = w.accessor(json!({
+                "bufferView": view, "componentType": 5125, "count": p.indices.len(), "type": "SCALAR"
+            }));
+            let mut primitive = json!({"attributes": attributes, "indices": indices});
+            if !targets.is_empty() {
+                primitive["targets"] = json!(targets);
+            }
+            if let Some(material) = p.material {
+                primitive["material"] = json!(material);
+            }
+            primitives.push(primitive);
+        }
+        let names = face
+            .meshes()
+            .get(instance.mesh)
+            .map(|m| m.target_names.clone())
+            .unwrap_or_default();
+        let mut mesh = json!({"primitives": primitives});
+        if let Some(name) = face
+            .meshes()
+            .get(instance.mesh)
+            .and_then(|m| m.name.clone())
+        {
+            mesh["name"] = json!(name);
+        }
+        if !names.is_empty() {
+            mesh["extras"] = json!({"targetNames": names});
+        }
+        meshes.push(mesh);
+        let mut node = json!({"mesh": meshes.len() - 1});
+        if options.quantize {
+            node["translation"] = json!(centre);
+            node["scale"] = json!([half, half, half]);
+        }
+        nodes.push(node);
+    }
+    let materials: Vec<Value> = model
+        .materials
+        .iter()
+        .enumerate()
+        .map(|(i, m)| {
+            let mut pbr = json!({
+                "baseColorFactor": m.base_colour,
+                "metallicFactor": m.metallic,
+                "roughnessFactor": m.roughness
+            });
+            if i == 0 && options.texture_png.is_some() {
+                pbr["baseColorFactor"] = json!([1.0, 1.0, 1.0, 1.0]);
+                pbr["baseColorTexture"] = json!({"index": 0});
+            }
+            let mut out = json!({"pbrMetallicRoughness": pbr});
+            match m.alpha_mode {
+                AlphaMode::Opaque => {}
+                AlphaMode::Mask { cutoff } => {
+                    out["alphaMode"] = json!("MASK");
+                    out["alphaCutoff"] = json!(cutoff);
+                }
+                AlphaMode::Blend => out["alphaMode"] = json!("BLEND"),
+            }
+            if m.double_sided {
+                out["doubleSided"] = json!(true);
+            }
+            out
+        })
+        .collect();
+    let mut document = json!({
+        "asset": {"version": "2.0", "generator": "mien-rig rewrite"},
+        "scene": 0,
+        "scenes": [{"nodes": (0..nodes.len()).collect::<Vec<_>>()}],
+        "nodes": nodes,
+        "meshes": meshes,
+        "materials": materials,
+    });
+    if let Some(png) = &options.texture_png {
+        let view = w.view(png, 1, None, None);
+        document["images"] = json!([{"bufferView": view, "mimeType": "image/png"}]);
+        document["textures"] = json!([{"source": 0, "sampler": 0}]);
+        document["samplers"] = json!([{"magFilter": 9729, "minFilter": 9987}]);
+    }
+    let mut extensions = Vec::new();
+    if options.quantize {
+        extensions.push("KHR_mesh_quantization");
+    }
+    if options.meshopt {
+        extensions.push("EXT_meshopt_compression");
+    }
+    if !extensions.is_empty() {
+        document["extensionsUsed"] = json!(extensions);
+        document["extensionsRequired"] = json!(extensions);
+    }
+    w.bin.resize(w.bin.len().next_multiple_of(4), 0);
+    let mut buffers = vec![json!({"byteLength": w.bin.len()})];
+    if options.meshopt {
+        let fallback: usize = w
+            .views
+            .iter()
+            .filter(|v| v["buffer"] == json!(1))
+            .map(|v| v["byteLength"].as_u64().unwrap_or(0) as usize)
+            .max()
+            .unwrap_or(0);
+        buffers.push(json!({
+            "byteLength": fallback.max(4),
+            "extensions": {"EXT_meshopt_compression": {"fallback": true}}
+        }));
+    }
+    document["buffers"] = json!(buffers);
+    document["bufferViews"] = json!(w.views);
+    document["accessors"] = json!(w.accessors);
+    let json = serde_json::to_vec(&document).unwrap_or_default();
+    container::write_glb(&json, &w.bin)
+}
+
+fn unit(v: [f32; 3]) -> [f32; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    if l > 0.0 {
+        v.map(|c| c / l)
+    } else {
+        [0.0, 0.0, 1.0]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn head() -> Face {
+        Face::open(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/faces/head.glb"),
+        )
+        .unwrap()
+    }
+
+    /// The largest displacement of every target of the first mesh.
+    fn displacements(face: &Face) -> Vec<f32> {
+        face.meshes()[0].primitives[0]
+            .targets
+            .iter()
+            .map(|t| t.max_displacement.unwrap())
+            .collect()
+    }
+
+    #[test]
+    fn every_encoding_reads_back_as_the_same_face() {
+        let head = head();
+        let plain = displacements(&head);
+        assert!(plain.iter().filter(|d| **d > 0.0).count() > 40);
+        for options in [
+            Rewrite {
+                sparse: true,
+                ..Rewrite::default()
+            },
+            Rewrite {
+                quantize: true,
+                ..Rewrite::default()
+            },
+            Rewrite {
+                meshopt: true,
+                ..Rewrite::default()
+            },
+            Rewrite {
+                quantize: true,
+                meshopt: true,
+                sparse: false,
+                ..Rewrite::default()
+            },
+            Rewrite {
+                quantize: true,
+                sparse: true,
+                ..Rewrite::default()
+            },
+        ] {
+            let glb = rewrite(&head, &options);
+            let face = Face::from_slice(&glb).unwrap_or_else(|e| panic!("{options:?}: {e}"));
+            assert_eq!(face.meshes()[0].target_names, head.meshes()[0].target_names);
+            let model = face.model();
+            let original = head.model();
+            // Positions in the world agree within quantization (1/32767 of the head's half size).
+            let world = |m: &crate::model::Model, p: [f32; 3]| {
+                let w = &m.instances[0].world;
+                [0, 1, 2].map(|r| w[0][r] * p[0] + w[1][r] * p[1] + w[2][r] * p[2] + w[3][r])
+            };
+            let a = world(original, original.meshes[0][0].positions[10]);
+            let b = world(model, model.meshes[0][0].positions[10]);
+            for k in 0..3 {
+                assert!((a[k] - b[k]).abs() < 1e-4, "{options:?}: {a:?} vs {b:?}");
+            }
+            // Sparse, quantized or compressed, every target's true displacement is reported
+            // (quantized ones in the mesh's own units, 1 / its node's scale).
+            let scale = model.instances[0].world[0][0];
+            for (d, want) in displacements(&face).iter().zip(&plain) {
+                assert!(
+                    (d * scale - want).abs() < 2e-4,
+                    "{options:?}: {d} × {scale} vs {want}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_corrupt_meshopt_stream_is_an_error_naming_the_view() {
+        let glb = rewrite(
+            &head(),
+            &Rewrite {
+                meshopt: true,
+                ..Rewrite::default()
+            },
+        );
+        // Flip bytes in the middle of the BIN chunk, inside the streams.
+        let mut broken = glb.clone();
+        let json_length = u32::from_le_bytes([glb[12], glb[13], glb[14], glb[15]]) as usize;
+        let bin = 20 + json_length + 8;
+        for b in &mut broken[bin..bin + 64] {
+            *b ^= 0x5A;
+        }
+        let error = Face::from_slice(&broken).unwrap_err().to_string();
+        assert!(error.contains("meshopt"), "{error}");
+    }
+}
