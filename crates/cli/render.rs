@@ -86,7 +86,8 @@ pub struct RenderArgs {
 }
 
 fn parse_camera(s: &str) -> Result<Orbit, String> {
-    s.parse().map_err(|e: mien_render::ParseOrbitError| e.to_string())
+    s.parse()
+        .map_err(|e: mien_render::ParseOrbitError| e.to_string())
 }
 
 fn parse_style(s: &str) -> Result<Style, String> {

@@ -163,7 +163,11 @@ impl Camera {
             (eye, [0.0, 0.0, -1.0], near, far)
         } else {
             let (yaw, pitch) = (orbit.yaw_deg.to_radians(), orbit.pitch_deg.to_radians());
-            let out = [yaw.sin() * pitch.cos(), pitch.sin(), yaw.cos() * pitch.cos()];
+            let out = [
+                yaw.sin() * pitch.cos(),
+                pitch.sin(),
+                yaw.cos() * pitch.cos(),
+            ];
             let d = (front - centre[2] + distance) * orbit.distance;
             let eye = math::add(centre, math::scale(out, d));
             let radius = math::dot(scene_half, scene_half).sqrt().max(fit);
@@ -276,7 +280,10 @@ mod tests {
         let side = Camera::framing(&face, &scene, 1.0, &orbit);
         assert!(side.eye[0] > 0.0, "the camera is on the character's left");
         let nose = ndc(&side, [0.0, 1.6, 0.1]);
-        assert!(nose[0] < 0.0, "the nose points to the image's left: {nose:?}");
+        assert!(
+            nose[0] < 0.0,
+            "the nose points to the image's left: {nose:?}"
+        );
         let feet = ndc(&side, [0.0, 0.0, -0.2]);
         assert!(feet[2] > 0.0 && feet[2] < 1.0);
     }

@@ -113,9 +113,7 @@ impl Primitive {
     /// The weight of target `t` for the binding weight buffer `weights`.
     pub fn weight(&self, weights: &[f32], t: usize) -> f32 {
         match &self.weights {
-            WeightSource::Binding { offset, .. } => {
-                weights.get(offset + t).copied().unwrap_or(0.0)
-            }
+            WeightSource::Binding { offset, .. } => weights.get(offset + t).copied().unwrap_or(0.0),
             WeightSource::Fixed(fixed) => fixed.get(t).copied().unwrap_or(0.0),
         }
     }
@@ -367,12 +365,7 @@ fn place(
         Some((slot, uv)) => {
             let [a, b] = slot.transform;
             uv.iter()
-                .map(|[u, v]| {
-                    [
-                        a[0] * u + a[1] * v + a[2],
-                        b[0] * u + b[1] * v + b[2],
-                    ]
-                })
+                .map(|[u, v]| [a[0] * u + a[1] * v + a[2], b[0] * u + b[1] * v + b[2]])
                 .collect()
         }
         None => vec![[0.0; 2]; n],

@@ -83,14 +83,21 @@ pub(crate) fn transform_vector(m: &Mat4, d: Vec3) -> Vec3 {
 }
 
 /// The matrix that transforms normals for `m`: the inverse transpose of its
-/// linear part (as a 4×4 with no translation), and the linear part's determinant.
+/// linear part (as a 4×4 with no translation), scaled to keep a uniformly
+/// scaled normal's length (so that normal deltas keep theirs relative to the
+/// rest normal), and the linear part's determinant.
 pub(crate) fn normal_matrix(m: &Mat4) -> (Mat4, f32) {
     let column = |c: usize| [m[c][0], m[c][1], m[c][2]];
     let (a0, a1, a2) = (column(0), column(1), column(2));
     // The inverse transpose of a 3×3 matrix with columns a0, a1, a2 has the
     // columns a1×a2, a2×a0, a0×a1 divided by the determinant.
     let det = dot(a0, cross(a1, a2));
-    let inv = if det.abs() > 1e-30 { 1.0 / det } else { 0.0 };
+    // cbrt(|det|) / det: the inverse transpose times the scale of a uniform scaling.
+    let inv = if det.abs() > 1e-30 {
+        det.abs().cbrt() / det
+    } else {
+        0.0
+    };
     let mut out = IDENTITY;
     for (c, v) in [cross(a1, a2), cross(a2, a0), cross(a0, a1)]
         .into_iter()
@@ -181,7 +188,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn normal_matrix_of_a_scale_is_its_inverse() {
+    fn normal_matrix_of_a_scale_is_its_inverse_times_its_mean_scale() {
         let m = [
             [2.0, 0.0, 0.0, 0.0],
             [0.0, 4.0, 0.0, 0.0],
@@ -190,7 +197,20 @@ mod tests {
         ];
         let (n, det) = normal_matrix(&m);
         assert_eq!(det, -8.0);
-        assert_eq!(transform_vector(&n, [1.0, 1.0, 1.0]), [0.5, 0.25, -1.0]);
+        // The inverse (0.5, 0.25, −1) times cbrt(8) = 2.
+        assert_eq!(transform_vector(&n, [1.0, 1.0, 1.0]), [1.0, 0.5, -2.0]);
+        let uniform = [
+            [3.0, 0.0, 0.0, 0.0],
+            [0.0, 3.0, 0.0, 0.0],
+            [0.0, 0.0, 3.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+        ];
+        let (n, _) = normal_matrix(&uniform);
+        let d = transform_vector(&n, [0.0, 0.25, 0.0]);
+        assert!(
+            (d[1] - 0.25).abs() < 1e-6,
+            "a uniform scale keeps a normal delta's length: {d:?}"
+        );
     }
 
     #[test]

@@ -168,12 +168,22 @@ pub(crate) fn find_frame(
 
 /// Turns `primitives` upright (see the module docs): positions, normals and
 /// deltas rotated so that the face's up is +Y and it looks along +Z.
-pub(crate) fn make_upright(primitives: &mut [Primitive], binding: &RigBinding, nodes: &[SceneNode]) {
+pub(crate) fn make_upright(
+    primitives: &mut [Primitive],
+    binding: &RigBinding,
+    nodes: &[SceneNode],
+) {
     let frame = find_frame(primitives, binding, nodes);
     if frame == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
         return;
     }
-    let turn = |v: Vec3| [math::dot(frame[0], v), math::dot(frame[1], v), math::dot(frame[2], v)];
+    let turn = |v: Vec3| {
+        [
+            math::dot(frame[0], v),
+            math::dot(frame[1], v),
+            math::dot(frame[2], v),
+        ]
+    };
     for p in primitives {
         for v in p
             .positions

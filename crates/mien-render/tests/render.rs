@@ -436,3 +436,119 @@ fn a_missing_adapter_names_what_to_install() {
         "{message}"
     );
 }
+
+/// The shipped head written again as `options` say, loaded and bound.
+fn rewritten(options: &mien_rig::rewrite::Rewrite) -> (Face, FaceScene) {
+    let glb = mien_rig::rewrite::rewrite(&HEAD.face, options);
+    let face = Face::from_slice(&glb).expect("the rewritten head loads");
+    let binding = RigBinding::automatic(&face).expect("the rewritten head binds");
+    let scene = RENDERER
+        .load(&face, &binding)
+        .expect("the rewritten head renders");
+    (face, scene)
+}
+
+#[test]
+fn a_quantized_meshopt_compressed_head_renders_as_the_plain_one() {
+    let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        quantize: true,
+        meshopt: true,
+        ..Default::default()
+    });
+    let view = View::square(Style::Realistic, SIZE);
+    for frame in [Frame::NEUTRAL, jaw_open()] {
+        let compressed = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+        let plain = render(&frame, Style::Realistic);
+        let changed = differing(&compressed, &plain).len();
+        assert!(
+            changed * 200 < (SIZE * SIZE) as usize,
+            "{changed} pixels differ from the plain head"
+        );
+    }
+}
+
+#[test]
+fn a_minus_z_up_head_without_node_rotation_renders_upright() {
+    let (face, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        minus_z_up: true,
+        sparse: true,
+        ..Default::default()
+    });
+    assert_eq!(
+        face.nodes()[0].rotation,
+        [0.0, 0.0, 0.0, 1.0],
+        "no node rotation"
+    );
+    let view = View::square(Style::Realistic, SIZE);
+    let turned = RENDERER.render_frame(&scene, &jaw_open(), &view).unwrap();
+    let upright = render(&jaw_open(), Style::Realistic);
+    let changed = differing(&turned, &upright).len();
+    assert!(
+        changed * 200 < (SIZE * SIZE) as usize,
+        "{changed} pixels differ from the upright head: the −Z-up file is shown as the +Y-up one"
+    );
+    // The eyes are above the mouth: the open jaw changes only the image's lower half.
+    let neutral = RENDERER
+        .render_frame(&scene, &Frame::NEUTRAL, &view)
+        .unwrap();
+    let moved = differing(&neutral, &turned);
+    assert!(moved.len() > 300);
+    assert!(
+        moved.iter().all(|(_, y)| *y > SIZE / 3),
+        "the jaw moves below the eyes"
+    );
+}
+
+/// A texture whose left half (the character's right) is red and right half blue.
+fn halves_png() -> Vec<u8> {
+    let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();
+    for y in 0..64 {
+        for x in 0..64 {
+            let p = if x < 32 {
+                [220, 40, 40, 255]
+            } else {
+                [40, 60, 220, 255]
+            };
+            image.set_pixel(x, y, p);
+        }
+    }
+    image.to_png().unwrap()
+}
+
+#[test]
+fn a_textured_head_shows_its_texture_in_both_styles() {
+    let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        texture_png: Some(halves_png()),
+        quantize: true,
+        ..Default::default()
+    });
+    for style in Style::ALL {
+        let image = RENDERER
+            .render_frame(&scene, &Frame::NEUTRAL, &View::square(style, SIZE))
+            .unwrap();
+        let (mut red, mut blue) = (0, 0);
+        let (mut misplaced_red, mut misplaced_blue) = (0, 0);
+        for y in 0..SIZE {
+            for x in 0..SIZE {
+                let [r, g, b, _] = image.pixel(x, y).unwrap().map(i32::from);
+                let left = x < SIZE / 2;
+                if r > b + 60 && r > g + 60 {
+                    red += 1;
+                    misplaced_red += usize::from(!left);
+                }
+                if b > r + 60 && b > g + 30 {
+                    blue += 1;
+                    misplaced_blue += usize::from(left);
+                }
+            }
+        }
+        assert!(
+            red > 2000 && blue > 2000,
+            "{style}: {red} red and {blue} blue pixels"
+        );
+        assert!(
+            misplaced_red * 20 < red && misplaced_blue * 20 < blue,
+            "{style}: red on the image's left, blue on its right ({misplaced_red}, {misplaced_blue} astray)"
+        );
+    }
+}

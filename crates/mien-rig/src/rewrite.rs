@@ -384,7 +384,17 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 } else {
                     w.vectors(&deltas, kind, true)
                 };
-                targets.push(json!({"POSITION": accessor}));
+                let mut target = json!({"POSITION": accessor});
+                if let Some(normals) = &t.normals {
+                    let deltas: Vec<[f32; 3]> = normals.iter().map(|n| place(*n, 0.0)).collect();
+                    let kind = if options.quantize {
+                        Quant::Short
+                    } else {
+                        Quant::Float
+                    };
+                    target["NORMAL"] = json!(w.vectors(&deltas, kind, false));
+                }
+                targets.push(target);
             }
             let index_bytes: Vec<u8> = p.indices.iter().flat_map(|i| i.to_le_bytes()).collect();
             let stream = meshopt::encode_index_buffer(&p.indices, positions.len())
