@@ -174,3 +174,70 @@ fn every_character_is_in_frame_side_by_side() {
     assert!(sheet.width() > 48 && sheet.height() >= 48);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_compressed_turned_textured_face_renders_from_another_camera() {
+    let dir = scratch("web_face");
+    let timeline = dir.join("short.ron");
+    std::fs::write(&timeline, SHORT).unwrap();
+    let head = mien_rig::Face::open(&root().join("assets/faces/head.glb")).unwrap();
+    let png = mien_render::Image::from_rgba(2, 1, vec![200, 60, 60, 255, 60, 60, 200, 255])
+        .unwrap()
+        .to_png()
+        .unwrap();
+    let face = |texture: Vec<u8>| {
+        mien_rig::rewrite::rewrite(
+            &head,
+            &mien_rig::rewrite::Rewrite {
+                quantize: true,
+                meshopt: true,
+                minus_z_up: true,
+                texture_png: Some(texture),
+                ..Default::default()
+            },
+        )
+    };
+    let good = dir.join("web_face.glb");
+    std::fs::write(&good, face(png)).unwrap();
+    let t = timeline.display().to_string();
+    let out_dir = dir.join("out");
+    let out = mien(&[
+        "render",
+        &t,
+        "--face",
+        &good.display().to_string(),
+        "--size",
+        "64",
+        "--camera",
+        "yaw=-25,pitch=5,distance=1.2",
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    let message = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{message}");
+    assert!(!message.contains("warning"), "{message}");
+    assert!(out_dir.join("frames/000010.png").is_file());
+    // A texture mien cannot decode: drawn in its material's colour, with a warning.
+    let webp = dir.join("webp_face.glb");
+    std::fs::write(&webp, face(b"RIFF\0\0\0\0WEBPVP8 \0\0\0\0".to_vec())).unwrap();
+    let out = mien(&[
+        "render",
+        &t,
+        "--face",
+        &webp.display().to_string(),
+        "--size",
+        "32",
+        "--out",
+        &dir.join("webp").display().to_string(),
+    ]);
+    let message = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{message}");
+    assert!(
+        message.contains("warning") && message.contains("image/webp"),
+        "{message}"
+    );
+    let out = mien(&["render", &t, "--camera", "roll=10"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("roll"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -193,8 +193,10 @@ fn bad_faces_are_clear_errors_with_exit_2() {
     let no_targets = SyntheticFace::new(vec![SyntheticMesh::new("statue", &[])]).to_glb();
     assert!(refused("statue.glb", &no_targets).contains("no morph targets"));
     let mut compressed = character();
-    compressed.required_extensions = vec!["EXT_meshopt_compression".to_owned()];
-    assert!(refused("compressed.glb", &compressed.to_glb()).contains("`EXT_meshopt_compression`"));
+    compressed.required_extensions = vec!["KHR_draco_mesh_compression".to_owned()];
+    assert!(
+        refused("compressed.glb", &compressed.to_glb()).contains("`KHR_draco_mesh_compression`")
+    );
     let glb = character().to_glb();
     assert!(refused("truncated.glb", &glb[..glb.len() / 2]).contains("truncated"));
     assert!(refused("picture.glb", b"\x89PNG\r\n\x1a\n....").contains("not a glTF file"));
@@ -203,4 +205,36 @@ fn bad_faces_are_clear_errors_with_exit_2() {
     let out = mien(&["rig", "inspect", "/nonexistent/face.glb"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("cannot read"));
+}
+
+/// The `max_displacement` of every target of the first mesh in `inspect --format json`.
+fn displacements(path: &str) -> Vec<f64> {
+    let out = mien(&["rig", "inspect", path, "--format", "json"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let json: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
+    let mesh = &json["meshes"][0];
+    let targets = mesh["primitives"][0]["max_displacement"]
+        .as_array()
+        .unwrap_or_else(|| panic!("{mesh}"));
+    targets.iter().map(|d| d.as_f64().unwrap()).collect()
+}
+
+#[test]
+fn sparse_quantized_and_compressed_targets_report_their_true_deltas() {
+    let head_path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faces/head.glb");
+    let head = mien_rig::Face::open(head_path.as_ref()).unwrap();
+    let plain = displacements(head_path);
+    assert!(plain.iter().filter(|d| **d > 0.001).count() > 40, "{plain:?}");
+    let sparse = mien_rig::rewrite::rewrite(
+        &head,
+        &mien_rig::rewrite::Rewrite {
+            sparse: true,
+            meshopt: true,
+            ..Default::default()
+        },
+    );
+    let path = write("sparse_head.glb", &sparse);
+    for (got, want) in displacements(&path).iter().zip(&plain) {
+        assert!((got - want).abs() < 1e-5, "{got} vs {want}");
+    }
 }
