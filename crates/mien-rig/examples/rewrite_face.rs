@@ -1,0 +1,28 @@
+//! Writes a face again in the encodings web-delivered faces use, to look at or
+//! to try mien on: `cargo run -p mien-rig --example rewrite_face -- IN.glb OUT.glb
+//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--texture FILE.png]`.
+
+use mien_rig::Face;
+use mien_rig::rewrite::{Rewrite, rewrite};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let input = args.next().ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
+    let output = args.next().ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
+    let mut options = Rewrite::default();
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "--quantize" => options.quantize = true,
+            "--meshopt" => options.meshopt = true,
+            "--sparse" => options.sparse = true,
+            "--minus-z-up" => options.minus_z_up = true,
+            "--texture" => {
+                options.texture_png = Some(std::fs::read(args.next().ok_or("--texture needs a PNG")?)?)
+            }
+            other => return Err(format!("unknown option {other}").into()),
+        }
+    }
+    let face = Face::open(input.as_ref())?;
+    std::fs::write(&output, rewrite(&face, &options))?;
+    Ok(())
+}
