@@ -224,7 +224,10 @@ fn sparse_quantized_and_compressed_targets_report_their_true_deltas() {
     let head_path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/faces/head.glb");
     let head = mien_rig::Face::open(head_path.as_ref()).unwrap();
     let plain = displacements(head_path);
-    assert!(plain.iter().filter(|d| **d > 0.001).count() > 40, "{plain:?}");
+    assert!(
+        plain.iter().filter(|d| **d > 0.001).count() > 40,
+        "{plain:?}"
+    );
     let sparse = mien_rig::rewrite::rewrite(
         &head,
         &mien_rig::rewrite::Rewrite {

@@ -43,6 +43,8 @@ pub(crate) struct Material {
     /// The base colour texture's index in the face's list of textures the
     /// renderer uploads ([`Geometry::textures`]), if any.
     pub texture: Option<usize>,
+    /// The normal map's index in that list and its scale, if any.
+    pub normal_map: Option<(usize, f32)>,
 }
 
 impl Default for Material {
@@ -54,6 +56,7 @@ impl Default for Material {
             double_sided: false,
             id: 0,
             texture: None,
+            normal_map: None,
         }
     }
 }
@@ -135,6 +138,8 @@ pub(crate) struct Texture {
     pub picture: mien_rig::picture::Picture,
     /// How it is sampled.
     pub sampler: mien_rig::material::Sampler,
+    /// Whether it holds colours (sRGB) rather than normals (linear).
+    pub srgb: bool,
 }
 
 /// A face's geometry: every primitive of every node of the scene.
@@ -158,7 +163,7 @@ impl Geometry {
         check_binding(face, binding)?;
         let model = face.model();
         let mut textures: Vec<Texture> = Vec::new();
-        let mut texture_of: Vec<(usize, Option<usize>)> = Vec::new();
+        let mut texture_of: Vec<(usize, bool, Option<usize>)> = Vec::new();
         let mut warnings = Vec::new();
         let mut primitives = Vec::new();
         for instance in &model.instances {
@@ -175,12 +180,46 @@ impl Geometry {
             };
             for p in source {
                 let gltf_material = model.material_of(p);
-                let slot = gltf_material.base_colour_texture.as_ref();
-                let texture = match slot {
-                    Some(slot) => {
-                        texture_for(face, slot, &mut textures, &mut texture_of, &mut warnings)
+                let base_slot = gltf_material.base_colour_texture.as_ref();
+                let normal_slot = gltf_material.normal_texture.as_ref();
+                let texture = base_slot.and_then(|slot| {
+                    texture_for(
+                        face,
+                        slot,
+                        true,
+                        &mut textures,
+                        &mut texture_of,
+                        &mut warnings,
+                    )
+                });
+                // One set of texture coordinates reaches the shader: a normal map
+                // on another set (or transform) than the base colour's is left out.
+                let slot = base_slot.or(normal_slot.map(|(s, _)| s));
+                let normal_map = match (normal_slot, slot) {
+                    (Some((n, scale)), Some(s))
+                        if n.tex_coord == s.tex_coord && n.transform == s.transform =>
+                    {
+                        texture_for(
+                            face,
+                            n,
+                            false,
+                            &mut textures,
+                            &mut texture_of,
+                            &mut warnings,
+                        )
+                        .map(|t| (t, *scale))
                     }
-                    None => None,
+                    (Some((n, _)), _) => {
+                        let note = format!(
+                            "the normal map of texture {} is left out: it uses other texture coordinates than the base colour",
+                            n.texture
+                        );
+                        if !warnings.contains(&note) {
+                            warnings.push(note);
+                        }
+                        None
+                    }
+                    (None, _) => None,
                 };
                 let material = Material {
                     base_colour: gltf_material.base_colour,
@@ -193,6 +232,7 @@ impl Geometry {
                     double_sided: gltf_material.double_sided,
                     id: p.material.map_or(0, |i| i as u32 + 1),
                     texture,
+                    normal_map,
                 };
                 primitives.push(place(p, &instance.world, slot, material, &weights));
             }
@@ -231,11 +271,15 @@ impl Geometry {
 fn texture_for(
     face: &Face,
     slot: &TextureSlot,
+    srgb: bool,
     textures: &mut Vec<Texture>,
-    texture_of: &mut Vec<(usize, Option<usize>)>,
+    texture_of: &mut Vec<(usize, bool, Option<usize>)>,
     warnings: &mut Vec<String>,
 ) -> Option<usize> {
-    if let Some((_, known)) = texture_of.iter().find(|(t, _)| *t == slot.texture) {
+    if let Some((_, _, known)) = texture_of
+        .iter()
+        .find(|(t, s, _)| *t == slot.texture && *s == srgb)
+    {
         return *known;
     }
     let mut reasons = Vec::new();
@@ -246,6 +290,7 @@ fn texture_for(
                 textures.push(Texture {
                     picture,
                     sampler: slot.sampler,
+                    srgb,
                 });
                 found = Some(textures.len() - 1);
                 break;
@@ -264,7 +309,7 @@ fn texture_for(
             }
         ));
     }
-    texture_of.push((slot.texture, found));
+    texture_of.push((slot.texture, srgb, found));
     found
 }
 

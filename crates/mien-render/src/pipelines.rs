@@ -62,7 +62,8 @@ pub(crate) fn globals_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
 }
 
 /// The layout of group 1 on `path`: the material, its base colour texture and
-/// sampler (and, on the GPU path, the deltas and the active-target list).
+/// sampler, its normal map and sampler (and, on the GPU path, the deltas and the
+/// active-target list).
 pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::BindGroupLayout {
     let storage = |binding| wgpu::BindGroupLayoutEntry {
         binding,
@@ -97,6 +98,22 @@ pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::
         },
         wgpu::BindGroupLayoutEntry {
             binding: 4,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+            count: None,
+        },
+        wgpu::BindGroupLayoutEntry {
+            binding: 5,
+            visibility: wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Texture {
+                sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                view_dimension: wgpu::TextureViewDimension::D2,
+                multisampled: false,
+            },
+            count: None,
+        },
+        wgpu::BindGroupLayoutEntry {
+            binding: 6,
             visibility: wgpu::ShaderStages::FRAGMENT,
             ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
             count: None,

@@ -84,8 +84,19 @@ impl FaceScene {
                 wrap_t: mien_rig::material::Wrap::Repeat,
                 nearest: false,
             },
+            srgb: true,
+        };
+        let flat = Texture {
+            picture: mien_rig::picture::Picture {
+                width: 1,
+                height: 1,
+                rgba: vec![128, 128, 255, 255],
+            },
+            srgb: false,
+            ..white.clone()
         };
         let white = upload_texture(device, queue, &white);
+        let flat = upload_texture(device, queue, &flat);
         let textures: Vec<(wgpu::TextureView, wgpu::Sampler)> = geometry
             .textures
             .iter()
@@ -97,6 +108,11 @@ impl FaceScene {
                 .texture
                 .and_then(|t| textures.get(t))
                 .unwrap_or(&white);
+            let (normal_view, normal_sampler) = p
+                .material
+                .normal_map
+                .and_then(|(t, _)| textures.get(t))
+                .unwrap_or(&flat);
             morph::vertices(&p, &[], &mut scratch);
             let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("vertices"),
@@ -126,7 +142,7 @@ impl FaceScene {
                     Blend::Transparent => -2.0,
                     Blend::Mask(cutoff) => cutoff,
                 },
-                0.0,
+                p.material.normal_map.map_or(0.0, |(_, scale)| scale),
             ];
             for (chunk, v) in material.chunks_exact_mut(4).zip(values) {
                 chunk.copy_from_slice(&v.to_le_bytes());
@@ -177,6 +193,14 @@ impl FaceScene {
                                 binding: 4,
                                 resource: wgpu::BindingResource::Sampler(sampler),
                             },
+                            wgpu::BindGroupEntry {
+                                binding: 5,
+                                resource: wgpu::BindingResource::TextureView(normal_view),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 6,
+                                resource: wgpu::BindingResource::Sampler(normal_sampler),
+                            },
                         ],
                     });
                     (Some(active), bind_group)
@@ -197,6 +221,14 @@ impl FaceScene {
                             wgpu::BindGroupEntry {
                                 binding: 4,
                                 resource: wgpu::BindingResource::Sampler(sampler),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 5,
+                                resource: wgpu::BindingResource::TextureView(normal_view),
+                            },
+                            wgpu::BindGroupEntry {
+                                binding: 6,
+                                resource: wgpu::BindingResource::Sampler(normal_sampler),
                             },
                         ],
                     });
@@ -309,8 +341,9 @@ impl FaceScene {
 /// The most mip levels a texture gets.
 const MAX_MIPS: u32 = 14;
 
-/// Puts `texture` on the device as sRGB with a box-filtered mip chain (made on
-/// the CPU, so it is the same on every adapter), with its sampler.
+/// Puts `texture` on the device (sRGB for colours, linear for normals) with a
+/// box-filtered mip chain (made on the CPU, so it is the same on every
+/// adapter), with its sampler.
 fn upload_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -319,7 +352,7 @@ fn upload_texture(
     let picture = &texture.picture;
     let levels = (32 - picture.width.max(picture.height).leading_zeros()).clamp(1, MAX_MIPS);
     let gpu = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("base colour"),
+        label: Some("surface texture"),
         size: wgpu::Extent3d {
             width: picture.width,
             height: picture.height,
@@ -328,7 +361,11 @@ fn upload_texture(
         mip_level_count: levels,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8UnormSrgb,
+        format: if texture.srgb {
+            wgpu::TextureFormat::Rgba8UnormSrgb
+        } else {
+            wgpu::TextureFormat::Rgba8Unorm
+        },
         usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
         view_formats: &[],
     });

@@ -552,3 +552,53 @@ fn a_textured_head_shows_its_texture_in_both_styles() {
         );
     }
 }
+
+/// A 64×64 normal map: flat (every texel straight out), or with ridges whose
+/// normals lean far to either side.
+fn normal_map_png(ridged: bool) -> Vec<u8> {
+    let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();
+    for y in 0..64 {
+        for x in 0..64 {
+            let lean = if ridged && (x / 4) % 2 == 0 {
+                230
+            } else if ridged {
+                25
+            } else {
+                128
+            };
+            image.set_pixel(x, y, [lean, 128, if ridged { 150 } else { 255 }, 255]);
+        }
+    }
+    image.to_png().unwrap()
+}
+
+#[test]
+fn normal_maps_bend_the_light_and_a_flat_one_changes_nothing() {
+    let textured = |normal: Option<Vec<u8>>| {
+        let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+            texture_png: Some(halves_png()),
+            normal_png: normal,
+            ..Default::default()
+        });
+        RENDERER
+            .render_frame(
+                &scene,
+                &Frame::NEUTRAL,
+                &View::square(Style::Realistic, SIZE),
+            )
+            .unwrap()
+    };
+    let none = textured(None);
+    let flat = textured(Some(normal_map_png(false)));
+    let ridged = textured(Some(normal_map_png(true)));
+    let flat_changes = differing(&none, &flat).len();
+    assert!(
+        flat_changes * 500 < (SIZE * SIZE) as usize,
+        "a flat normal map changes {flat_changes} pixels"
+    );
+    let ridged_changes = differing(&none, &ridged).len();
+    assert!(
+        ridged_changes > 3000,
+        "a ridged normal map changes only {ridged_changes} pixels"
+    );
+}

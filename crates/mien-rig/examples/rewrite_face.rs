@@ -7,8 +7,12 @@ use mien_rig::rewrite::{Rewrite, rewrite};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
-    let input = args.next().ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
-    let output = args.next().ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
+    let input = args
+        .next()
+        .ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
+    let output = args
+        .next()
+        .ok_or("usage: rewrite_face IN.glb OUT.glb [options]")?;
     let mut options = Rewrite::default();
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -17,7 +21,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--sparse" => options.sparse = true,
             "--minus-z-up" => options.minus_z_up = true,
             "--texture" => {
-                options.texture_png = Some(std::fs::read(args.next().ok_or("--texture needs a PNG")?)?)
+                options.texture_png =
+                    Some(std::fs::read(args.next().ok_or("--texture needs a PNG")?)?)
             }
             other => return Err(format!("unknown option {other}").into()),
         }

@@ -26,6 +26,9 @@ pub struct Rewrite {
     /// A PNG for the first material's base colour texture, mapped by a planar
     /// projection from the front (the image's top at the top of the head).
     pub texture_png: Option<Vec<u8>>,
+    /// A PNG for the first material's normal map, mapped like `texture_png`
+    /// (which it needs).
+    pub normal_png: Option<Vec<u8>>,
 }
 
 /// The BIN chunk being written and the JSON lists that describe it.
@@ -452,6 +455,9 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 pbr["baseColorTexture"] = json!({"index": 0});
             }
             let mut out = json!({"pbrMetallicRoughness": pbr});
+            if i == 0 && options.texture_png.is_some() && options.normal_png.is_some() {
+                out["normalTexture"] = json!({"index": 1});
+            }
             match m.alpha_mode {
                 AlphaMode::Opaque => {}
                 AlphaMode::Mask { cutoff } => {
@@ -476,8 +482,15 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     });
     if let Some(png) = &options.texture_png {
         let view = w.view(png, 1, None, None);
-        document["images"] = json!([{"bufferView": view, "mimeType": "image/png"}]);
-        document["textures"] = json!([{"source": 0, "sampler": 0}]);
+        let mut images = vec![json!({"bufferView": view, "mimeType": "image/png"})];
+        let mut textures = vec![json!({"source": 0, "sampler": 0})];
+        if let Some(normal) = &options.normal_png {
+            let view = w.view(normal, 1, None, None);
+            images.push(json!({"bufferView": view, "mimeType": "image/png"}));
+            textures.push(json!({"source": 1, "sampler": 0}));
+        }
+        document["images"] = json!(images);
+        document["textures"] = json!(textures);
         document["samplers"] = json!([{"magFilter": 9729, "minFilter": 9987}]);
     }
     let mut extensions = Vec::new();

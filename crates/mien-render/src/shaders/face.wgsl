@@ -21,7 +21,8 @@ struct Globals {
 struct Material {
     base_colour: vec4<f32>,
     // x: roughness; y: the material's identity (for the drawing's edge lines);
-    // z: alpha: -1 opaque, -2 blended, else the mask's cutoff
+    // z: alpha: -1 opaque, -2 blended, else the mask's cutoff;
+    // w: the normal map's scale (0: no normal map)
     params: vec4<f32>,
 };
 
@@ -41,6 +42,8 @@ struct Morphed {
 @group(1) @binding(0) var<uniform> material: Material;
 @group(1) @binding(3) var base_texture: texture_2d<f32>;
 @group(1) @binding(4) var base_sampler: sampler;
+@group(1) @binding(5) var normal_texture: texture_2d<f32>;
+@group(1) @binding(6) var normal_sampler: sampler;
 
 struct VertexIn {
     @builtin(vertex_index) index: u32,
@@ -133,11 +136,35 @@ fn base_colour(in: VertexOut) -> vec4<f32> {
     return material.base_colour * texel * in.colour;
 }
 
-fn shade(in: VertexOut, front: bool, base: vec4<f32>) -> vec4<f32> {
+// The normal, bent by the normal map in a tangent frame found from the
+// derivatives of position and texture coordinates (no tangents needed); glTF's
+// maps have +Y toward smaller v.
+fn surface_normal(in: VertexOut, front: bool) -> vec3<f32> {
     var n = normalize(in.normal);
     if !front {
         n = -n;
     }
+    let texel = textureSample(normal_texture, normal_sampler, in.uv).xyz * 2.0 - 1.0;
+    let dp1 = dpdx(in.world);
+    let dp2 = dpdy(in.world);
+    let duv1 = dpdx(in.uv);
+    let duv2 = dpdy(in.uv);
+    let dp2perp = cross(dp2, n);
+    let dp1perp = cross(n, dp1);
+    let t = dp2perp * duv1.x + dp1perp * duv2.x;
+    let b = dp2perp * duv1.y + dp1perp * duv2.y;
+    let size = max(dot(t, t), dot(b, b));
+    let scale = material.params.w;
+    if scale == 0.0 || size <= 1e-20 {
+        return n;
+    }
+    let k = inverseSqrt(size);
+    let m = vec3<f32>(texel.x * scale, -texel.y * scale, texel.z);
+    return normalize(t * k * m.x + b * k * m.y + n * m.z);
+}
+
+fn shade(in: VertexOut, front: bool, base: vec4<f32>) -> vec4<f32> {
+    let n = surface_normal(in, front);
     let v = normalize(globals.eye.xyz - in.world);
     var colour: vec3<f32>;
     if globals.style.x < 0.5 {
