@@ -321,3 +321,57 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn web_encoded_faces_validate_bake_and_reload() {
+    let dir = scratch("web_faces");
+    let head = mien_rig::Face::open(&root().join("assets/faces/head.glb")).unwrap();
+    let greeting = root().join("timelines/greeting.ron").display().to_string();
+    for (name, options) in [
+        (
+            "meshopt_quantized",
+            mien_rig::rewrite::Rewrite {
+                quantize: true,
+                meshopt: true,
+                minus_z_up: true,
+                ..Default::default()
+            },
+        ),
+        (
+            "sparse",
+            mien_rig::rewrite::Rewrite {
+                sparse: true,
+                quantize: true,
+                ..Default::default()
+            },
+        ),
+    ] {
+        let face = dir.join(format!("{name}.glb"));
+        std::fs::write(&face, mien_rig::rewrite::rewrite(&head, &options)).unwrap();
+        validator_errors(&face);
+        let out_dir = dir.join(name);
+        let out = mien(&[
+            "bake",
+            &greeting,
+            "--face",
+            &face.display().to_string(),
+            "--out",
+            &out_dir.display().to_string(),
+        ]);
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let baked = out_dir.join("animation.glb");
+        validator_errors(&baked);
+        let reloaded = mien_rig::Face::open(&baked).unwrap();
+        assert_eq!(reloaded.animation_count(), 1, "{name}");
+        assert_eq!(
+            reloaded.model(),
+            mien_rig::Face::open(&face).unwrap().model(),
+            "{name}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

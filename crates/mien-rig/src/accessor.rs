@@ -8,11 +8,14 @@ use std::borrow::Cow;
 use gltf::accessor::sparse::IndexType;
 use gltf::accessor::{DataType, Dimensions};
 
+/// One buffer view's bytes and its byte stride, where it has one.
+pub(crate) type View<'a> = (Cow<'a, [u8]>, Option<usize>);
+
 /// The bytes of every buffer view, by index: a slice of its buffer, or the
 /// decoded stream of a compressed view (`None`: the view could not be had).
 pub(crate) struct ViewBytes<'a> {
-    /// Per view: its bytes and its byte stride, where it has one.
-    pub views: Vec<Option<(Cow<'a, [u8]>, Option<usize>)>>,
+    /// Per view, where it could be had.
+    pub views: Vec<Option<View<'a>>>,
 }
 
 impl ViewBytes<'_> {

@@ -135,13 +135,38 @@ fn sample(binding: &RigBinding, frames: &[Frame]) -> Vec<Vec<f32>> {
     out
 }
 
+/// Whether buffer `index` of `document` is a meshopt fallback (a stand-in with
+/// no bytes of its own: its views are decoded from their compressed streams).
+fn is_fallback(document: &Map<String, Value>, index: usize) -> bool {
+    let Some(extensions) = document
+        .get("buffers")
+        .and_then(|b| b.get(index))
+        .and_then(|b| b.get("extensions"))
+    else {
+        return false;
+    };
+    crate::meshopt_view::MESHOPT_EXTENSIONS.iter().any(|name| {
+        extensions.get(name).and_then(|e| e.get("fallback")) == Some(&Value::Bool(true))
+    })
+}
+
 /// Merges every buffer of the source into one BIN buffer (buffer 0), moving the
-/// buffer views that pointed elsewhere; returns the BIN bytes, 4-byte aligned.
+/// buffer views that pointed elsewhere; meshopt fallback buffers stay buffers
+/// of their own without bytes (buffers 1…). Returns the BIN bytes, 4-byte aligned.
 fn merge_buffers(face: &Face, document: &mut Map<String, Value>) -> Vec<u8> {
     let mut bin = Vec::new();
-    let mut offsets = Vec::new();
-    for data in &face.buffers {
-        offsets.push(bin.len());
+    // Per source buffer: where it lands (buffer, offset).
+    let mut placed = Vec::new();
+    let mut fallbacks = Vec::new();
+    for (index, data) in face.buffers.iter().enumerate() {
+        // A .glb's BIN chunk holds real bytes, whatever its buffer says.
+        let bin_chunk = index == 0 && face.format == crate::SourceFormat::Glb;
+        if is_fallback(document, index) && !bin_chunk {
+            fallbacks.push(index);
+            placed.push((fallbacks.len(), 0));
+            continue;
+        }
+        placed.push((0, bin.len()));
         bin.extend_from_slice(data);
         bin.resize(bin.len().next_multiple_of(4), 0);
     }
@@ -152,46 +177,59 @@ fn merge_buffers(face: &Face, document: &mut Map<String, Value>) -> Vec<u8> {
             .and_then(|b| b.get("uri"))
             .is_none();
     if !single_bin {
+        let moved = |buffer: usize, offset: usize| {
+            let (to, base) = placed.get(buffer).copied().unwrap_or((0, 0));
+            (json!(to), json!(offset + base))
+        };
         if let Some(Value::Array(views)) = document.get_mut("bufferViews") {
             for view in views.iter_mut() {
+                let Value::Object(view) = view else { continue };
                 let buffer = view.get("buffer").and_then(Value::as_u64).unwrap_or(0) as usize;
                 let offset = view.get("byteOffset").and_then(Value::as_u64).unwrap_or(0) as usize;
-                if let Value::Object(view) = view {
-                    view.insert("buffer".to_owned(), json!(0));
-                    view.insert(
-                        "byteOffset".to_owned(),
-                        json!(offset + offsets.get(buffer).copied().unwrap_or(0)),
-                    );
-                    // A meshopt stream names its own buffer: moved the same way.
-                    for name in crate::meshopt_view::MESHOPT_EXTENSIONS {
-                        if let Some(Value::Object(ext)) =
-                            view.get_mut("extensions").and_then(|e| e.get_mut(name))
-                        {
-                            let buffer =
-                                ext.get("buffer").and_then(Value::as_u64).unwrap_or(0) as usize;
-                            let offset =
-                                ext.get("byteOffset").and_then(Value::as_u64).unwrap_or(0) as usize;
-                            ext.insert("buffer".to_owned(), json!(0));
-                            ext.insert(
-                                "byteOffset".to_owned(),
-                                json!(offset + offsets.get(buffer).copied().unwrap_or(0)),
-                            );
-                        }
+                let (to, at) = moved(buffer, offset);
+                view.insert("buffer".to_owned(), to);
+                view.insert("byteOffset".to_owned(), at);
+                // A meshopt stream names its own buffer: moved the same way.
+                for name in crate::meshopt_view::MESHOPT_EXTENSIONS {
+                    if let Some(Value::Object(ext)) =
+                        view.get_mut("extensions").and_then(|e| e.get_mut(name))
+                    {
+                        let buffer =
+                            ext.get("buffer").and_then(Value::as_u64).unwrap_or(0) as usize;
+                        let offset =
+                            ext.get("byteOffset").and_then(Value::as_u64).unwrap_or(0) as usize;
+                        let (to, at) = moved(buffer, offset);
+                        ext.insert("buffer".to_owned(), to);
+                        ext.insert("byteOffset".to_owned(), at);
                     }
                 }
             }
         }
-        let mut first = match document.get("buffers").and_then(|b| b.get(0)) {
-            Some(Value::Object(b)) => b.clone(),
+        let source: Vec<Value> = document
+            .get("buffers")
+            .and_then(Value::as_array)
+            .cloned()
+            .unwrap_or_default();
+        let mut first = match source
+            .iter()
+            .enumerate()
+            .find(|(i, _)| !fallbacks.contains(i))
+        {
+            Some((_, Value::Object(b))) => b.clone(),
             _ => Map::new(),
         };
         first.remove("uri");
-        // The merged buffer holds real bytes: it is no meshopt fallback.
         first.remove("extensions");
-        document.insert(
-            "buffers".to_owned(),
-            Value::Array(vec![Value::Object(first)]),
-        );
+        let mut buffers = vec![Value::Object(first)];
+        for index in &fallbacks {
+            let mut b = match source.get(*index) {
+                Some(Value::Object(b)) => b.clone(),
+                _ => Map::new(),
+            };
+            b.remove("uri");
+            buffers.push(Value::Object(b));
+        }
+        document.insert("buffers".to_owned(), Value::Array(buffers));
     }
     bin
 }

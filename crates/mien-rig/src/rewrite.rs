@@ -128,6 +128,17 @@ enum Quant {
     Byte,
 }
 
+impl Quant {
+    /// The bytes one element takes in a vertex view.
+    fn stride(self) -> usize {
+        match self {
+            Quant::Float => 12,
+            Quant::Short => 8,
+            Quant::Byte => 4,
+        }
+    }
+}
+
 /// The bytes, stride, component type and normalisation of `values` stored as `kind`.
 fn encode_vectors(values: &[[f32; 3]], kind: Quant) -> (Vec<u8>, usize, u32, bool) {
     let mut out = Vec::new();
@@ -178,7 +189,7 @@ fn as_bytes4(bytes: &[u8]) -> Vec<[u8; 4]> {
 }
 
 /// The per-component minimum and maximum of the stored values, as glTF's
-/// `min` and `max` give them (normalised values as the floats they stand for).
+/// `min` and `max` give them (integer components as the integers stored).
 fn stored_bounds(bytes: &[u8], stride: usize, kind: Quant) -> ([f32; 3], [f32; 3]) {
     let mut lo = [f32::INFINITY; 3];
     let mut hi = [f32::NEG_INFINITY; 3];
@@ -188,10 +199,8 @@ fn stored_bounds(bytes: &[u8], stride: usize, kind: Quant) -> ([f32; 3], [f32; 3
                 Quant::Float => {
                     f32::from_le_bytes([e[4 * k], e[4 * k + 1], e[4 * k + 2], e[4 * k + 3]])
                 }
-                Quant::Short => {
-                    (f32::from(i16::from_le_bytes([e[2 * k], e[2 * k + 1]])) / 32767.0).max(-1.0)
-                }
-                Quant::Byte => (f32::from(e[k] as i8) / 127.0).max(-1.0),
+                Quant::Short => f32::from(i16::from_le_bytes([e[2 * k], e[2 * k + 1]])),
+                Quant::Byte => f32::from(e[k] as i8),
             };
             lo[k] = lo[k].min(v);
             hi[k] = hi[k].max(v);
@@ -352,18 +361,13 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                     };
                     let indices = w.view(&index_bytes, 4, None, None);
                     let values_view = w.view(&packed, 1, None, None);
-                    let (lo, hi) = if moved.is_empty() {
-                        ([0.0; 3], [0.0; 3])
+                    // Vertices the target leaves are zeros, and count in the bounds.
+                    let all = moved.len() == deltas.len();
+                    let (l, h) =
+                        stored_bounds(&encode_vectors(&values, kind).0, kind.stride(), kind);
+                    let (lo, hi) = if all {
+                        (l, h)
                     } else {
-                        let (l, h) = stored_bounds(
-                            &encode_vectors(&values, kind).0,
-                            match kind {
-                                Quant::Float => 12,
-                                Quant::Short => 8,
-                                Quant::Byte => 4,
-                            },
-                            kind,
-                        );
                         (
                             [0, 1, 2].map(|k| l[k].min(0.0)),
                             [0, 1, 2].map(|k| h[k].max(0.0)),
