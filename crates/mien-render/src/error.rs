@@ -38,9 +38,6 @@ pub enum RenderError {
         /// What it said.
         reason: String,
     },
-    /// The face's glTF could not be read as geometry.
-    #[error("cannot read the face's geometry: {0}")]
-    Geometry(String),
     /// The face has no triangles to draw.
     #[error("the face has no triangle meshes to draw")]
     NothingToDraw,

@@ -38,8 +38,8 @@ struct Centroid {
 
 impl Centroid {
     fn add(&mut self, p: Vec3, w: f64) {
-        for k in 0..3 {
-            self.sum[k] += f64::from(p[k]) * w;
+        for (s, c) in self.sum.iter_mut().zip(p) {
+            *s += f64::from(c) * w;
         }
         self.weight += w;
     }
@@ -121,9 +121,8 @@ pub(crate) fn find_frame(
                     -1 => right.add(at, w),
                     _ => {}
                 }
-                let n = p.normals[v];
-                for k in 0..3 {
-                    facing[k] += f64::from(n[k]) * w;
+                for (f, c) in facing.iter_mut().zip(p.normals[v]) {
+                    *f += f64::from(c) * w;
                 }
             }
         }
@@ -251,7 +250,7 @@ mod tests {
     #[test]
     fn near_axes_snap_and_others_stay() {
         assert_eq!(snap([0.1, 0.0, -0.995]), [0.0, 0.0, -1.0]);
-        let diagonal = [0.7071, 0.7071, 0.0];
+        let diagonal = [0.6, 0.8, 0.0];
         assert_eq!(snap(diagonal), diagonal);
     }
 }
