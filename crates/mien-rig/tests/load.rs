@@ -98,7 +98,7 @@ fn a_face_without_morph_targets_is_refused() {
 
 #[test]
 fn unsupported_required_extensions_are_named() {
-    for ext in ["EXT_meshopt_compression", "KHR_draco_mesh_compression"] {
+    for ext in ["KHR_draco_mesh_compression", "EXT_texture_video"] {
         let mut spec = two_meshes();
         spec.required_extensions = vec!["KHR_texture_transform".to_owned(), ext.to_owned()];
         let err = Face::from_slice(&spec.to_glb()).unwrap_err();
@@ -106,7 +106,13 @@ fn unsupported_required_extensions_are_named() {
         assert!(err.to_string().contains(ext));
     }
     let mut spec = two_meshes();
-    spec.required_extensions = vec!["KHR_materials_unlit".to_owned()];
+    // Meshopt compression and quantization are read (see rewrite.rs for real
+    // compressed faces), as are material extensions.
+    spec.required_extensions = vec![
+        "KHR_materials_unlit".to_owned(),
+        "EXT_meshopt_compression".to_owned(),
+        "KHR_mesh_quantization".to_owned(),
+    ];
     assert!(Face::from_slice(&spec.to_glb()).is_ok());
 }
 
