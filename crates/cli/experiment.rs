@@ -433,7 +433,7 @@ fn write_trial(
         if let Some(renderer) = renderer {
             let character = &timeline.characters[index];
             let face = face_arg::load_for(character, None, &[], access)?;
-            let scene = render::load_scene(renderer, &face, access)?;
+            let scene = render::load_scene(renderer, &face)?;
             let view = View::square(style_of(resolved, trial), resolved.design.render.size);
             render::render_frames(&timeline, &[index], renderer, &[scene], &view, out, &[])?;
             if outputs.contains(&Output::Render)

@@ -47,7 +47,7 @@ static RENDERER: LazyLock<Renderer> = LazyLock::new(|| {
 
 /// The shipped head, loaded once.
 struct Head {
-    bytes: Vec<u8>,
+    face: Face,
     binding: RigBinding,
     scene: FaceScene,
 }
@@ -56,11 +56,9 @@ static HEAD: LazyLock<Head> = LazyLock::new(|| {
     let bytes = std::fs::read(head_path()).expect("the shipped head assets/faces/head.glb");
     let face = Face::from_slice(&bytes).expect("the head loads");
     let binding = RigBinding::automatic(&face).expect("the head binds");
-    let scene = RENDERER
-        .load_face(&bytes, &binding)
-        .expect("the head renders");
+    let scene = RENDERER.load(&face, &binding).expect("the head renders");
     Head {
-        bytes,
+        face,
         binding,
         scene,
     }
@@ -356,7 +354,7 @@ fn the_cpu_morph_path_agrees_with_the_gpu_path() {
         assert_eq!(HEAD.scene.morph_path(), MorphPath::Gpu);
     }
     let cpu = RENDERER
-        .load_face_with(&HEAD.bytes, &HEAD.binding, MorphChoice::Cpu)
+        .load_with(&HEAD.face, &HEAD.binding, MorphChoice::Cpu)
         .unwrap();
     assert_eq!(cpu.morph_path(), MorphPath::Cpu);
     let mut frame = left_smile();
@@ -395,12 +393,8 @@ fn bad_requests_are_errors() {
     let other = SyntheticFace::new(vec![SyntheticMesh::new("head", &["jawOpen"])]).to_glb();
     let other_binding = RigBinding::automatic(&Face::from_slice(&other).unwrap()).unwrap();
     assert!(matches!(
-        RENDERER.load_face(&HEAD.bytes, &other_binding),
+        RENDERER.load(&HEAD.face, &other_binding),
         Err(RenderError::BindingMismatch(_))
-    ));
-    assert!(matches!(
-        RENDERER.load_face(b"not a face", &other_binding),
-        Err(RenderError::Geometry(_))
     ));
 }
 
@@ -411,8 +405,9 @@ fn a_face_without_normals_or_indices_renders() {
         &["jawOpen", "mouthSmileLeft"],
     )])
     .to_glb();
-    let binding = RigBinding::automatic(&Face::from_slice(&glb).unwrap()).unwrap();
-    let scene = RENDERER.load_face(&glb, &binding).unwrap();
+    let face = Face::from_slice(&glb).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
     let view = View::square(Style::Drawing, 64);
     let rest = RENDERER.render(&scene, &[0.0, 0.0], &view).unwrap();
     let empty = RENDERER.render_empty(&view).unwrap();
@@ -439,5 +434,171 @@ fn a_missing_adapter_names_what_to_install() {
     assert!(
         message.contains("mesa-vulkan-drivers") && message.contains("libegl1"),
         "{message}"
+    );
+}
+
+/// The shipped head written again as `options` say, loaded and bound.
+fn rewritten(options: &mien_rig::rewrite::Rewrite) -> (Face, FaceScene) {
+    let glb = mien_rig::rewrite::rewrite(&HEAD.face, options);
+    let face = Face::from_slice(&glb).expect("the rewritten head loads");
+    let binding = RigBinding::automatic(&face).expect("the rewritten head binds");
+    let scene = RENDERER
+        .load(&face, &binding)
+        .expect("the rewritten head renders");
+    (face, scene)
+}
+
+#[test]
+fn a_quantized_meshopt_compressed_head_renders_as_the_plain_one() {
+    let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        quantize: true,
+        meshopt: true,
+        ..Default::default()
+    });
+    let view = View::square(Style::Realistic, SIZE);
+    for frame in [Frame::NEUTRAL, jaw_open()] {
+        let compressed = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+        let plain = render(&frame, Style::Realistic);
+        let changed = differing(&compressed, &plain).len();
+        assert!(
+            changed * 200 < (SIZE * SIZE) as usize,
+            "{changed} pixels differ from the plain head"
+        );
+    }
+}
+
+#[test]
+fn a_minus_z_up_head_without_node_rotation_renders_upright() {
+    let (face, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        minus_z_up: true,
+        sparse: true,
+        ..Default::default()
+    });
+    assert_eq!(
+        face.nodes()[0].rotation,
+        [0.0, 0.0, 0.0, 1.0],
+        "no node rotation"
+    );
+    let view = View::square(Style::Realistic, SIZE);
+    let turned = RENDERER.render_frame(&scene, &jaw_open(), &view).unwrap();
+    let upright = render(&jaw_open(), Style::Realistic);
+    let changed = differing(&turned, &upright).len();
+    assert!(
+        changed * 200 < (SIZE * SIZE) as usize,
+        "{changed} pixels differ from the upright head: the −Z-up file is shown as the +Y-up one"
+    );
+    // The eyes are above the mouth: the open jaw changes only the image's lower half.
+    let neutral = RENDERER
+        .render_frame(&scene, &Frame::NEUTRAL, &view)
+        .unwrap();
+    let moved = differing(&neutral, &turned);
+    assert!(moved.len() > 300);
+    assert!(
+        moved.iter().all(|(_, y)| *y > SIZE / 3),
+        "the jaw moves below the eyes"
+    );
+}
+
+/// A texture whose left half (the character's right) is red and right half blue.
+fn halves_png() -> Vec<u8> {
+    let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();
+    for y in 0..64 {
+        for x in 0..64 {
+            let p = if x < 32 {
+                [220, 40, 40, 255]
+            } else {
+                [40, 60, 220, 255]
+            };
+            image.set_pixel(x, y, p);
+        }
+    }
+    image.to_png().unwrap()
+}
+
+#[test]
+fn a_textured_head_shows_its_texture_in_both_styles() {
+    let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        texture_png: Some(halves_png()),
+        quantize: true,
+        ..Default::default()
+    });
+    for style in Style::ALL {
+        let image = RENDERER
+            .render_frame(&scene, &Frame::NEUTRAL, &View::square(style, SIZE))
+            .unwrap();
+        let (mut red, mut blue) = (0, 0);
+        let (mut misplaced_red, mut misplaced_blue) = (0, 0);
+        for y in 0..SIZE {
+            for x in 0..SIZE {
+                let [r, g, b, _] = image.pixel(x, y).unwrap().map(i32::from);
+                let left = x < SIZE / 2;
+                if r > b + 60 && r > g + 60 {
+                    red += 1;
+                    misplaced_red += usize::from(!left);
+                }
+                if b > r + 60 && b > g + 30 {
+                    blue += 1;
+                    misplaced_blue += usize::from(left);
+                }
+            }
+        }
+        assert!(
+            red > 2000 && blue > 2000,
+            "{style}: {red} red and {blue} blue pixels"
+        );
+        assert!(
+            misplaced_red * 20 < red && misplaced_blue * 20 < blue,
+            "{style}: red on the image's left, blue on its right ({misplaced_red}, {misplaced_blue} astray)"
+        );
+    }
+}
+
+/// A 64×64 normal map: flat (every texel straight out), or with ridges whose
+/// normals lean far to either side.
+fn normal_map_png(ridged: bool) -> Vec<u8> {
+    let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();
+    for y in 0..64 {
+        for x in 0..64 {
+            let lean = if ridged && (x / 4) % 2 == 0 {
+                230
+            } else if ridged {
+                25
+            } else {
+                128
+            };
+            image.set_pixel(x, y, [lean, 128, if ridged { 150 } else { 255 }, 255]);
+        }
+    }
+    image.to_png().unwrap()
+}
+
+#[test]
+fn normal_maps_bend_the_light_and_a_flat_one_changes_nothing() {
+    let textured = |normal: Option<Vec<u8>>| {
+        let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+            texture_png: Some(halves_png()),
+            normal_png: normal,
+            ..Default::default()
+        });
+        RENDERER
+            .render_frame(
+                &scene,
+                &Frame::NEUTRAL,
+                &View::square(Style::Realistic, SIZE),
+            )
+            .unwrap()
+    };
+    let none = textured(None);
+    let flat = textured(Some(normal_map_png(false)));
+    let ridged = textured(Some(normal_map_png(true)));
+    let flat_changes = differing(&none, &flat).len();
+    assert!(
+        flat_changes * 500 < (SIZE * SIZE) as usize,
+        "a flat normal map changes {flat_changes} pixels"
+    );
+    let ridged_changes = differing(&none, &ridged).len();
+    assert!(
+        ridged_changes > 3000,
+        "a ridged normal map changes only {ridged_changes} pixels"
     );
 }
