@@ -174,7 +174,12 @@ mod tests {
 
     #[test]
     fn shards_partition_the_items() {
-        let shards: Vec<Shard> = (1..=3).map(|k| Shard { number: k, count: 3 }).collect();
+        let shards: Vec<Shard> = (1..=3)
+            .map(|k| Shard {
+                number: k,
+                count: 3,
+            })
+            .collect();
         for i in 0..20 {
             assert_eq!(shards.iter().filter(|s| s.contains(i)).count(), 1);
         }
@@ -183,8 +188,14 @@ mod tests {
 
     #[test]
     fn the_argument_wins_over_the_environment() {
-        let vars = [("SLURM_ARRAY_TASK_ID", "3"), ("SLURM_ARRAY_TASK_COUNT", "4")];
-        let given = Shard { number: 1, count: 2 };
+        let vars = [
+            ("SLURM_ARRAY_TASK_ID", "3"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+        ];
+        let given = Shard {
+            number: 1,
+            count: 2,
+        };
         assert_eq!(
             Shard::resolve_with(Some(given), env(&vars)).unwrap(),
             (given, ShardSource::Argument)
@@ -200,7 +211,13 @@ mod tests {
         ];
         assert_eq!(
             Shard::resolve_with(None, env(&vars)).unwrap(),
-            (Shard { number: 3, count: 4 }, ShardSource::Slurm)
+            (
+                Shard {
+                    number: 3,
+                    count: 4
+                },
+                ShardSource::Slurm
+            )
         );
         let outside = [
             ("SLURM_ARRAY_TASK_ID", "9"),
@@ -216,7 +233,13 @@ mod tests {
         let vars = [("JOB_COMPLETION_INDEX", "0"), ("MIEN_SHARDS", "3")];
         assert_eq!(
             Shard::resolve_with(None, env(&vars)).unwrap(),
-            (Shard { number: 1, count: 3 }, ShardSource::Kubernetes)
+            (
+                Shard {
+                    number: 1,
+                    count: 3
+                },
+                ShardSource::Kubernetes
+            )
         );
         let over = [("JOB_COMPLETION_INDEX", "3"), ("MIEN_SHARDS", "3")];
         assert!(Shard::resolve_with(None, env(&over)).is_err());

@@ -37,6 +37,7 @@ mod quoted;
 mod symbol_set;
 mod text;
 mod viseme_track;
+mod words;
 
 pub use audio::{
     AUDIO_FALLBACK_RON, AUDIO_FALLBACK_VERSION, AnalysisError, AudioFallbackParams, Bands,
@@ -60,3 +61,4 @@ pub use lipsync_score::{BILABIAL_WINDOW_S, LipsyncScore, openness_of, shape_of};
 pub use maps::{Mapped, UnknownSymbol, VisemeMaps};
 pub use symbol_set::{SymbolSet, UnknownSymbolSet};
 pub use viseme_track::{VisemeCue, VisemeTrack};
+pub use words::{Word, words};

@@ -34,6 +34,22 @@ pub(crate) struct RawTimeline {
     #[serde(default)]
     pub mix: Option<Located<String>>,
     pub characters: Located<List<RawCharacter, Characters>>,
+    #[serde(default)]
+    pub line: Option<Located<RawLine>>,
+}
+
+/// Where a template's voice starts and how long its line runs after it, as written.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    rename = "line",
+    expecting = "a line: (start_s: …, tail_s: …)"
+)]
+pub(crate) struct RawLine {
+    #[serde(default)]
+    pub start_s: Option<Located<f64>>,
+    #[serde(default)]
+    pub tail_s: Option<Located<f64>>,
 }
 
 /// How emotional states become faces, as written.
@@ -118,10 +134,15 @@ pub enum Ease {
 #[serde(
     deny_unknown_fields,
     rename = "keyframe",
-    expecting = "a keyframe: (time_s: …, mix: {…}) or (time_s: …, point: (…))"
+    expecting = "a keyframe: (time_s: …, mix: {…}) or (time_s: …, point: (…)); `at: 0.0..1.0` or `at_word: \"…\"` instead of time_s place it on the line"
 )]
 pub(crate) struct RawKey {
-    pub time_s: Located<f64>,
+    #[serde(default)]
+    pub time_s: Option<Located<f64>>,
+    #[serde(default)]
+    pub at: Option<Located<f64>>,
+    #[serde(default)]
+    pub at_word: Option<Located<String>>,
     #[serde(default)]
     pub mix: Option<BTreeMap<Located<String>, Located<f64>>>,
     #[serde(default)]
@@ -201,10 +222,15 @@ pub(crate) struct RawEnvelope {
 #[serde(
     deny_unknown_fields,
     rename = "gain_key",
-    expecting = "a dampening key: (time_s: …, gain: …)"
+    expecting = "a dampening key: (time_s: …, gain: …), or with `at: 0.0..1.0` or `at_word: \"…\"` instead of time_s"
 )]
 pub(crate) struct RawGainKey {
-    pub time_s: Located<f64>,
+    #[serde(default)]
+    pub time_s: Option<Located<f64>>,
+    #[serde(default)]
+    pub at: Option<Located<f64>>,
+    #[serde(default)]
+    pub at_word: Option<Located<String>>,
     pub gain: Located<f64>,
     #[serde(default)]
     pub ease: Ease,

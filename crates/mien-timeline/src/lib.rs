@@ -21,11 +21,13 @@ mod curve;
 mod document;
 mod engine;
 mod file_message;
+mod key_place;
 mod live;
 mod load;
 mod located;
 mod problem;
 mod sampler;
+mod template;
 mod timeline;
 mod voice_build;
 
@@ -36,10 +38,12 @@ pub use engine::{
     Command, DEFAULT_CAPACITY, Engine, EngineError, EngineFrame, EngineOptions, EngineStats,
     MAX_TRACK_POINTS, Mode, RejectedCommand,
 };
+pub use key_place::VoiceMarks;
 pub use live::{DampeningChange, EmotionChange, EmotionTarget, LiveError};
 pub use load::{LoadOptions, Loaded, TIMELINE_VERSION};
 pub use mien_core::{checked_frame_count, frame_count};
 pub use problem::{MAX_PROBLEMS, Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
+pub use template::{DEFAULT_LINE_START_S, DEFAULT_LINE_TAIL_S, LineTiming, Template};
 pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
 pub use voice_build::{AUDIO_ONLY_FPS, BuiltVoice, CueFile, VoiceError, VoiceFiles, VoiceOptions};

@@ -15,12 +15,14 @@ use mien_core::{
 };
 use mien_files::{FileAccess, Sandbox, shown};
 
-use crate::curve::Curve;
 use crate::document::{RawCharacter, RawEnvelope, RawTimeline, RawTrack, RawVoice};
 use crate::file_message::file_message;
+use crate::key_place::{
+    KeyAt, PendingCharacter, PendingEnvelope, PendingKey, PendingTrack, Placement, VoiceMarks,
+};
 use crate::located::{Located, with_numbering};
 use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
-use crate::timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
+use crate::timeline::{Character, DEFAULT_FPS, Timeline, Voice};
 use crate::voice_build::{CueFile, VoiceError, VoiceFiles, VoiceOptions, build_voice};
 use mien_core::{checked_frame_count, frame_count};
 
@@ -114,40 +116,88 @@ impl Timeline {
         source: &Path,
         options: &LoadOptions,
     ) -> Result<Loaded, TimelineError> {
-        let json = source
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("json"));
-        let raw = parse(text, json, None).map_err(|(position, message)| TimelineError {
-            problems: vec![
-                Problem {
-                    file: name.to_owned(),
-                    position: Some(position),
-                    message,
-                }
-                .escaped(),
-            ],
-        })?;
-        let mut checker = Checker {
-            base: base.to_path_buf(),
-            access: options.access.clone(),
-            located: Vec::new(),
-            external: Vec::new(),
-            warnings: Vec::new(),
-        };
-        let timeline = checker.check(raw);
-        if checker.located.is_empty() && checker.external.is_empty() {
-            // A check that noted no problem has built the timeline.
-            if let Some(mut timeline) = timeline {
-                timeline.source = Some(source.to_path_buf());
-                return Ok(Loaded {
-                    timeline,
-                    warnings: checker.warnings,
-                });
+        let (timeline, _, warnings) = read_document(name, text, base, source, options, None)?;
+        Ok(Loaded { timeline, warnings })
+    }
+}
+
+/// Checks a template's document before it is read as a timeline, noting problems by
+/// the number of the value at fault.
+pub(crate) type TemplateCheck<'a> = &'a mut dyn FnMut(&RawTimeline, &mut Vec<(usize, String)>);
+
+/// Whether `source` is read as JSON (else RON).
+pub(crate) fn is_json(source: &Path) -> bool {
+    source
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+}
+
+/// Reads and checks a timeline document. With `template`, it is a template: `template`
+/// checks it first, and each character's tracks and envelopes come back unplaced (to
+/// be placed on each line's voice) instead of placed on the character's voices.
+pub(crate) fn read_document(
+    name: &str,
+    text: &str,
+    base: &Path,
+    source: &Path,
+    options: &LoadOptions,
+    template: Option<TemplateCheck<'_>>,
+) -> Result<(Timeline, Vec<PendingCharacter>, Vec<String>), TimelineError> {
+    let json = is_json(source);
+    let raw = parse(text, json, None).map_err(|(position, message)| TimelineError {
+        problems: vec![
+            Problem {
+                file: name.to_owned(),
+                position: Some(position),
+                message,
             }
+            .escaped(),
+        ],
+    })?;
+    let mut checker = Checker {
+        base: base.to_path_buf(),
+        access: options.access.clone(),
+        located: Vec::new(),
+        external: Vec::new(),
+        warnings: Vec::new(),
+        keep_pending: template.is_some(),
+        pending: Vec::new(),
+    };
+    if let Some(check) = template {
+        check(&raw, &mut checker.located);
+    }
+    let timeline = checker.check(raw);
+    if checker.located.is_empty() && checker.external.is_empty() {
+        // A check that noted no problem has built the timeline.
+        if let Some(mut timeline) = timeline {
+            timeline.source = Some(source.to_path_buf());
+            return Ok((timeline, checker.pending, checker.warnings));
         }
-        Err(TimelineError {
-            problems: checker.problems(name, text, json),
-        })
+    }
+    Err(TimelineError {
+        problems: checker.problems(name, text, json),
+    })
+}
+
+/// The problems `located` (by the number of the value at fault) of the document `text`
+/// named `name`, placed at their lines and columns.
+pub(crate) fn located_error(
+    name: &str,
+    text: &str,
+    json: bool,
+    located: Vec<(usize, String)>,
+) -> TimelineError {
+    let checker = Checker {
+        base: PathBuf::new(),
+        access: FileAccess::default(),
+        located,
+        external: Vec::new(),
+        warnings: Vec::new(),
+        keep_pending: false,
+        pending: Vec::new(),
+    };
+    TimelineError {
+        problems: checker.problems(name, text, json),
     }
 }
 
@@ -183,7 +233,7 @@ fn parse(
 
 /// Why `t` cannot be the time `what` of a timeline, if it cannot: it must be finite,
 /// ≥ 0 and at most [`MAX_TIME_S`].
-fn time_problem(what: &str, t: f64) -> Option<String> {
+pub(crate) fn time_problem(what: &str, t: f64) -> Option<String> {
     if !(t.is_finite() && t >= 0.0) {
         Some(format!(
             "{what} {} is not a number of seconds ≥ 0",
@@ -207,6 +257,11 @@ struct Checker {
     /// Problems inside other files, with the number of the value naming the file.
     external: Vec<(usize, Problem)>,
     warnings: Vec<String>,
+    /// Keep each character's tracks and envelopes unplaced (a template's, placed on
+    /// each line's voice later) instead of placing them on the character's voices.
+    keep_pending: bool,
+    /// The unplaced tracks and envelopes of each character, with `keep_pending`.
+    pending: Vec<PendingCharacter>,
 }
 
 impl Checker {
@@ -491,25 +546,10 @@ impl Checker {
         character.face = c.face.as_ref().and_then(|f| self.check_path(f, "face"));
         // Nor the rig map that drives it, which belongs with the face.
         character.map = c.map.as_ref().and_then(|m| self.check_path(m, "rig map"));
-        let mut track_names = BTreeSet::new();
-        for (i, t) in c.tracks.iter().enumerate() {
-            let track = self.track(t, i, rules, blend);
-            if !track_names.insert(track.name.clone())
-                && let Some(name) = &t.name
-            {
-                self.problem(
-                    name,
-                    format!(
-                        "track `{}` is defined twice in `{}`",
-                        quote_token(&track.name),
-                        quote_token(&c.name.value)
-                    ),
-                );
-            }
-            character.tracks.push(track);
-        }
+        // Voices first: keys placed on the line (`at`, `at_word`) resolve against them.
+        let mut marks = Vec::new();
         for v in c.voices.iter() {
-            let Some(voice) = self.voice(v, fps) else {
+            let Some((voice, voice_marks)) = self.voice(v, fps) else {
                 continue;
             };
             if voice.end_s() > MAX_TIME_S || voice.end_s().is_nan() {
@@ -547,14 +587,127 @@ impl Checker {
                 );
             }
             character.voices.push(voice);
+            marks.push(voice_marks);
         }
-        for e in c.dampening.iter() {
-            character.envelopes.push(self.envelope(e));
+        let mut tracks = Vec::new();
+        let mut track_names = BTreeSet::new();
+        for (i, t) in c.tracks.iter().enumerate() {
+            let track = self.track(t, i, rules, blend);
+            if !track_names.insert(track.name.clone())
+                && let Some(name) = &t.name
+            {
+                self.problem(
+                    name,
+                    format!(
+                        "track `{}` is defined twice in `{}`",
+                        quote_token(&track.name),
+                        quote_token(&c.name.value)
+                    ),
+                );
+            }
+            tracks.push(track);
+        }
+        let envelopes: Vec<PendingEnvelope> =
+            c.dampening.iter().map(|e| self.envelope(e)).collect();
+        if self.keep_pending {
+            self.pending.push(PendingCharacter { tracks, envelopes });
+            return character;
+        }
+        let voices: Vec<(f64, &VoiceMarks)> = character
+            .voices
+            .iter()
+            .map(|v| v.start_s)
+            .zip(&marks)
+            .collect();
+        let placement = Placement::new(&character.name, &voices);
+        // A clip that could not be built is a problem already; keys placed on the
+        // line would only repeat it.
+        let voices_built = character.voices.len() == c.voices.len();
+        for track in &tracks {
+            let (track, problems) = track.place(&placement);
+            self.located
+                .extend(problems.into_iter().filter(|_| voices_built));
+            character.tracks.push(track);
+        }
+        for envelope in &envelopes {
+            let (envelope, problems) = envelope.place(&placement);
+            self.located
+                .extend(problems.into_iter().filter(|_| voices_built));
+            character.envelopes.push(envelope);
         }
         character
     }
 
-    fn track(&mut self, t: &RawTrack, index: usize, rules: &RuleSet, blend: BlendMode) -> Track {
+    /// When a key is, from its `time_s`, `at` or `at_word` (exactly one), and the
+    /// number of the value to place its problems at; `None` (a problem noted) when
+    /// the key has none, several, or a bad one.
+    fn key_at(
+        &mut self,
+        time_s: &Option<Located<f64>>,
+        at: &Option<Located<f64>>,
+        at_word: &Option<Located<String>>,
+        list_id: usize,
+        what: &str,
+    ) -> Option<(KeyAt, usize)> {
+        let given = [
+            time_s.as_ref().map(|t| t.id),
+            at.as_ref().map(|a| a.id),
+            at_word.as_ref().map(|w| w.id),
+        ];
+        let ids: Vec<usize> = given.iter().flatten().copied().collect();
+        match ids.as_slice() {
+            [] => {
+                self.located.push((
+                    list_id,
+                    format!("a {what} needs a time: `time_s` (seconds), `at` (0..1 of the line) or `at_word` (a word of the line)"),
+                ));
+                None
+            }
+            [_, second, ..] => {
+                self.located.push((
+                    *second,
+                    format!("a {what} has one of `time_s`, `at` and `at_word`"),
+                ));
+                None
+            }
+            [_] => {
+                if let Some(t) = time_s {
+                    let label = if what == "keyframe" {
+                        "keyframe time"
+                    } else {
+                        "key time"
+                    };
+                    if let Some(message) = time_problem(label, t.value) {
+                        self.problem(t, message);
+                        return None;
+                    }
+                    Some((KeyAt::Seconds(t.value), t.id))
+                } else if let Some(a) = at {
+                    if let Some(message) = KeyAt::fraction_problem(a.value) {
+                        self.problem(a, message);
+                        return None;
+                    }
+                    Some((KeyAt::Fraction(a.value), a.id))
+                } else {
+                    let w = at_word.as_ref()?;
+                    if w.value.trim().is_empty() {
+                        self.problem(w, "at_word names a word of the line; it is empty");
+                        return None;
+                    }
+                    Some((KeyAt::Word(w.value.clone()), w.id))
+                }
+            }
+        }
+    }
+
+    /// A track checked, its keys still to be placed on the line.
+    fn track(
+        &mut self,
+        t: &RawTrack,
+        index: usize,
+        rules: &RuleSet,
+        blend: BlendMode,
+    ) -> PendingTrack {
         let name = t
             .name
             .as_ref()
@@ -567,55 +720,41 @@ impl Checker {
             BlendMode::Eu => 3,
             BlendMode::Average => rules.emotions().len(),
         };
-        let mut curve = Curve::new(width);
         if t.keys.value.is_empty() {
             self.problem(
                 &t.keys,
                 format!("track `{}` has no keyframes", quote_token(&name)),
             );
         }
-        let mut previous: Option<f64> = None;
+        let mut keys = Vec::new();
         for key in t.keys.value.iter() {
-            let time = key.time_s.value;
-            if let Some(message) = time_problem("keyframe time", time) {
-                self.problem(&key.time_s, message);
+            let Some((at, id)) =
+                self.key_at(&key.time_s, &key.at, &key.at_word, t.keys.id, "keyframe")
+            else {
                 continue;
-            }
-            if let Some(p) = previous
-                && time <= p
-            {
-                self.problem(
-                    &key.time_s,
-                    format!(
-                        "keyframe at {} is not after the previous keyframe at {} (keyframes are in time order)",
-                        seconds(time),
-                        seconds(p)
-                    ),
-                );
-                continue;
-            }
-            previous = Some(time);
+            };
             let mut percents = vec![0.0; rules.emotions().len()];
             let mut valid = true;
             let point = match (&key.mix, &key.point) {
                 (Some(_), Some(_)) | (None, None) => {
-                    self.problem(&key.time_s, "a keyframe has either `mix` (emotions in percent) or `point` (arousal, valence, agency)");
+                    self.located.push((id, "a keyframe has either `mix` (emotions in percent) or `point` (arousal, valence, agency)".to_owned()));
                     continue;
                 }
                 (None, Some(point)) => {
                     let point = EmotionPoint::from(*point);
                     if !point.is_finite() {
-                        self.problem(
-                            &key.time_s,
-                            "the keyframe's point has a coordinate that is not a finite number",
-                        );
+                        self.located.push((
+                            id,
+                            "the keyframe's point has a coordinate that is not a finite number"
+                                .to_owned(),
+                        ));
                         valid = false;
                     }
                     if blend == BlendMode::Average {
-                        self.problem(
-                            &key.time_s,
-                            "the `average` blend needs mixes of emotions; a point has no emotions to average",
-                        );
+                        self.located.push((
+                            id,
+                            "the `average` blend needs mixes of emotions; a point has no emotions to average".to_owned(),
+                        ));
                         valid = false;
                     }
                     point
@@ -656,23 +795,26 @@ impl Checker {
             if !valid {
                 continue;
             }
-            match blend {
-                BlendMode::Eu => curve.push(
-                    time,
-                    key.ease,
-                    &[point.arousal, point.valence, point.agency],
-                ),
-                BlendMode::Average => curve.push(time, key.ease, &percents),
-            }
+            let values = match blend {
+                BlendMode::Eu => vec![point.arousal, point.valence, point.agency],
+                BlendMode::Average => percents,
+            };
+            keys.push(PendingKey {
+                at,
+                id,
+                ease: key.ease,
+                values,
+            });
         }
-        Track {
+        PendingTrack {
             name,
             regions,
-            curve,
+            width,
+            keys,
         }
     }
 
-    fn voice(&mut self, v: &RawVoice, fps: f64) -> Option<Voice> {
+    fn voice(&mut self, v: &RawVoice, fps: f64) -> Option<(Voice, VoiceMarks)> {
         let start_s = v.start_s.value;
         let start_problem = time_problem("start_s", start_s);
         let start_ok = start_problem.is_none();
@@ -707,7 +849,7 @@ impl Checker {
         match build_voice(&files, &options, start_s) {
             Ok(built) => {
                 self.warnings.extend(built.warnings);
-                start_ok.then_some(built.voice)
+                start_ok.then_some((built.voice, built.marks))
             }
             Err(VoiceError::Cues { path, source }) => {
                 let position = source
@@ -739,35 +881,26 @@ impl Checker {
         }
     }
 
-    fn envelope(&mut self, e: &RawEnvelope) -> Envelope {
+    /// An envelope checked, its keys still to be placed on the line.
+    fn envelope(&mut self, e: &RawEnvelope) -> PendingEnvelope {
         let regions = self.regions(&e.regions.value);
         if e.regions.value.is_empty() {
             self.problem(&e.regions, "a dampening envelope names at least one region");
         }
-        let mut curve = Curve::new(1);
         if e.keys.value.is_empty() {
             self.problem(&e.keys, "a dampening envelope has at least one key");
         }
-        let mut previous: Option<f64> = None;
+        let mut keys = Vec::new();
         for key in e.keys.value.iter() {
-            let time = key.time_s.value;
-            if let Some(message) = time_problem("key time", time) {
-                self.problem(&key.time_s, message);
+            let Some((at, id)) = self.key_at(
+                &key.time_s,
+                &key.at,
+                &key.at_word,
+                e.keys.id,
+                "dampening key",
+            ) else {
                 continue;
-            }
-            if let Some(p) = previous
-                && time <= p
-            {
-                self.problem(
-                    &key.time_s,
-                    format!(
-                        "key at {} is not after the previous key at {} (keys are in time order)",
-                        seconds(time),
-                        seconds(p)
-                    ),
-                );
-                continue;
-            }
+            };
             if !(0.0..=1.0).contains(&key.gain.value) {
                 self.problem(
                     &key.gain,
@@ -775,13 +908,17 @@ impl Checker {
                 );
                 continue;
             }
-            previous = Some(time);
-            curve.push(time, key.ease, &[key.gain.value]);
+            keys.push(PendingKey {
+                at,
+                id,
+                ease: key.ease,
+                values: vec![key.gain.value],
+            });
         }
-        Envelope {
+        PendingEnvelope {
             layer: e.layer,
             regions,
-            curve,
+            keys,
         }
     }
 }

@@ -17,6 +17,7 @@ use mien_speech::{
     VisemeMaps, analyse_fallback, check_cue_duration, decode_with_hint, import,
 };
 
+use crate::key_place::VoiceMarks;
 use crate::timeline::{DEFAULT_FPS, Voice};
 
 /// A voice line's files, already read into memory.
@@ -70,6 +71,9 @@ impl Default for VoiceOptions {
 pub struct BuiltVoice {
     /// The clip.
     pub voice: Voice,
+    /// Where the clip speaks (its first and last non-silent cue, its words): what keys
+    /// placed on the line resolve against.
+    pub marks: VoiceMarks,
     /// Warnings, each naming its file.
     pub warnings: Vec<String>,
 }
@@ -229,7 +233,13 @@ pub(crate) fn build_voice(
     };
     let mapped = VisemeMaps::builtin().map(&imported);
     warnings.extend(mapped.unknown.iter().map(ToString::to_string));
+    let words = files.cues.and_then(|cues| {
+        let words = mien_speech::words(cues.bytes, &shown(cues.path));
+        (!words.is_empty()).then_some(words)
+    });
+    let marks = VoiceMarks::of(&mapped.track, words);
     Ok(BuiltVoice {
+        marks,
         voice: Voice {
             start_s,
             duration_s: decoded.duration_s().max(imported.track.duration_s()),

@@ -46,6 +46,11 @@ pub(crate) struct Parsed {
 /// Phoneme sets a TextGrid or similar may hold.
 pub(crate) const PHONEMIC: &[SymbolSet] = &[SymbolSet::Arpabet, SymbolSet::Ipa, SymbolSet::Timit];
 
+/// The words of a TextGrid's word tier, `None` when it has none.
+pub(crate) fn textgrid_words(bytes: &[u8]) -> ParseResult<Option<Vec<crate::Word>>> {
+    textgrid::words(bytes)
+}
+
 /// Reads `bytes` as `format`.
 pub(crate) fn parse(
     format: InputFormat,

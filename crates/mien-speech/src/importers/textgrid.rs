@@ -322,6 +322,38 @@ fn parse_decimal(word: &str) -> Option<f64> {
 
 /// Reads a TextGrid and takes its phone tier (or the tier named `tier`).
 pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
+    let (tiers, xmax) = read_tiers(bytes)?;
+    choose(tiers, tier, xmax)
+}
+
+/// Tier names read as the word tier, compared without case.
+const WORD_TIER_NAMES: [&str; 2] = ["words", "word"];
+
+/// The words of a TextGrid's word tier (an interval tier named `words` or `word`),
+/// in time order, without the empty intervals; `None` when it has no word tier.
+pub(crate) fn words(bytes: &[u8]) -> ParseResult<Option<Vec<crate::Word>>> {
+    let (tiers, _) = read_tiers(bytes)?;
+    let tier = WORD_TIER_NAMES.iter().find_map(|wanted| {
+        tiers
+            .iter()
+            .find(|t| t.intervals.is_some() && t.name.eq_ignore_ascii_case(wanted))
+    });
+    Ok(tier.map(|t| {
+        t.intervals
+            .iter()
+            .flatten()
+            .filter(|i| !i.text.trim().is_empty())
+            .map(|i| crate::Word {
+                start_s: i.xmin,
+                end_s: i.xmax,
+                text: i.text.trim().to_owned(),
+            })
+            .collect()
+    }))
+}
+
+/// Reads every tier of a TextGrid, and its xmax.
+fn read_tiers(bytes: &[u8]) -> ParseResult<(Vec<Tier>, f64)> {
     if bytes.starts_with(b"ooBinaryFile") {
         return Err(ParseError::whole(ImportErrorKind::Refused(
             "this is a TextGrid in Praat's binary format, which mien does not read; save it from Praat as a text file (Save as text file…)".into(),
@@ -388,7 +420,7 @@ pub(crate) fn parse(bytes: &[u8], tier: Option<&str>) -> ParseResult<Parsed> {
     for t in 1..=tier_count {
         tiers.push(read_tier(&mut reader, t)?);
     }
-    choose(tiers, tier, xmax)
+    Ok((tiers, xmax))
 }
 
 fn read_tier(reader: &mut Reader<'_>, t: usize) -> ParseResult<Tier> {
@@ -591,6 +623,16 @@ mod tests {
             .iter()
             .map(|s| (s.start_s, s.end_s, s.symbol.as_str()))
             .collect()
+    }
+
+    #[test]
+    fn the_word_tier_lists_its_words() {
+        let words = words(LONG.as_bytes()).unwrap().unwrap();
+        assert_eq!(words.len(), 1);
+        assert_eq!((words[0].start_s, words[0].end_s), (0.0, 1.0));
+        assert_eq!(words[0].text, "say \"hi\"");
+        let no_words = LONG.replace("\"words\"", "\"ortho\"");
+        assert_eq!(super::words(no_words.as_bytes()).unwrap(), None);
     }
 
     #[test]
