@@ -24,17 +24,27 @@
 //! assert!(baked.starts_with(b"glTF"));
 //! ```
 
+mod arkit_weights;
 mod bake;
 mod binding;
 mod container;
 mod error;
+mod export_a2f;
+mod export_anim;
+mod export_live_link;
 mod face;
 mod rig_map;
 pub mod synthetic;
 pub mod target_name;
 
+pub use arkit_weights::{ARKIT_SHAPES, ArkitWeights, EyeRotations};
 pub use bake::bake;
 pub use binding::{BoundMesh, BoundTarget, Drive, MapChoice, RigBinding, TargetStatus};
 pub use error::{BakeError, BindError, LoadError, WeightBufferError};
+pub use export_a2f::write_a2f_json;
+pub use export_anim::animation_only;
+pub use export_live_link::{
+    LIVE_LINK_ROTATIONS, LIVE_LINK_SHAPES, live_link_header, timecode, write_live_link_csv,
+};
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
 pub use rig_map::{ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side};

@@ -1,0 +1,186 @@
+//! The 52 ARKit blend-shape weights of a frame, through an ARKit rig map (the shipped
+//! `assets/rigs/arkit52.ron` by default), for exports that carry weights rather than a
+//! face: Live Link Face CSV and Audio2Face JSON.
+
+use mien_core::{Channel, Frame};
+
+use crate::rig_map::{Input, RigMap};
+use crate::target_name::key;
+
+/// The 52 ARKit blend shapes in Apple's order (`ARFaceAnchor.BlendShapeLocation`, the
+/// Live Link Face wire order), as ARKit spells them.
+pub const ARKIT_SHAPES: [&str; 52] = [
+    "eyeBlinkLeft",
+    "eyeLookDownLeft",
+    "eyeLookInLeft",
+    "eyeLookOutLeft",
+    "eyeLookUpLeft",
+    "eyeSquintLeft",
+    "eyeWideLeft",
+    "eyeBlinkRight",
+    "eyeLookDownRight",
+    "eyeLookInRight",
+    "eyeLookOutRight",
+    "eyeLookUpRight",
+    "eyeSquintRight",
+    "eyeWideRight",
+    "jawForward",
+    "jawLeft",
+    "jawRight",
+    "jawOpen",
+    "mouthClose",
+    "mouthFunnel",
+    "mouthPucker",
+    "mouthLeft",
+    "mouthRight",
+    "mouthSmileLeft",
+    "mouthSmileRight",
+    "mouthFrownLeft",
+    "mouthFrownRight",
+    "mouthDimpleLeft",
+    "mouthDimpleRight",
+    "mouthStretchLeft",
+    "mouthStretchRight",
+    "mouthRollLower",
+    "mouthRollUpper",
+    "mouthShrugLower",
+    "mouthShrugUpper",
+    "mouthPressLeft",
+    "mouthPressRight",
+    "mouthLowerDownLeft",
+    "mouthLowerDownRight",
+    "mouthUpperUpLeft",
+    "mouthUpperUpRight",
+    "browDownLeft",
+    "browDownRight",
+    "browInnerUp",
+    "browOuterUpLeft",
+    "browOuterUpRight",
+    "cheekPuff",
+    "cheekSquintLeft",
+    "cheekSquintRight",
+    "noseSneerLeft",
+    "noseSneerRight",
+    "tongueOut",
+];
+
+/// Eye rotations in −1..1 as Live Link Face sends them: yaw, pitch, roll of each eye.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EyeRotations {
+    /// The left eye's yaw, pitch and roll.
+    pub left: [f32; 3],
+    /// The right eye's yaw, pitch and roll.
+    pub right: [f32; 3],
+}
+
+impl EyeRotations {
+    /// The eyes of `frame`: yaw is the gaze channel's turn toward the character's left
+    /// and pitch its turn up, each as a fraction of its full 100 %; mien has no eye roll.
+    pub fn of(frame: &Frame) -> EyeRotations {
+        let fraction = |c: Channel| {
+            let v = frame.channels[c.index()] / 100.0;
+            if v.is_finite() {
+                v.clamp(-1.0, 1.0) as f32
+            } else {
+                0.0
+            }
+        };
+        EyeRotations {
+            left: [
+                fraction(Channel::YawEyeballLeft),
+                fraction(Channel::PitchEyeballLeft),
+                0.0,
+            ],
+            right: [
+                fraction(Channel::YawEyeballRight),
+                fraction(Channel::PitchEyeballRight),
+                0.0,
+            ],
+        }
+    }
+}
+
+/// What drives each of the 52 shapes, resolved from a rig map once.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArkitWeights {
+    /// For each shape of [`ARKIT_SHAPES`], its map entries: input and gain.
+    terms: Vec<Vec<(Input, f64)>>,
+}
+
+impl ArkitWeights {
+    /// The shapes as `map` drives them; a map entry counts for the shape whose name
+    /// matches its target (or one of its aliases) as a face's target would.
+    pub fn new(map: &RigMap) -> ArkitWeights {
+        let terms = ARKIT_SHAPES
+            .iter()
+            .map(|shape| {
+                let wanted = key(shape, &[]);
+                map.entries
+                    .iter()
+                    .filter(|e| {
+                        key(&e.target, &map.prefixes) == wanted
+                            || e.aliases.iter().any(|a| key(a, &map.prefixes) == wanted)
+                    })
+                    .map(|e| (e.input, e.gain))
+                    .collect()
+            })
+            .collect();
+        ArkitWeights { terms }
+    }
+
+    /// The shapes as the shipped ARKit map (`assets/rigs/arkit52.ron`) drives them.
+    pub fn shipped() -> ArkitWeights {
+        ArkitWeights::new(&RigMap::arkit52())
+    }
+
+    /// How many shapes some map entry drives (the rest stay at 0).
+    pub fn driven(&self) -> usize {
+        self.terms.iter().filter(|t| !t.is_empty()).count()
+    }
+
+    /// Writes the 52 weights (0..1, in [`ARKIT_SHAPES`] order) of `frame` into `out`:
+    /// each the sum of its entries' `gain × input`, clamped as a face's weight is.
+    pub fn weights(&self, frame: &Frame, out: &mut [f32; 52]) {
+        for (w, terms) in out.iter_mut().zip(&self.terms) {
+            let sum: f64 = terms
+                .iter()
+                .map(|(input, gain)| gain * input.read(frame))
+                .sum();
+            *w = sum.clamp(0.0, 1.0) as f32;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_map_drives_the_shapes_it_has_channels_for() {
+        let weights = ArkitWeights::shipped();
+        // 52 shapes, less the ten the map lists as without a channel.
+        assert_eq!(weights.driven(), 42);
+        let mut frame = Frame::NEUTRAL;
+        frame[Channel::OpenCloseJaw] = -50.0;
+        frame[Channel::LowerRaiseMouthCornerLeft] = 80.0;
+        frame[Channel::YawEyeballLeft] = 30.0;
+        let mut out = [0.0; 52];
+        weights.weights(&frame, &mut out);
+        let at = |name: &str| out[ARKIT_SHAPES.iter().position(|s| *s == name).unwrap()];
+        assert_eq!(at("jawOpen"), 0.8);
+        assert_eq!(at("mouthSmileLeft"), 1.0);
+        assert_eq!(at("mouthSmileRight"), 0.0);
+        assert_eq!(at("eyeLookOutLeft"), 0.3);
+        assert_eq!(EyeRotations::of(&frame).left, [0.3, 0.0, 0.0]);
+    }
+
+    #[test]
+    fn the_shapes_are_apples_fifty_two() {
+        let mut sorted = ARKIT_SHAPES.to_vec();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), 52);
+        assert_eq!(ARKIT_SHAPES[17], "jawOpen");
+        assert_eq!(ARKIT_SHAPES[51], "tongueOut");
+    }
+}
