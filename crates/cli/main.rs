@@ -9,6 +9,12 @@ mod face_arg;
 mod fit;
 mod fps_arg;
 mod input_file;
+mod lines;
+mod lines_csv;
+mod lines_formats;
+mod lines_render;
+mod lines_store;
+mod lines_summary;
 mod lipsync;
 mod lipsync_frames;
 mod ordered_json;
@@ -18,7 +24,6 @@ mod play;
 mod render;
 mod rig;
 mod rules_arg;
-#[allow(dead_code)] // the batch commands (experiment, lines) take it; they land next
 mod shard;
 mod timeline_arg;
 
@@ -63,6 +68,7 @@ enum Command {
     Play(play::PlayArgs),
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
+    Lines(lines::LinesArgs),
     Rig(rig::RigArgs),
 }
 
@@ -80,6 +86,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Play(args) => play::run(args, &access),
         Command::Check(args) => check::run(args, &access),
         Command::Bake(args) => bake::run(args, &access),
+        Command::Lines(args) => lines::run(args, &access),
         Command::Render(args) => render::run(args, &access),
         Command::Rig(args) => rig::run(args, &access),
     }
