@@ -553,7 +553,7 @@ fn a_bad_lines_file_fails_before_anything_is_written_and_a_bad_key_is_placed() {
     ]);
     assert_eq!(run.status.code(), Some(2));
     assert!(
-        stderr(&run).contains("t.ron:1:59: a template has no voice clips"),
+        stderr(&run).contains("t.ron:1:60: a template has no voice clips"),
         "{}",
         stderr(&run)
     );
