@@ -40,6 +40,7 @@ pub fn check(name: &str, wav: &Path, textgrid: &Path, phones: &[Interval]) -> Re
         ));
     }
     let mut loudest_silence = f64::NEG_INFINITY;
+    let mut loudest_at = (0, 0);
     let mut quietest_phone = f64::INFINITY;
     let mut silent_phones = Vec::new();
     let mut n_phones = 0;
@@ -49,7 +50,10 @@ pub fn check(name: &str, wav: &Path, textgrid: &Path, phones: &[Interval]) -> Re
             eprintln!("  {:>8} {:>8} {:>6} {db:.1}", iv.start, iv.end, iv.text);
         }
         if iv.text.is_empty() {
-            loudest_silence = loudest_silence.max(db);
+            if db > loudest_silence {
+                loudest_silence = db;
+                loudest_at = (iv.start, iv.end);
+            }
         } else {
             n_phones += 1;
             quietest_phone = quietest_phone.min(db);
@@ -72,8 +76,11 @@ pub fn check(name: &str, wav: &Path, textgrid: &Path, phones: &[Interval]) -> Re
         );
     }
     if loudest_silence >= SILENT_DBFS {
+        let at = |sample: usize| sample as f64 / f64::from(rate);
         return Err(format!(
-            "{name}: a silence interval carries sound ({loudest_silence:.1} dBFS)"
+            "{name}: the silence interval at {:.3}–{:.3} s carries sound ({loudest_silence:.1} dBFS, over {SILENT_DBFS} dBFS)",
+            at(loudest_at.0),
+            at(loudest_at.1)
         ));
     }
     Ok(())

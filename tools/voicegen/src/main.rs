@@ -3,12 +3,19 @@
 //! from libespeak-ng's own phoneme events).
 //!
 //! Usage: `cargo run --manifest-path tools/voicegen/Cargo.toml --release [-- OUT_DIR]`.
+//!
+//! With `--lines lines.txt --voice it --out DIR` it makes placeholder lines instead: one
+//! line of speech per non-empty line of the text file, in any espeak-ng voice, written
+//! as `DIR/<voice>_<NNNN>.wav` and `.TextGrid` with a `DIR/lines.csv` that `mien lines`
+//! reads (id, audio, cues, text). A line whose check fails is reported with where it
+//! failed (the time of a silence interval that carries sound) and the others are made.
 
 mod align;
 mod check;
 mod espeak;
 mod ipa;
 mod lines;
+mod placeholder;
 mod textgrid;
 
 use std::path::PathBuf;
@@ -18,6 +25,10 @@ use std::process::ExitCode;
 const LEAD_SILENCE_S: f64 = 0.25;
 
 fn run() -> Result<(), String> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if args.iter().any(|a| a == "--lines") {
+        return placeholder::run(&args);
+    }
     let out_dir = match std::env::args_os().nth(1) {
         Some(dir) => PathBuf::from(dir),
         None => PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/voices"),
@@ -53,6 +64,20 @@ fn run() -> Result<(), String> {
         &owned
     };
     for line in chosen {
+        let (wav_path, tg_path, phones) = write_line(&engine, line, &out_dir)?;
+        check::check(line.name, &wav_path, &tg_path, &phones)?;
+    }
+    Ok(())
+}
+
+/// Synthesises `line` into `out_dir` (`<name>.wav` and `<name>.TextGrid`); returns their
+/// paths and the phones, for the check.
+pub(crate) fn write_line(
+    engine: &espeak::Espeak,
+    line: &lines::Line,
+    out_dir: &std::path::Path,
+) -> Result<(PathBuf, PathBuf, Vec<align::Interval>), String> {
+    {
         let synth = engine.synthesize(line.voice, line.text)?;
         let offset = (LEAD_SILENCE_S * f64::from(synth.sample_rate)).round() as usize;
         let mut samples = vec![0i16; offset];
@@ -86,9 +111,8 @@ fn run() -> Result<(), String> {
             synth.sample_rate,
         );
         std::fs::write(&tg_path, tg).map_err(|e| format!("{}: {e}", tg_path.display()))?;
-        check::check(line.name, &wav_path, &tg_path, &tiers.phones)?;
+        Ok((wav_path, tg_path, tiers.phones))
     }
-    Ok(())
 }
 
 fn main() -> ExitCode {
