@@ -19,37 +19,43 @@ const LINE_S: f64 = 3.0;
 fn voices(dir: &Path) -> Vec<(PathBuf, PathBuf)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     std::fs::create_dir_all(dir).expect("a scratch folder");
-    ["en_greeting", "en_bread", "es_greeting", "de_bread", "fr_greeting"]
-        .iter()
-        .map(|name| {
-            let mut reader = hound::WavReader::open(root.join(format!("assets/voices/{name}.wav")))
-                .expect("a demo voice");
-            let spec = reader.spec();
-            let keep = (LINE_S * f64::from(spec.sample_rate)) as usize;
-            let samples: Vec<i16> = reader.samples::<i16>().map(|s| s.unwrap_or(0)).collect();
-            let wav = dir.join(format!("{name}.wav"));
-            let mut writer = hound::WavWriter::create(&wav, spec).expect("a WAV is written");
-            for i in 0..keep {
-                writer
-                    .write_sample(samples.get(i).copied().unwrap_or(0))
-                    .expect("a sample is written");
-            }
-            writer.finalize().expect("the WAV is finished");
-            let mut tsv = String::from("0.00\tX\n");
-            let shapes = ["B", "C", "D", "B", "E", "F", "A", "C", "G", "H"];
-            let mut t = 0.25;
-            let mut i = 0;
-            while t < LINE_S - 0.25 {
-                tsv.push_str(&format!("{t:.2}\t{}\n", shapes[i % shapes.len()]));
-                t += 0.08;
-                i += 1;
-            }
-            tsv.push_str(&format!("{:.2}\tX\n{LINE_S:.2}\tX\n", LINE_S - 0.25));
-            let cues = dir.join(format!("{name}.tsv"));
-            std::fs::write(&cues, tsv).expect("the cues are written");
-            (wav, cues)
-        })
-        .collect()
+    [
+        "en_greeting",
+        "en_bread",
+        "es_greeting",
+        "de_bread",
+        "fr_greeting",
+    ]
+    .iter()
+    .map(|name| {
+        let mut reader = hound::WavReader::open(root.join(format!("assets/voices/{name}.wav")))
+            .expect("a demo voice");
+        let spec = reader.spec();
+        let keep = (LINE_S * f64::from(spec.sample_rate)) as usize;
+        let samples: Vec<i16> = reader.samples::<i16>().map(|s| s.unwrap_or(0)).collect();
+        let wav = dir.join(format!("{name}.wav"));
+        let mut writer = hound::WavWriter::create(&wav, spec).expect("a WAV is written");
+        for i in 0..keep {
+            writer
+                .write_sample(samples.get(i).copied().unwrap_or(0))
+                .expect("a sample is written");
+        }
+        writer.finalize().expect("the WAV is finished");
+        let mut tsv = String::from("0.00\tX\n");
+        let shapes = ["B", "C", "D", "B", "E", "F", "A", "C", "G", "H"];
+        let mut t = 0.25;
+        let mut i = 0;
+        while t < LINE_S - 0.25 {
+            tsv.push_str(&format!("{t:.2}\t{}\n", shapes[i % shapes.len()]));
+            t += 0.08;
+            i += 1;
+        }
+        tsv.push_str(&format!("{:.2}\tX\n{LINE_S:.2}\tX\n", LINE_S - 0.25));
+        let cues = dir.join(format!("{name}.tsv"));
+        std::fs::write(&cues, tsv).expect("the cues are written");
+        (wav, cues)
+    })
+    .collect()
 }
 
 /// A LINES.csv of `n` lines over `voices`, in `dir`.
@@ -58,7 +64,11 @@ fn lines(dir: &Path, voices: &[(PathBuf, PathBuf)], n: usize) -> PathBuf {
     for i in 0..n {
         let (wav, cues) = &voices[i % voices.len()];
         let arc = ["warm", "relief", ""][i % 3];
-        csv.push_str(&format!("line{i:05},{},{},{arc}\n", wav.display(), cues.display()));
+        csv.push_str(&format!(
+            "line{i:05},{},{},{arc}\n",
+            wav.display(),
+            cues.display()
+        ));
     }
     let path = dir.join(format!("lines-{n}.csv"));
     std::fs::write(&path, csv).expect("the lines are written");

@@ -133,14 +133,20 @@ pub struct CoarticulationParams {
 }
 
 impl CoarticulationParams {
-    /// The built-in parameters (`assets/speech/viseme_targets.ron` and `coarticulation.ron`).
+    /// The built-in parameters (`assets/speech/viseme_targets.ron` and `coarticulation.ron`),
+    /// read once per process (a batch of voice lines builds one clip per line).
     pub fn builtin() -> CoarticulationParams {
-        // Both embedded files are checked by the tests.
-        CoarticulationParams::from_ron(
-            ("assets/speech/viseme_targets.ron", VISEME_TARGETS_RON),
-            ("assets/speech/coarticulation.ron", COARTICULATION_RON),
-        )
-        .expect("the embedded coarticulation files are valid")
+        static BUILTIN: std::sync::OnceLock<CoarticulationParams> = std::sync::OnceLock::new();
+        BUILTIN
+            .get_or_init(|| {
+                // Both embedded files are checked by the tests.
+                CoarticulationParams::from_ron(
+                    ("assets/speech/viseme_targets.ron", VISEME_TARGETS_RON),
+                    ("assets/speech/coarticulation.ron", COARTICULATION_RON),
+                )
+                .expect("the embedded coarticulation files are valid")
+            })
+            .clone()
     }
 
     /// Reads the targets file and the dominance file, each given as `(name, text)`.
