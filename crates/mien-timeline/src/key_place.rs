@@ -71,13 +71,14 @@ impl KeyAt {
 }
 
 /// A key whose time may still need the voice: its time as written, the number of the
-/// value to place a problem at, its easing and values.
+/// value to place a problem at, its easing and values (`None` for a key whose values
+/// are at fault: a problem noted already, but its time still orders the next key).
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct PendingKey {
     pub at: KeyAt,
     pub id: usize,
     pub ease: Ease,
-    pub values: Vec<f64>,
+    pub values: Option<Vec<f64>>,
 }
 
 /// What a run of keys is called in messages: `keyframe`/`keyframes` or `key`/`keys`.
@@ -230,7 +231,9 @@ pub(crate) fn place(
             continue;
         }
         previous = Some(time);
-        curve.push(time, key.ease, &key.values);
+        if let Some(values) = &key.values {
+            curve.push(time, key.ease, values);
+        }
     }
     (curve, problems)
 }
@@ -377,7 +380,7 @@ mod tests {
             at,
             id,
             ease: Ease::Linear,
-            values: vec![id as f64],
+            values: Some(vec![id as f64]),
         };
         let keys = [
             key(KeyAt::Seconds(0.0), 0),

@@ -620,19 +620,25 @@ impl Checker {
             .zip(&marks)
             .collect();
         let placement = Placement::new(&character.name, &voices);
-        // A clip that could not be built is a problem already; keys placed on the
+        // A clip that could not be built is a problem already; the keys placed on the
         // line would only repeat it.
         let voices_built = character.voices.len() == c.voices.len();
+        let relative: BTreeSet<usize> = tracks
+            .iter()
+            .flat_map(|t| &t.keys)
+            .chain(envelopes.iter().flat_map(|e| &e.keys))
+            .filter(|k| !matches!(k.at, KeyAt::Seconds(_)))
+            .map(|k| k.id)
+            .collect();
+        let keep = |(id, _): &(usize, String)| voices_built || !relative.contains(id);
         for track in &tracks {
             let (track, problems) = track.place(&placement);
-            self.located
-                .extend(problems.into_iter().filter(|_| voices_built));
+            self.located.extend(problems.into_iter().filter(keep));
             character.tracks.push(track);
         }
         for envelope in &envelopes {
             let (envelope, problems) = envelope.place(&placement);
-            self.located
-                .extend(problems.into_iter().filter(|_| voices_built));
+            self.located.extend(problems.into_iter().filter(keep));
             character.envelopes.push(envelope);
         }
         character
@@ -738,6 +744,13 @@ impl Checker {
             let point = match (&key.mix, &key.point) {
                 (Some(_), Some(_)) | (None, None) => {
                     self.located.push((id, "a keyframe has either `mix` (emotions in percent) or `point` (arousal, valence, agency)".to_owned()));
+                    // It still has a time, which the next key must be after.
+                    keys.push(PendingKey {
+                        at,
+                        id,
+                        ease: key.ease,
+                        values: None,
+                    });
                     continue;
                 }
                 (None, Some(point)) => {
@@ -792,13 +805,11 @@ impl Checker {
                     point_of_percents(rules.emotions(), &percents)
                 }
             };
-            if !valid {
-                continue;
-            }
-            let values = match blend {
+            // A key with a bad value still has a time, which the next key must be after.
+            let values = valid.then(|| match blend {
                 BlendMode::Eu => vec![point.arousal, point.valence, point.agency],
                 BlendMode::Average => percents,
-            };
+            });
             keys.push(PendingKey {
                 at,
                 id,
@@ -912,7 +923,7 @@ impl Checker {
                 at,
                 id,
                 ease: key.ease,
-                values: vec![key.gain.value],
+                values: Some(vec![key.gain.value]),
             });
         }
         PendingEnvelope {
