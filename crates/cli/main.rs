@@ -12,6 +12,12 @@ mod face_arg;
 mod fit;
 mod fps_arg;
 mod input_file;
+mod lines;
+mod lines_csv;
+mod lines_formats;
+mod lines_render;
+mod lines_store;
+mod lines_summary;
 mod lipsync;
 mod lipsync_frames;
 mod ordered_json;
@@ -66,6 +72,7 @@ enum Command {
     Play(play::PlayArgs),
     Check(check::CheckArgs),
     Bake(bake::BakeArgs),
+    Lines(lines::LinesArgs),
     Rig(rig::RigArgs),
     Experiment(experiment::ExperimentArgs),
     Studio(studio::StudioArgs),
@@ -85,6 +92,7 @@ fn run(cli: Cli) -> Result<(), CliError> {
         Command::Play(args) => play::run(args, &access),
         Command::Check(args) => check::run(args, &access),
         Command::Bake(args) => bake::run(args, &access),
+        Command::Lines(args) => lines::run(args, &access),
         Command::Render(args) => render::run(args, &access),
         Command::Rig(args) => rig::run(args, &access),
         Command::Experiment(args) => experiment::run(args, &access),
