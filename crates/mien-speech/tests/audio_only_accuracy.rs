@@ -21,6 +21,16 @@ fn voices() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../assets/voices")
 }
 
+/// Real human speech with phone alignments (sources and licences in its README.md).
+fn human() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/speech/human")
+}
+
+/// The human clips the fallback's constants were tuned on.
+const HUMAN_TUNING: [&str; 2] = ["mary", "slt_a0009"];
+/// The human clips held out of tuning.
+const HUMAN_HELD_OUT: [&str; 2] = ["bobby", "michael"];
+
 /// The score of the fallback on one demo line, and of the baseline any analyser must
 /// beat: the mouth closed in the reference's silences and mid-open (`ih`, Rhubarb's B)
 /// whenever it speaks, as a perfect voice-activity detector alone would give.
@@ -119,6 +129,54 @@ fn the_fallback_on_a_tuning_set() {
         baseline.openness_percent()
     );
 }
+
+#[test]
+fn the_fallback_on_human_speech() {
+    let params = params();
+    println!("human clip     frames  exact %  openness %  p/b/m closed");
+    let mut halves = Vec::new();
+    for (half, lines) in [("tuned on", HUMAN_TUNING), ("held out", HUMAN_HELD_OUT)] {
+        let (mut total, mut baseline) = (LipsyncScore::default(), LipsyncScore::default());
+        for line in lines {
+            let (s, b) = score(&human(), line, &params);
+            println!(
+                "{line:<14} {:>6}  {:>7.1}  {:>10.1}  {}/{}",
+                s.frames,
+                s.exact_percent(),
+                s.openness_percent(),
+                s.bilabials_closed,
+                s.bilabials
+            );
+            total.add(&s);
+            baseline.add(&b);
+        }
+        println!(
+            "{half:<14} {:>6}  {:>7.1}  {:>10.1}  {}/{}; baseline {:.1} / {:.1}",
+            total.frames,
+            total.exact_percent(),
+            total.openness_percent(),
+            total.bilabials_closed,
+            total.bilabials,
+            baseline.exact_percent(),
+            baseline.openness_percent()
+        );
+        halves.push(total);
+    }
+    let mut all = LipsyncScore::default();
+    halves.iter().for_each(|h| all.add(h));
+    assert!(all.frames > 700, "every clip is scored");
+    // Today's figures on all four clips, as floors: the analyser may only get better.
+    assert!(all.exact_percent() >= HUMAN_FLOOR_EXACT, "{all:?}");
+    assert!(all.openness_percent() >= HUMAN_FLOOR_OPENNESS, "{all:?}");
+    assert!(all.bilabials_closed >= HUMAN_FLOOR_BILABIALS, "{all:?}");
+}
+
+/// Exact-shape agreement on the human clips today, rounded down.
+const HUMAN_FLOOR_EXACT: f64 = 46.0;
+/// Openness agreement on the human clips today, rounded down.
+const HUMAN_FLOOR_OPENNESS: f64 = 59.0;
+/// P/b/m closed on the human clips today (of 8).
+const HUMAN_FLOOR_BILABIALS: usize = 4;
 
 #[test]
 fn the_fallback_on_the_demo_voices() {

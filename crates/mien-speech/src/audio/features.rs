@@ -139,23 +139,28 @@ impl FeatureExtractor {
         let len = samples.len() as i64;
         let start = centre - self.half;
         self.input.iter_mut().for_each(|x| *x = 0.0);
+        // The window's samples inside the clip (outside it the input stays 0, which
+        // counts no crossing).
+        let lo = start.clamp(0, len);
+        let hi = (start + self.window.len() as i64).clamp(lo, len);
+        // (A window wholly past the end has lo = hi = len, and nothing inside.)
+        let offset = if hi > lo { (lo - start) as usize } else { 0 };
+        let inside = &samples[lo as usize..hi as usize];
+        for ((x, &s), &w) in self.input[offset..]
+            .iter_mut()
+            .zip(inside)
+            .zip(&self.window[offset..])
+        {
+            *x = s * w;
+        }
         let mut crossings = 0usize;
         let mut previous: Option<bool> = None;
-        for (k, w) in self.window.iter().enumerate() {
-            let idx = start + k as i64;
-            let s = if (0..len).contains(&idx) {
-                samples[idx as usize]
-            } else {
-                0.0
-            };
-            self.input[k] = s * w;
-            if s != 0.0 {
-                let positive = s > 0.0;
-                if previous.is_some_and(|p| p != positive) {
-                    crossings += 1;
-                }
-                previous = Some(positive);
+        for &s in inside.iter().filter(|&&s| s != 0.0) {
+            let positive = s > 0.0;
+            if previous.is_some_and(|p| p != positive) {
+                crossings += 1;
             }
+            previous = Some(positive);
         }
         let zero_crossings_per_s =
             crossings as f64 * f64::from(self.rate) / self.window.len() as f64;

@@ -5,7 +5,13 @@
 //! the pre-emphasised power spectrum's bins below the cut-off (Makhoul 1975), so one
 //! FFT per frame serves both the band energies and the formants, at any sample rate.
 //! The predictor comes from Levinson–Durbin; its envelope `1 / |A(e^jθ)|²` is sampled
-//! on a fixed grid and its first peaks above a floor are F1 and F2.
+//! on a fixed grid (by one small real FFT of the predictor's coefficients, which gives
+//! `A` on exactly that grid) and its first peaks above a floor are F1 and F2.
+
+use std::sync::Arc;
+
+use realfft::num_complex::Complex;
+use realfft::{RealFftPlanner, RealToComplex};
 
 /// The all-pole formant estimator for one FFT size and cut-off; owns its tables.
 pub(crate) struct FormantEstimator {
@@ -17,9 +23,12 @@ pub(crate) struct FormantEstimator {
     lag_cos: Vec<f64>,
     /// Frequency (Hz) of each envelope grid point.
     grid_hz: Vec<f64>,
-    /// `cos(j θ)` and `sin(j θ)` of each grid point, row-major by grid point.
-    grid_cos: Vec<f64>,
-    grid_sin: Vec<f64>,
+    /// The real FFT of length `2 * GRID_POINTS` that samples `A` on the grid.
+    grid_fft: Arc<dyn RealToComplex<f64>>,
+    /// Its input (the predictor, zero-padded), output and scratch.
+    grid_in: Vec<f64>,
+    grid_out: Vec<Complex<f64>>,
+    grid_scratch: Vec<Complex<f64>>,
     order: usize,
     /// Scratch: autocorrelation, predictor, envelope.
     r: Vec<f64>,
@@ -62,22 +71,21 @@ impl FormantEstimator {
         let grid_hz: Vec<f64> = (0..GRID_POINTS)
             .map(|g| top_hz * g as f64 / GRID_POINTS as f64)
             .collect();
-        let mut grid_cos = Vec::with_capacity(GRID_POINTS * (order + 1));
-        let mut grid_sin = Vec::with_capacity(GRID_POINTS * (order + 1));
-        for g in 0..GRID_POINTS {
-            let theta = std::f64::consts::PI * g as f64 / GRID_POINTS as f64;
-            for j in 0..=order {
-                grid_cos.push((j as f64 * theta).cos());
-                grid_sin.push((j as f64 * theta).sin());
-            }
-        }
+        // Grid point g is θ = π g / GRID_POINTS = 2π g / (2 GRID_POINTS): bin g of a
+        // real FFT of that length.
+        let grid_fft = RealFftPlanner::<f64>::new().plan_fft_forward(2 * GRID_POINTS);
+        let grid_in = grid_fft.make_input_vec();
+        let grid_out = grid_fft.make_output_vec();
+        let grid_scratch = grid_fft.make_scratch_vec();
         FormantEstimator {
             bins,
             emphasis,
             lag_cos,
             grid_hz,
-            grid_cos,
-            grid_sin,
+            grid_fft,
+            grid_in,
+            grid_out,
+            grid_scratch,
             order,
             r: vec![0.0; order + 1],
             a: vec![0.0; order + 1],
@@ -117,18 +125,17 @@ impl FormantEstimator {
         if !levinson(&self.r, &mut self.a, &mut self.tmp) {
             return None;
         }
-        let stride = self.order + 1;
-        for g in 0..GRID_POINTS {
-            let (cs, sn) = (
-                &self.grid_cos[g * stride..(g + 1) * stride],
-                &self.grid_sin[g * stride..(g + 1) * stride],
-            );
-            let (mut re, mut im) = (0.0, 0.0);
-            for j in 0..stride {
-                re += self.a[j] * cs[j];
-                im -= self.a[j] * sn[j];
-            }
-            self.env[g] = 1.0 / (re * re + im * im).max(1e-30);
+        self.grid_in.iter_mut().for_each(|x| *x = 0.0);
+        self.grid_in[..=self.order].copy_from_slice(&self.a);
+        if self
+            .grid_fft
+            .process_with_scratch(&mut self.grid_in, &mut self.grid_out, &mut self.grid_scratch)
+            .is_err()
+        {
+            return None;
+        }
+        for (e, c) in self.env.iter_mut().zip(&self.grid_out) {
+            *e = 1.0 / (c.re * c.re + c.im * c.im).max(1e-30);
         }
         let mut peaks = (1..GRID_POINTS - 1)
             .filter(|&g| self.env[g] > self.env[g - 1] && self.env[g] >= self.env[g + 1])
