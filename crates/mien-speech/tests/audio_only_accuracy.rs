@@ -172,9 +172,9 @@ fn the_fallback_on_human_speech() {
 }
 
 /// Exact-shape agreement on the human clips today, rounded down.
-const HUMAN_FLOOR_EXACT: f64 = 46.0;
+const HUMAN_FLOOR_EXACT: f64 = 47.0;
 /// Openness agreement on the human clips today, rounded down.
-const HUMAN_FLOOR_OPENNESS: f64 = 59.0;
+const HUMAN_FLOOR_OPENNESS: f64 = 61.0;
 /// P/b/m closed on the human clips today (of 8).
 const HUMAN_FLOOR_BILABIALS: usize = 4;
 
