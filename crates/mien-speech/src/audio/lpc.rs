@@ -129,7 +129,11 @@ impl FormantEstimator {
         self.grid_in[..=self.order].copy_from_slice(&self.a);
         if self
             .grid_fft
-            .process_with_scratch(&mut self.grid_in, &mut self.grid_out, &mut self.grid_scratch)
+            .process_with_scratch(
+                &mut self.grid_in,
+                &mut self.grid_out,
+                &mut self.grid_scratch,
+            )
             .is_err()
         {
             return None;
