@@ -3,10 +3,9 @@
 
 mod support;
 
-use support::{mien, root, scratch};
+use support::{mien, root, scratch, validator_errors};
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
 
@@ -31,45 +30,6 @@ fn arkit_face(dir: &Path) -> PathBuf {
     let path = dir.join("arkit.glb");
     std::fs::write(&path, face.to_glb()).unwrap();
     path
-}
-
-/// The validator's error count for `file`, or `None` where it cannot run (outside CI).
-fn validator_errors(file: &Path) -> Option<u64> {
-    let dir = std::env::var_os("MIEN_GLTF_VALIDATOR_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/gltf-validator"));
-    let available = dir
-        .join("node_modules/gltf-validator/package.json")
-        .is_file()
-        && Command::new("node")
-            .arg("--version")
-            .output()
-            .is_ok_and(|o| o.status.success());
-    if !available {
-        assert!(
-            std::env::var("CI").map_or(true, |v| v != "true"),
-            "the Khronos glTF-Validator is required under CI=true (npm install --prefix target/gltf-validator gltf-validator)"
-        );
-        eprintln!(
-            "note: skipping the glTF-Validator check: not installed in {}",
-            dir.display()
-        );
-        return None;
-    }
-    let out = Command::new("node")
-        .arg(root().join("crates/mien-rig/tests/validate.cjs"))
-        .arg(file)
-        .env("MIEN_GLTF_VALIDATOR_DIR", &dir)
-        .output()
-        .expect("node runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["errors"], 0, "{}: {v}", file.display());
-    v["errors"].as_u64()
 }
 
 #[test]

@@ -5,49 +5,10 @@
 mod support;
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
-use support::{mien, root, scratch, stderr, voice};
-
-/// The validator's error count for `file`, or `None` where it cannot run (outside CI).
-fn validator_errors(file: &Path) -> Option<u64> {
-    let dir = std::env::var_os("MIEN_GLTF_VALIDATOR_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/gltf-validator"));
-    let available = dir
-        .join("node_modules/gltf-validator/package.json")
-        .is_file()
-        && Command::new("node")
-            .arg("--version")
-            .output()
-            .is_ok_and(|o| o.status.success());
-    if !available {
-        assert!(
-            std::env::var("CI").map_or(true, |v| v != "true"),
-            "the Khronos glTF-Validator is required under CI=true"
-        );
-        eprintln!(
-            "note: skipping the glTF-Validator check: not installed in {}",
-            dir.display()
-        );
-        return None;
-    }
-    let out = Command::new("node")
-        .arg(root().join("crates/mien-rig/tests/validate.cjs"))
-        .arg(file)
-        .env("MIEN_GLTF_VALIDATOR_DIR", &dir)
-        .output()
-        .expect("node runs");
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(v["errors"], 0, "{}: {v}", file.display());
-    v["errors"].as_u64()
-}
+use support::{mien, root, scratch, stderr, validator_errors, voice};
 
 /// The phones tier of a demo TextGrid as Rhubarb TSV (`start<TAB>shape`): silence X,
 /// closures A, open vowels D, other vowels C, the rest B, at the aligner's times.

@@ -86,21 +86,7 @@ impl Timeline {
     /// Reads and checks the timeline at `path` and every file it names, as `options`
     /// allow (inside the sandbox, if any).
     pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Loaded, TimelineError> {
-        let name = shown(path);
-        let text = options
-            .access
-            .read_text(path, "a timeline")
-            .map_err(|e| TimelineError {
-                problems: vec![
-                    Problem {
-                        file: name.clone(),
-                        position: None,
-                        message: file_message(&e, "timeline", None),
-                    }
-                    .escaped(),
-                ],
-            })?;
-        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let (name, text, base) = read_file(path, options, "timeline")?;
         Timeline::from_text_with(&name, &text, &base, path, options)
     }
 
@@ -126,6 +112,31 @@ impl Timeline {
         let (timeline, _, warnings) = read_document(name, text, base, source, options, None)?;
         Ok(Loaded { timeline, warnings })
     }
+}
+
+/// Reads the document at `path` (a `what`: timeline or template) as `options` allow:
+/// its name for problems, its text and the folder its paths are relative to.
+pub(crate) fn read_file(
+    path: &Path,
+    options: &LoadOptions,
+    what: &str,
+) -> Result<(String, String, PathBuf), TimelineError> {
+    let name = shown(path);
+    let text = options
+        .access
+        .read_text(path, &format!("a {what}"))
+        .map_err(|e| TimelineError {
+            problems: vec![
+                Problem {
+                    file: name.clone(),
+                    position: None,
+                    message: file_message(&e, what, None),
+                }
+                .escaped(),
+            ],
+        })?;
+    let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+    Ok((name, text, base))
 }
 
 /// Checks a template's document before it is read as a timeline, noting problems by

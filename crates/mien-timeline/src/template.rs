@@ -9,12 +9,10 @@ use std::path::Path;
 
 use mien_core::limits::MAX_FRAMES;
 use mien_core::{checked_frame_count, quote_token, seconds};
-use mien_files::shown;
 
 use crate::document::RawTimeline;
-use crate::file_message::file_message;
 use crate::key_place::{PendingCharacter, Placement};
-use crate::load::{LoadOptions, is_json, located_error, read_document, time_problem};
+use crate::load::{LoadOptions, is_json, located_error, read_document, read_file, time_problem};
 use crate::problem::{Problem, TimelineError};
 use crate::timeline::{Character, Timeline};
 use crate::voice_build::BuiltVoice;
@@ -77,21 +75,7 @@ impl Template {
 
     /// Reads and checks the template at `path` as `options` allow.
     pub fn load_with(path: &Path, options: &LoadOptions) -> Result<Template, TimelineError> {
-        let name = shown(path);
-        let text = options
-            .access
-            .read_text(path, "a template")
-            .map_err(|e| TimelineError {
-                problems: vec![
-                    Problem {
-                        file: name.clone(),
-                        position: None,
-                        message: file_message(&e, "template", None),
-                    }
-                    .escaped(),
-                ],
-            })?;
-        let base = path.parent().map(Path::to_path_buf).unwrap_or_default();
+        let (name, text, base) = read_file(path, options, "template")?;
         Template::from_text_with(&name, &text, &base, path, options)
     }
 
