@@ -152,7 +152,8 @@ impl FaceScene {
                 contents: &material,
                 usage: wgpu::BufferUsages::UNIFORM,
             });
-            let (active, bind_group) = match path {
+            // The GPU morph path adds the deltas and the active targets to the bind group.
+            let morph_buffers = match path {
                 MorphPath::Gpu => {
                     let mut deltas = morph::delta_bytes(&p);
                     if deltas.is_empty() {
@@ -169,72 +170,48 @@ impl FaceScene {
                         usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_DST,
                         mapped_at_creation: false,
                     });
-                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some("primitive"),
-                        layout,
-                        entries: &[
-                            wgpu::BindGroupEntry {
-                                binding: 0,
-                                resource: material.as_entire_binding(),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 1,
-                                resource: deltas.as_entire_binding(),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 2,
-                                resource: active.as_entire_binding(),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 3,
-                                resource: wgpu::BindingResource::TextureView(texture_view),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 4,
-                                resource: wgpu::BindingResource::Sampler(sampler),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 5,
-                                resource: wgpu::BindingResource::TextureView(normal_view),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 6,
-                                resource: wgpu::BindingResource::Sampler(normal_sampler),
-                            },
-                        ],
-                    });
-                    (Some(active), bind_group)
+                    Some((deltas, active))
                 }
-                MorphPath::Cpu => {
-                    let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-                        label: Some("primitive"),
-                        layout,
-                        entries: &[
-                            wgpu::BindGroupEntry {
-                                binding: 0,
-                                resource: material.as_entire_binding(),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 3,
-                                resource: wgpu::BindingResource::TextureView(texture_view),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 4,
-                                resource: wgpu::BindingResource::Sampler(sampler),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 5,
-                                resource: wgpu::BindingResource::TextureView(normal_view),
-                            },
-                            wgpu::BindGroupEntry {
-                                binding: 6,
-                                resource: wgpu::BindingResource::Sampler(normal_sampler),
-                            },
-                        ],
-                    });
-                    (None, bind_group)
-                }
+                MorphPath::Cpu => None,
             };
+            let mut entries = vec![wgpu::BindGroupEntry {
+                binding: 0,
+                resource: material.as_entire_binding(),
+            }];
+            if let Some((deltas, active)) = &morph_buffers {
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: deltas.as_entire_binding(),
+                });
+                entries.push(wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: active.as_entire_binding(),
+                });
+            }
+            entries.extend([
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::TextureView(texture_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 4,
+                    resource: wgpu::BindingResource::Sampler(sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 5,
+                    resource: wgpu::BindingResource::TextureView(normal_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 6,
+                    resource: wgpu::BindingResource::Sampler(normal_sampler),
+                },
+            ]);
+            let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some("primitive"),
+                layout,
+                entries: &entries,
+            });
+            let active = morph_buffers.map(|(_, active)| active);
             primitives.push(GpuPrimitive {
                 index_count: p.indices.len() as u32,
                 geometry: p,
