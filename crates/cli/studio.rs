@@ -82,12 +82,14 @@ pub fn run(args: StudioArgs, access: &FileAccess) -> Result<(), CliError> {
         access: access.clone(),
     })?;
     let wanted = SocketAddr::new(args.listen, args.port);
-    let server = tiny_http::Server::http(wanted).map_err(|e| {
+    let cannot = |e: &dyn std::fmt::Display| {
         CliError::input(format!(
             "--listen {} --port {}: cannot listen there: {e}",
             args.listen, args.port
         ))
-    })?;
+    };
+    let listener = listen(wanted).map_err(|e| cannot(&e))?;
+    let server = tiny_http::Server::from_listener(listener, None).map_err(|e| cannot(&e))?;
     let addr = server
         .server_addr()
         .to_ip()
@@ -104,4 +106,21 @@ pub fn run(args: StudioArgs, access: &FileAccess) -> Result<(), CliError> {
     crate::write_stdout(&format!("{url}\n"))?;
     eprintln!("mien: studio: open {url} in a browser; stop with Ctrl-C");
     server::serve(Arc::new(studio), server, addr)
+}
+
+/// A listening socket whose connections send at once: `TCP_NODELAY`, which every
+/// accepted connection inherits. Without it each answer's body waits for the browser's
+/// delayed acknowledgement of its headers (about 40 ms on Linux), which alone held a
+/// drag to under 20 updates a second.
+fn listen(addr: SocketAddr) -> std::io::Result<std::net::TcpListener> {
+    use socket2::{Domain, Protocol, Socket, Type};
+    let socket = Socket::new(Domain::for_address(addr), Type::STREAM, Some(Protocol::TCP))?;
+    // As std's `TcpListener::bind` does on Unix: a restarted studio can take its port
+    // back while old connections linger in TIME_WAIT.
+    #[cfg(unix)]
+    socket.set_reuse_address(true)?;
+    socket.set_tcp_nodelay(true)?;
+    socket.bind(&addr.into())?;
+    socket.listen(128)?;
+    Ok(socket.into())
 }

@@ -5,6 +5,10 @@
 import * as THREE from "/vendor/three.module.js";
 
 const $ = (id) => document.getElementById(id);
+// Writes `text` into `el` only when it differs: an unchanged text costs no layout.
+const setText = (el, text) => {
+  if (el.textContent !== text) el.textContent = text;
+};
 
 // ---------------------------------------------------------------- state
 
@@ -28,7 +32,7 @@ const stats = {
   requests: 0,
   last: null,
   audio: () => (audio ? { state: audio.context.state, voices: audio.buffers.length, playing: playing ? playing.sources.length : 0 } : null),
-  idle: () => inFlight === 0 && !pending && !curvesDue && !showDue,
+  idle: () => inFlight === 0 && !pending && !curvesDue && !showDue && !tableTimer,
 };
 window.studioStats = stats;
 let lastAnswer = null;
@@ -154,17 +158,22 @@ function showError(message) {
 const view = $("face-view");
 // Multisampling is left to a real GPU: on a software rasteriser it would cost most of
 // each frame while dragging.
-const renderer = makeRenderer();
-function makeRenderer() {
+const software = softwareRasteriser();
+const renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false, desynchronized: true });
+function softwareRasteriser() {
   const probe = document.createElement("canvas").getContext("webgl2");
   const info = probe && probe.getExtension("WEBGL_debug_renderer_info");
   const name = info ? String(probe.getParameter(info.UNMASKED_RENDERER_WEBGL)) : "";
-  const software = /swiftshader|llvmpipe|software/i.test(name);
   const lose = probe && probe.getExtension("WEBGL_lose_context");
   if (lose) lose.loseContext();
-  return new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false, desynchronized: true });
+  return /swiftshader|llvmpipe|software/i.test(name);
 }
-renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+// On a software rasteriser the face is drawn at DRAG_SCALE of its resolution while the
+// point is dragged (a third of the pixels, so that it keeps up with the hand) and sharp
+// again when the point is let go.
+const DRAG_SCALE = 0.6;
+const pixelRatio = Math.min(window.devicePixelRatio || 1, 2);
+renderer.setPixelRatio(pixelRatio);
 renderer.outputColorSpace = THREE.SRGBColorSpace;
 view.appendChild(renderer.domElement);
 const scene = new THREE.Scene();
@@ -247,10 +256,13 @@ vec3 realistic(vec3 n, vec3 v, vec3 base) {
   float r = clamp(roughness, 0.05, 1.0);
   vec3 h = normalize(keyDirection + v);
   float shininess = mix(90.0, 6.0, r);
-  float fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
+  float c = 1.0 - max(dot(h, v), 0.0);
+  float c2 = c * c;
+  float fresnel = 0.04 + 0.96 * c2 * c2 * c;
   float spec = pow(max(dot(n, h), 0.0), shininess) * styleParams.w * (1.15 - r) * fresnel
       * (shininess + 8.0) / 8.0;
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 4.0) * 0.06;
+  float g = 1.0 - max(dot(n, v), 0.0);
+  float rim = g * g * g * g * 0.06;
   vec3 colour = diffuse + keyColour * spec + sky * rim;
   return colour / (1.0 + 0.12 * colour);
 }
@@ -387,15 +399,100 @@ async function loadFace(info) {
       side: object.material.side,
     });
     const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
-    outline.morphTargetInfluences = object.morphTargetInfluences;
-    outline.morphTargetDictionary = object.morphTargetDictionary;
     outline.visible = false;
     object.add(outline);
     faceMeshes.push({ mesh: object, outline, gltfMesh, surface: object.material, edges });
   }
   scene.add(gltf.scene);
   frame(info);
+  for (const f of faceMeshes) {
+    f.morph = blendOnCpu(f.mesh.geometry);
+    for (const m of [f.mesh, f.outline]) {
+      delete m.morphTargetInfluences;
+      delete m.morphTargetDictionary;
+      // The blended vertices move off the rest pose's bounds.
+      m.frustumCulled = false;
+    }
+  }
   faceLoaded = true;
+}
+
+// Morph targets are blended here, in JavaScript, and only where each target moves,
+// instead of in the vertex shader: on a software rasteriser (a browser without a GPU)
+// the shader's fetch of every target for every vertex of every pass cost most of each
+// frame, while the few targets a face has on at once touch a small part of it.
+function blendOnCpu(geometry) {
+  const targets = geometry.morphAttributes.position || [];
+  const targetNormals = geometry.morphAttributes.normal || [];
+  const read = (attribute) => {
+    const out = new Float32Array(attribute.count * 3);
+    for (let i = 0; i < attribute.count; i++) {
+      out[3 * i] = attribute.getX(i);
+      out[3 * i + 1] = attribute.getY(i);
+      out[3 * i + 2] = attribute.getZ(i);
+    }
+    return out;
+  };
+  const restPosition = read(geometry.attributes.position);
+  const restNormal = geometry.attributes.normal ? read(geometry.attributes.normal) : null;
+  const moves = targets.map((target, k) => {
+    const dp = read(target);
+    const dn = restNormal && targetNormals[k] ? read(targetNormals[k]) : null;
+    if (!geometry.morphTargetsRelative) {
+      for (let i = 0; i < dp.length; i++) dp[i] -= restPosition[i];
+      if (dn) for (let i = 0; i < dn.length; i++) dn[i] -= restNormal[i];
+    }
+    const moved = [];
+    for (let i = 0; i < dp.length / 3; i++) {
+      const any = dp[3 * i] || dp[3 * i + 1] || dp[3 * i + 2] || (dn && (dn[3 * i] || dn[3 * i + 1] || dn[3 * i + 2]));
+      if (any) moved.push(i);
+    }
+    const at = Uint32Array.from(moved, (i) => 3 * i);
+    const pick = (d) => {
+      if (!d) return null;
+      const out = new Float32Array(at.length * 3);
+      at.forEach((v, j) => out.set(d.subarray(v, v + 3), 3 * j));
+      return out;
+    };
+    return { at, position: pick(dp), normal: pick(dn) };
+  });
+  const dynamic = (rest) => new THREE.BufferAttribute(rest.slice(), 3).setUsage(THREE.DynamicDrawUsage);
+  const position = dynamic(restPosition);
+  geometry.setAttribute("position", position);
+  const normal = restNormal ? dynamic(restNormal) : null;
+  if (normal) geometry.setAttribute("normal", normal);
+  geometry.morphAttributes = {};
+  return { restPosition, restNormal, moves, position, normal, weights: new Float32Array(targets.length).fill(NaN) };
+}
+
+/** Sets `morph`'s vertices to its rest pose plus `weight(k)` of each target k. */
+function blend(morph, weight) {
+  let same = true;
+  for (let k = 0; k < morph.weights.length; k++) same = same && morph.weights[k] === weight(k);
+  if (same) return;
+  const p = morph.position.array;
+  const n = morph.normal ? morph.normal.array : null;
+  p.set(morph.restPosition);
+  if (n) n.set(morph.restNormal);
+  morph.moves.forEach((move, k) => {
+    const w = weight(k);
+    morph.weights[k] = w;
+    if (!w) return;
+    const { at, position, normal } = move;
+    for (let j = 0; j < at.length; j++) {
+      const v = at[j];
+      p[v] += w * position[3 * j];
+      p[v + 1] += w * position[3 * j + 1];
+      p[v + 2] += w * position[3 * j + 2];
+      if (n && normal) {
+        n[v] += w * normal[3 * j];
+        n[v + 1] += w * normal[3 * j + 1];
+        n[v + 2] += w * normal[3 * j + 2];
+      }
+    }
+  });
+  morph.position.needsUpdate = true;
+  if (morph.normal) morph.normal.needsUpdate = true;
 }
 
 // The portrait framing of `mien render` (crates/mien-render/src/camera.rs): the box of
@@ -453,14 +550,11 @@ function frame(info) {
 }
 
 function applyWeights(weights) {
-  for (const { mesh, gltfMesh } of faceMeshes) {
-    const influences = mesh.morphTargetInfluences;
-    if (!influences) continue;
-    influences.fill(0);
+  for (const { gltfMesh, morph } of faceMeshes) {
+    if (!morph || !morph.moves.length) continue;
     const slot = state.info.face.meshes.find((m) => m[0] === gltfMesh);
-    if (!slot) continue;
-    const [, offset, count] = slot;
-    for (let i = 0; i < count && i < influences.length; i++) influences[i] = weights[offset + i];
+    const [, offset, count] = slot || [0, 0, 0];
+    blend(morph, (k) => (k < count ? weights[offset + k] : 0));
   }
 }
 
@@ -468,8 +562,11 @@ let renderedSize = 0;
 function render() {
   const size = Math.max(64, Math.round(view.clientWidth || 512));
   const look = LOOK[state.style];
-  if (size !== renderedSize) {
-    // Resizing reallocates the drawing buffer: only when the view's size changed.
+  const ratio = software && dragging ? pixelRatio * DRAG_SCALE : pixelRatio;
+  if (size !== renderedSize || ratio !== renderer.getPixelRatio()) {
+    // Resizing reallocates the drawing buffer: only when the view's size or the
+    // resolution changed.
+    renderer.setPixelRatio(ratio);
     renderer.setSize(size, size, false);
     renderedSize = size;
   }
@@ -526,10 +623,10 @@ function showAnswer(answer) {
   }
   drawPad(track ? track.point : null);
   const padDone = performance.now();
-  showTable(answer);
+  showTableSoon(answer);
   const tableDone = performance.now();
-  $("ron").textContent = answer.dampening_ron;
-  $("time").textContent = `${answer.t.toFixed(2)} s`;
+  setText($("ron"), answer.dampening_ron);
+  setText($("time"), `${answer.t.toFixed(2)} s`);
   drawPlot();
   const end = performance.now();
   stats.showMs = end - started;
@@ -547,6 +644,28 @@ function showFace(answer) {
 
 function fmt(v, digits = 2) {
   return Number(v).toFixed(digits);
+}
+
+// While the point is dragged the table follows ten times a second (its numbers could
+// not be read faster, and rewriting it costs as much as drawing the face); the face
+// follows every answer, and the table catches up with the last one.
+const TABLE_INTERVAL_MS = 100;
+let tableShownAt = -Infinity;
+let tableTimer = 0;
+function showTableSoon(answer) {
+  clearTimeout(tableTimer);
+  tableTimer = 0;
+  const since = performance.now() - tableShownAt;
+  if (!dragging || since >= TABLE_INTERVAL_MS) {
+    tableShownAt = performance.now();
+    showTable(answer);
+    return;
+  }
+  tableTimer = setTimeout(() => {
+    tableTimer = 0;
+    tableShownAt = performance.now();
+    showTable(lastAnswer);
+  }, TABLE_INTERVAL_MS - since);
 }
 
 function showTable(answer) {
@@ -579,21 +698,23 @@ function showTable(answer) {
   cells.forEach((cell) => {
     const [kind, index] = cell.dataset.v.split(":");
     const n = Number(index);
-    if (kind === "action") cell.textContent = fmt(values[n]);
+    if (kind === "action") setText(cell, fmt(values[n]));
     else if (kind === "bar") {
       const v = values[n];
-      cell.style.width = `${Math.min(Math.abs(v), 100) * 0.6}px`;
-      cell.className = v < 0 ? "bar neg" : "bar";
-    } else if (kind === "strength") cell.textContent = fmt(fired[n].strength, 3);
-    else if (kind === "output") cell.textContent = fmt(fired[n].output);
-    else if (kind === "inputs") cell.textContent = memberships(fired[n]);
+      const width = `${(Math.min(Math.abs(v), 100) * 0.6).toFixed(1)}px`;
+      if (cell.style.width !== width) cell.style.width = width;
+      const name = v < 0 ? "bar neg" : "bar";
+      if (cell.className !== name) cell.className = name;
+    } else if (kind === "strength") setText(cell, fmt(fired[n].strength, 3));
+    else if (kind === "output") setText(cell, fmt(fired[n].output));
+    else if (kind === "inputs") setText(cell, memberships(fired[n]));
   });
 }
 
 let tableKey = "";
 function buildTable(info, track) {
   const rows = [];
-  rows.push(`<table><thead><tr><th>action</th><th class="num">value</th><th></th></tr></thead><tbody>`);
+  rows.push(`<table><thead><tr><th>action</th><th class="num">value</th><th class="bar-head"></th></tr></thead><tbody>`);
   const names = track ? [...track.targets, "LipAperture"] : ["LipAperture"];
   names.forEach((name, i) => {
     rows.push(
@@ -604,16 +725,16 @@ function buildTable(info, track) {
   rows.push("</tbody></table>");
   if (track) {
     rows.push(`<h3>Rules fired (${track.fired.length})</h3>`);
-    rows.push(
-      `<table class="fired"><thead><tr><th>rule (memberships)</th><th class="num">strength</th><th class="num">output</th></tr></thead><tbody>`,
-    );
+    // One box per rule rather than a table's row: a box scrolled out of sight is
+    // neither laid out nor painted (content-visibility), and a rule set fires a hundred.
+    rows.push(`<div class="fired"><div class="rule head"><span>rule (memberships)</span><span class="num">strength</span><span class="num">output</span></div>`);
     track.fired.forEach((r, i) => {
       rows.push(
-        `<tr><td>${escapeHtml(r.id)}<span class="inputs" data-v="inputs:${i}"></span></td>` +
-          `<td class="num" data-v="strength:${i}"></td><td class="num" data-v="output:${i}"></td></tr>`,
+        `<div class="rule"><span>${escapeHtml(r.id)}<span class="inputs" data-v="inputs:${i}"></span></span>` +
+          `<span class="num" data-v="strength:${i}"></span><span class="num" data-v="output:${i}"></span></div>`,
       );
     });
-    rows.push("</tbody></table>");
+    rows.push("</div>");
   }
   $("eu-table").innerHTML = rows.join("");
 }
@@ -645,20 +766,30 @@ const padY = (arousal) => -arousal;
 
 // The pad's background (grid, emotions, path) is rebuilt only when what it shows
 // changes; a drag only moves the point.
+// The point itself is a box over the pad moved by a transform: the compositor moves it
+// without repainting the pad.
 let padKey = "";
-let padMarker = null;
+const padMarker = $("pad-marker");
+let padSize = [0, 0];
+new ResizeObserver(([entry]) => {
+  const box = entry.borderBoxSize && entry.borderBoxSize[0];
+  padSize = box ? [box.inlineSize, box.blockSize] : [pad.clientWidth, pad.clientHeight];
+  drawPad(lastShownPoint());
+}).observe(pad);
 function drawPad(shown) {
   if (!state.info) return;
   const point = shown || state.point;
   const key = `${state.info.generation}/${state.rules}/${state.track}/${curves ? curves.stamp : ""}`;
-  if (key !== padKey || !padMarker) {
+  if (key !== padKey) {
     padKey = key;
     drawPadBackground();
-    padMarker = svg("circle", { r: 4.5, class: "point", "data-testid": "pad-point" }, pad);
   }
-  padMarker.setAttribute("cx", padX(point[1]));
-  padMarker.setAttribute("cy", padY(point[0]));
-  $("point-text").textContent = `arousal ${fmt(point[0], 1)}  valence ${fmt(point[1], 1)}  agency ${fmt(point[2], 1)}`;
+  const [w, h] = padSize;
+  const x = ((padX(point[1]) + 110) / 220) * w;
+  const y = ((padY(point[0]) + 110) / 220) * h;
+  padMarker.style.transform = `translate(${x.toFixed(1)}px, ${y.toFixed(1)}px)`;
+  padMarker.hidden = false;
+  setText($("point-text"), `arousal ${fmt(point[0], 1)}  valence ${fmt(point[1], 1)}  agency ${fmt(point[2], 1)}`);
 }
 
 function drawPadBackground() {
@@ -691,8 +822,11 @@ function drawPadBackground() {
   }
 }
 
+// The pad's box, measured when a drag starts (measuring at every move would force a
+// layout each time).
+let padBox = null;
 function padPoint(event) {
-  const r = pad.getBoundingClientRect();
+  const r = padBox || pad.getBoundingClientRect();
   const x = ((event.clientX - r.left) / r.width) * 220 - 110;
   const y = ((event.clientY - r.top) / r.height) * 220 - 110;
   const clamp = (v) => Math.max(-100, Math.min(100, v));
@@ -711,6 +845,7 @@ function setManual(mode) {
 let dragging = false;
 pad.addEventListener("pointerdown", (event) => {
   dragging = true;
+  padBox = pad.getBoundingClientRect();
   try {
     pad.setPointerCapture(event.pointerId);
   } catch {
@@ -727,6 +862,9 @@ for (const end of ["pointerup", "pointercancel"]) {
   pad.addEventListener(end, () => {
     if (!dragging) return;
     dragging = false;
+    padBox = null;
+    // Sharp again, at once, with the last answer's weights.
+    if (faceLoaded && software) render();
     updateCurves();
   });
 }
@@ -735,10 +873,11 @@ function movePoint(event) {
   if (state.mode !== "point") {
     // Leaving the timeline or a mix: the pad starts from the point shown.
     setManual("point");
+    clearMixSliders();
   }
   state.point = [arousal, valence, Number($("agency").value)];
-  clearMixSliders();
-  drawPad();
+  // The marker moves with the face, when the answer for this point is shown: one
+  // repaint per face, not one per pointer event.
   update();
 }
 $("agency").addEventListener("change", () => updateCurves());
@@ -786,8 +925,8 @@ function buildMix() {
 
 function clearMixSliders() {
   for (const input of $("mix").querySelectorAll("input")) {
-    input.value = "0";
-    input.nextElementSibling.textContent = "0";
+    if (input.value !== "0") input.value = "0";
+    setText(input.nextElementSibling, "0");
   }
   state.mix = {};
 }
@@ -858,9 +997,14 @@ const PLOT_COLOURS = ["#3568a8", "#2f8a56", "#a8328e", "#8a6a2f", "#5b5b5b", "#c
 // The chart is drawn once per curves (or choice of channels) into an image; an answer
 // only moves the time cursor over it.
 let plotImage = null;
+let plotDrawn = "";
 function drawPlot() {
   const canvas = $("channel-plot");
   if (!curves || !state.info.timeline) return;
+  // Drawn again only when the curves or the time moved (not at every step of a drag).
+  const drawn = `${curves.stamp}/${state.t}`;
+  if (plotImage && drawn === plotDrawn) return;
+  plotDrawn = drawn;
   const ctx = canvas.getContext("2d");
   const w = canvas.width;
   const h = canvas.height;
