@@ -159,6 +159,8 @@ const view = $("face-view");
 // Multisampling is left to a real GPU: on a software rasteriser it would cost most of
 // each frame while dragging.
 const software = softwareRasteriser();
+// The drawing buffer is kept after each frame so that the face can be read back (a
+// screenshot, a test's check of its pixels) at any time, not only while it is drawn.
 const renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false, desynchronized: true });
 function softwareRasteriser() {
   const probe = document.createElement("canvas").getContext("webgl2");
@@ -647,16 +649,15 @@ function fmt(v, digits = 2) {
 }
 
 // While the point is dragged the table follows ten times a second (its numbers could
-// not be read faster, and rewriting it costs as much as drawing the face); the face
-// follows every answer, and the table catches up with the last one.
+// not be read faster, and rewriting it costs as much as drawing the face), in the same
+// frames as the face; when the answers stop, it catches up with the last one.
 const TABLE_INTERVAL_MS = 100;
 let tableShownAt = -Infinity;
 let tableTimer = 0;
 function showTableSoon(answer) {
   clearTimeout(tableTimer);
   tableTimer = 0;
-  const since = performance.now() - tableShownAt;
-  if (!dragging || since >= TABLE_INTERVAL_MS) {
+  if (!dragging || performance.now() - tableShownAt >= TABLE_INTERVAL_MS) {
     tableShownAt = performance.now();
     showTable(answer);
     return;
@@ -665,7 +666,7 @@ function showTableSoon(answer) {
     tableTimer = 0;
     tableShownAt = performance.now();
     showTable(lastAnswer);
-  }, TABLE_INTERVAL_MS - since);
+  }, TABLE_INTERVAL_MS);
 }
 
 function showTable(answer) {
