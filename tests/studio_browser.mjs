@@ -60,6 +60,8 @@ try {
     const u = r.url();
     if (!u.startsWith(`${origin}/`) && !u.startsWith("data:") && !u.startsWith("blob:")) outside.push(u);
   });
+  const sockets = [];
+  page.on("websocket", (ws) => sockets.push(ws.url()));
   const errors = [];
   page.on("pageerror", (e) => {
     errors.push(e.message);
@@ -240,6 +242,8 @@ try {
 
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);
   check(outside.length === 0, `no request outside ${origin} (${outside.join(", ")})`);
+  const live = `${origin.replace(/^http/, "ws")}/api/live`;
+  check(sockets.length > 0 && sockets.every((u) => u === live), `frames come over the studio's live channel (${sockets.join(", ")})`);
 } finally {
   await browser.close();
   rmSync(profile, { recursive: true, force: true });

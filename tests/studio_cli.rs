@@ -266,3 +266,57 @@ fn rules_replace_the_timeline_s_as_play_s_do() {
         );
     }
 }
+
+#[test]
+fn the_live_channel_answers_each_state_in_order_as_post_does_and_only_to_the_studio_s_page() {
+    use tungstenite::Message;
+    use tungstenite::client::IntoClientRequest;
+
+    let studio = Studio::start(&["timelines/greeting.ron"]);
+    let connect = |origin: &str| {
+        let mut request = format!("ws://{}/api/live", studio.host)
+            .into_client_request()
+            .unwrap();
+        request
+            .headers_mut()
+            .insert("Origin", origin.parse().unwrap());
+        let stream = std::net::TcpStream::connect(&studio.host).unwrap();
+        // The socket, or the HTTP status the handshake was refused with.
+        match tungstenite::client(request, stream) {
+            Ok((socket, _)) => Ok(socket),
+            Err(tungstenite::HandshakeError::Failure(tungstenite::Error::Http(response))) => {
+                Err(response.status().as_u16())
+            }
+            Err(e) => panic!("the handshake failed: {e}"),
+        }
+    };
+    let mut socket = connect(&format!("http://{}", studio.host)).expect("the page connects");
+    let states = [
+        r#"{"rules":0,"t":0.4}"#,
+        r#"{"rules":0,"t":1.6,"point":[40,-60,10]}"#,
+        r#"{"rules":0,"t":2.0,"dampening":[{"layer":"speech","region":"jaw","gain":0.2}]}"#,
+    ];
+    // Sent before any answer comes back: answered in the order sent.
+    for state in states {
+        socket.send(Message::text(state)).unwrap();
+    }
+    for state in states {
+        let answer = socket.read().unwrap().into_text().unwrap();
+        let (status, posted) = studio.request("POST", "/api/frame", state);
+        assert_eq!(status, 200, "{posted}");
+        assert_eq!(answer.as_str(), posted, "{state}");
+    }
+    socket.send(Message::text(r#"{"rules":99}"#)).unwrap();
+    let answer: serde_json::Value =
+        serde_json::from_str(socket.read().unwrap().into_text().unwrap().as_str()).unwrap();
+    assert!(
+        answer["error"].as_str().is_some_and(|e| !e.is_empty()),
+        "{answer}"
+    );
+
+    // A page of another origin cannot drive the studio.
+    assert_eq!(connect("http://example.com").err(), Some(403));
+    // Nor can a plain request to the channel's path.
+    let (status, _) = studio.request("GET", "/api/live", "");
+    assert_eq!(status, 426);
+}

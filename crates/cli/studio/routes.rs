@@ -19,6 +19,8 @@ pub enum Route {
     Frame,
     /// The timeline's curves for the posted state.
     Curves,
+    /// The live channel: a WebSocket carrying states in and frames out.
+    Live,
     /// Server-sent events: a `reload` when a watched file changes.
     Events,
     /// A known path asked with the wrong method.
@@ -38,6 +40,7 @@ pub fn route(method: &str, target: &str) -> Route {
         "/api/frame" => Some((Route::Frame, post)),
         "/api/curves" => Some((Route::Curves, post)),
         "/events" => Some((Route::Events, get)),
+        "/api/live" => Some((Route::Live, get)),
         "/face" => Some((Route::Face, get)),
         _ => None,
     };

@@ -150,34 +150,39 @@ impl Studio {
                     Err(e) => Reply::error(500, e.to_string()),
                 }
             }
-            Route::Frame | Route::Curves => {
-                let request = match StateRequest::parse(body) {
-                    Ok(r) => r,
-                    Err(e) => return Some(Reply::error(400, e)),
-                };
-                let (content, generation) = {
-                    let state = self.lock();
-                    (Arc::clone(&state.content), state.generation)
-                };
-                let frame = route(method, target) == Route::Frame;
-                let slot = if frame { &self.frames } else { &self.curves };
-                let mut slot = slot.lock().unwrap_or_else(|e| e.into_inner());
-                if slot.0 != generation {
-                    *slot = (generation, Work::new(&content));
-                }
-                let work = &mut slot.1;
-                let answer = if frame {
-                    work.frame_json(&content, &self.face, &request)
-                } else {
-                    work.curves_json(&content, &request)
-                };
-                match answer {
-                    Ok(json) => Reply::json(json),
-                    Err(e) => Reply::error(400, e),
-                }
-            }
+            Route::Frame => self.compute(true, body),
+            Route::Curves => self.compute(false, body),
+            Route::Live => Reply::error(400, "a WebSocket upgrade is expected here"),
         };
         Some(reply)
+    }
+
+    /// The frame (or, with `frame` false, the curves) for the state in `body`: the one
+    /// computation behind `POST /api/frame`, `POST /api/curves` and the live channel.
+    fn compute(&self, frame: bool, body: &[u8]) -> Reply {
+        let request = match StateRequest::parse(body) {
+            Ok(r) => r,
+            Err(e) => return Reply::error(400, e),
+        };
+        let (content, generation) = {
+            let state = self.lock();
+            (Arc::clone(&state.content), state.generation)
+        };
+        let slot = if frame { &self.frames } else { &self.curves };
+        let mut slot = slot.lock().unwrap_or_else(|e| e.into_inner());
+        if slot.0 != generation {
+            *slot = (generation, Work::new(&content));
+        }
+        let work = &mut slot.1;
+        let answer = if frame {
+            work.frame_json(&content, &self.face, &request)
+        } else {
+            work.curves_json(&content, &request)
+        };
+        match answer {
+            Ok(json) => Reply::json(json),
+            Err(e) => Reply::error(400, e),
+        }
     }
 
     /// The recording of voice clip `i`, read from disk as the timeline names it.
@@ -299,6 +304,11 @@ fn answer(studio: &Arc<Studio>, mut request: tiny_http::Request, port: u16, loop
     }
     let method = request.method().as_str().to_owned();
     let target = request.url().to_owned();
+    if route(&method, &target) == Route::Live {
+        let studio = Arc::clone(studio);
+        std::thread::spawn(move || live(&studio, request, port));
+        return;
+    }
     match studio.handle(&method, &target, &body) {
         Some(reply) => {
             let _ = request.respond(to_response(reply));
@@ -322,6 +332,76 @@ fn to_response(reply: Reply) -> tiny_http::Response<std::io::Cursor<Vec<u8>>> {
         .with_header(header("Content-Type", reply.content_type))
         .with_header(header("Cache-Control", "no-store"))
         .with_header(header("X-Content-Type-Options", "nosniff"))
+}
+
+/// The live channel (`/api/live`, a WebSocket): each text message the page sends is a
+/// state as `POST /api/frame` takes it, and each is answered, in order, by that frame or
+/// by `{"error": "..."}`. A page of another origin is refused (a WebSocket is not held
+/// to the same-origin rule), and so is a message over the size of a posted body.
+fn live(studio: &Studio, request: tiny_http::Request, port: u16) {
+    let header = |name: &'static str| {
+        request
+            .headers()
+            .iter()
+            .find(|h| h.field.equiv(name))
+            .map(|h| h.value.as_str().to_owned())
+    };
+    let key = header("Sec-WebSocket-Key");
+    let wants_websocket = header("Upgrade").is_some_and(|u| u.eq_ignore_ascii_case("websocket"));
+    let foreign = header("Origin").is_some_and(|origin| !origin_allowed(&origin, port));
+    let refusal = if !wants_websocket {
+        Some((426, "a WebSocket upgrade is expected here"))
+    } else if key.is_none() {
+        Some((400, "the WebSocket key is missing"))
+    } else if foreign {
+        Some((403, "this channel answers only the studio's own page"))
+    } else {
+        None
+    };
+    if let Some((status, message)) = refusal {
+        let _ = request.respond(to_response(Reply::error(status, message)));
+        return;
+    }
+    let accept = tungstenite::handshake::derive_accept_key(key.unwrap_or_default().as_bytes());
+    let response = tiny_http::Response::empty(101).with_header(
+        tiny_http::Header::from_bytes(&b"Sec-WebSocket-Accept"[..], accept.as_bytes())
+            .expect("a valid header"),
+    );
+    let stream = request.upgrade("websocket", response);
+    let config = tungstenite::protocol::WebSocketConfig::default()
+        .max_message_size(Some(MAX_BODY_BYTES as usize))
+        .max_frame_size(Some(MAX_BODY_BYTES as usize));
+    let mut socket = tungstenite::WebSocket::from_raw_socket(
+        stream,
+        tungstenite::protocol::Role::Server,
+        Some(config),
+    );
+    loop {
+        let body = match socket.read() {
+            Ok(tungstenite::Message::Text(text)) => text.as_str().as_bytes().to_vec(),
+            Ok(tungstenite::Message::Binary(bytes)) => bytes.to_vec(),
+            Ok(tungstenite::Message::Close(_)) | Err(_) => return,
+            // Pings are answered by the library itself.
+            Ok(_) => continue,
+        };
+        let reply = studio.compute(true, &body);
+        let text = if reply.status == 200 {
+            String::from_utf8_lossy(&reply.body).into_owned()
+        } else {
+            let message = String::from_utf8_lossy(&reply.body);
+            serde_json::json!({ "error": message.trim() }).to_string()
+        };
+        if socket.send(tungstenite::Message::text(text)).is_err() {
+            return;
+        }
+    }
+}
+
+/// Whether a WebSocket's `Origin` is the studio's own page on this port.
+fn origin_allowed(origin: &str, port: u16) -> bool {
+    ["127.0.0.1", "localhost", "[::1]"]
+        .iter()
+        .any(|host| origin == format!("http://{host}:{port}"))
 }
 
 /// The event stream: `reload` with the new generation whenever the files reload.

@@ -69,6 +69,41 @@ function requestBody(withTime) {
   return body;
 }
 
+// Frames come over the live channel (a WebSocket: one connection, a message each way
+// per frame) and, where it is not open, from POST /api/frame. Answers come back in the
+// order asked.
+let live = null;
+const liveWaiting = []; // { body, resolve, reject }, oldest first
+function openLive() {
+  return new Promise((opened) => {
+    const socket = new WebSocket(`ws://${location.host}/api/live`);
+    socket.onopen = () => {
+      live = socket;
+      opened(true);
+    };
+    socket.onmessage = (message) => {
+      const waiting = liveWaiting.shift();
+      if (!waiting) return;
+      const answer = JSON.parse(message.data);
+      if (answer.error) waiting.reject(new Error(answer.error));
+      else waiting.resolve(answer);
+    };
+    socket.onclose = () => {
+      live = null;
+      opened(false);
+      // What was asked and not answered is asked again over HTTP.
+      for (const w of liveWaiting.splice(0)) post("/api/frame", w.body).then(w.resolve, w.reject);
+    };
+  });
+}
+function askFrame(body) {
+  if (!live) return post("/api/frame", body);
+  return new Promise((resolve, reject) => {
+    liveWaiting.push({ body, resolve, reject });
+    live.send(JSON.stringify(body));
+  });
+}
+
 // At most two frame requests in flight (one computing while the other travels); a
 // change while both are out sends the newest state when one comes back, so dragging
 // never queues stale frames, and an answer older than one already shown is dropped.
@@ -88,7 +123,7 @@ function update() {
   stats.requests++;
   const seq = ++sentSeq;
   const sent = performance.now();
-  post("/api/frame", requestBody(true))
+  askFrame(requestBody(true))
     .then((answer) => {
       stats.answers++;
       stats.roundTripMs = performance.now() - sent;
@@ -1186,7 +1221,7 @@ async function start() {
   applyInfo(info);
   if (info.timeline) buildPlotChoices();
   drawPad();
-  await loadFace(info);
+  await Promise.all([loadFace(info), openLive()]);
   update();
   updateCurves();
   if (info.timeline) loadVoices(info.timeline);
