@@ -322,7 +322,9 @@ pub fn analyse_fallback(
     let noise = percentile(&all_levels, g.noise_percentile.0)
         .filter(|&l| l < reference - g.noise_within_db.0)
         .unwrap_or(SILENCE_DBFS);
-    let open_db = (reference - g.open_below_reference_db.0).max(noise + g.above_noise_db.0);
+    let open_db = (reference - g.open_below_reference_db.0)
+        .max(noise + g.above_noise_db.0)
+        .max(noise + g.above_noise_share.0 * (reference - noise));
     let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
     let mut gate = Gate {
         open_db,
@@ -377,6 +379,9 @@ pub fn analyse_fallback(
         }
     }
 
+    // What each frame was before the closure detector (a closure trimmed away
+    // returns to it).
+    let before_closures = decided.clone();
     // Lip closures: dips (or gaps) with F2 falling into them.
     let cl = &params.closures;
     let context = frames_of(cl.context_s.0).max(1);
@@ -492,6 +497,27 @@ pub fn analyse_fallback(
             end += 1;
         }
         i = end;
+    }
+
+    // A closure is shown for at most show_max_s, at its middle: the evidence says that
+    // the lips close somewhere in it, not that they stay shut throughout.
+    let show_max = frames_of(cl.show_max_s.0).max(1);
+    let mut i = 0;
+    while i < n {
+        if decided[i] != Some(Viseme::PP) {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && decided[i] == Some(Viseme::PP) {
+            i += 1;
+        }
+        if i - start > show_max {
+            let keep = start + (i - start - show_max) / 2;
+            for k in (start..keep).chain(keep + show_max..i) {
+                decided[k] = before_closures[k];
+            }
+        }
     }
 
     // The remaining speaking frames: classes by Viterbi over each run.

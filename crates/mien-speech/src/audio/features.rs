@@ -16,7 +16,8 @@ pub(crate) const SILENCE_DBFS: f64 = -200.0;
 /// What one analysis window holds.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FrameFeatures {
-    /// RMS level of the window, dBFS (full scale = 1.0).
+    /// Level of the window within the voice band, dBFS (full scale = 1.0): the RMS
+    /// level scaled by the voice band's share of the window's power.
     pub level_dbfs: f64,
     /// Energy share of the low, mid and high bands (of their sum; all 0 in silence).
     pub band_share: [f64; 3],
@@ -66,6 +67,8 @@ pub(crate) struct FeatureExtractor {
     scratch: Vec<Complex<f32>>,
     /// Bin ranges of the low, mid and high bands.
     band_bins: [(usize, usize); 3],
+    /// Bin range of the voice band.
+    voice_bins: (usize, usize),
     bin_hz: f64,
     power: Vec<f64>,
     lpc: FormantEstimator,
@@ -107,6 +110,7 @@ impl FeatureExtractor {
             to_bins(bands.mid_hz),
             to_bins(bands.high_hz),
         ];
+        let voice_bins = to_bins(bands.voice_hz);
         let lpc = FormantEstimator::new(
             bin_hz,
             n_bins,
@@ -128,6 +132,7 @@ impl FeatureExtractor {
             spectrum,
             scratch,
             band_bins,
+            voice_bins,
             bin_hz,
         }
     }
@@ -199,6 +204,15 @@ impl FeatureExtractor {
                 0.0
             };
         }
+        let total: f64 = self.power.iter().sum();
+        let voice: f64 = self.power[self.voice_bins.0..self.voice_bins.1]
+            .iter()
+            .sum();
+        let level = if total > 0.0 && voice > 0.0 {
+            (level + 10.0 * (voice / total).log10()).max(SILENCE_DBFS)
+        } else {
+            SILENCE_DBFS
+        };
         let sum: f64 = band.iter().sum();
         let band_share = if sum > 0.0 {
             band.map(|e| e / sum)
@@ -227,6 +241,7 @@ mod tests {
             low_hz: (100.0, 900.0),
             mid_hz: (900.0, 2800.0),
             high_hz: (3500.0, 10000.0),
+            voice_hz: (20.0, 10000.0),
         }
     }
 

@@ -61,6 +61,9 @@ pub struct Gate {
     /// The gate's levels stay at least this many dB above the noise floor (the close
     /// level keeps its hysteresis below the open level).
     pub above_noise_db: NonNegative,
+    /// ... and at least this share (0..1) of the way from the noise floor up to the
+    /// reference (a noisy recording has little room between them).
+    pub above_noise_share: Fraction,
     /// An open gate shuts at once when the level falls this many dB below its recent
     /// peak ...
     pub release_drop_db: Positive,
@@ -96,6 +99,10 @@ pub struct Bands {
     /// Frication.
     #[serde(deserialize_with = "band")]
     pub high_hz: (f64, f64),
+    /// The band whose level the gate, the opening and the closure detector follow:
+    /// the voice's, without the hum, rumble and DC offset below it.
+    #[serde(deserialize_with = "band")]
+    pub voice_hz: (f64, f64),
 }
 
 /// How the formants are estimated: an all-pole model of the spectrum below a cut-off.
@@ -180,6 +187,8 @@ pub struct Closures {
     pub murmur_below_reference_db: Positive,
     /// ... for at least this long (seconds).
     pub murmur_min_s: NonNegative,
+    /// A closure found is shown for at most this long (seconds), at its middle.
+    pub show_max_s: Positive,
 }
 
 /// The Viterbi pass over the speaking frames' classes.
