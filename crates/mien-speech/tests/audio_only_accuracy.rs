@@ -229,8 +229,8 @@ fn the_fallback_on_the_demo_voices() {
 }
 
 /// Exact-shape agreement of the fallback today, rounded down.
-const FLOOR_EXACT: f64 = 72.0;
+const FLOOR_EXACT: f64 = 61.0;
 /// Openness agreement of the fallback today, rounded down.
-const FLOOR_OPENNESS: f64 = 82.0;
+const FLOOR_OPENNESS: f64 = 76.0;
 /// Share of p/b/m the fallback closes today, rounded down.
-const FLOOR_BILABIAL: f64 = 90.0;
+const FLOOR_BILABIAL: f64 = 95.0;

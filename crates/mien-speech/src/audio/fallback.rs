@@ -215,12 +215,13 @@ fn class_costs(
         let d2 = c.f2_weight.0 * (b2 - bark(p2));
         c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
     };
+    let extra = &c.vowel_extra_cost;
     [
         default,
-        cost(c.e_hz),
-        cost(c.aa_hz),
-        cost(c.oh_hz),
-        cost(c.ou_hz),
+        cost(c.e_hz) + extra.E,
+        cost(c.aa_hz) + extra.aa,
+        cost(c.oh_hz) + extra.oh,
+        cost(c.ou_hz) + extra.ou,
     ]
 }
 

@@ -152,6 +152,9 @@ pub struct Classify {
     pub oh_hz: (f64, f64),
     /// ... of the rounded close vowel (`ou`).
     pub ou_hz: (f64, f64),
+    /// A cost added to each vowel class on every frame (how much more evidence it
+    /// needs than its distance alone).
+    pub vowel_extra_cost: VowelCosts,
     /// The speaker's median `(F1, F2)` expected by the prototypes, in Hz; the clip's own
     /// median is shifted onto it (in Bark, at most `max_speaker_shift_bark`).
     pub speaker_median_hz: (f64, f64),
@@ -160,6 +163,21 @@ pub struct Classify {
     /// A shut gap inside speech up to this long (seconds) that is not a lip closure is
     /// a stop's closure, shown mid-open (`DD`); a longer one is `sil`.
     pub gap_fill_max_s: NonNegative,
+}
+
+/// One figure per vowel class of the classifier.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct VowelCosts {
+    /// The open vowel (`aa`).
+    pub aa: f64,
+    /// The front mid vowel (`E`).
+    pub E: f64,
+    /// The rounded mid vowel (`oh`).
+    pub oh: f64,
+    /// The rounded close vowel (`ou`).
+    pub ou: f64,
 }
 
 /// Where the lips close: energy dips and short gaps with the second formant falling
