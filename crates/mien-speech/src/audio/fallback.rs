@@ -442,7 +442,14 @@ pub fn analyse_fallback(
         .into_iter()
         .flatten()
         .collect();
-        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= cl.f2_fall_hz {
+        // A dip the gate stayed open through needs F2 to fall into it; a gap (or the
+        // edge of speech) needs gap_f2_fall_hz.
+        let needed = if speaking[start..end].iter().all(|&s| s) {
+            cl.f2_fall_hz
+        } else {
+            cl.gap_f2_fall_hz
+        };
+        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= needed {
             decided[from..to]
                 .iter_mut()
                 .for_each(|d| *d = Some(Viseme::PP));
@@ -679,11 +686,31 @@ mod tests {
         }
         assert!(at(0.6).jaw_open > 0.5, "{:?}", at(0.6));
         assert!(at(1.1).jaw_open > 0.5, "{:?}", at(1.1));
-        // A short gap between vowels whose formants do not move is a stop's closure
-        // (mid-open), not the lips'.
-        assert_eq!(at(0.84).viseme, Viseme::DD);
+        // A short gap between vowels is a stop's closure: mid-open (no lip opening)
+        // but for a blink of the lips at its middle, at most show_max_s long (the lips
+        // close in most stops' gaps; a gap says too little to tell which).
+        let gap: Vec<Viseme> = (49..=51).map(|i| track.frames[i].viseme).collect();
+        assert!(
+            gap.iter().all(|v| matches!(v, Viseme::DD | Viseme::PP)),
+            "{gap:?}"
+        );
+        assert!(gap.contains(&Viseme::DD), "{gap:?}");
+        assert!(
+            gap.iter().filter(|v| **v == Viseme::PP).count() <= 2,
+            "{gap:?}"
+        );
         assert_eq!(at(0.84).lip_open, 0.0);
-        assert!(!track.frames.iter().any(|f| f.viseme == Viseme::PP));
+        // Elsewhere the lips close only just outside speech (speech starts at 0.4 s
+        // and ends at 1.28 s; a closure there is edge_s long).
+        for (i, f) in track.frames.iter().enumerate() {
+            if f.viseme == Viseme::PP && !(49..=51).contains(&i) {
+                let t = i as f64 / 60.0;
+                assert!(
+                    (0.33..0.4).contains(&t) || (1.28..1.35).contains(&t),
+                    "t = {t}"
+                );
+            }
+        }
     }
 
     #[test]

@@ -194,6 +194,8 @@ pub struct Closures {
     /// F2 must fall by at least this much (Hz, mean of the sides with speech) over
     /// `context_s` into the dip.
     pub f2_fall_hz: f64,
+    /// The same for a gap (frames the gate shut) and the edges of speech.
+    pub gap_f2_fall_hz: f64,
     /// At the start or end of speech, a closure of this length (seconds) is shown just
     /// outside it when F2 moves as it would out of (into) a labial closure.
     pub edge_s: NonNegative,
