@@ -26,10 +26,12 @@ fn human() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/speech/human")
 }
 
-/// The human clips the fallback's constants were tuned on.
-const HUMAN_TUNING: [&str; 2] = ["mary", "slt_a0009"];
-/// The human clips held out of tuning.
-const HUMAN_HELD_OUT: [&str; 2] = ["bobby", "michael"];
+/// The human clips the fallback's constants were tuned on (the two `mfa_` clips are
+/// excerpts of longer recordings that were tuned on whole).
+const HUMAN_TUNING: [&str; 4] = ["mary", "slt_a0009", "mfa_acoustic", "mfa_cold"];
+/// The human clips held out of tuning (`michael` is the speaker of the `mfa_` clips,
+/// `mary_hp300` is `mary` high-pass filtered; `bobby` and `damon` were never tuned on).
+const HUMAN_HELD_OUT: [&str; 4] = ["bobby", "michael", "damon", "mary_hp300"];
 
 /// The score of the fallback on one demo line, and of the baseline any analyser must
 /// beat: the mouth closed in the reference's silences and mid-open (`ih`, Rhubarb's B)
@@ -164,19 +166,19 @@ fn the_fallback_on_human_speech() {
     }
     let mut all = LipsyncScore::default();
     halves.iter().for_each(|h| all.add(h));
-    assert!(all.frames > 700, "every clip is scored");
-    // Today's figures on all four clips, as floors: the analyser may only get better.
+    assert!(all.frames > 2500, "every clip is scored");
+    // Today's figures on all eight clips, as floors: the analyser may only get better.
     assert!(all.exact_percent() >= HUMAN_FLOOR_EXACT, "{all:?}");
     assert!(all.openness_percent() >= HUMAN_FLOOR_OPENNESS, "{all:?}");
     assert!(all.bilabials_closed >= HUMAN_FLOOR_BILABIALS, "{all:?}");
 }
 
-/// Exact-shape agreement on the human clips today, rounded down.
-const HUMAN_FLOOR_EXACT: f64 = 47.0;
-/// Openness agreement on the human clips today, rounded down.
-const HUMAN_FLOOR_OPENNESS: f64 = 61.0;
-/// P/b/m closed on the human clips today (of 8).
-const HUMAN_FLOOR_BILABIALS: usize = 4;
+/// Exact-shape agreement on the human clips today (59.9), rounded down.
+const HUMAN_FLOOR_EXACT: f64 = 59.0;
+/// Openness agreement on the human clips today (69.5), rounded down.
+const HUMAN_FLOOR_OPENNESS: f64 = 69.0;
+/// P/b/m closed on the human clips today (of 22).
+const HUMAN_FLOOR_BILABIALS: usize = 17;
 
 #[test]
 fn the_fallback_on_the_demo_voices() {
