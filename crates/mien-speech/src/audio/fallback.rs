@@ -432,6 +432,17 @@ pub fn analyse_fallback(
         } else {
             continue;
         };
+        // A weak fricative (f, th, h) shuts the gate too, but keeps its noise above the
+        // floor: no closure where most of the dip is frication.
+        let hissing = (start..end)
+            .filter(|&k| {
+                is_fricative(&features[k], &params.classify)
+                    && features[k].level_dbfs > noise + cl.frication_above_noise_db.0
+            })
+            .count();
+        if 2 * hissing > end - start {
+            continue;
+        }
         let falls: Vec<f64> = [
             left.then(|| f2_fall(&features, &speaking, start - 1, -1, context))
                 .flatten(),
