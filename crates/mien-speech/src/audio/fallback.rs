@@ -1,16 +1,19 @@
 //! The audio-only fallback: jaw and lip opening and a coarse viseme per frame, from the
 //! audio alone, for voice clips that have no cue file.
 //!
-//! Per frame: a noise gate relative to the clip's own level and noise floor decides
-//! whether the mouth may open, and shuts fast when the level falls far below its
-//! recent peak (the end of speech); the level above the gate sets how far. The lips
-//! close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance (an
-//! `m`), or an energy dip or short gap with the second formant falling into it. Other
-//! short gaps inside speech are a stop's closure, shown mid-open (`DD`); long ones are
-//! `sil`. The remaining speaking frames are classed by cost, from their LPC formants
-//! (F1 for openness, F2 for rounding and spreading): the mid-open default (`ih`,
-//! or `SS` on a fricative, `nn` when weak) unless a vowel prototype (`aa`, `E`, `oh`,
-//! `ou`) is near, smoothed by a Viterbi pass with a switching cost and minimum durations.
+//! Per frame: a noise gate on the level of the voice band (no rumble, hum or DC),
+//! opening a share of the way from the clip's own noise floor to its reference level,
+//! decides whether the mouth may open, and shuts fast when the level falls far below
+//! its recent peak (the end of speech); the level above the gate sets how far. The
+//! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
+//! (an `m`), an energy dip with the second formant falling into it, or a short gap in
+//! speech or the edge of speech (but not a weak fricative); each closure is shown for a
+//! moment at its middle. Other short gaps inside speech are a stop's closure, shown
+//! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
+//! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
+//! default (`ih`, or `SS` on a fricative, `nn` when weak) unless a vowel prototype
+//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near, smoothed by a
+//! Viterbi pass with a switching cost and minimum durations.
 //! Everything is deterministic; every tuned figure is in `assets/speech/audio_fallback.ron`.
 
 use mien_core::Viseme;
