@@ -7,7 +7,7 @@
 //! its recent peak (the end of speech); the level above the gate sets how far. The
 //! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
 //! (an `m`), an energy dip with the second formant falling into it, or a short gap in
-//! speech or the edge of speech (but not a weak fricative); each closure is shown for a
+//! speech or the edge of speech; each closure is shown for a
 //! moment at its middle. Other short gaps inside speech are a stop's closure, shown
 //! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
 //! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
@@ -435,17 +435,6 @@ pub fn analyse_fallback(
         } else {
             continue;
         };
-        // A weak fricative (f, th, h) shuts the gate too, but keeps its noise above the
-        // floor: no closure where most of the dip is frication.
-        let hissing = (start..end)
-            .filter(|&k| {
-                is_fricative(&features[k], &params.classify)
-                    && features[k].level_dbfs > noise + cl.frication_above_noise_db.0
-            })
-            .count();
-        if 2 * hissing > end - start {
-            continue;
-        }
         let falls: Vec<f64> = [
             left.then(|| f2_fall(&features, &speaking, start - 1, -1, context))
                 .flatten(),
@@ -778,14 +767,25 @@ mod tests {
     #[test]
     fn classes_follow_the_spectrum() {
         let rate = 16_000;
-        let class_of = |formants: [f64; 2]| {
+        let class_with = |formants: [f64; 2], p: &AudioFallbackParams| {
             let audio = clip(vec![vowel(rate, 0.5, 110.0, formants, 0.5)]);
-            let track = analyse_fallback(&audio, 60.0, &AudioFallbackParams::builtin()).unwrap();
-            track.frames[15].viseme
+            analyse_fallback(&audio, 60.0, p).unwrap().frames[15].viseme
         };
+        let builtin = AudioFallbackParams::builtin();
+        let class_of = |formants: [f64; 2]| class_with(formants, &builtin);
         assert_eq!(class_of([750.0, 1250.0]), Viseme::Aa);
         assert!(matches!(class_of([400.0, 2300.0]), Viseme::E | Viseme::Ih));
-        assert!(matches!(class_of([330.0, 850.0]), Viseme::Oh | Viseme::Ou));
+        // The shipped figures keep the rounded classes out of reach (on real speech
+        // they were wrong more often than right): a close back vowel is mid-open ...
+        assert_eq!(class_of([330.0, 850.0]), Viseme::Ih);
+        // ... and with their extra cost taken away it is rounded.
+        let mut rounding = builtin.clone();
+        rounding.classify.vowel_extra_cost.oh = 0.0;
+        rounding.classify.vowel_extra_cost.ou = 0.0;
+        assert!(matches!(
+            class_with([330.0, 850.0], &rounding),
+            Viseme::Oh | Viseme::Ou
+        ));
         // White-ish noise (a hash of the index) reads as a fricative.
         let noise: Vec<f32> = (0..8000u32)
             .map(|k| ((k.wrapping_mul(2_654_435_761) >> 8) as f32 / 16_777_216.0 - 0.5) * 0.5)

@@ -207,9 +207,6 @@ pub struct Closures {
     pub murmur_below_reference_db: Positive,
     /// ... for at least this long (seconds).
     pub murmur_min_s: NonNegative,
-    /// A dip most of whose frames are fricative and this many dB above the noise floor
-    /// is a weak fricative, not a closure.
-    pub frication_above_noise_db: NonNegative,
     /// A closure found is shown for at most this long (seconds), at its middle.
     pub show_max_s: Positive,
 }
