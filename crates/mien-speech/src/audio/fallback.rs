@@ -1,16 +1,19 @@
 //! The audio-only fallback: jaw and lip opening and a coarse viseme per frame, from the
 //! audio alone, for voice clips that have no cue file.
 //!
-//! Per frame: a noise gate relative to the clip's own level and noise floor decides
-//! whether the mouth may open, and shuts fast when the level falls far below its
-//! recent peak (the end of speech); the level above the gate sets how far. The lips
-//! close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance (an
-//! `m`), or an energy dip or short gap with the second formant falling into it. Other
-//! short gaps inside speech are a stop's closure, shown mid-open (`DD`); long ones are
-//! `sil`. The remaining speaking frames are classed by cost, from their LPC formants
-//! (F1 for openness, F2 for rounding and spreading): the mid-open default (`ih`,
-//! or `SS` on a fricative, `nn` when weak) unless a vowel prototype (`aa`, `E`, `oh`,
-//! `ou`) is near, smoothed by a Viterbi pass with a switching cost and minimum durations.
+//! Per frame: a noise gate on the level of the voice band (no rumble, hum or DC),
+//! opening a share of the way from the clip's own noise floor to its reference level,
+//! decides whether the mouth may open, and shuts fast when the level falls far below
+//! its recent peak (the end of speech); the level above the gate sets how far. The
+//! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
+//! (an `m`), an energy dip with the second formant falling into it, or a short gap in
+//! speech or the edge of speech; each closure is shown for a
+//! moment at its middle. Other short gaps inside speech are a stop's closure, shown
+//! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
+//! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
+//! default (`ih`, or `SS` on a fricative, `nn` when weak) unless a vowel prototype
+//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near, smoothed by a
+//! Viterbi pass with a switching cost and minimum durations.
 //! Everything is deterministic; every tuned figure is in `assets/speech/audio_fallback.ron`.
 
 use mien_core::Viseme;
@@ -215,12 +218,13 @@ fn class_costs(
         let d2 = c.f2_weight.0 * (b2 - bark(p2));
         c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
     };
+    let extra = &c.vowel_extra_cost;
     [
         default,
-        cost(c.e_hz),
-        cost(c.aa_hz),
-        cost(c.oh_hz),
-        cost(c.ou_hz),
+        cost(c.e_hz) + extra.E,
+        cost(c.aa_hz) + extra.aa,
+        cost(c.oh_hz) + extra.oh,
+        cost(c.ou_hz) + extra.ou,
     ]
 }
 
@@ -322,7 +326,9 @@ pub fn analyse_fallback(
     let noise = percentile(&all_levels, g.noise_percentile.0)
         .filter(|&l| l < reference - g.noise_within_db.0)
         .unwrap_or(SILENCE_DBFS);
-    let open_db = (reference - g.open_below_reference_db.0).max(noise + g.above_noise_db.0);
+    let open_db = (reference - g.open_below_reference_db.0)
+        .max(noise + g.above_noise_db.0)
+        .max(noise + g.above_noise_share.0 * (reference - noise));
     let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
     let mut gate = Gate {
         open_db,
@@ -377,6 +383,9 @@ pub fn analyse_fallback(
         }
     }
 
+    // What each frame was before the closure detector (a closure trimmed away
+    // returns to it).
+    let before_closures = decided.clone();
     // Lip closures: dips (or gaps) with F2 falling into them.
     let cl = &params.closures;
     let context = frames_of(cl.context_s.0).max(1);
@@ -436,7 +445,14 @@ pub fn analyse_fallback(
         .into_iter()
         .flatten()
         .collect();
-        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= cl.f2_fall_hz {
+        // A dip the gate stayed open through needs F2 to fall into it; a gap (or the
+        // edge of speech) needs gap_f2_fall_hz.
+        let needed = if speaking[start..end].iter().all(|&s| s) {
+            cl.f2_fall_hz
+        } else {
+            cl.gap_f2_fall_hz
+        };
+        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= needed {
             decided[from..to]
                 .iter_mut()
                 .for_each(|d| *d = Some(Viseme::PP));
@@ -492,6 +508,27 @@ pub fn analyse_fallback(
             end += 1;
         }
         i = end;
+    }
+
+    // A closure is shown for at most show_max_s, at its middle: the evidence says that
+    // the lips close somewhere in it, not that they stay shut throughout.
+    let show_max = frames_of(cl.show_max_s.0).max(1);
+    let mut i = 0;
+    while i < n {
+        if decided[i] != Some(Viseme::PP) {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && decided[i] == Some(Viseme::PP) {
+            i += 1;
+        }
+        if i - start > show_max {
+            let keep = start + (i - start - show_max) / 2;
+            for k in (start..keep).chain(keep + show_max..i) {
+                decided[k] = before_closures[k];
+            }
+        }
     }
 
     // The remaining speaking frames: classes by Viterbi over each run.
@@ -652,11 +689,31 @@ mod tests {
         }
         assert!(at(0.6).jaw_open > 0.5, "{:?}", at(0.6));
         assert!(at(1.1).jaw_open > 0.5, "{:?}", at(1.1));
-        // A short gap between vowels whose formants do not move is a stop's closure
-        // (mid-open), not the lips'.
-        assert_eq!(at(0.84).viseme, Viseme::DD);
+        // A short gap between vowels is a stop's closure: mid-open (no lip opening)
+        // but for a blink of the lips at its middle, at most show_max_s long (the lips
+        // close in most stops' gaps; a gap says too little to tell which).
+        let gap: Vec<Viseme> = (49..=51).map(|i| track.frames[i].viseme).collect();
+        assert!(
+            gap.iter().all(|v| matches!(v, Viseme::DD | Viseme::PP)),
+            "{gap:?}"
+        );
+        assert!(gap.contains(&Viseme::DD), "{gap:?}");
+        assert!(
+            gap.iter().filter(|v| **v == Viseme::PP).count() <= 2,
+            "{gap:?}"
+        );
         assert_eq!(at(0.84).lip_open, 0.0);
-        assert!(!track.frames.iter().any(|f| f.viseme == Viseme::PP));
+        // Elsewhere the lips close only just outside speech (speech starts at 0.4 s
+        // and ends at 1.28 s; a closure there is edge_s long).
+        for (i, f) in track.frames.iter().enumerate() {
+            if f.viseme == Viseme::PP && !(49..=51).contains(&i) {
+                let t = i as f64 / 60.0;
+                assert!(
+                    (0.33..0.4).contains(&t) || (1.28..1.35).contains(&t),
+                    "t = {t}"
+                );
+            }
+        }
     }
 
     #[test]
@@ -710,14 +767,25 @@ mod tests {
     #[test]
     fn classes_follow_the_spectrum() {
         let rate = 16_000;
-        let class_of = |formants: [f64; 2]| {
+        let class_with = |formants: [f64; 2], p: &AudioFallbackParams| {
             let audio = clip(vec![vowel(rate, 0.5, 110.0, formants, 0.5)]);
-            let track = analyse_fallback(&audio, 60.0, &AudioFallbackParams::builtin()).unwrap();
-            track.frames[15].viseme
+            analyse_fallback(&audio, 60.0, p).unwrap().frames[15].viseme
         };
+        let builtin = AudioFallbackParams::builtin();
+        let class_of = |formants: [f64; 2]| class_with(formants, &builtin);
         assert_eq!(class_of([750.0, 1250.0]), Viseme::Aa);
         assert!(matches!(class_of([400.0, 2300.0]), Viseme::E | Viseme::Ih));
-        assert!(matches!(class_of([330.0, 850.0]), Viseme::Oh | Viseme::Ou));
+        // The shipped figures keep the rounded classes out of reach (on real speech
+        // they were wrong more often than right): a close back vowel is mid-open ...
+        assert_eq!(class_of([330.0, 850.0]), Viseme::Ih);
+        // ... and with their extra cost taken away it is rounded.
+        let mut rounding = builtin.clone();
+        rounding.classify.vowel_extra_cost.oh = 0.0;
+        rounding.classify.vowel_extra_cost.ou = 0.0;
+        assert!(matches!(
+            class_with([330.0, 850.0], &rounding),
+            Viseme::Oh | Viseme::Ou
+        ));
         // White-ish noise (a hash of the index) reads as a fricative.
         let noise: Vec<f32> = (0..8000u32)
             .map(|k| ((k.wrapping_mul(2_654_435_761) >> 8) as f32 / 16_777_216.0 - 0.5) * 0.5)

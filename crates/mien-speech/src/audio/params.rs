@@ -61,6 +61,9 @@ pub struct Gate {
     /// The gate's levels stay at least this many dB above the noise floor (the close
     /// level keeps its hysteresis below the open level).
     pub above_noise_db: NonNegative,
+    /// ... and at least this share (0..1) of the way from the noise floor up to the
+    /// reference (a noisy recording has little room between them).
+    pub above_noise_share: Fraction,
     /// An open gate shuts at once when the level falls this many dB below its recent
     /// peak ...
     pub release_drop_db: Positive,
@@ -96,6 +99,10 @@ pub struct Bands {
     /// Frication.
     #[serde(deserialize_with = "band")]
     pub high_hz: (f64, f64),
+    /// The band whose level the gate, the opening and the closure detector follow:
+    /// the voice's, without the hum, rumble and DC offset below it.
+    #[serde(deserialize_with = "band")]
+    pub voice_hz: (f64, f64),
 }
 
 /// How the formants are estimated: an all-pole model of the spectrum below a cut-off.
@@ -145,6 +152,9 @@ pub struct Classify {
     pub oh_hz: (f64, f64),
     /// ... of the rounded close vowel (`ou`).
     pub ou_hz: (f64, f64),
+    /// A cost added to each vowel class on every frame (how much more evidence it
+    /// needs than its distance alone).
+    pub vowel_extra_cost: VowelCosts,
     /// The speaker's median `(F1, F2)` expected by the prototypes, in Hz; the clip's own
     /// median is shifted onto it (in Bark, at most `max_speaker_shift_bark`).
     pub speaker_median_hz: (f64, f64),
@@ -153,6 +163,21 @@ pub struct Classify {
     /// A shut gap inside speech up to this long (seconds) that is not a lip closure is
     /// a stop's closure, shown mid-open (`DD`); a longer one is `sil`.
     pub gap_fill_max_s: NonNegative,
+}
+
+/// One figure per vowel class of the classifier.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(non_snake_case)]
+pub struct VowelCosts {
+    /// The open vowel (`aa`).
+    pub aa: f64,
+    /// The front mid vowel (`E`).
+    pub E: f64,
+    /// The rounded mid vowel (`oh`).
+    pub oh: f64,
+    /// The rounded close vowel (`ou`).
+    pub ou: f64,
 }
 
 /// Where the lips close: energy dips and short gaps with the second formant falling
@@ -169,6 +194,8 @@ pub struct Closures {
     /// F2 must fall by at least this much (Hz, mean of the sides with speech) over
     /// `context_s` into the dip.
     pub f2_fall_hz: f64,
+    /// The same for a gap (frames the gate shut) and the edges of speech.
+    pub gap_f2_fall_hz: f64,
     /// At the start or end of speech, a closure of this length (seconds) is shown just
     /// outside it when F2 moves as it would out of (into) a labial closure.
     pub edge_s: NonNegative,
@@ -180,6 +207,8 @@ pub struct Closures {
     pub murmur_below_reference_db: Positive,
     /// ... for at least this long (seconds).
     pub murmur_min_s: NonNegative,
+    /// A closure found is shown for at most this long (seconds), at its middle.
+    pub show_max_s: Positive,
 }
 
 /// The Viterbi pass over the speaking frames' classes.
