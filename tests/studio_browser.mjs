@@ -135,7 +135,7 @@ try {
     });
     const s = window.studioStats;
     pad.dispatchEvent(new PointerEvent("pointerdown", at(0)));
-    const shown = s.shown;
+    const drawn = s.renders;
     const started = performance.now();
     await new Promise((done) => {
       let i = 0;
@@ -149,7 +149,8 @@ try {
       }, 1000 / 60);
     });
     const seconds = (performance.now() - started) / 1000;
-    const rate = (s.shown - shown) / seconds;
+    // Faces drawn (the worker's frames), not answers received.
+    const rate = (s.renders - drawn) / seconds;
     pad.dispatchEvent(new PointerEvent("pointerup", at(1)));
     return { rate, seconds };
   });
@@ -237,7 +238,7 @@ try {
   // The drawing style draws something else.
   const realistic = await pixels();
   await page.locator('[data-testid="style"]').selectOption("drawing");
-  await page.waitForTimeout(100);
+  await settled();
   check(changed(realistic, await pixels()) > 500, "the drawing style differs from the realistic one");
 
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);

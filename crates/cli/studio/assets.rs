@@ -1,4 +1,5 @@
-//! The page, embedded in the binary: one hand-written HTML, JS and CSS file and the
+//! The page, embedded in the binary: hand-written HTML, CSS and JS (the page's script and
+//! the worker that draws the face) and the
 //! vendored three.js bundle (rebuilt by `tools/studio-vendor.sh`), so the studio works
 //! offline and `cargo build` needs no npm.
 
@@ -14,7 +15,7 @@ pub struct Asset {
 }
 
 /// Every embedded file.
-pub const ASSETS: [Asset; 4] = [
+pub const ASSETS: [Asset; 5] = [
     Asset {
         path: "/",
         content_type: "text/html; charset=utf-8",
@@ -24,6 +25,11 @@ pub const ASSETS: [Asset; 4] = [
         path: "/studio.js",
         content_type: "text/javascript; charset=utf-8",
         bytes: include_bytes!("web/studio.js"),
+    },
+    Asset {
+        path: "/face.js",
+        content_type: "text/javascript; charset=utf-8",
+        bytes: include_bytes!("web/face.js"),
     },
     Asset {
         path: "/studio.css",

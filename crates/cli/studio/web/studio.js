@@ -2,7 +2,6 @@
 // morph weights, the Expression Units and the fired rules) comes from the server, which
 // computes it with mien's own code. Nothing here models emotions.
 
-import * as THREE from "/vendor/three.module.js";
 
 const $ = (id) => document.getElementById(id);
 // Writes `text` into `el` only when it differs: an unchanged text costs no layout.
@@ -32,7 +31,7 @@ const stats = {
   requests: 0,
   last: null,
   audio: () => (audio ? { state: audio.context.state, voices: audio.buffers.length, playing: playing ? playing.sources.length : 0 } : null),
-  idle: () => inFlight === 0 && !pending && !curvesDue && !showDue && !tableTimer,
+  idle: () => inFlight === 0 && !pending && !curvesDue && !showDue && !tableTimer && unshown === 0,
 };
 window.studioStats = stats;
 let lastAnswer = null;
@@ -114,7 +113,9 @@ let sentSeq = 0;
 let shownSeq = 0;
 function update() {
   if (!state.info) return;
-  if (inFlight >= MAX_IN_FLIGHT) {
+  // Nor more than that many asked and not yet drawn: answers come no faster than the
+  // face can show them, and the page's thread does no work that would be thrown away.
+  if (inFlight + drawsOut >= MAX_IN_FLIGHT) {
     pending = true;
     return;
   }
@@ -190,458 +191,52 @@ function showError(message) {
 
 // ---------------------------------------------------------------- the face
 
+// Drawn by a worker (face.js) on this canvas: the page only posts the weights.
 const view = $("face-view");
-// Multisampling is left to a real GPU: on a software rasteriser it would cost most of
-// each frame while dragging.
-const software = softwareRasteriser();
-// The drawing buffer is kept after each frame so that the face can be read back (a
-// screenshot, a test's check of its pixels) at any time, not only while it is drawn.
-const renderer = new THREE.WebGLRenderer({ antialias: !software, preserveDrawingBuffer: true, alpha: false, desynchronized: true });
-function softwareRasteriser() {
-  const probe = document.createElement("canvas").getContext("webgl2");
-  const info = probe && probe.getExtension("WEBGL_debug_renderer_info");
-  const name = info ? String(probe.getParameter(info.UNMASKED_RENDERER_WEBGL)) : "";
-  const lose = probe && probe.getExtension("WEBGL_lose_context");
-  if (lose) lose.loseContext();
-  return /swiftshader|llvmpipe|software/i.test(name);
-}
-// On a software rasteriser the face is drawn at DRAG_SCALE of its resolution while the
-// point is dragged (a third of the pixels, so that it keeps up with the hand) and sharp
-// again when the point is let go.
-const DRAG_SCALE = 0.6;
-const pixelRatio = Math.min(window.devicePixelRatio || 1, 2);
-renderer.setPixelRatio(pixelRatio);
-renderer.outputColorSpace = THREE.SRGBColorSpace;
-view.appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-const camera = new THREE.PerspectiveCamera(THREE.MathUtils.radToDeg(0.28), 1, 0.01, 100);
-let faceMeshes = []; // { mesh, outline, gltfMesh }
+const faceCanvas = document.createElement("canvas");
+view.appendChild(faceCanvas);
+const faceWorker = new Worker("/face.js", { type: "module" });
 let faceLoaded = false;
-
-// The looks of `mien render` (crates/mien-render/src/style.rs and shaders/face.wgsl):
-// the same lights, colours and shading, in linear RGB.
-const unit = (v) => new THREE.Vector3(...v).normalize();
-const LOOK = {
-  realistic: { background: [0.56, 0.57, 0.58], key: unit([-0.42, 0.55, 0.72]), style: 0, specular: 0.35 },
-  drawing: { background: [0.96, 0.94, 0.89], key: unit([0.0, 0.6, 0.8]), style: 1, specular: 0 },
-};
-const shared = {
-  eye: { value: new THREE.Vector3() },
-  keyDirection: { value: LOOK.realistic.key.clone() },
-  keyColour: { value: new THREE.Vector3(1.55, 1.47, 1.38) },
-  fillDirection: { value: unit([0.65, 0.05, 0.6]) },
-  fillColour: { value: new THREE.Vector3(0.32, 0.35, 0.42) },
-  sky: { value: new THREE.Vector3(0.26, 0.27, 0.3) },
-  ground: { value: new THREE.Vector3(0.13, 0.11, 0.1) },
-  ink: { value: new THREE.Vector3(0.018, 0.012, 0.01) },
-  styleParams: { value: new THREE.Vector4(0, 3, 0, 0.35) },
-  viewport: { value: new THREE.Vector2(512, 512) },
-};
-
-const VERTEX = /* glsl */ `
-#include <common>
-#include <morphtarget_pars_vertex>
-uniform vec4 styleParams;
-uniform vec2 viewport;
-uniform float outline;
-varying vec3 vWorld;
-varying vec3 vNormal;
-void main() {
-  #include <beginnormal_vertex>
-  #include <morphnormal_vertex>
-  #include <begin_vertex>
-  #include <morphtarget_vertex>
-  vec4 world = modelMatrix * vec4(transformed, 1.0);
-  vec3 n = normalize(mat3(modelMatrix) * objectNormal);
-  vWorld = world.xyz;
-  vNormal = n;
-  vec4 clip = projectionMatrix * viewMatrix * world;
-  if (outline > 0.5) {
-    // Back faces pushed out along the normal by a fixed width in pixels.
-    vec4 dc = projectionMatrix * viewMatrix * vec4(n, 0.0);
-    vec2 dir = (dc.xy * clip.w - clip.xy * dc.w) * viewport;
-    float len = length(dir);
-    dir = len > 1e-12 ? dir / len : vec2(0.0);
-    vec2 offset = dir * styleParams.z * 2.0 / viewport;
-    clip.xy += offset * clip.w;
-  }
-  gl_Position = clip;
-}`;
-
-const FRAGMENT = /* glsl */ `
-uniform vec3 eye;
-uniform vec3 keyDirection;
-uniform vec3 keyColour;
-uniform vec3 fillDirection;
-uniform vec3 fillColour;
-uniform vec3 sky;
-uniform vec3 ground;
-uniform vec3 ink;
-uniform vec4 styleParams;
-uniform vec3 baseColour;
-uniform float roughness;
-uniform float outline;
-varying vec3 vWorld;
-varying vec3 vNormal;
-
-vec3 realistic(vec3 n, vec3 v, vec3 base) {
-  vec3 wrap = vec3(0.45, 0.28, 0.22);
-  vec3 k = clamp((vec3(dot(n, keyDirection)) + wrap) / (1.0 + wrap), 0.0, 1.0);
-  vec3 f = clamp((vec3(dot(n, fillDirection)) + wrap) / (1.0 + wrap), 0.0, 1.0);
-  vec3 hemi = mix(ground, sky, n.y * 0.5 + 0.5);
-  vec3 diffuse = base * (keyColour * k * k + fillColour * f * f + hemi);
-  float r = clamp(roughness, 0.05, 1.0);
-  vec3 h = normalize(keyDirection + v);
-  float shininess = mix(90.0, 6.0, r);
-  float c = 1.0 - max(dot(h, v), 0.0);
-  float c2 = c * c;
-  float fresnel = 0.04 + 0.96 * c2 * c2 * c;
-  float spec = pow(max(dot(n, h), 0.0), shininess) * styleParams.w * (1.15 - r) * fresnel
-      * (shininess + 8.0) / 8.0;
-  float g = 1.0 - max(dot(n, v), 0.0);
-  float rim = g * g * g * g * 0.06;
-  vec3 colour = diffuse + keyColour * spec + sky * rim;
-  return colour / (1.0 + 0.12 * colour);
-}
-
-vec3 drawing(vec3 n, vec3 base) {
-  float light = dot(n, keyDirection) * 0.5 + 0.5;
-  float bands = max(styleParams.y, 1.0);
-  float band = clamp(floor(light * bands + 0.15), 0.0, bands - 1.0) / max(bands - 1.0, 1.0);
-  float tone = mix(0.68, 1.0, band);
-  vec3 lifted = mix(base, vec3(1.0, 0.97, 0.92), 0.12);
-  return lifted * tone;
-}
-
-void main() {
-  if (outline > 0.5) {
-    gl_FragColor = vec4(ink, 1.0);
-  } else {
-    vec3 n = normalize(vNormal);
-    if (!gl_FrontFacing) n = -n;
-    vec3 v = normalize(eye - vWorld);
-    vec3 c = styleParams.x < 0.5 ? realistic(n, v, baseColour) : drawing(n, baseColour);
-    gl_FragColor = vec4(c, 1.0);
-  }
-  #include <colorspace_fragment>
-}`;
-
-function faceMaterial(original, outline) {
-  const colour = original && original.color ? original.color : new THREE.Color(0.8, 0.8, 0.8);
-  return new THREE.ShaderMaterial({
-    uniforms: {
-      ...shared,
-      baseColour: { value: new THREE.Vector3(colour.r, colour.g, colour.b) },
-      roughness: { value: original && original.roughness !== undefined ? original.roughness : 1 },
-      outline: { value: outline ? 1 : 0 },
-    },
-    vertexShader: VERTEX,
-    fragmentShader: FRAGMENT,
-    side: outline ? THREE.BackSide : original && original.side === THREE.DoubleSide ? THREE.DoubleSide : THREE.FrontSide,
-  });
-}
-
-// The drawing style's edge lines (shaders/edges.wgsl): a pass that writes each pixel's
-// normal, distance and material, then ink where the material changes, the surface folds
-// or the depth jumps, away from the silhouette (the outline draws that).
-const EDGES_FRAGMENT = /* glsl */ `
-uniform vec3 eye;
-uniform float materialId;
-varying vec3 vWorld;
-varying vec3 vNormal;
-void main() {
-  vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n;
-  gl_FragColor = vec4(n.x, n.y, length(eye - vWorld), materialId);
-}`;
-
-const INK_FRAGMENT = /* glsl */ `
-uniform sampler2D edges;
-uniform vec3 ink;
-uniform vec3 edgeParams; // reach in pixels, depth-jump threshold, crease threshold
-float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
-  vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);
-  if (centre.w < 0.5 || other.w < 0.5) return 0.0;
-  float amount = 0.0;
-  float step = abs(other.w - centre.w);
-  if (step > 0.2) amount = max(amount, 0.7 * smoothstep(0.2, 0.6, step));
-  float near = max(min(centre.z, other.z), 1e-6);
-  float jump = abs(other.z - centre.z) / near;
-  amount = max(amount, smoothstep(edgeParams.y, edgeParams.y * 2.0, jump));
-  float crease = length(other.xy - centre.xy);
-  amount = max(amount, 0.8 * smoothstep(edgeParams.z, edgeParams.z * 1.5, crease));
-  return amount;
-}
-void main() {
-  ivec2 size = textureSize(edges, 0);
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  vec4 centre = texelFetch(edges, p, 0);
-  int r = int(edgeParams.x);
-  for (int dy = -r - 1; dy <= r + 1; dy++) {
-    for (int dx = -r - 1; dx <= r + 1; dx++) {
-      if (texelFetch(edges, clamp(p + ivec2(dx, dy), ivec2(0), size - 1), 0).w < 0.5) discard;
-    }
-  }
-  float amount = edgeAt(centre, p + ivec2(r, 0), size);
-  amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
-  amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
-  gl_FragColor = vec4(ink, amount);
-  #include <colorspace_fragment>
-}`;
-
-const edgePass = makeEdgePass();
-function makeEdgePass() {
-  const gl = renderer.getContext();
-  const floats = renderer.extensions.has("EXT_color_buffer_float") || renderer.extensions.has("EXT_color_buffer_half_float");
-  if (!floats || !(gl instanceof WebGL2RenderingContext)) return null;
-  const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
-  const material = new THREE.ShaderMaterial({
-    uniforms: { edges: { value: target.texture }, ink: shared.ink, edgeParams: { value: new THREE.Vector3(1, 0.025, 0.55) } },
-    vertexShader: "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }",
-    fragmentShader: INK_FRAGMENT,
-    transparent: true,
-    depthTest: false,
-    depthWrite: false,
-  });
-  const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
-  quad.frustumCulled = false;
-  const overlay = new THREE.Scene();
-  overlay.add(quad);
-  return { target, material, overlay, camera: new THREE.Camera() };
-}
-
-async function loadFace(info) {
-  const bytes = await (await fetch(info.face.url)).arrayBuffer();
-  const loader = new THREE.GLTFLoader();
-  const gltf = await new Promise((resolve, reject) => loader.parse(bytes, "", resolve, reject));
-  scene.clear();
-  faceMeshes = [];
-  gltf.scene.updateMatrixWorld(true);
-  const meshes = [];
-  gltf.scene.traverse((object) => object.isMesh && meshes.push(object));
-  for (const object of meshes) {
-    const association = gltf.parser.associations.get(object);
-    const gltfMesh = association ? association.meshes : undefined;
-    const original = object.material;
-    const materialIndex = gltf.parser.associations.get(original);
-    object.material = faceMaterial(original, false);
-    const edges = new THREE.ShaderMaterial({
-      uniforms: {
-        ...shared,
-        materialId: { value: materialIndex && materialIndex.materials !== undefined ? materialIndex.materials + 1 : 0.0 },
-        outline: { value: 0 },
-      },
-      vertexShader: VERTEX,
-      fragmentShader: EDGES_FRAGMENT,
-      side: object.material.side,
+let drawsOut = 0; // draws asked for and not yet made
+let unshown = 0; // draws asked for and not yet on the page's canvas
+let faceLoadedNow = () => {};
+faceWorker.onmessage = ({ data }) => {
+  if (data.type === "loaded") {
+    faceLoaded = true;
+    faceLoadedNow();
+  } else if (data.type === "drawn") {
+    stats.renders++;
+    stats.renderMs = data.ms;
+    drawsOut -= data.covered;
+    if (pending) update();
+    // Shown once the page has painted a frame since: its canvas then holds it.
+    requestAnimationFrame(() => {
+      unshown -= data.covered;
+      if (lastAnswer) document.body.dataset.ready = "true";
     });
-    const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
-    outline.visible = false;
-    object.add(outline);
-    faceMeshes.push({ mesh: object, outline, gltfMesh, surface: object.material, edges });
+  } else if (data.type === "error") {
+    showError(data.message);
   }
-  scene.add(gltf.scene);
-  frame(info);
-  for (const f of faceMeshes) {
-    f.morph = blendOnCpu(f.mesh.geometry);
-    for (const m of [f.mesh, f.outline]) {
-      delete m.morphTargetInfluences;
-      delete m.morphTargetDictionary;
-      // The blended vertices move off the rest pose's bounds.
-      m.frustumCulled = false;
-    }
-  }
-  faceLoaded = true;
+};
+faceWorker.onerror = (e) => showError(`the face's worker failed: ${e.message || e}`);
+
+function loadFace(info) {
+  const canvas = faceCanvas.transferControlToOffscreen();
+  const loaded = new Promise((resolve) => (faceLoadedNow = resolve));
+  faceWorker.postMessage(
+    { type: "load", canvas, url: info.face.url, meshes: info.face.meshes, pixelRatio: Math.min(window.devicePixelRatio || 1, 2) },
+    [canvas],
+  );
+  return loaded;
 }
 
-// Morph targets are blended here, in JavaScript, and only where each target moves,
-// instead of in the vertex shader: on a software rasteriser (a browser without a GPU)
-// the shader's fetch of every target for every vertex of every pass cost most of each
-// frame, while the few targets a face has on at once touch a small part of it.
-function blendOnCpu(geometry) {
-  const targets = geometry.morphAttributes.position || [];
-  const targetNormals = geometry.morphAttributes.normal || [];
-  const read = (attribute) => {
-    const out = new Float32Array(attribute.count * 3);
-    for (let i = 0; i < attribute.count; i++) {
-      out[3 * i] = attribute.getX(i);
-      out[3 * i + 1] = attribute.getY(i);
-      out[3 * i + 2] = attribute.getZ(i);
-    }
-    return out;
-  };
-  const restPosition = read(geometry.attributes.position);
-  const restNormal = geometry.attributes.normal ? read(geometry.attributes.normal) : null;
-  const moves = targets.map((target, k) => {
-    const dp = read(target);
-    const dn = restNormal && targetNormals[k] ? read(targetNormals[k]) : null;
-    if (!geometry.morphTargetsRelative) {
-      for (let i = 0; i < dp.length; i++) dp[i] -= restPosition[i];
-      if (dn) for (let i = 0; i < dn.length; i++) dn[i] -= restNormal[i];
-    }
-    const moved = [];
-    for (let i = 0; i < dp.length / 3; i++) {
-      const any = dp[3 * i] || dp[3 * i + 1] || dp[3 * i + 2] || (dn && (dn[3 * i] || dn[3 * i + 1] || dn[3 * i + 2]));
-      if (any) moved.push(i);
-    }
-    const at = Uint32Array.from(moved, (i) => 3 * i);
-    const pick = (d) => {
-      if (!d) return null;
-      const out = new Float32Array(at.length * 3);
-      at.forEach((v, j) => out.set(d.subarray(v, v + 3), 3 * j));
-      return out;
-    };
-    return { at, position: pick(dp), normal: pick(dn) };
-  });
-  const dynamic = (rest) => new THREE.BufferAttribute(rest.slice(), 3).setUsage(THREE.DynamicDrawUsage);
-  const position = dynamic(restPosition);
-  geometry.setAttribute("position", position);
-  const normal = restNormal ? dynamic(restNormal) : null;
-  if (normal) geometry.setAttribute("normal", normal);
-  geometry.morphAttributes = {};
-  return { restPosition, restNormal, moves, position, normal, weights: new Float32Array(targets.length).fill(NaN) };
-}
-
-/** Sets `morph`'s vertices to its rest pose plus `weight(k)` of each target k. */
-function blend(morph, weight) {
-  let same = true;
-  for (let k = 0; k < morph.weights.length; k++) same = same && morph.weights[k] === weight(k);
-  if (same) return;
-  const p = morph.position.array;
-  const n = morph.normal ? morph.normal.array : null;
-  p.set(morph.restPosition);
-  if (n) n.set(morph.restNormal);
-  morph.moves.forEach((move, k) => {
-    const w = weight(k);
-    morph.weights[k] = w;
-    if (!w) return;
-    const { at, position, normal } = move;
-    for (let j = 0; j < at.length; j++) {
-      const v = at[j];
-      p[v] += w * position[3 * j];
-      p[v + 1] += w * position[3 * j + 1];
-      p[v + 2] += w * position[3 * j + 2];
-      if (n && normal) {
-        n[v] += w * normal[3 * j];
-        n[v + 1] += w * normal[3 * j + 1];
-        n[v + 2] += w * normal[3 * j + 2];
-      }
-    }
-  });
-  morph.position.needsUpdate = true;
-  if (morph.normal) morph.normal.needsUpdate = true;
-}
-
-// The portrait framing of `mien render` (crates/mien-render/src/camera.rs): the box of
-// every vertex a driven target moves, grown by the head around it, seen from the front.
-function frame(info) {
-  const driven = new Set(info.face.meshes.map((m) => m[0]));
-  const expression = new THREE.Box3();
-  const points = [];
-  const p = new THREE.Vector3();
-  const d = new THREE.Vector3();
-  for (const { mesh, gltfMesh } of faceMeshes) {
-    const position = mesh.geometry.attributes.position;
-    const targets = mesh.geometry.morphAttributes.position || [];
-    const relative = mesh.geometry.morphTargetsRelative;
-    for (let i = 0; i < position.count; i++) {
-      p.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld);
-      points.push(p.clone());
-      if (!driven.has(gltfMesh)) continue;
-      for (const target of targets) {
-        d.fromBufferAttribute(target, i);
-        const moved = relative ? d.lengthSq() > 0 : !d.equals(p);
-        if (moved) {
-          const rest = new THREE.Vector3().fromBufferAttribute(position, i);
-          const end = relative ? rest.clone().add(d) : d.clone();
-          expression.expandByPoint(rest.applyMatrix4(mesh.matrixWorld));
-          expression.expandByPoint(end.applyMatrix4(mesh.matrixWorld));
-        }
-      }
-    }
-  }
-  const whole = new THREE.Box3().setFromPoints(points);
-  let box = whole;
-  const size = Math.max(expression.max.y - expression.min.y, expression.max.x - expression.min.x);
-  if (!expression.isEmpty() && size > 1e-6 && Number.isFinite(size)) {
-    const cx = (expression.min.x + expression.max.x) / 2;
-    const bottom = expression.min.y;
-    const top = expression.max.y + 1.0 * size;
-    box = expression.clone();
-    for (const q of points) {
-      if (q.y >= bottom && q.y <= top && Math.abs(q.x - cx) <= 0.8 * size) box.expandByPoint(q);
-    }
-    box.min.y -= 0.04 * (box.max.y - box.min.y);
-  }
-  const centre = box.getCenter(new THREE.Vector3());
-  const half = box.getSize(new THREE.Vector3()).multiplyScalar(0.5);
-  const fit = Math.max(half.y, half.x, 1e-6) * 1.08;
-  const distance = fit / Math.tan(0.14);
-  camera.position.set(centre.x, centre.y, centre.z + half.z + distance);
-  camera.lookAt(centre.x, centre.y, centre.z + half.z);
-  const reach = Math.max(...whole.getSize(new THREE.Vector3()).toArray()) + fit;
-  camera.near = Math.max(distance * 0.05, 1e-4) * 0.9;
-  camera.far = distance + reach * 3;
-  camera.updateProjectionMatrix();
-  shared.eye.value.copy(camera.position);
-}
-
-function applyWeights(weights) {
-  for (const { gltfMesh, morph } of faceMeshes) {
-    if (!morph || !morph.moves.length) continue;
-    const slot = state.info.face.meshes.find((m) => m[0] === gltfMesh);
-    const [, offset, count] = slot || [0, 0, 0];
-    blend(morph, (k) => (k < count ? weights[offset + k] : 0));
-  }
-}
-
-let renderedSize = 0;
-function render() {
+/** Asks the worker to draw the face with `weights` (or the last ones) in today's look. */
+function drawFace(weights) {
+  if (!faceLoaded) return;
+  drawsOut++;
+  unshown++;
   const size = Math.max(64, Math.round(view.clientWidth || 512));
-  const look = LOOK[state.style];
-  const ratio = software && dragging ? pixelRatio * DRAG_SCALE : pixelRatio;
-  if (size !== renderedSize || ratio !== renderer.getPixelRatio()) {
-    // Resizing reallocates the drawing buffer: only when the view's size or the
-    // resolution changed.
-    renderer.setPixelRatio(ratio);
-    renderer.setSize(size, size, false);
-    renderedSize = size;
-  }
-  const dpr = renderer.getPixelRatio();
-  shared.viewport.value.set(size * dpr, size * dpr);
-  shared.keyDirection.value.copy(look.key);
-  const outlineWidth = Math.max((size * dpr) / 128, 1.5);
-  shared.styleParams.value.set(look.style, 3, look.style ? outlineWidth : 0, look.specular);
-  for (const { outline } of faceMeshes) outline.visible = state.style === "drawing";
-  renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
-  const started = performance.now();
-  if (state.style === "drawing" && edgePass) {
-    const px = size * dpr;
-    if (edgePass.target.width !== px) edgePass.target.setSize(px, px);
-    edgePass.material.uniforms.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
-    for (const f of faceMeshes) {
-      f.mesh.material = f.edges;
-      f.outline.visible = false;
-    }
-    renderer.setRenderTarget(edgePass.target);
-    renderer.setClearColor(0x000000, 0);
-    renderer.clear();
-    renderer.render(scene, camera);
-    renderer.setRenderTarget(null);
-    for (const f of faceMeshes) {
-      f.mesh.material = f.surface;
-      f.outline.visible = true;
-    }
-    renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
-    renderer.render(scene, camera);
-    renderer.autoClear = false;
-    renderer.render(edgePass.overlay, edgePass.camera);
-    renderer.autoClear = true;
-  } else {
-    renderer.render(scene, camera);
-  }
-  stats.renderMs = performance.now() - started;
-  stats.renders++;
+  faceWorker.postMessage({ type: "draw", weights, size, style: state.style, dragging });
 }
 
 // ---------------------------------------------------------------- showing an answer
@@ -672,11 +267,7 @@ function showAnswer(answer) {
 }
 
 function showFace(answer) {
-  if (faceLoaded) {
-    applyWeights(answer.weights);
-    render();
-    document.body.dataset.ready = "true";
-  }
+  drawFace(answer.weights);
 }
 
 function fmt(v, digits = 2) {
@@ -900,7 +491,7 @@ for (const end of ["pointerup", "pointercancel"]) {
     dragging = false;
     padBox = null;
     // Sharp again, at once, with the last answer's weights.
-    if (faceLoaded && software) render();
+    drawFace();
     updateCurves();
   });
 }
@@ -1176,7 +767,7 @@ scrub.addEventListener("input", () => {
 
 $("style").addEventListener("change", () => {
   state.style = $("style").value;
-  if (faceLoaded) render();
+  drawFace();
 });
 $("rule-set").addEventListener("change", () => {
   state.rules = Number($("rule-set").value);
@@ -1191,7 +782,7 @@ $("track").addEventListener("change", () => {
   drawPad();
   if (lastAnswer) showAnswer(lastAnswer);
 });
-window.addEventListener("resize", () => faceLoaded && render());
+window.addEventListener("resize", () => drawFace());
 
 function applyInfo(info) {
   const previous = state.info && state.info.rule_sets[state.rules] ? state.info.rule_sets[state.rules].label : null;
