@@ -189,6 +189,55 @@ impl Camera {
 impl Camera {
     /// Where the world point `p` lands in an image of `width` × `height`
     /// pixels: column and row (row 0 at the top).
+    /// The whole pixels of a `width` × `height` image that `bounds` can cover,
+    /// `margin` pixels wider on every side, as `(x, y, width, height)`; `None`
+    /// where a corner lies at or behind the eye (then it can cover any pixel)
+    /// or nothing of it is in the image.
+    pub(crate) fn pixel_box(
+        &self,
+        bounds: &Bounds,
+        width: u32,
+        height: u32,
+        margin: u32,
+    ) -> Option<(u32, u32, u32, u32)> {
+        let m = &self.view_projection;
+        let (mut left, mut top) = (f32::INFINITY, f32::INFINITY);
+        let (mut right, mut bottom) = (f32::NEG_INFINITY, f32::NEG_INFINITY);
+        for corner in 0..8 {
+            let p: [f32; 3] = std::array::from_fn(|k| {
+                if corner >> k & 1 == 0 {
+                    bounds.min[k]
+                } else {
+                    bounds.max[k]
+                }
+            });
+            let mut c = [0.0f32; 4];
+            for (r, value) in c.iter_mut().enumerate() {
+                *value = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
+            }
+            if !(c[3] > 1e-6) {
+                return None;
+            }
+            let x = (c[0] / c[3] * 0.5 + 0.5) * width as f32;
+            let y = (0.5 - c[1] / c[3] * 0.5) * height as f32;
+            left = left.min(x);
+            right = right.max(x);
+            top = top.min(y);
+            bottom = bottom.max(y);
+        }
+        let clip = |v: f32, max: u32| v.clamp(0.0, max as f32) as u32;
+        let margin = margin as f32;
+        let (x0, x1) = (
+            clip((left - margin).floor(), width),
+            clip((right + margin).ceil(), width),
+        );
+        let (y0, y1) = (
+            clip((top - margin).floor(), height),
+            clip((bottom + margin).ceil(), height),
+        );
+        (x1 > x0 && y1 > y0).then_some((x0, y0, x1 - x0, y1 - y0))
+    }
+
     pub(crate) fn pixel_of(&self, p: [f32; 3], width: u32, height: u32) -> [f32; 2] {
         let m = &self.view_projection;
         let mut c = [0.0f32; 4];

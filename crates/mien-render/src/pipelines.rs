@@ -17,7 +17,7 @@ const EDGES_WGSL: &str = include_str!("shaders/edges.wgsl");
 pub(crate) const EDGE_PARAMS_SIZE: u64 = 32;
 
 /// The size of a primitive's material uniform in bytes.
-pub(crate) const MATERIAL_SIZE: u64 = 32;
+pub(crate) const MATERIAL_SIZE: u64 = 48;
 /// The stride of a vertex: position and normal (three floats each), texture
 /// coordinates (two) and colour (four).
 pub(crate) const VERTEX_STRIDE: u64 = 48;
@@ -32,12 +32,25 @@ pub enum MorphPath {
     Cpu,
 }
 
-/// The pipelines of one morph path and style.
+/// What a surface's shader samples, fixed per pipeline (its override constants).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub(crate) struct Shading {
+    /// A base colour texture.
+    pub textured: bool,
+    /// A normal map with a non-zero scale.
+    pub normal_mapped: bool,
+}
+
+/// The pipelines of one morph path, style and [`Shading`].
 pub(crate) struct Pipelines {
     /// Opaque, back faces culled.
     pub one_sided: wgpu::RenderPipeline,
     /// Opaque, both faces drawn.
     pub two_sided: wgpu::RenderPipeline,
+    /// Masked (glTF `MASK`), back faces culled: the only surfaces that discard.
+    pub masked_one_sided: wgpu::RenderPipeline,
+    /// Masked, both faces drawn.
+    pub masked_two_sided: wgpu::RenderPipeline,
     /// Alpha-blended, both faces, no depth writes.
     pub blended: wgpu::RenderPipeline,
     /// The drawing style's outline: back faces pushed out, in ink.
@@ -116,8 +129,9 @@ pub(crate) fn primitive_layout(device: &wgpu::Device, path: MorphPath) -> wgpu::
 }
 
 impl Pipelines {
-    /// Builds the pipelines of `path` for `samples` MSAA samples; with `edges`
-    /// (the drawing style) they also write the edge target.
+    /// Builds the pipelines of `path` for `samples` MSAA samples and `shading`;
+    /// with `edges` (the drawing style) they draw its tones and also write the
+    /// edge target.
     pub fn new(
         device: &wgpu::Device,
         globals: &wgpu::BindGroupLayout,
@@ -125,7 +139,18 @@ impl Pipelines {
         path: MorphPath,
         samples: u32,
         edges: bool,
+        shading: Shading,
     ) -> Pipelines {
+        let flag = |on: bool| if on { 1.0 } else { 0.0 };
+        let constants = [
+            ("DRAWING", flag(edges)),
+            ("TEXTURED", flag(shading.textured)),
+            ("NORMAL_MAPPED", flag(shading.normal_mapped)),
+        ];
+        let options = wgpu::PipelineCompilationOptions {
+            constants: &constants,
+            ..wgpu::PipelineCompilationOptions::default()
+        };
         let morph = match path {
             MorphPath::Gpu => MORPH_GPU_WGSL,
             MorphPath::Cpu => MORPH_CPU_WGSL,
@@ -185,10 +210,14 @@ impl Pipelines {
                 }),
             ]
         };
-        let (surface, outline) = if edges {
-            ("fs_surface_edges", "fs_outline_edges")
+        let (surface, masked, outline) = if edges {
+            (
+                "fs_surface_edges",
+                "fs_surface_edges_masked",
+                "fs_outline_edges",
+            )
         } else {
-            ("fs_surface", "fs_outline")
+            ("fs_surface", "fs_surface_masked", "fs_outline")
         };
         let make = |label: &str,
                     vertex: &str,
@@ -203,7 +232,7 @@ impl Pipelines {
                 vertex: wgpu::VertexState {
                     module: &module,
                     entry_point: Some(vertex),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    compilation_options: options.clone(),
                     buffers: &buffers,
                 },
                 primitive: wgpu::PrimitiveState {
@@ -230,7 +259,7 @@ impl Pipelines {
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
                     entry_point: Some(fragment),
-                    compilation_options: wgpu::PipelineCompilationOptions::default(),
+                    compilation_options: options.clone(),
                     targets: &targets(blend, writes_edges)[..if edges { 2 } else { 1 }],
                 }),
                 multiview_mask: None,
@@ -248,6 +277,24 @@ impl Pipelines {
                 true,
             ),
             two_sided: make("two-sided", "vs_surface", surface, None, None, true, true),
+            masked_one_sided: make(
+                "masked one-sided",
+                "vs_surface",
+                masked,
+                Some(wgpu::Face::Back),
+                None,
+                true,
+                true,
+            ),
+            masked_two_sided: make(
+                "masked two-sided",
+                "vs_surface",
+                masked,
+                None,
+                None,
+                true,
+                true,
+            ),
             blended: make(
                 "blended",
                 "vs_surface",

@@ -10,8 +10,8 @@ use crate::backend::{
     self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT, Gpu,
 };
 use crate::camera::Camera;
-use crate::geometry::Geometry;
-use crate::pipelines::{self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines};
+use crate::geometry::{Blend, Geometry};
+use crate::pipelines::{self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines, Shading};
 use crate::scene::FaceScene;
 use crate::style::{self, GLOBALS_SIZE, Style, View};
 use crate::{Image, RenderError, morph};
@@ -72,12 +72,15 @@ struct Targets {
     padded_row: u32,
 }
 
+/// Which pipelines a primitive draws with.
+type PipelineKey = (MorphPath, Style, Shading);
+
 /// What renders hold in turn: the target of the last size and the pipelines
-/// each morph path and style has needed (built on first use).
+/// each morph path, style and shading has needed (built on first use).
 #[derive(Default)]
 struct FrameState {
     targets: Option<Targets>,
-    pipelines: Vec<((MorphPath, Style), Pipelines)>,
+    pipelines: Vec<(PipelineKey, Pipelines)>,
 }
 
 /// The renderer: a device, its pipelines and an offscreen target.
@@ -292,8 +295,11 @@ impl Renderer {
             state.targets = Some(self.make_targets(view.width, view.height));
         }
         if let Some((scene, _)) = content {
-            let key = (scene.path, view.style);
-            if !state.pipelines.iter().any(|(k, _)| *k == key) {
+            for p in &scene.primitives {
+                let key = (scene.path, view.style, p.shading);
+                if state.pipelines.iter().any(|(k, _)| *k == key) {
+                    continue;
+                }
                 let layout = match (scene.path, &self.gpu_layout) {
                     (MorphPath::Gpu, Some(layout)) => layout,
                     _ => &self.cpu_layout,
@@ -305,6 +311,7 @@ impl Renderer {
                     scene.path,
                     self.gpu.summary.samples,
                     view.style == Style::Drawing,
+                    p.shading,
                 );
                 state.pipelines.push((key, pipelines));
             }
@@ -313,14 +320,16 @@ impl Renderer {
             return Err(RenderError::Readback("no render target".to_owned()));
         };
         let aspect = view.width as f32 / view.height as f32;
-        if let Some((scene, weights)) = content {
-            let camera = Camera::framing(
+        let camera = content.map(|(scene, _)| {
+            Camera::framing(
                 &scene.portrait_bounds,
                 &scene.scene_bounds,
                 aspect,
                 &view.camera,
-            );
-            queue.write_buffer(&self.globals, 0, &style::globals(view, &camera));
+            )
+        });
+        if let (Some((scene, weights)), Some(camera)) = (content, &camera) {
+            queue.write_buffer(&self.globals, 0, &style::globals(view, camera));
             let mut scratch = Vec::new();
             for p in &scene.primitives {
                 match (&p.active, scene.path) {
@@ -384,49 +393,87 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
-            let key = content.map(|(scene, _)| (scene.path, view.style));
-            let pipelines = state
-                .pipelines
-                .iter()
-                .find(|(k, _)| Some(*k) == key)
-                .map(|(_, p)| p);
-            if let (Some((scene, _)), Some(pipelines)) = (content, pipelines) {
+            if let Some((scene, _)) = content {
+                let pipelines = |p: &crate::scene::GpuPrimitive| {
+                    let key = (scene.path, view.style, p.shading);
+                    state
+                        .pipelines
+                        .iter()
+                        .find(|(k, _)| *k == key)
+                        .map(|(_, pipelines)| pipelines)
+                };
                 pass.set_bind_group(0, &self.globals_group, &[]);
                 let opaque = |p: &&crate::scene::GpuPrimitive| p.geometry.material.is_opaque();
-                let draw = |pass: &mut wgpu::RenderPass, p: &crate::scene::GpuPrimitive| {
+                let draw = |pass: &mut wgpu::RenderPass,
+                            p: &crate::scene::GpuPrimitive,
+                            pipeline: &wgpu::RenderPipeline| {
+                    pass.set_pipeline(pipeline);
                     pass.set_bind_group(1, &p.bind_group, &[]);
                     pass.set_vertex_buffer(0, p.vertices.slice(..));
                     pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
                     pass.draw_indexed(0..p.index_count, 0, 0..1);
                 };
                 for p in scene.primitives.iter().filter(opaque) {
-                    pass.set_pipeline(if p.geometry.material.double_sided {
-                        &pipelines.two_sided
-                    } else {
-                        &pipelines.one_sided
-                    });
-                    draw(&mut pass, p);
+                    let Some(set) = pipelines(p) else { continue };
+                    let masked = matches!(p.geometry.material.blend, Blend::Mask(_));
+                    let pipeline = match (masked, p.geometry.material.double_sided) {
+                        (false, false) => &set.one_sided,
+                        (false, true) => &set.two_sided,
+                        (true, false) => &set.masked_one_sided,
+                        (true, true) => &set.masked_two_sided,
+                    };
+                    draw(&mut pass, p, pipeline);
                 }
                 if drawing {
-                    pass.set_pipeline(&pipelines.outline);
                     for p in scene
                         .primitives
                         .iter()
                         .filter(opaque)
                         .filter(|p| !p.geometry.material.double_sided)
                     {
-                        draw(&mut pass, p);
+                        if let Some(set) = pipelines(p) {
+                            draw(&mut pass, p, &set.outline);
+                        }
                     }
                 }
-                pass.set_pipeline(&pipelines.blended);
                 for p in scene.primitives.iter().filter(|p| !opaque(p)) {
-                    draw(&mut pass, p);
+                    if let Some(set) = pipelines(p) {
+                        draw(&mut pass, p, &set.blended);
+                    }
                 }
             }
         }
         let inked = content.is_some() && view.style == Style::Drawing;
         if inked {
             queue.write_buffer(&self.edge_params, 0, &edge_params(view));
+            // Lines are found only where the scene can be (and a line's reach
+            // round it); elsewhere the image is the colour as drawn, copied.
+            let scissor = content
+                .zip(camera.as_ref())
+                .and_then(|((scene, _), camera)| {
+                    camera.pixel_box(
+                        &scene.scene_bounds,
+                        view.width,
+                        view.height,
+                        edge_reach(view) as u32 + 2,
+                    )
+                });
+            let whole = (0, 0, view.width, view.height);
+            let load = match scissor {
+                Some(rect) if rect != whole => {
+                    encoder.copy_texture_to_texture(
+                        targets.colour.as_image_copy(),
+                        targets.inked.as_image_copy(),
+                        wgpu::Extent3d {
+                            width: view.width,
+                            height: view.height,
+                            depth_or_array_layers: 1,
+                        },
+                    );
+                    wgpu::LoadOp::Load
+                }
+                _ => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("edges"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -434,7 +481,7 @@ impl Renderer {
                     depth_slice: None,
                     resolve_target: None,
                     ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        load,
                         store: wgpu::StoreOp::Store,
                     },
                 })],
@@ -443,6 +490,9 @@ impl Renderer {
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
+            if let Some((x, y, w, h)) = scissor {
+                pass.set_scissor_rect(x, y, w, h);
+            }
             pass.set_pipeline(&self.edge_pass.pipeline);
             pass.set_bind_group(0, &targets.edge_group, &[]);
             pass.draw(0..3, 0..1);
@@ -538,7 +588,9 @@ impl Renderer {
             "inked",
             COLOUR_FORMAT,
             1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            wgpu::TextureUsages::RENDER_ATTACHMENT
+                | wgpu::TextureUsages::COPY_SRC
+                | wgpu::TextureUsages::COPY_DST,
         );
         let inked_view = inked.create_view(&wgpu::TextureViewDescriptor::default());
         let edge_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -635,15 +687,28 @@ impl Renderer {
 /// The edge pass's uniform for `view`: the ink, the line's reach in pixels and
 /// the thresholds of a depth jump (relative) and a fold (normal change).
 fn edge_params(view: &View) -> [u8; EDGE_PARAMS_SIZE as usize] {
-    let reach = (view.width.min(view.height) as f32 / 384.0)
-        .round()
-        .max(1.0);
-    let values = [0.018f32, 0.012, 0.010, 1.0, reach, 0.025, 0.55, 0.0];
+    let values = [
+        0.018f32,
+        0.012,
+        0.010,
+        1.0,
+        edge_reach(view),
+        0.025,
+        0.55,
+        0.0,
+    ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
     for (chunk, v) in out.chunks_exact_mut(4).zip(values) {
         chunk.copy_from_slice(&v.to_le_bytes());
     }
     out
+}
+
+/// How far in pixels an edge line reaches: one pixel per 384 of the image's shorter side.
+fn edge_reach(view: &View) -> f32 {
+    (view.width.min(view.height) as f32 / 384.0)
+        .round()
+        .max(1.0)
 }
 
 /// Turns the error an error scope caught into a [`RenderError`].

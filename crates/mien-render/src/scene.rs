@@ -8,7 +8,7 @@ use crate::camera::{self, Camera};
 use crate::geometry::{Blend, Geometry, Primitive, Texture, WeightSource};
 use crate::math::Bounds;
 use crate::morph;
-use crate::pipelines::{MATERIAL_SIZE, MorphPath};
+use crate::pipelines::{MATERIAL_SIZE, MorphPath, Shading};
 use crate::style::View;
 
 /// One primitive's GPU resources.
@@ -25,6 +25,8 @@ pub(crate) struct GpuPrimitive {
     pub active: Option<wgpu::Buffer>,
     /// Group 1: material (and deltas and active list on the GPU path).
     pub bind_group: wgpu::BindGroup,
+    /// What its shader samples.
+    pub shading: Shading,
 }
 
 /// A face loaded onto the renderer's device, ready to render any frame.
@@ -103,6 +105,13 @@ impl FaceScene {
             .map(|t| upload_texture(device, queue, t))
             .collect();
         for p in geometry.primitives {
+            let shading = Shading {
+                textured: p.material.texture.is_some_and(|t| t < textures.len()),
+                normal_mapped: p
+                    .material
+                    .normal_map
+                    .is_some_and(|(t, scale)| t < textures.len() && scale != 0.0),
+            };
             let (texture_view, sampler) = p
                 .material
                 .texture
@@ -130,6 +139,9 @@ impl FaceScene {
                 usage: wgpu::BufferUsages::INDEX,
             });
             let mut material = [0u8; MATERIAL_SIZE as usize];
+            // The highlight's sharpness and strength (the shader's once per material).
+            let roughness = p.material.roughness.clamp(0.05, 1.0);
+            let shininess = 90.0 + (6.0 - 90.0) * roughness;
             let values = [
                 p.material.base_colour[0],
                 p.material.base_colour[1],
@@ -143,6 +155,10 @@ impl FaceScene {
                     Blend::Mask(cutoff) => cutoff,
                 },
                 p.material.normal_map.map_or(0.0, |(_, scale)| scale),
+                shininess,
+                (1.15 - roughness) * (shininess + 8.0) / 8.0,
+                0.0,
+                0.0,
             ];
             for (chunk, v) in material.chunks_exact_mut(4).zip(values) {
                 chunk.copy_from_slice(&v.to_le_bytes());
@@ -219,6 +235,7 @@ impl FaceScene {
                 indices,
                 active,
                 bind_group,
+                shading,
             });
         }
         FaceScene {

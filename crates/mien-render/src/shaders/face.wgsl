@@ -22,9 +22,20 @@ struct Material {
     base_colour: vec4<f32>,
     // x: roughness; y: the material's identity (for the drawing's edge lines);
     // z: alpha: -1 opaque, -2 blended, else the mask's cutoff;
-    // w: the normal map's scale (0: no normal map)
+    // w: the normal map's scale
     params: vec4<f32>,
+    // The highlight, from the roughness: x: the shininess; y: its strength
+    shine: vec4<f32>,
 };
+
+// Fixed when a pipeline is built, so each pipeline's shader holds only its own
+// work: a software rasteriser runs both sides of every branch on a uniform, so
+// these are no uniforms. The style: the drawing's flat tones, else lit skin.
+override DRAWING: bool = false;
+// Whether the material has a base colour texture (else nothing is sampled).
+override TEXTURED: bool = true;
+// Whether the material has a normal map (else no map is sampled or derivatives taken).
+override NORMAL_MAPPED: bool = true;
 
 // The colour, and for the drawing's edge pass: the normal's x and y, the
 // distance from the eye and the material's identity.
@@ -103,13 +114,16 @@ fn realistic(n: vec3<f32>, v: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
     let f = clamp((vec3<f32>(dot(n, fill)) + wrap) / (1.0 + wrap), vec3<f32>(0.0), vec3<f32>(1.0));
     let hemi = mix(globals.ground.rgb, globals.sky.rgb, n.y * 0.5 + 0.5);
     let diffuse = base * (globals.key_colour.rgb * k * k + globals.fill_colour.rgb * f * f + hemi);
-    let roughness = clamp(material.params.x, 0.05, 1.0);
     let h = normalize(key + v);
-    let shininess = mix(90.0, 6.0, roughness);
-    let fresnel = 0.04 + 0.96 * pow(1.0 - max(dot(h, v), 0.0), 5.0);
-    let spec = pow(max(dot(n, h), 0.0), shininess) * globals.style.w * (1.15 - roughness) * fresnel
-        * (shininess + 8.0) / 8.0;
-    let rim = pow(1.0 - max(dot(n, v), 0.0), 4.0) * 0.06;
+    // Powers with whole exponents as products: a software rasteriser's pow is
+    // a log and an exponential per pixel.
+    let f1 = 1.0 - max(dot(h, v), 0.0);
+    let f2 = f1 * f1;
+    let fresnel = 0.04 + 0.96 * f2 * f2 * f1;
+    let spec = pow(max(dot(n, h), 0.0), material.shine.x) * globals.style.w * material.shine.y * fresnel;
+    let r1 = 1.0 - max(dot(n, v), 0.0);
+    let r2 = r1 * r1;
+    let rim = r2 * r2 * 0.06;
     let colour = diffuse + globals.key_colour.rgb * spec + globals.sky.rgb * rim;
     // A gentle shoulder instead of a hard clip.
     return colour / (1.0 + 0.12 * colour);
@@ -129,8 +143,11 @@ fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
 // The surface's base colour and alpha: factor × texture × vertex colour; in the
 // drawing the texture's tones are posterised, so it still reads as a drawing.
 fn base_colour(in: VertexOut) -> vec4<f32> {
+    if !TEXTURED {
+        return material.base_colour * in.colour;
+    }
     var texel = textureSample(base_texture, base_sampler, in.uv);
-    if globals.style.x >= 0.5 {
+    if DRAWING {
         texel = vec4<f32>(floor(texel.rgb * 5.0 + 0.5) / 5.0, texel.a);
     }
     return material.base_colour * texel * in.colour;
@@ -144,6 +161,10 @@ fn surface_normal(in: VertexOut, front: bool) -> vec3<f32> {
     if !front {
         n = -n;
     }
+    if !NORMAL_MAPPED {
+        return n;
+    }
+    let scale = material.params.w;
     let texel = textureSample(normal_texture, normal_sampler, in.uv).xyz * 2.0 - 1.0;
     let dp1 = dpdx(in.world);
     let dp2 = dpdy(in.world);
@@ -154,8 +175,7 @@ fn surface_normal(in: VertexOut, front: bool) -> vec3<f32> {
     let t = dp2perp * duv1.x + dp1perp * duv2.x;
     let b = dp2perp * duv1.y + dp1perp * duv2.y;
     let size = max(dot(t, t), dot(b, b));
-    let scale = material.params.w;
-    if scale == 0.0 || size <= 1e-20 {
+    if size <= 1e-20 {
         return n;
     }
     let k = inverseSqrt(size);
@@ -167,10 +187,10 @@ fn shade(in: VertexOut, front: bool, base: vec4<f32>) -> vec4<f32> {
     let n = surface_normal(in, front);
     let v = normalize(globals.eye.xyz - in.world);
     var colour: vec3<f32>;
-    if globals.style.x < 0.5 {
-        colour = realistic(n, v, base.rgb);
-    } else {
+    if DRAWING {
         colour = drawing(n, base.rgb);
+    } else {
+        colour = realistic(n, v, base.rgb);
     }
     var alpha = base.a;
     if material.params.z > -1.5 {
@@ -184,8 +204,16 @@ fn masked(base: vec4<f32>) -> bool {
     return material.params.z >= 0.0 && base.a < material.params.z;
 }
 
+// Opaque and blended surfaces never discard, so the depth test can run before
+// the shader and hidden fragments cost nothing; masked ones have their own
+// entry points.
 @fragment
 fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
+    return shade(in, front, base_colour(in));
+}
+
+@fragment
+fn fs_surface_masked(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f32> {
     let base = base_colour(in);
     if masked(base) {
         discard;
@@ -195,10 +223,19 @@ fn fs_surface(in: VertexOut, @builtin(front_facing) front: bool) -> @location(0)
 
 @fragment
 fn fs_surface_edges(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
+    return surface_edges(in, front, base_colour(in));
+}
+
+@fragment
+fn fs_surface_edges_masked(in: VertexOut, @builtin(front_facing) front: bool) -> SurfaceOut {
     let base = base_colour(in);
     if masked(base) {
         discard;
     }
+    return surface_edges(in, front, base);
+}
+
+fn surface_edges(in: VertexOut, front: bool, base: vec4<f32>) -> SurfaceOut {
     var n = normalize(in.normal);
     if !front {
         n = -n;
