@@ -192,7 +192,7 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
                 quantize: true,
                 meshopt: true,
                 minus_z_up: true,
-                texture_png: Some(texture),
+                texture: Some(texture),
                 ..Default::default()
             },
         )
@@ -239,5 +239,65 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
     let out = mien(&["render", &t, "--camera", "roll=10"]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("roll"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The pixel (r, g, b) at `(x, y)` of a PNG frame.
+fn rgb_at(png: &std::path::Path, x: u32, y: u32) -> [i32; 3] {
+    let image = mien_render::Image::from_png(&std::fs::read(png).unwrap()).unwrap();
+    let p = image.pixel(x, y).unwrap();
+    [p[0], p[1], p[2]].map(i32::from)
+}
+
+#[test]
+fn a_web_face_with_a_basis_texture_renders_textured_upright_and_talking() {
+    // tests/fixtures/faces/web_face.glb: the shipped head (eight targets) with a
+    // BasisLZ/ETC1S KTX2 texture, packed by gltfpack (meshopt, quantized,
+    // KHR_texture_transform): the encodings of three.js's facecap.glb.
+    let dir = scratch("web_face_basis");
+    let face = root().join("tests/fixtures/faces/web_face.glb");
+    let out_dir = dir.join("out");
+    let out = mien(&[
+        "render",
+        &root().join("timelines/greeting.ron").display().to_string(),
+        "--face",
+        &face.display().to_string(),
+        "--size",
+        "64",
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    let message = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{message}");
+    assert!(
+        !message.contains("KTX2") && !message.contains("image/ktx2"),
+        "{message}"
+    );
+    // The texture runs from warm at the top of the head to blue at the bottom:
+    // upright and textured, the forehead is redder than blue, the neck bluer.
+    let frame = |i: usize| out_dir.join(format!("frames/{i:06}.png"));
+    let warmth = |y: u32| {
+        let [r, _, b] = rgb_at(&frame(98), 32, y);
+        r - b
+    };
+    let forehead: i32 = (17..23).map(warmth).sum::<i32>() / 6;
+    let neck: i32 = (57..63).map(warmth).sum::<i32>() / 6;
+    assert!(
+        forehead > 40 && neck < -30,
+        "forehead {forehead}, neck {neck}"
+    );
+    // The hair (untextured, brown) stays on top.
+    let [r, g, b] = rgb_at(&frame(98), 32, 9);
+    assert!(r > g && g > b && r < 140, "hair {r} {g} {b}");
+    // Speech moves the mouth: a frame in the line differs from the silent first
+    // frame below the nose.
+    let mouth = |i: usize| {
+        let image = mien_render::Image::from_png(&std::fs::read(frame(i)).unwrap()).unwrap();
+        (38..50)
+            .flat_map(|y| (22..42).map(move |x| (x, y)))
+            .map(|(x, y)| image.pixel(x, y).unwrap())
+            .collect::<Vec<_>>()
+    };
+    assert_ne!(mouth(0), mouth(60), "the mouth moves under the voice");
     std::fs::remove_dir_all(&dir).unwrap();
 }

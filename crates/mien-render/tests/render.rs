@@ -518,7 +518,7 @@ fn halves_png() -> Vec<u8> {
 #[test]
 fn a_textured_head_shows_its_texture_in_both_styles() {
     let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
-        texture_png: Some(halves_png()),
+        texture: Some(halves_png()),
         quantize: true,
         ..Default::default()
     });
@@ -576,7 +576,7 @@ fn normal_map_png(ridged: bool) -> Vec<u8> {
 fn normal_maps_bend_the_light_and_a_flat_one_changes_nothing() {
     let textured = |normal: Option<Vec<u8>>| {
         let (_, scene) = rewritten(&mien_rig::rewrite::Rewrite {
-            texture_png: Some(halves_png()),
+            texture: Some(halves_png()),
             normal_png: normal,
             ..Default::default()
         });

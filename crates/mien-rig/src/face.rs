@@ -195,8 +195,20 @@ impl Face {
             ));
         };
         check_required_extensions(&document)?;
-        let mut root: gltf::json::Root = serde_json::from_value(Value::Object(document.clone()))
-            .map_err(|e| {
+        // The gltf crate wants every texture's `source`; one that names its image
+        // only through an extension (a KTX2-only texture) gets that image in the
+        // crate's copy; mien reads textures from the document itself.
+        let mut for_crate = document.clone();
+        if let Some(Value::Array(textures)) = for_crate.get_mut("textures") {
+            for t in textures.iter_mut() {
+                let first = crate::material::texture_images(t).first().copied();
+                if let (Value::Object(t), Some(image)) = (t, first) {
+                    t.entry("source").or_insert(Value::from(image));
+                }
+            }
+        }
+        let mut root: gltf::json::Root =
+            serde_json::from_value(Value::Object(for_crate)).map_err(|e| {
                 LoadError::Invalid(format!("the document does not follow glTF 2.0: {e}"))
             })?;
         // mien has checked the required extensions itself; the gltf crate knows

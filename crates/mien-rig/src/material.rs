@@ -162,17 +162,28 @@ fn read_material(m: &Value, textures: &[Value], samplers: &[Value]) -> Material 
     }
 }
 
+/// The images a texture offers, in the order mien tries them: its `source`,
+/// then those of `KHR_texture_basisu`, `EXT_texture_webp` and `EXT_texture_avif`
+/// (a texture of a web face may have only an extension's).
+pub(crate) fn texture_images(texture: &Value) -> Vec<usize> {
+    let mut images: Vec<usize> = index(texture.get("source")).into_iter().collect();
+    for ext in ["KHR_texture_basisu", "EXT_texture_webp", "EXT_texture_avif"] {
+        let source = texture
+            .get("extensions")
+            .and_then(|e| e.get(ext)?.get("source"));
+        if let Some(i) = index(source) {
+            images.push(i);
+        }
+    }
+    images
+}
+
 /// A texture reference (`{"index": …, "texCoord": …}`) resolved to its images,
 /// sampler and transform; `None` where it names no texture.
 fn texture_slot(info: &Value, textures: &[Value], samplers: &[Value]) -> Option<TextureSlot> {
     let texture = index(info.get("index"))?;
     let t = textures.get(texture)?;
-    let mut images: Vec<usize> = index(t.get("source")).into_iter().collect();
-    for ext in ["KHR_texture_basisu", "EXT_texture_webp", "EXT_texture_avif"] {
-        if let Some(i) = index(t.get("extensions").and_then(|e| e.get(ext)?.get("source"))) {
-            images.push(i);
-        }
-    }
+    let images = texture_images(t);
     let mut tex_coord = index(info.get("texCoord")).unwrap_or(0);
     let mut transform = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]];
     if let Some(tt) = info

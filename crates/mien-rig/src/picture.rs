@@ -133,4 +133,39 @@ mod tests {
                 .contains("no image")
         );
     }
+
+    /// The KTX2 fixtures, encoded by Basis Universal's own `basisu` (1.15) from a
+    /// 128×128 gradient: red falling and blue rising from top to bottom, green
+    /// waving across.
+    fn gradient(x: u32, y: u32) -> [f32; 3] {
+        let (x, y) = (x as f32, y as f32 / 128.0);
+        [
+            230.0 - 150.0 * y,
+            140.0 + 50.0 * (x / 6.0).sin(),
+            90.0 + 140.0 * y,
+        ]
+    }
+
+    #[test]
+    fn real_etc1s_and_uastc_ktx2_files_decode_to_their_image() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/faces");
+        for (name, tolerance) in [("gradient_etc1s.ktx2", 6.0), ("gradient_uastc.ktx2", 1.5)] {
+            let bytes = std::fs::read(dir.join(name)).unwrap();
+            let picture = decode(&bytes, None).unwrap();
+            assert_eq!((picture.width, picture.height), (128, 128), "{name}");
+            let mut error = 0.0;
+            for (i, p) in picture.rgba.chunks_exact(4).enumerate() {
+                let want = gradient(i as u32 % 128, i as u32 / 128);
+                for c in 0..3 {
+                    error += (f32::from(p[c]) - want[c]).abs();
+                }
+                assert_eq!(p[3], 255, "{name}");
+            }
+            let mean = error / (128.0 * 128.0 * 3.0);
+            assert!(mean < tolerance, "{name}: mean error {mean}");
+            // A truncated file is refused, not read past its end.
+            assert!(decode(&bytes[..bytes.len() / 2], None).is_err(), "{name}");
+        }
+    }
 }

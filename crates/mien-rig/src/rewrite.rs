@@ -23,10 +23,12 @@ pub struct Rewrite {
     /// Turn the vertices so that the face's up is −Z and it looks along +Y,
     /// with no node rotation to undo it.
     pub minus_z_up: bool,
-    /// A PNG for the first material's base colour texture, mapped by a planar
-    /// projection from the front (the image's top at the top of the head).
-    pub texture_png: Option<Vec<u8>>,
-    /// A PNG for the first material's normal map, mapped like `texture_png`
+    /// An image for the first material's base colour texture, mapped by a
+    /// planar projection from the front (the image's top at the top of the
+    /// head): a PNG, or a KTX2 with Basis Universal data (then the texture
+    /// names it through `KHR_texture_basisu`, as web faces do).
+    pub texture: Option<Vec<u8>>,
+    /// A PNG for the first material's normal map, mapped like `texture`
     /// (which it needs).
     pub normal_png: Option<Vec<u8>>,
 }
@@ -283,7 +285,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                     false
                 ));
             }
-            if options.texture_png.is_some() && p.material == Some(0) {
+            if options.texture.is_some() && p.material == Some(0) {
                 // From the front: u across the character from its right to its
                 // left, v down from the top of the head.
                 let (up, across) = if options.minus_z_up { (2, 0) } else { (1, 0) };
@@ -454,12 +456,12 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 "metallicFactor": m.metallic,
                 "roughnessFactor": m.roughness
             });
-            if i == 0 && options.texture_png.is_some() {
+            if i == 0 && options.texture.is_some() {
                 pbr["baseColorFactor"] = json!([1.0, 1.0, 1.0, 1.0]);
                 pbr["baseColorTexture"] = json!({"index": 0});
             }
             let mut out = json!({"pbrMetallicRoughness": pbr});
-            if i == 0 && options.texture_png.is_some() && options.normal_png.is_some() {
+            if i == 0 && options.texture.is_some() && options.normal_png.is_some() {
                 out["normalTexture"] = json!({"index": 1});
             }
             match m.alpha_mode {
@@ -484,10 +486,22 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         "meshes": meshes,
         "materials": materials,
     });
-    if let Some(png) = &options.texture_png {
-        let view = w.view(png, 1, None, None);
-        let mut images = vec![json!({"bufferView": view, "mimeType": "image/png"})];
-        let mut textures = vec![json!({"source": 0, "sampler": 0})];
+    let ktx2 = options
+        .texture
+        .as_deref()
+        .is_some_and(|t| crate::picture::sniff(t) == Some("image/ktx2"));
+    if let Some(image) = &options.texture {
+        let view = w.view(image, 1, None, None);
+        let (mime, texture) = if ktx2 {
+            (
+                "image/ktx2",
+                json!({"extensions": {"KHR_texture_basisu": {"source": 0}}, "sampler": 0}),
+            )
+        } else {
+            ("image/png", json!({"source": 0, "sampler": 0}))
+        };
+        let mut images = vec![json!({"bufferView": view, "mimeType": mime})];
+        let mut textures = vec![texture];
         if let Some(normal) = &options.normal_png {
             let view = w.view(normal, 1, None, None);
             images.push(json!({"bufferView": view, "mimeType": "image/png"}));
@@ -503,6 +517,9 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     }
     if options.meshopt {
         extensions.push("EXT_meshopt_compression");
+    }
+    if ktx2 {
+        extensions.push("KHR_texture_basisu");
     }
     if !extensions.is_empty() {
         document["extensionsUsed"] = json!(extensions);
