@@ -55,6 +55,8 @@ pub(crate) struct Pipelines {
     pub blended: wgpu::RenderPipeline,
     /// The drawing style's outline: back faces pushed out, in ink.
     pub outline: wgpu::RenderPipeline,
+    /// The outline of a masked surface, hidden where the surface is.
+    pub masked_outline: wgpu::RenderPipeline,
 }
 
 /// The layout of group 0: the globals.
@@ -210,14 +212,20 @@ impl Pipelines {
                 }),
             ]
         };
-        let (surface, masked, outline) = if edges {
+        let (surface, masked, outline, masked_outline) = if edges {
             (
                 "fs_surface_edges",
                 "fs_surface_edges_masked",
                 "fs_outline_edges",
+                "fs_outline_edges_masked",
             )
         } else {
-            ("fs_surface", "fs_surface_masked", "fs_outline")
+            (
+                "fs_surface",
+                "fs_surface_masked",
+                "fs_outline",
+                "fs_outline_masked",
+            )
         };
         let make = |label: &str,
                     vertex: &str,
@@ -308,6 +316,15 @@ impl Pipelines {
                 "outline",
                 "vs_outline",
                 outline,
+                Some(wgpu::Face::Front),
+                None,
+                true,
+                false,
+            ),
+            masked_outline: make(
+                "masked outline",
+                "vs_outline",
+                masked_outline,
                 Some(wgpu::Face::Front),
                 None,
                 true,

@@ -432,7 +432,13 @@ impl Renderer {
                         .filter(|p| !p.geometry.material.double_sided)
                     {
                         if let Some(set) = pipelines(p) {
-                            draw(&mut pass, p, &set.outline);
+                            let masked = matches!(p.geometry.material.blend, Blend::Mask(_));
+                            let outline = if masked {
+                                &set.masked_outline
+                            } else {
+                                &set.outline
+                            };
+                            draw(&mut pass, p, outline);
                         }
                     }
                 }

@@ -553,6 +553,63 @@ fn a_textured_head_shows_its_texture_in_both_styles() {
     }
 }
 
+/// A skin-toned texture, opaque on its top half and with alpha `lower` on its bottom half.
+fn half_alpha_png(lower: u8) -> Vec<u8> {
+    let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();
+    for y in 0..64 {
+        for x in 0..64 {
+            let alpha = if y < 32 { 255 } else { lower };
+            image.set_pixel(x, y, [230, 180, 150, alpha]);
+        }
+    }
+    image.to_png().unwrap()
+}
+
+#[test]
+fn masked_and_blended_materials_hide_and_show_through_where_their_alpha_says() {
+    use mien_rig::material::AlphaMode;
+    // The skin's texture runs from the top of the head (opaque) to the neck
+    // (alpha 0 to mask away, 128 to blend half over what is behind).
+    let scene = |alpha_mode, lower| {
+        rewritten(&mien_rig::rewrite::Rewrite {
+            texture: Some(half_alpha_png(lower)),
+            alpha_mode,
+            ..Default::default()
+        })
+        .1
+    };
+    let opaque = scene(None, 0);
+    let masked = scene(Some(AlphaMode::Mask { cutoff: 0.5 }), 0);
+    let blended = scene(Some(AlphaMode::Blend), 128);
+    let (neck, forehead) = ((SIZE / 2, SIZE - 4), (SIZE / 2, SIZE / 4));
+    for style in Style::ALL {
+        let view = View::square(style, SIZE);
+        let draw = |s: &FaceScene| RENDERER.render_frame(s, &Frame::NEUTRAL, &view).unwrap();
+        let (opaque, masked, blended) = (draw(&opaque), draw(&masked), draw(&blended));
+        let at = |image: &Image, (x, y): (u32, u32)| image.pixel(x, y).unwrap().map(i32::from);
+        let far = |a: [i32; 4], b: [i32; 4]| (0..3).map(|c| (a[c] - b[c]).abs()).max().unwrap();
+        let background = at(&opaque, (0, 0));
+        assert!(
+            far(at(&opaque, neck), background) > 20,
+            "{style}: the opaque neck is drawn"
+        );
+        assert!(
+            far(at(&masked, neck), background) <= 2,
+            "{style}: the masked neck is gone"
+        );
+        assert!(
+            far(at(&masked, forehead), at(&opaque, forehead)) <= 2,
+            "{style}: above the mask the skin is as opaque"
+        );
+        let half = at(&blended, neck);
+        assert!(
+            far(half, background) > 10 && far(half, at(&opaque, neck)) > 10,
+            "{style}: the blended neck ({half:?}) lies between the background ({background:?}) and the skin ({:?})",
+            at(&opaque, neck)
+        );
+    }
+}
+
 /// A 64×64 normal map: flat (every texel straight out), or with ridges whose
 /// normals lean far to either side.
 fn normal_map_png(ridged: bool) -> Vec<u8> {

@@ -28,6 +28,9 @@ pub struct Rewrite {
     /// head): a PNG, or a KTX2 with Basis Universal data (then the texture
     /// names it through `KHR_texture_basisu`, as web faces do).
     pub texture: Option<Vec<u8>>,
+    /// The first material's alpha mode instead of its own (with `texture`,
+    /// whose alpha then masks or blends the surface).
+    pub alpha_mode: Option<AlphaMode>,
     /// A PNG for the first material's normal map, mapped like `texture`
     /// (which it needs).
     pub normal_png: Option<Vec<u8>>,
@@ -464,7 +467,11 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             if i == 0 && options.texture.is_some() && options.normal_png.is_some() {
                 out["normalTexture"] = json!({"index": 1});
             }
-            match m.alpha_mode {
+            let alpha_mode = match options.alpha_mode {
+                Some(mode) if i == 0 => mode,
+                _ => m.alpha_mode,
+            };
+            match alpha_mode {
                 AlphaMode::Opaque => {}
                 AlphaMode::Mask { cutoff } => {
                     out["alphaMode"] = json!("MASK");

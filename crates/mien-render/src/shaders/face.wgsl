@@ -251,8 +251,29 @@ fn fs_outline(in: VertexOut) -> @location(0) vec4<f32> {
     return vec4<f32>(globals.ink.rgb, 1.0);
 }
 
+// A masked surface's outline follows its mask: where the surface is hidden, so is its line.
+@fragment
+fn fs_outline_masked(in: VertexOut) -> @location(0) vec4<f32> {
+    if masked(base_colour(in)) {
+        discard;
+    }
+    return vec4<f32>(globals.ink.rgb, 1.0);
+}
+
+@fragment
+fn fs_outline_edges_masked(in: VertexOut) -> SurfaceOut {
+    if masked(base_colour(in)) {
+        discard;
+    }
+    return outline_edges();
+}
+
 @fragment
 fn fs_outline_edges(in: VertexOut) -> SurfaceOut {
+    return outline_edges();
+}
+
+fn outline_edges() -> SurfaceOut {
     var out: SurfaceOut;
     out.colour = vec4<f32>(globals.ink.rgb, 1.0);
     // Not written (the pipeline masks it): the outline is no surface.
