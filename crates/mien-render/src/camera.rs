@@ -215,7 +215,7 @@ impl Camera {
             for (r, value) in c.iter_mut().enumerate() {
                 *value = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
             }
-            if !(c[3] > 1e-6) {
+            if c[3].is_nan() || c[3] <= 1e-6 {
                 return None;
             }
             let x = (c[0] / c[3] * 0.5 + 0.5) * width as f32;
@@ -300,6 +300,50 @@ mod tests {
         };
         assert_eq!(portrait(&flat, points, &fallback), fallback);
         assert_eq!(portrait(&Bounds::EMPTY, points, &fallback), fallback);
+    }
+
+    #[test]
+    fn a_pixel_box_holds_every_pixel_its_bounds_reach() {
+        let face = Bounds {
+            min: [-0.08, 1.5, -0.1],
+            max: [0.08, 1.75, 0.1],
+        };
+        let camera = Camera::framing(&face, &face, 1.0, &Orbit::FRONT);
+        let (x, y, w, h) = camera.pixel_box(&face, 200, 100, 3).unwrap();
+        for corner in [[-0.08, 1.5, 0.1], [0.08, 1.75, -0.1], [0.0, 1.6, 0.0]] {
+            let [px, py] = camera.pixel_of(corner, 200, 100);
+            assert!(
+                px >= x as f32 + 3.0 && px <= (x + w) as f32 - 3.0,
+                "{px} in {x}+{w}"
+            );
+            assert!(
+                py >= 0.0 && py <= 100.0 && (y + h) <= 100,
+                "{py} in {y}+{h}"
+            );
+        }
+        assert!(
+            w < 200,
+            "a square face in a wide image leaves its sides out"
+        );
+        // A box round the eye can cover any pixel; one wholly off the image none.
+        let round_eye = Bounds {
+            min: [
+                camera.eye[0] - 1.0,
+                camera.eye[1] - 1.0,
+                camera.eye[2] - 1.0,
+            ],
+            max: [
+                camera.eye[0] + 1.0,
+                camera.eye[1] + 1.0,
+                camera.eye[2] + 1.0,
+            ],
+        };
+        assert_eq!(camera.pixel_box(&round_eye, 200, 100, 0), None);
+        let off = Bounds {
+            min: [50.0, 1.5, -0.1],
+            max: [51.0, 1.6, 0.0],
+        };
+        assert_eq!(camera.pixel_box(&off, 200, 100, 0), None);
     }
 
     #[test]
