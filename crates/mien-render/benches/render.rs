@@ -82,15 +82,24 @@ fn render(c: &mut Criterion) {
 
     // The ratios the renderer is held to: a frame against the floor, and a frame as
     // `mien render` makes it (drawn, encoded, written) against the frame alone.
+    // Wall-clock and CPU milliseconds per frame (CPU time: the process's, all
+    // its threads, where /proc has it; a busy machine disturbs it less).
     let per_frame = |f: &mut dyn FnMut()| {
         for _ in 0..5 {
             f();
         }
         let start = std::time::Instant::now();
+        let cpu_start = cpu_ms();
         for _ in 0..RATIO_FRAMES {
             f();
         }
-        start.elapsed().as_secs_f64() * 1000.0 / RATIO_FRAMES as f64
+        let cpu = cpu_start
+            .zip(cpu_ms())
+            .map(|(a, b)| (b - a) / RATIO_FRAMES as f64);
+        (
+            start.elapsed().as_secs_f64() * 1000.0 / RATIO_FRAMES as f64,
+            cpu,
+        )
     };
     let dir = std::env::temp_dir().join(format!("mien-render-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a scratch folder");
@@ -115,13 +124,33 @@ fn render(c: &mut Criterion) {
             std::fs::write(dir.join(format!("{i:06}.png")), png).expect("writes");
             i += 1;
         });
+        let ((floor, floor_cpu), (frame_ms, frame_cpu), (end_to_end, end_cpu)) =
+            (floor, frame_ms, end_to_end);
         println!(
             "{style} at {SIZE}²: frame {frame_ms:.1} ms = {:.2}× the floor ({floor:.1} ms); drawn, encoded and written {end_to_end:.1} ms = {:.2}× the frame",
             frame_ms / floor,
             end_to_end / frame_ms
         );
+        if let (Some(floor), Some(frame), Some(end)) = (floor_cpu, frame_cpu, end_cpu) {
+            println!(
+                "{style} at {SIZE}², CPU time: frame {frame:.1} ms = {:.2}× the floor ({floor:.1} ms); drawn, encoded and written {end:.1} ms = {:.2}× the frame",
+                frame / floor,
+                end / frame
+            );
+        }
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The process's CPU time so far (user and system, all threads) in
+/// milliseconds, from /proc/self/stat (in clock ticks of 10 ms); `None` elsewhere.
+fn cpu_ms() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // The fields after the command name (which is in parentheses): utime and
+    // stime are the 12th and 13th.
+    let fields: Vec<&str> = stat.rsplit(')').next()?.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    Some(ticks * 10.0)
 }
 
 /// Frames timed for each ratio.
