@@ -317,7 +317,7 @@ mod tests {
                 "{px} in {x}+{w}"
             );
             assert!(
-                py >= 0.0 && py <= 100.0 && (y + h) <= 100,
+                py >= y as f32 && py <= (y + h) as f32 && y + h <= 100,
                 "{py} in {y}+{h}"
             );
         }
