@@ -464,8 +464,8 @@ function render() {
 
 // Messages: `load` (the canvas, the face's URL and its meshes' weight slots, the device
 // pixel ratio), then `draw` (weights, when they changed, and the look). Draws asked for
-// while one is being made are made once, with the newest; each `drawn` answer says how
-// many asks it covers.
+// while one is being made are made once, with the newest; each `drawn` and `shown`
+// answer says how many asks it covers.
 let asked = 0;
 let due = false;
 let weights = null;
@@ -493,10 +493,10 @@ onmessage = ({ data }) => {
     render();
     const covered = asked;
     asked = 0;
-    const ms = performance.now() - started;
-    // Said once the frame has gone to the page (the next frame of this canvas is due),
-    // so that the page's canvas shows it when the page hears of it.
-    requestAnimationFrame(() => postMessage({ type: "drawn", covered, ms }));
+    postMessage({ type: "drawn", covered, ms: performance.now() - started });
+    // And once the frame has gone to the page (this canvas's next frame is due): the
+    // page's canvas shows it when the page hears of it.
+    requestAnimationFrame(() => postMessage({ type: "shown", covered }));
   }, 0);
 };
 

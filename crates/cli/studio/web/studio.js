@@ -209,7 +209,8 @@ faceWorker.onmessage = ({ data }) => {
     stats.renderMs = data.ms;
     drawsOut -= data.covered;
     if (pending) update();
-    // Shown once the page has painted a frame since: its canvas then holds it.
+  } else if (data.type === "shown") {
+    // On the page once it has painted a frame since: its canvas then holds it.
     requestAnimationFrame(() => {
       unshown -= data.covered;
       if (lastAnswer) document.body.dataset.ready = "true";
