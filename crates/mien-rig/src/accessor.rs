@@ -60,13 +60,15 @@ fn component(bytes: &[u8], at: usize, data_type: DataType, normalized: bool) -> 
     })
 }
 
-/// The number of components of `dimensions` (the vector and scalar kinds only).
+/// The number of components of `dimensions` (scalars, vectors and 4×4 matrices, as
+/// skins store their inverse bind matrices; the smaller matrices are not read).
 fn component_count(dimensions: Dimensions) -> Option<usize> {
     match dimensions {
         Dimensions::Scalar => Some(1),
         Dimensions::Vec2 => Some(2),
         Dimensions::Vec3 => Some(3),
         Dimensions::Vec4 => Some(4),
+        Dimensions::Mat4 => Some(16),
         _ => None,
     }
 }

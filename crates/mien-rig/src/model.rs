@@ -176,18 +176,108 @@ pub(crate) fn read(
         Some(scene) => scene.nodes().collect(),
         None => gltf.nodes().collect(),
     };
+    let mut worlds = std::collections::HashMap::new();
     for node in roots {
-        visit(&node, &IDENTITY, 0, &mut model)?;
+        visit(&node, &IDENTITY, 0, &mut model, &mut worlds)?;
     }
+    place_skinned(gltf, views, &worlds, &mut model)?;
     Ok(model)
 }
 
-/// Records `node` and its children under the parent transform `parent`.
+/// Places every skinned instance by its skeleton, as glTF asks: a skinned mesh node's
+/// own transform is ignored and its vertices follow their joints. mien draws a face
+/// without posing its skeleton, so one joint places the whole mesh, rigidly: the joint
+/// that carries most of the mesh's skin weight (the head, for a face), by its world
+/// matrix times its inverse bind matrix. At the bind pose every joint gives that same
+/// matrix, so the mesh lands where it was modelled.
+fn place_skinned(
+    gltf: &gltf::Document,
+    views: &ViewBytes<'_>,
+    worlds: &std::collections::HashMap<usize, Matrix>,
+    model: &mut Model,
+) -> Result<(), String> {
+    for instance in &mut model.instances {
+        let node = gltf
+            .nodes()
+            .nth(instance.node)
+            .expect("an instance's node exists");
+        let (Some(skin), Some(mesh)) = (node.skin(), node.mesh()) else {
+            continue;
+        };
+        let what = |e: String| format!("skin {} of node {}: {e}", skin.index(), node.index());
+        let joints: Vec<gltf::Node> = skin.joints().collect();
+        let Some(slot) = dominant_joint(&mesh, views).map_err(what)? else {
+            continue;
+        };
+        let joint = joints.get(slot).ok_or_else(|| {
+            what(format!(
+                "a vertex names joint {slot}, and the skin has {}",
+                joints.len()
+            ))
+        })?;
+        let Some(joint_world) = worlds.get(&joint.index()) else {
+            // A joint outside the scene: no placement known.
+            continue;
+        };
+        let inverse_bind = match skin.inverse_bind_matrices() {
+            Some(a) => {
+                let all = accessor::read_vectors::<16>(&a, views, 0.0).map_err(what)?;
+                let m = all.get(slot).ok_or_else(|| {
+                    what(format!(
+                        "it has {} inverse bind matrices for {} joints",
+                        all.len(),
+                        joints.len()
+                    ))
+                })?;
+                std::array::from_fn(|c| std::array::from_fn(|r| m[c * 4 + r]))
+            }
+            None => IDENTITY,
+        };
+        instance.world = multiply(joint_world, &inverse_bind);
+    }
+    Ok(())
+}
+
+/// The skin slot that carries the most weight over `mesh`'s vertices, if any does.
+fn dominant_joint(mesh: &gltf::Mesh<'_>, views: &ViewBytes<'_>) -> Result<Option<usize>, String> {
+    let mut totals: Vec<f64> = Vec::new();
+    for primitive in mesh.primitives() {
+        let (Some(joints), Some(weights)) = (
+            primitive.get(&gltf::Semantic::Joints(0)),
+            primitive.get(&gltf::Semantic::Weights(0)),
+        ) else {
+            continue;
+        };
+        let joints = accessor::read_vectors::<4>(&joints, views, 0.0)?;
+        let weights = accessor::read_vectors::<4>(&weights, views, 0.0)?;
+        for (js, ws) in joints.iter().zip(&weights) {
+            for (j, w) in js.iter().zip(ws) {
+                if *w > 0.0 && j.is_finite() && *j >= 0.0 {
+                    let slot = *j as usize;
+                    if totals.len() <= slot {
+                        totals.resize(slot + 1, 0.0);
+                    }
+                    totals[slot] += f64::from(*w);
+                }
+            }
+        }
+    }
+    Ok(totals
+        .iter()
+        .enumerate()
+        .filter(|(_, t)| **t > 0.0)
+        .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
+        .map(|(slot, _)| slot))
+}
+
+/// Records `node` and its children under the parent transform `parent` (and every
+/// node's world matrix in `worlds`).
 fn visit(
     node: &gltf::Node,
     parent: &Matrix,
     depth: usize,
     model: &mut Model,
+    worlds: &mut std::collections::HashMap<usize, Matrix>,
 ) -> Result<(), String> {
     if depth > MAX_NODE_DEPTH {
         return Err(format!(
@@ -195,6 +285,7 @@ fn visit(
         ));
     }
     let world = multiply(parent, &node.transform().matrix());
+    worlds.insert(node.index(), world);
     if let Some(name) = node.name() {
         model.nodes.push(SceneNode {
             index: node.index(),
@@ -215,7 +306,7 @@ fn visit(
         });
     }
     for child in node.children() {
-        visit(&child, &world, depth + 1, model)?;
+        visit(&child, &world, depth + 1, model, worlds)?;
     }
     Ok(())
 }
@@ -343,6 +434,42 @@ mod tests {
             triangle_list(Mode::TriangleFan, &[0, 1, 2, 3]),
             [1, 2, 0, 2, 3, 0]
         );
+    }
+
+    /// A skinned synthetic face whose mesh node and joint are moved as `edit` says.
+    fn skinned(edit: impl FnOnce(&mut serde_json::Value)) -> Model {
+        use crate::synthetic::{SyntheticFace, SyntheticMesh};
+        let mut face = SyntheticFace::new(vec![SyntheticMesh::new("Head", &["jawOpen"])]);
+        face.skinned = true;
+        let mut json: serde_json::Value = serde_json::from_slice(&face.to_gltf()).unwrap();
+        edit(&mut json);
+        let bytes = serde_json::to_vec(&json).unwrap();
+        crate::Face::from_slice_with(&bytes, |_| Err("no files".to_owned()))
+            .unwrap()
+            .model()
+            .clone()
+    }
+
+    #[test]
+    fn a_skinned_mesh_is_placed_by_its_joint_not_by_its_node() {
+        let at = |model: &Model| model.instances[0].world[3];
+        // At the bind pose (identity inverse bind, joint at the origin) it stays put,
+        // whatever its own node says.
+        let model =
+            skinned(|json| json["nodes"][0]["translation"] = serde_json::json!([5.0, 0.0, 0.0]));
+        assert_eq!(at(&model), [0.0, 0.0, 0.0, 1.0]);
+        // The joint moved up 2: the mesh goes with it.
+        let model = skinned(|json| {
+            json["nodes"][0]["translation"] = serde_json::json!([5.0, 0.0, 0.0]);
+            json["nodes"][1]["translation"] = serde_json::json!([0.0, 2.0, 0.0]);
+        });
+        assert_eq!(at(&model), [0.0, 2.0, 0.0, 1.0]);
+        // An unskinned node keeps its own transform.
+        let model = skinned(|json| {
+            json["nodes"][0].as_object_mut().unwrap().remove("skin");
+            json["nodes"][0]["translation"] = serde_json::json!([5.0, 0.0, 0.0]);
+        });
+        assert_eq!(at(&model), [5.0, 0.0, 0.0, 1.0]);
     }
 
     #[test]
