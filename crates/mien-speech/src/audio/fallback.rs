@@ -188,11 +188,95 @@ fn speaker_shift(
     }
 }
 
+/// The clip's own F1 range in Bark: the `open_f1_percentiles` of the F1 of its strong
+/// voiced frames (`None` when it has none, or when the open vowel does not use it).
+fn f1_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+) -> Option<(f64, f64)> {
+    if c.open_rel_cost == 0.0 {
+        return None;
+    }
+    let b1: Vec<f64> = features
+        .iter()
+        .zip(speaking)
+        .filter(|(f, s)| {
+            **s && reference - f.level_dbfs <= c.vowel_below_reference_db.0 && !is_fricative(f, c)
+        })
+        .filter_map(|(f, _)| f.formants.map(|(f1, _)| bark(f1)))
+        .collect();
+    Some((
+        percentile(&b1, c.open_f1_percentiles.0)?,
+        percentile(&b1, c.open_f1_percentiles.1)?,
+    ))
+}
+
+/// The gate's open runs, refined with what an offline analysis can see: runs that never
+/// rise clearly above the open level are noise (shut), onsets move earlier over a rising
+/// level just under the open level, and a run's quiet tail is shut.
+fn refine_runs(
+    speaking: &mut [bool],
+    levels: &[f64],
+    open_db: f64,
+    g: &super::params::Gate,
+    fps: f64,
+) {
+    let n = speaking.len();
+    let lead = (g.onset_lead_s.0 * fps).round() as usize;
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if !speaking[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && speaking[i] {
+            i += 1;
+        }
+        runs.push((start, i));
+    }
+    for (start, end) in runs {
+        let peak = levels[start..end]
+            .iter()
+            .copied()
+            .fold(SILENCE_DBFS, f64::max);
+        if g.min_peak_above_open_db.0 > 0.0 && peak < open_db + g.min_peak_above_open_db.0 {
+            speaking[start..end].iter_mut().for_each(|s| *s = false);
+            continue;
+        }
+        if g.offset_trim_db.0 > 0.0 {
+            let mut e = end;
+            while e > start + 1
+                && levels[e - 1] < peak - g.offset_trim_db.0
+                && levels[e - 1] < open_db + g.offset_trim_db.0
+            {
+                e -= 1;
+                speaking[e] = false;
+            }
+        }
+        let mut s = start;
+        while s > 0
+            && start - s < lead
+            && !speaking[s - 1]
+            && levels[s - 1] > open_db - g.onset_lead_db.0
+            && levels[s - 1] <= levels[s]
+        {
+            s -= 1;
+            speaking[s] = true;
+        }
+    }
+}
+
 /// Each class's cost on one speaking frame (see [`super::params::Classify`]).
 fn class_costs(
     f: &FrameFeatures,
     below_reference_db: f64,
+    below_local_db: f64,
     shift: (f64, f64),
+    open: Option<(f64, f64)>,
     c: &super::params::Classify,
 ) -> [f64; 5] {
     let default = c.default_cost.0;
@@ -219,10 +303,18 @@ fn class_costs(
         c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
     };
     let extra = &c.vowel_extra_cost;
+    let open_extra = open.map_or(0.0, |(lo, hi)| {
+        let r = if hi > lo { (bark(f1) - lo) / (hi - lo) } else { 0.5 };
+        if below_local_db <= c.open_below_local_db.0 {
+            -c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
+        } else {
+            0.0
+        }
+    }) + c.open_local_cost_per_db.0 * (below_local_db - c.open_below_local_db.0).max(0.0);
     [
         default,
         cost(c.e_hz) + extra.E,
-        cost(c.aa_hz) + extra.aa,
+        cost(c.aa_hz) + extra.aa + open_extra,
         cost(c.oh_hz) + extra.oh,
         cost(c.ou_hz) + extra.ou,
     ]
@@ -345,7 +437,8 @@ pub fn analyse_fallback(
     };
     let gate_level = gate.open_db;
     let range = params.opening.range_db.0;
-    let speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
+    let mut speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
+    refine_runs(&mut speaking, &all_levels, gate_level, g, fps);
     let openings: Vec<f64> = features
         .iter()
         .zip(&speaking)
@@ -534,6 +627,14 @@ pub fn analyse_fallback(
     // The remaining speaking frames: classes by Viterbi over each run.
     let c = &params.classify;
     let shift = speaker_shift(&features, &speaking, reference, c);
+    let open_range = f1_range(&features, &speaking, reference, c);
+    let local = frames_of(c.open_local_s.0);
+    let local_peak: Vec<f64> = (0..n)
+        .map(|k| {
+            let (lo, hi) = (k.saturating_sub(local), (k + local + 1).min(n));
+            levels[lo..hi].iter().copied().fold(SILENCE_DBFS, f64::max)
+        })
+        .collect();
     let sm = &params.smoothing;
     let min_frames = frames_of(sm.min_duration_s.0).max(1);
     let mut classes: Vec<Viseme> = decided.iter().map(|d| d.unwrap_or(Viseme::Sil)).collect();
@@ -547,9 +648,18 @@ pub fn analyse_fallback(
         while i < n && decided[i].is_none() {
             i += 1;
         }
-        let costs: Vec<f64> = features[start..i]
-            .iter()
-            .flat_map(|f| class_costs(f, reference - f.level_dbfs, shift, c))
+        let costs: Vec<f64> = (start..i)
+            .flat_map(|k| {
+                let f = &features[k];
+                class_costs(
+                    f,
+                    reference - f.level_dbfs,
+                    local_peak[k] - f.level_dbfs,
+                    shift,
+                    open_range,
+                    c,
+                )
+            })
             .collect();
         let path = best_path(&costs, CLASSES.len(), sm.switch_cost.0, min_frames);
         for (k, &s) in path.iter().enumerate() {

@@ -72,6 +72,18 @@ pub struct Gate {
     /// ... and, so shut, opens again only when the level rises this many dB above its
     /// lowest since.
     pub reopen_rise_db: NonNegative,
+    /// An open run of the gate whose loudest frame stays under the open level plus this
+    /// many dB is a noise blip, not speech: the gate stays shut through it (0: none).
+    pub min_peak_above_open_db: NonNegative,
+    /// Look-ahead at onsets (the analysis is offline): an open run starts up to this
+    /// many seconds earlier, over frames whose level rises toward it and lies at most
+    /// `onset_lead_db` under the open level.
+    pub onset_lead_s: NonNegative,
+    /// See `onset_lead_s`.
+    pub onset_lead_db: NonNegative,
+    /// At offsets: the last frames of an open run that lie more than this many dB under
+    /// the run's peak and under the open level plus `offset_trim_db` are shut (0: none).
+    pub offset_trim_db: NonNegative,
 }
 
 /// From level to opening.
@@ -163,6 +175,23 @@ pub struct Classify {
     /// A shut gap inside speech up to this long (seconds) that is not a lip closure is
     /// a stop's closure, shown mid-open (`DD`); a longer one is `sil`.
     pub gap_fill_max_s: NonNegative,
+    /// The open vowel by the speaker's own F1 range: on a loud frame (at most
+    /// `open_below_local_db` under the loudest within `open_local_s`), `aa` costs
+    /// `open_rel_cost` times the amount by which the frame's F1, placed between the
+    /// clip's `open_f1_percentiles` of F1 in Bark (0 at the lower, 1 at the upper),
+    /// exceeds `open_rel_f1` less (0: none).
+    pub open_rel_cost: f64,
+    /// See `open_rel_cost`.
+    pub open_rel_f1: f64,
+    /// See `open_rel_cost`.
+    pub open_f1_percentiles: (f64, f64),
+    /// ... and `open_local_cost_per_db` for every dB the frame lies more than
+    /// `open_below_local_db` under the loudest frame within `open_local_s` (0: none).
+    pub open_local_cost_per_db: NonNegative,
+    /// See `open_local_cost_per_db`.
+    pub open_below_local_db: NonNegative,
+    /// See `open_local_cost_per_db`.
+    pub open_local_s: NonNegative,
 }
 
 /// One figure per vowel class of the classifier.
