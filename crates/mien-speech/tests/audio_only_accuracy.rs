@@ -173,12 +173,12 @@ fn the_fallback_on_human_speech() {
     assert!(all.bilabials_closed >= HUMAN_FLOOR_BILABIALS, "{all:?}");
 }
 
-/// Exact-shape agreement on the human clips today (62.4), rounded down.
-const HUMAN_FLOOR_EXACT: f64 = 62.0;
-/// Openness agreement on the human clips today (69.7), rounded down.
-const HUMAN_FLOOR_OPENNESS: f64 = 69.0;
+/// Exact-shape agreement on the human clips today (63.3), rounded down.
+const HUMAN_FLOOR_EXACT: f64 = 63.0;
+/// Openness agreement on the human clips today (70.6), rounded down.
+const HUMAN_FLOOR_OPENNESS: f64 = 70.0;
 /// P/b/m closed on the human clips today (of 22).
-const HUMAN_FLOOR_BILABIALS: usize = 17;
+const HUMAN_FLOOR_BILABIALS: usize = 18;
 
 #[test]
 fn the_fallback_on_the_demo_voices() {
@@ -233,7 +233,7 @@ fn the_fallback_on_the_demo_voices() {
 }
 
 /// Exact-shape agreement of the fallback today, rounded down.
-const FLOOR_EXACT: f64 = 58.0;
+const FLOOR_EXACT: f64 = 59.0;
 /// Openness agreement of the fallback today, rounded down.
 const FLOOR_OPENNESS: f64 = 76.0;
 /// Share of p/b/m the fallback closes today, rounded down.

@@ -196,7 +196,7 @@ fn f1_range(
     reference: f64,
     c: &super::params::Classify,
 ) -> Option<(f64, f64)> {
-    if c.open_rel_cost == 0.0 {
+    if c.open_rel_cost == 0.0 && c.open_low_cost == 0.0 {
         return None;
     }
     let b1: Vec<f64> = features
@@ -305,11 +305,12 @@ fn class_costs(
     let extra = &c.vowel_extra_cost;
     let open_extra = open.map_or(0.0, |(lo, hi)| {
         let r = if hi > lo { (bark(f1) - lo) / (hi - lo) } else { 0.5 };
-        if below_local_db <= c.open_below_local_db.0 {
-            -c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
+        let bonus = if below_local_db <= c.open_below_local_db.0 {
+            c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
         } else {
             0.0
-        }
+        };
+        c.open_low_cost * (c.open_low_f1 - r).max(0.0) - bonus
     }) + c.open_local_cost_per_db.0 * (below_local_db - c.open_below_local_db.0).max(0.0);
     [
         default,

@@ -183,6 +183,11 @@ pub struct Classify {
     pub open_rel_cost: f64,
     /// See `open_rel_cost`.
     pub open_rel_f1: f64,
+    /// On every frame, `aa` costs `open_low_cost` times the amount by which the frame's
+    /// placed F1 (see `open_rel_cost`) falls short of `open_low_f1` more (0: none).
+    pub open_low_cost: f64,
+    /// See `open_low_cost`.
+    pub open_low_f1: f64,
     /// See `open_rel_cost`.
     pub open_f1_percentiles: (f64, f64),
     /// ... and `open_local_cost_per_db` for every dB the frame lies more than
