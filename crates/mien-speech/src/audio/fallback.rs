@@ -4,7 +4,9 @@
 //! Per frame: a noise gate on the level of the voice band (no rumble, hum or DC),
 //! opening a share of the way from the clip's own noise floor to its reference level,
 //! decides whether the mouth may open, and shuts fast when the level falls far below
-//! its recent peak (the end of speech); the level above the gate sets how far. The
+//! its recent peak (the end of speech); the analysis being offline, the gate's open
+//! runs are then refined: a run that never rises clearly above the open level is room
+//! noise (shut), and a run's quiet tail is shut. The level above the gate sets how far. The
 //! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
 //! (an `m`), an energy dip with the second formant falling into it, or a short gap in
 //! speech or the edge of speech; each closure is shown for a
@@ -12,7 +14,9 @@
 //! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
 //! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
 //! default (`ih`, or `SS` on a fricative, `nn` when weak) unless a vowel prototype
-//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near, smoothed by a
+//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near; the open vowel
+//! also weighs the frame's F1 within the speaker's own F1 range (percentiles of the
+//! clip) and its level under the local peak. The path is smoothed by a
 //! Viterbi pass with a switching cost and minimum durations.
 //! Everything is deterministic; every tuned figure is in `assets/speech/audio_fallback.ron`.
 
@@ -304,14 +308,19 @@ fn class_costs(
     };
     let extra = &c.vowel_extra_cost;
     let open_extra = open.map_or(0.0, |(lo, hi)| {
-        let r = if hi > lo { (bark(f1) - lo) / (hi - lo) } else { 0.5 };
+        let r = if hi > lo {
+            (bark(f1) - lo) / (hi - lo)
+        } else {
+            0.5
+        };
         let bonus = if below_local_db <= c.open_below_local_db.0 {
             c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
         } else {
             0.0
         };
         c.open_low_cost * (c.open_low_f1 - r).max(0.0) - bonus
-    }) + c.open_local_cost_per_db.0 * (below_local_db - c.open_below_local_db.0).max(0.0);
+    }) + c.open_local_cost_per_db.0
+        * (below_local_db - c.open_below_local_db.0).max(0.0);
     [
         default,
         cost(c.e_hz) + extra.E,
