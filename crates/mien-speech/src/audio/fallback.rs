@@ -203,17 +203,42 @@ fn f1_range(
     if c.open_rel_cost == 0.0 && c.open_low_cost == 0.0 {
         return None;
     }
-    let b1: Vec<f64> = features
+    speaker_range(features, speaking, reference, c, |(f1, _)| f1)
+}
+
+/// The same for F2, for the front mid vowel (`None` when it does not use it).
+fn f2_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+) -> Option<(f64, f64)> {
+    if c.front_low_cost == 0.0 {
+        return None;
+    }
+    speaker_range(features, speaking, reference, c, |(_, f2)| f2)
+}
+
+/// The `open_f1_percentiles` in Bark of one formant (`pick`) over the clip's strong
+/// voiced frames.
+fn speaker_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+    pick: impl Fn((f64, f64)) -> f64,
+) -> Option<(f64, f64)> {
+    let b: Vec<f64> = features
         .iter()
         .zip(speaking)
         .filter(|(f, s)| {
             **s && reference - f.level_dbfs <= c.vowel_below_reference_db.0 && !is_fricative(f, c)
         })
-        .filter_map(|(f, _)| f.formants.map(|(f1, _)| bark(f1)))
+        .filter_map(|(f, _)| f.formants.map(|p| bark(pick(p))))
         .collect();
     Some((
-        percentile(&b1, c.open_f1_percentiles.0)?,
-        percentile(&b1, c.open_f1_percentiles.1)?,
+        percentile(&b, c.open_f1_percentiles.0)?,
+        percentile(&b, c.open_f1_percentiles.1)?,
     ))
 }
 
@@ -281,6 +306,7 @@ fn class_costs(
     below_local_db: f64,
     shift: (f64, f64),
     open: Option<(f64, f64)>,
+    front: Option<(f64, f64)>,
     c: &super::params::Classify,
 ) -> [f64; 5] {
     let default = c.default_cost.0;
@@ -321,9 +347,18 @@ fn class_costs(
         c.open_low_cost * (c.open_low_f1 - r).max(0.0) - bonus
     }) + c.open_local_cost_per_db.0
         * (below_local_db - c.open_below_local_db.0).max(0.0);
+    let front_extra = front.map_or(0.0, |(lo, hi)| {
+        let r = if hi > lo {
+            (bark(f2) - lo) / (hi - lo)
+        } else {
+            0.5
+        };
+        c.front_low_cost * (c.front_low_f2 - r).max(0.0)
+    }) + c.front_local_cost_per_db.0
+        * (below_local_db - c.open_below_local_db.0).max(0.0);
     [
         default,
-        cost(c.e_hz) + extra.E,
+        cost(c.e_hz) + extra.E + front_extra,
         cost(c.aa_hz) + extra.aa + open_extra,
         cost(c.oh_hz) + extra.oh,
         cost(c.ou_hz) + extra.ou,
@@ -638,6 +673,7 @@ pub fn analyse_fallback(
     let c = &params.classify;
     let shift = speaker_shift(&features, &speaking, reference, c);
     let open_range = f1_range(&features, &speaking, reference, c);
+    let front_range = f2_range(&features, &speaking, reference, c);
     let local = frames_of(c.open_local_s.0);
     let local_peak: Vec<f64> = (0..n)
         .map(|k| {
@@ -667,6 +703,7 @@ pub fn analyse_fallback(
                     local_peak[k] - f.level_dbfs,
                     shift,
                     open_range,
+                    front_range,
                     c,
                 )
             })

@@ -197,6 +197,15 @@ pub struct Classify {
     pub open_below_local_db: NonNegative,
     /// See `open_local_cost_per_db`.
     pub open_local_s: NonNegative,
+    /// The front mid vowel (`E`) by the speaker's own F2 range (placed as F1 is for
+    /// `open_rel_cost`): it costs `front_low_cost` times the amount by which the
+    /// frame's placed F2 falls short of `front_low_f2` more (0: none) ...
+    pub front_low_cost: f64,
+    /// See `front_low_cost`.
+    pub front_low_f2: f64,
+    /// ... and `front_local_cost_per_db` for every dB the frame lies more than
+    /// `open_below_local_db` under the local peak.
+    pub front_local_cost_per_db: NonNegative,
 }
 
 /// One figure per vowel class of the classifier.
