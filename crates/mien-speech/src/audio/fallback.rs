@@ -4,7 +4,9 @@
 //! Per frame: a noise gate on the level of the voice band (no rumble, hum or DC),
 //! opening a share of the way from the clip's own noise floor to its reference level,
 //! decides whether the mouth may open, and shuts fast when the level falls far below
-//! its recent peak (the end of speech); the level above the gate sets how far. The
+//! its recent peak (the end of speech); the analysis being offline, the gate's open
+//! runs are then refined: a run that never rises clearly above the open level is room
+//! noise (shut), and a run's quiet tail is shut. The level above the gate sets how far. The
 //! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
 //! (an `m`), an energy dip with the second formant falling into it, or a short gap in
 //! speech or the edge of speech; each closure is shown for a
@@ -12,7 +14,9 @@
 //! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
 //! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
 //! default (`ih`, or `SS` on a fricative, `nn` when weak) unless a vowel prototype
-//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near, smoothed by a
+//! (`aa`, `oh`; `E` and `ou` where their extra cost allows) is near; the open vowel
+//! also weighs the frame's F1 within the speaker's own F1 range (percentiles of the
+//! clip) and its level under the local peak. The path is smoothed by a
 //! Viterbi pass with a switching cost and minimum durations.
 //! Everything is deterministic; every tuned figure is in `assets/speech/audio_fallback.ron`.
 
@@ -188,11 +192,121 @@ fn speaker_shift(
     }
 }
 
+/// The clip's own F1 range in Bark: the `open_f1_percentiles` of the F1 of its strong
+/// voiced frames (`None` when it has none, or when the open vowel does not use it).
+fn f1_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+) -> Option<(f64, f64)> {
+    if c.open_rel_cost == 0.0 && c.open_low_cost == 0.0 {
+        return None;
+    }
+    speaker_range(features, speaking, reference, c, |(f1, _)| f1)
+}
+
+/// The same for F2, for the front mid vowel (`None` when it does not use it).
+fn f2_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+) -> Option<(f64, f64)> {
+    if c.front_low_cost == 0.0 {
+        return None;
+    }
+    speaker_range(features, speaking, reference, c, |(_, f2)| f2)
+}
+
+/// The `open_f1_percentiles` in Bark of one formant (`pick`) over the clip's strong
+/// voiced frames.
+fn speaker_range(
+    features: &[FrameFeatures],
+    speaking: &[bool],
+    reference: f64,
+    c: &super::params::Classify,
+    pick: impl Fn((f64, f64)) -> f64,
+) -> Option<(f64, f64)> {
+    let b: Vec<f64> = features
+        .iter()
+        .zip(speaking)
+        .filter(|(f, s)| {
+            **s && reference - f.level_dbfs <= c.vowel_below_reference_db.0 && !is_fricative(f, c)
+        })
+        .filter_map(|(f, _)| f.formants.map(|p| bark(pick(p))))
+        .collect();
+    Some((
+        percentile(&b, c.open_f1_percentiles.0)?,
+        percentile(&b, c.open_f1_percentiles.1)?,
+    ))
+}
+
+/// The gate's open runs, refined with what an offline analysis can see: runs that never
+/// rise clearly above the open level are noise (shut), onsets move earlier over a rising
+/// level just under the open level, and a run's quiet tail is shut.
+fn refine_runs(
+    speaking: &mut [bool],
+    levels: &[f64],
+    open_db: f64,
+    g: &super::params::Gate,
+    fps: f64,
+) {
+    let n = speaking.len();
+    let lead = (g.onset_lead_s.0 * fps).round() as usize;
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if !speaking[i] {
+            i += 1;
+            continue;
+        }
+        let start = i;
+        while i < n && speaking[i] {
+            i += 1;
+        }
+        runs.push((start, i));
+    }
+    for (start, end) in runs {
+        let peak = levels[start..end]
+            .iter()
+            .copied()
+            .fold(SILENCE_DBFS, f64::max);
+        if g.min_peak_above_open_db.0 > 0.0 && peak < open_db + g.min_peak_above_open_db.0 {
+            speaking[start..end].iter_mut().for_each(|s| *s = false);
+            continue;
+        }
+        if g.offset_trim_db.0 > 0.0 {
+            let mut e = end;
+            while e > start + 1
+                && levels[e - 1] < peak - g.offset_trim_db.0
+                && levels[e - 1] < open_db + g.offset_trim_db.0
+            {
+                e -= 1;
+                speaking[e] = false;
+            }
+        }
+        let mut s = start;
+        while s > 0
+            && start - s < lead
+            && !speaking[s - 1]
+            && levels[s - 1] > open_db - g.onset_lead_db.0
+            && levels[s - 1] <= levels[s]
+        {
+            s -= 1;
+            speaking[s] = true;
+        }
+    }
+}
+
 /// Each class's cost on one speaking frame (see [`super::params::Classify`]).
 fn class_costs(
     f: &FrameFeatures,
     below_reference_db: f64,
+    below_local_db: f64,
     shift: (f64, f64),
+    open: Option<(f64, f64)>,
+    front: Option<(f64, f64)>,
     c: &super::params::Classify,
 ) -> [f64; 5] {
     let default = c.default_cost.0;
@@ -219,10 +333,33 @@ fn class_costs(
         c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
     };
     let extra = &c.vowel_extra_cost;
+    let open_extra = open.map_or(0.0, |(lo, hi)| {
+        let r = if hi > lo {
+            (bark(f1) - lo) / (hi - lo)
+        } else {
+            0.5
+        };
+        let bonus = if below_local_db <= c.open_below_local_db.0 {
+            c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
+        } else {
+            0.0
+        };
+        c.open_low_cost * (c.open_low_f1 - r).max(0.0) - bonus
+    }) + c.open_local_cost_per_db.0
+        * (below_local_db - c.open_below_local_db.0).max(0.0);
+    let front_extra = front.map_or(0.0, |(lo, hi)| {
+        let r = if hi > lo {
+            (bark(f2) - lo) / (hi - lo)
+        } else {
+            0.5
+        };
+        c.front_low_cost * (c.front_low_f2 - r).max(0.0)
+    }) + c.front_local_cost_per_db.0
+        * (below_local_db - c.open_below_local_db.0).max(0.0);
     [
         default,
-        cost(c.e_hz) + extra.E,
-        cost(c.aa_hz) + extra.aa,
+        cost(c.e_hz) + extra.E + front_extra,
+        cost(c.aa_hz) + extra.aa + open_extra,
         cost(c.oh_hz) + extra.oh,
         cost(c.ou_hz) + extra.ou,
     ]
@@ -345,7 +482,8 @@ pub fn analyse_fallback(
     };
     let gate_level = gate.open_db;
     let range = params.opening.range_db.0;
-    let speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
+    let mut speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
+    refine_runs(&mut speaking, &all_levels, gate_level, g, fps);
     let openings: Vec<f64> = features
         .iter()
         .zip(&speaking)
@@ -534,6 +672,15 @@ pub fn analyse_fallback(
     // The remaining speaking frames: classes by Viterbi over each run.
     let c = &params.classify;
     let shift = speaker_shift(&features, &speaking, reference, c);
+    let open_range = f1_range(&features, &speaking, reference, c);
+    let front_range = f2_range(&features, &speaking, reference, c);
+    let local = frames_of(c.open_local_s.0);
+    let local_peak: Vec<f64> = (0..n)
+        .map(|k| {
+            let (lo, hi) = (k.saturating_sub(local), (k + local + 1).min(n));
+            levels[lo..hi].iter().copied().fold(SILENCE_DBFS, f64::max)
+        })
+        .collect();
     let sm = &params.smoothing;
     let min_frames = frames_of(sm.min_duration_s.0).max(1);
     let mut classes: Vec<Viseme> = decided.iter().map(|d| d.unwrap_or(Viseme::Sil)).collect();
@@ -547,9 +694,19 @@ pub fn analyse_fallback(
         while i < n && decided[i].is_none() {
             i += 1;
         }
-        let costs: Vec<f64> = features[start..i]
-            .iter()
-            .flat_map(|f| class_costs(f, reference - f.level_dbfs, shift, c))
+        let costs: Vec<f64> = (start..i)
+            .flat_map(|k| {
+                let f = &features[k];
+                class_costs(
+                    f,
+                    reference - f.level_dbfs,
+                    local_peak[k] - f.level_dbfs,
+                    shift,
+                    open_range,
+                    front_range,
+                    c,
+                )
+            })
             .collect();
         let path = best_path(&costs, CLASSES.len(), sm.switch_cost.0, min_frames);
         for (k, &s) in path.iter().enumerate() {
