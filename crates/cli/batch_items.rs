@@ -77,6 +77,8 @@ pub struct Batch {
     command: &'static str,
     fingerprint: String,
     access: FileAccess,
+    /// Whether this run writes the folder (a dry run only reads it).
+    writes: bool,
 }
 
 /// The SHA-256 of `bytes`, in lowercase hex.
@@ -172,6 +174,7 @@ impl Batch {
             command,
             fingerprint: fingerprint.to_owned(),
             access: access.clone(),
+            writes: true,
         })
     }
 
@@ -184,12 +187,24 @@ impl Batch {
             command,
             fingerprint: fingerprint.to_owned(),
             access: FileAccess::unrestricted(),
+            writes: false,
         })
     }
 
     /// The files of the item in subfolder `rel` when it is complete: its record is this
-    /// batch's and every file it lists is on disk with the recorded bytes.
+    /// batch's and every file it lists is on disk with the recorded bytes. A run that
+    /// writes the folder also clears what a killed write left in a complete item (a
+    /// temporary manifest): no other process writes an item that is complete.
     pub fn complete(&self, rel: &str) -> Option<Vec<ItemFile>> {
+        let files = self.recorded(rel)?;
+        if self.writes {
+            remove_temporaries(&self.root.join(rel), std::time::Duration::ZERO);
+        }
+        Some(files)
+    }
+
+    /// [`Batch::complete`] without clearing anything.
+    fn recorded(&self, rel: &str) -> Option<Vec<ItemFile>> {
         let dir = self.root.join(rel);
         let bytes = std::fs::read(dir.join(ITEM_RECORD)).ok()?;
         let record: ItemRecord = serde_json::from_slice(&bytes).ok()?;
@@ -292,17 +307,24 @@ pub fn write_shared(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 /// Removes the temporary files of top-level writes that a killed run left (those over a
 /// minute old: a write takes milliseconds, and a younger one may be another shard's).
 fn remove_stale_temporaries(root: &Path) {
-    let Ok(entries) = std::fs::read_dir(root) else {
+    remove_temporaries(root, std::time::Duration::from_secs(60));
+}
+
+/// Removes the temporary files of mien's whole-file writes in `dir` that are at least
+/// `min_age` old.
+fn remove_temporaries(dir: &Path, min_age: std::time::Duration) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
     for entry in entries.filter_map(Result::ok) {
         let name = entry.file_name().to_string_lossy().into_owned();
-        let old = entry
-            .metadata()
-            .and_then(|m| m.modified())
-            .ok()
-            .and_then(|t| t.elapsed().ok())
-            .is_some_and(|age| age.as_secs() >= 60);
+        let old = min_age.is_zero()
+            || entry
+                .metadata()
+                .and_then(|m| m.modified())
+                .ok()
+                .and_then(|t| t.elapsed().ok())
+                .is_some_and(|age| age >= min_age);
         if name.starts_with('.') && name.contains(".mien-tmp-") && old {
             let _ = std::fs::remove_file(entry.path());
         }
@@ -362,7 +384,16 @@ mod tests {
             sha256_hex(b"abc"),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
         );
+        assert_eq!(batch.complete("items/one"), Some(files.clone()));
+        // What a write killed in a complete item left is cleared by a run that writes,
+        // and only by one.
+        let left = dir.join("items/one/..mien-output.mien-tmp-4242");
+        std::fs::write(&left, "half a manifest").unwrap();
+        let dry = Batch::existing(&dir, "experiment", "a").unwrap();
+        assert_eq!(dry.complete("items/one"), Some(files.clone()));
+        assert!(left.exists());
         assert_eq!(batch.complete("items/one"), Some(files));
+        assert!(!left.exists());
         // An edited file makes the item incomplete; the edit is the user's and stays.
         std::fs::write(dir.join("items/one/log.csv"), "edited").unwrap();
         assert!(batch.complete("items/one").is_none());
