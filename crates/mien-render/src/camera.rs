@@ -238,6 +238,25 @@ impl Camera {
         (x1 > x0 && y1 > y0).then_some((x0, y0, x1 - x0, y1 - y0))
     }
 
+    /// The distance along the view direction (clip w) of `bounds`' nearest
+    /// corner: primitives drawn in its order are drawn front to back, so the
+    /// depth test rejects hidden fragments before they are shaded.
+    pub(crate) fn nearest_depth(&self, bounds: &Bounds) -> f32 {
+        let m = &self.view_projection;
+        (0..8)
+            .map(|corner| {
+                let p: [f32; 3] = std::array::from_fn(|k| {
+                    if corner >> k & 1 == 0 {
+                        bounds.min[k]
+                    } else {
+                        bounds.max[k]
+                    }
+                });
+                m[0][3] * p[0] + m[1][3] * p[1] + m[2][3] * p[2] + m[3][3]
+            })
+            .fold(f32::INFINITY, f32::min)
+    }
+
     pub(crate) fn pixel_of(&self, p: [f32; 3], width: u32, height: u32) -> [f32; 2] {
         let m = &self.view_projection;
         let mut c = [0.0f32; 4];

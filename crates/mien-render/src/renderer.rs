@@ -11,7 +11,9 @@ use crate::backend::{
 };
 use crate::camera::Camera;
 use crate::geometry::{Blend, Geometry};
-use crate::pipelines::{self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines, Shading};
+use crate::pipelines::{
+    self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines, ROWS_FORMAT, Shading,
+};
 use crate::scene::FaceScene;
 use crate::style::{self, GLOBALS_SIZE, Style, View};
 use crate::{Image, RenderError, morph};
@@ -67,6 +69,10 @@ struct Targets {
     inked_view: wgpu::TextureView,
     /// The edge pass's inputs.
     edge_group: wgpu::BindGroup,
+    /// The rows pass's target (the first step of the silhouette test).
+    rows_view: wgpu::TextureView,
+    /// The rows pass's inputs.
+    rows_group: wgpu::BindGroup,
     depth: wgpu::TextureView,
     readback: wgpu::Buffer,
     padded_row: u32,
@@ -413,7 +419,19 @@ impl Renderer {
                     pass.set_index_buffer(p.indices.slice(..), wgpu::IndexFormat::Uint32);
                     pass.draw_indexed(0..p.index_count, 0, 0..1);
                 };
-                for p in scene.primitives.iter().filter(opaque) {
+                // Opaque surfaces near to far (by their boxes' nearest corners):
+                // with the depth test before the shader, fragments hidden behind
+                // one already drawn cost no shading. Depth LESS and no blending
+                // make the image independent of the order.
+                let mut near_first: Vec<_> = scene.primitives.iter().filter(opaque).collect();
+                if let Some(camera) = &camera {
+                    near_first.sort_by(|a, b| {
+                        camera
+                            .nearest_depth(&a.bounds)
+                            .total_cmp(&camera.nearest_depth(&b.bounds))
+                    });
+                }
+                for p in near_first.iter().copied() {
                     let Some(set) = pipelines(p) else { continue };
                     let masked = matches!(p.geometry.material.blend, Blend::Mask(_));
                     let pipeline = match (masked, p.geometry.material.double_sided) {
@@ -425,10 +443,9 @@ impl Renderer {
                     draw(&mut pass, p, pipeline);
                 }
                 if drawing {
-                    for p in scene
-                        .primitives
+                    for p in near_first
                         .iter()
-                        .filter(opaque)
+                        .copied()
                         .filter(|p| !p.geometry.material.double_sided)
                     {
                         if let Some(set) = pipelines(p) {
@@ -480,6 +497,32 @@ impl Renderer {
                 }
                 _ => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
+            {
+                // Outside the box every pixel is background: cleared to 0, the
+                // rows there read as near the silhouette, as they are.
+                let mut rows = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("edge rows"),
+                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                        view: &targets.rows_view,
+                        depth_slice: None,
+                        resolve_target: None,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    })],
+                    depth_stencil_attachment: None,
+                    timestamp_writes: None,
+                    occlusion_query_set: None,
+                    multiview_mask: None,
+                });
+                if let Some((x, y, w, h)) = scissor {
+                    rows.set_scissor_rect(x, y, w, h);
+                }
+                rows.set_pipeline(&self.edge_pass.rows);
+                rows.set_bind_group(0, &targets.rows_group, &[]);
+                rows.draw(0..3, 0..1);
+            }
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("edges"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -599,6 +642,27 @@ impl Renderer {
                 | wgpu::TextureUsages::COPY_DST,
         );
         let inked_view = inked.create_view(&wgpu::TextureViewDescriptor::default());
+        let rows_view = texture(
+            "edge rows",
+            ROWS_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let rows_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("edge rows"),
+            layout: &self.edge_pass.rows_layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 1,
+                    resource: wgpu::BindingResource::TextureView(&edges_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 2,
+                    resource: self.edge_params.as_entire_binding(),
+                },
+            ],
+        });
         let edge_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("edges"),
             layout: &self.edge_pass.layout,
@@ -614,6 +678,10 @@ impl Renderer {
                 wgpu::BindGroupEntry {
                     binding: 2,
                     resource: self.edge_params.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: 3,
+                    resource: wgpu::BindingResource::TextureView(&rows_view),
                 },
             ],
         });
@@ -651,6 +719,8 @@ impl Renderer {
             inked,
             inked_view,
             edge_group,
+            rows_view,
+            rows_group,
             depth,
             readback,
             padded_row,

@@ -27,6 +27,8 @@ pub(crate) struct GpuPrimitive {
     pub bind_group: wgpu::BindGroup,
     /// What its shader samples.
     pub shading: Shading,
+    /// The box of its rest positions (for drawing near primitives first).
+    pub bounds: Bounds,
 }
 
 /// A face loaded onto the renderer's device, ready to render any frame.
@@ -228,7 +230,12 @@ impl FaceScene {
                 entries: &entries,
             });
             let active = morph_buffers.map(|(_, active)| active);
+            let mut bounds = Bounds::EMPTY;
+            for position in &p.positions {
+                bounds.grow(*position);
+            }
             primitives.push(GpuPrimitive {
+                bounds,
                 index_count: p.indices.len() as u32,
                 geometry: p,
                 vertices,

@@ -12,6 +12,9 @@ struct EdgeParams {
 @group(0) @binding(0) var colour_in: texture_2d<f32>;
 @group(0) @binding(1) var edges_in: texture_2d<f32>;
 @group(0) @binding(2) var<uniform> edge_params: EdgeParams;
+// 1 where every pixel within the silhouette test's reach along the row is
+// surface, 0 where one is background (the rows pass writes it).
+@group(0) @binding(3) var rows_in: texture_2d<f32>;
 
 @vertex
 fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
@@ -51,12 +54,12 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let r = i32(edge_params.params.x);
     // Near the silhouette (background or the outline within reach) the outline
     // pass draws the line; multisampled coverage there would read as edges.
+    // The square neighbourhood's test in two steps: the rows pass found each
+    // row's, so a column of them is the square's.
     for (var dy = -r - 1; dy <= r + 1; dy = dy + 1) {
-        for (var dx = -r - 1; dx <= r + 1; dx = dx + 1) {
-            let q = clamp(p + vec2<i32>(dx, dy), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
-            if textureLoad(edges_in, q, 0).w < 0.5 {
-                return vec4<f32>(colour.rgb, 1.0);
-            }
+        let q = clamp(p + vec2<i32>(0, dy), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
+        if textureLoad(rows_in, q, 0).r < 0.5 {
+            return vec4<f32>(colour.rgb, 1.0);
         }
     }
     var ink = 0.0;
@@ -65,4 +68,20 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     ink = max(ink, edge_at(centre, p + vec2<i32>(0, r), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, r), size) * 0.7);
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
+}
+
+// The first step of the silhouette test: whether every pixel within reach
+// along the row is surface (1) or one is background (0).
+@fragment
+fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
+    let size = vec2<i32>(textureDimensions(edges_in));
+    let p = vec2<i32>(position.xy);
+    let r = i32(edge_params.params.x);
+    for (var dx = -r - 1; dx <= r + 1; dx = dx + 1) {
+        let q = clamp(p + vec2<i32>(dx, 0), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
+        if textureLoad(edges_in, q, 0).w < 0.5 {
+            return vec4<f32>(0.0);
+        }
+    }
+    return vec4<f32>(1.0);
 }
