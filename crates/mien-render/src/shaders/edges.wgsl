@@ -56,11 +56,15 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     // pass draws the line; multisampled coverage there would read as edges.
     // The square neighbourhood's test in two steps: the rows pass found each
     // row's, so a column of them is the square's.
+    // The least of them, with no branch in the loop: a software rasteriser
+    // runs a block of pixels together, and most of them read every row anyway.
+    var surface = 1.0;
     for (var dy = -r - 1; dy <= r + 1; dy = dy + 1) {
         let q = clamp(p + vec2<i32>(0, dy), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
-        if textureLoad(rows_in, q, 0).r < 0.5 {
-            return vec4<f32>(colour.rgb, 1.0);
-        }
+        surface = min(surface, textureLoad(rows_in, q, 0).r);
+    }
+    if surface < 0.5 {
+        return vec4<f32>(colour.rgb, 1.0);
     }
     var ink = 0.0;
     // One side of each edge only, so a line is `r` pixels wide.
@@ -77,11 +81,10 @@ fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let size = vec2<i32>(textureDimensions(edges_in));
     let p = vec2<i32>(position.xy);
     let r = i32(edge_params.params.x);
+    var surface = 1.0;
     for (var dx = -r - 1; dx <= r + 1; dx = dx + 1) {
         let q = clamp(p + vec2<i32>(dx, 0), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
-        if textureLoad(edges_in, q, 0).w < 0.5 {
-            return vec4<f32>(0.0);
-        }
+        surface = min(surface, step(0.5, textureLoad(edges_in, q, 0).w));
     }
-    return vec4<f32>(1.0);
+    return vec4<f32>(surface);
 }
