@@ -175,8 +175,25 @@ void main() {
   gl_FragColor = vec4(n.x, n.y, length(eye - vWorld), materialId);
 }`;
 
+// The silhouette test's first step (as shaders/edges.wgsl's rows pass): 1 where every
+// pixel within reach along the row is surface, 0 where one is background.
+const ROWS_FRAGMENT = /* glsl */ `
+uniform sampler2D edges;
+uniform vec3 edgeParams;
+void main() {
+  ivec2 size = textureSize(edges, 0);
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  int r = int(edgeParams.x);
+  float surface = 1.0;
+  for (int dx = -r - 1; dx <= r + 1; dx++) {
+    surface = min(surface, step(0.5, texelFetch(edges, clamp(p + ivec2(dx, 0), ivec2(0), size - 1), 0).w));
+  }
+  gl_FragColor = vec4(surface);
+}`;
+
 const INK_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
+uniform sampler2D rows;
 uniform vec3 ink;
 uniform vec3 edgeParams; // reach in pixels, depth-jump threshold, crease threshold
 float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
@@ -197,11 +214,12 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 centre = texelFetch(edges, p, 0);
   int r = int(edgeParams.x);
+  // The square's test in two steps: a column of the rows pass's answers.
+  float surface = 1.0;
   for (int dy = -r - 1; dy <= r + 1; dy++) {
-    for (int dx = -r - 1; dx <= r + 1; dx++) {
-      if (texelFetch(edges, clamp(p + ivec2(dx, dy), ivec2(0), size - 1), 0).w < 0.5) discard;
-    }
+    surface = min(surface, texelFetch(rows, clamp(p + ivec2(0, dy), ivec2(0), size - 1), 0).r);
   }
+  if (surface < 0.5) discard;
   float amount = edgeAt(centre, p + ivec2(r, 0), size);
   amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
   amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
@@ -215,9 +233,23 @@ function makeEdgePass() {
   const floats = renderer.extensions.has("EXT_color_buffer_float") || renderer.extensions.has("EXT_color_buffer_half_float");
   if (!floats || !(gl instanceof WebGL2RenderingContext)) return null;
   const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
+  const rowsTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
+  const edgeParams = { value: new THREE.Vector3(1, 0.025, 0.55) };
+  const fullscreen = "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }";
+  const rowsMaterial = new THREE.ShaderMaterial({
+    uniforms: { edges: { value: target.texture }, edgeParams },
+    vertexShader: fullscreen,
+    fragmentShader: ROWS_FRAGMENT,
+    depthTest: false,
+    depthWrite: false,
+  });
+  const rowsQuad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), rowsMaterial);
+  rowsQuad.frustumCulled = false;
+  const rows = new THREE.Scene();
+  rows.add(rowsQuad);
   const material = new THREE.ShaderMaterial({
-    uniforms: { edges: { value: target.texture }, ink: shared.ink, edgeParams: { value: new THREE.Vector3(1, 0.025, 0.55) } },
-    vertexShader: "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }",
+    uniforms: { edges: { value: target.texture }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams },
+    vertexShader: fullscreen,
     fragmentShader: INK_FRAGMENT,
     transparent: true,
     depthTest: false,
@@ -227,7 +259,7 @@ function makeEdgePass() {
   quad.frustumCulled = false;
   const overlay = new THREE.Scene();
   overlay.add(quad);
-  return { target, material, overlay, camera: new THREE.Camera() };
+  return { target, rowsTarget, rows, material, overlay, camera: new THREE.Camera() };
 }
 
 async function loadFace(url, slots) {
@@ -437,7 +469,10 @@ function render() {
   renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
   if (view.style === "drawing" && edgePass) {
     const px = size * dpr;
-    if (edgePass.target.width !== px) edgePass.target.setSize(px, px);
+    if (edgePass.target.width !== px) {
+      edgePass.target.setSize(px, px);
+      edgePass.rowsTarget.setSize(px, px);
+    }
     edgePass.material.uniforms.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
@@ -447,6 +482,8 @@ function render() {
     renderer.setClearColor(0x000000, 0);
     renderer.clear();
     renderer.render(scene, camera);
+    renderer.setRenderTarget(edgePass.rowsTarget);
+    renderer.render(edgePass.rows, edgePass.camera);
     renderer.setRenderTarget(null);
     for (const f of faceMeshes) {
       f.mesh.material = f.surface;
