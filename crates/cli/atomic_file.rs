@@ -8,12 +8,50 @@ use mien_files::shown;
 
 use crate::error::CliError;
 
-/// The temporary name for `path` in its own folder.
-fn temporary(path: &Path) -> PathBuf {
+/// How old a temporary file must be before a later run takes it for a killed write's.
+pub const LEFTOVER_AGE: std::time::Duration = std::time::Duration::from_secs(60);
+
+/// What marks a temporary file's name, between the target's name and a tag.
+const TEMPORARY: &str = ".mien-tmp-";
+
+/// The temporary name for `path` in its own folder, ending in `tag` (unique to the
+/// writer).
+pub fn temporary_with(path: &Path, tag: &str) -> PathBuf {
     let name = path
         .file_name()
         .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
-    path.with_file_name(format!(".{name}.mien-tmp-{}", std::process::id()))
+    path.with_file_name(format!(".{name}{TEMPORARY}{tag}"))
+}
+
+/// The temporary name for `path` of this process.
+fn temporary(path: &Path) -> PathBuf {
+    temporary_with(path, &std::process::id().to_string())
+}
+
+/// Whether `name` is one of these temporary files' names.
+pub fn is_temporary(name: &str) -> bool {
+    name.starts_with('.') && name.contains(TEMPORARY)
+}
+
+/// Removes the temporary files in `dir` that are at least `min_age` old: what writes
+/// killed half way left (a write takes milliseconds, so a younger one may be another
+/// process's, still being written).
+pub fn remove_temporaries(dir: &Path, min_age: std::time::Duration) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries.filter_map(Result::ok) {
+        let old = min_age.is_zero()
+            || entry
+                .metadata()
+                .and_then(|m| m.modified())
+                .ok()
+                .and_then(|t| t.elapsed().ok())
+                .is_some_and(|age| age >= min_age);
+        if old && is_temporary(&entry.file_name().to_string_lossy()) {
+            let _ = std::fs::remove_file(entry.path());
+        }
+    }
 }
 
 /// Writes `path` by streaming into `fill`, replacing it whole when everything was
@@ -52,6 +90,24 @@ pub fn replace(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn temporaries_are_told_by_name_and_cleared_when_old_enough() {
+        let dir = std::env::temp_dir().join(format!("mien-atomic-tmp-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        let temp = temporary_with(&dir.join("manifest.csv"), "x1");
+        assert_eq!(temp.file_name().unwrap(), ".manifest.csv.mien-tmp-x1");
+        assert!(is_temporary(".manifest.csv.mien-tmp-x1"));
+        assert!(!is_temporary("manifest.csv") && !is_temporary(".mien-output"));
+        std::fs::write(&temp, "half").unwrap();
+        std::fs::write(dir.join("kept.csv"), "mine").unwrap();
+        remove_temporaries(&dir, LEFTOVER_AGE);
+        assert!(temp.exists(), "a young one may still be being written");
+        remove_temporaries(&dir, std::time::Duration::ZERO);
+        assert!(!temp.exists() && dir.join("kept.csv").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn a_failed_write_leaves_the_old_file_and_no_temporary() {

@@ -29,6 +29,7 @@ use std::path::{Path, PathBuf};
 use mien_files::{FileAccess, shown};
 use sha2::{Digest, Sha256};
 
+use crate::atomic_file;
 use crate::error::CliError;
 use crate::output_folder::OutputFolder;
 
@@ -163,7 +164,7 @@ impl Batch {
             Err(_) => std::fs::create_dir_all(root)
                 .map_err(|e| CliError::input(format!("cannot create {}: {e}", shown(root))))?,
         }
-        remove_stale_temporaries(root);
+        atomic_file::remove_temporaries(root, atomic_file::LEFTOVER_AGE);
         if read_marker(&marker_path).as_ref() != Some(&wanted) {
             let mut text = serde_json::to_string_pretty(&wanted).map_err(CliError::internal)?;
             text.push('\n');
@@ -198,7 +199,7 @@ impl Batch {
     pub fn complete(&self, rel: &str) -> Option<Vec<ItemFile>> {
         let files = self.recorded(rel)?;
         if self.writes {
-            remove_temporaries(&self.root.join(rel), std::time::Duration::ZERO);
+            atomic_file::remove_temporaries(&self.root.join(rel), std::time::Duration::ZERO);
         }
         Some(files)
     }
@@ -292,43 +293,13 @@ pub fn write_shared(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     let nanos = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_nanos());
-    let name = path
-        .file_name()
-        .map_or_else(|| "output".into(), |n| n.to_string_lossy().into_owned());
     let unique = sha256_hex(format!("{host}/{}/{nanos}", std::process::id()).as_bytes());
-    let temp = path.with_file_name(format!(".{name}.mien-tmp-{}", &unique[..16]));
+    let temp = atomic_file::temporary_with(path, &unique[..16]);
     let result = std::fs::write(&temp, bytes).and_then(|()| std::fs::rename(&temp, path));
     result.map_err(|e| {
         let _ = std::fs::remove_file(&temp);
         CliError::internal(format!("cannot write {}: {e}", shown(path)))
     })
-}
-
-/// Removes the temporary files of top-level writes that a killed run left (those over a
-/// minute old: a write takes milliseconds, and a younger one may be another shard's).
-fn remove_stale_temporaries(root: &Path) {
-    remove_temporaries(root, std::time::Duration::from_secs(60));
-}
-
-/// Removes the temporary files of mien's whole-file writes in `dir` that are at least
-/// `min_age` old.
-fn remove_temporaries(dir: &Path, min_age: std::time::Duration) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.filter_map(Result::ok) {
-        let name = entry.file_name().to_string_lossy().into_owned();
-        let old = min_age.is_zero()
-            || entry
-                .metadata()
-                .and_then(|m| m.modified())
-                .ok()
-                .and_then(|t| t.elapsed().ok())
-                .is_some_and(|age| age >= min_age);
-        if name.starts_with('.') && name.contains(".mien-tmp-") && old {
-            let _ = std::fs::remove_file(entry.path());
-        }
-    }
 }
 
 fn read_marker(path: &Path) -> Option<Marker> {
@@ -341,10 +312,11 @@ fn read_marker(path: &Path) -> Option<Marker> {
 fn is_empty(root: &Path) -> Result<bool, CliError> {
     let entries = std::fs::read_dir(root)
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(root))))?;
-    let temporary = format!(".{BATCH_MARKER}.mien-tmp-");
-    Ok(entries
-        .filter_map(Result::ok)
-        .all(|e| e.file_name().to_string_lossy().starts_with(&temporary)))
+    let marker = format!(".{BATCH_MARKER}.");
+    Ok(entries.filter_map(Result::ok).all(|e| {
+        let name = e.file_name().to_string_lossy().into_owned();
+        name.starts_with(&marker) && atomic_file::is_temporary(&name)
+    }))
 }
 
 #[cfg(test)]

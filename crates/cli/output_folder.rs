@@ -174,6 +174,10 @@ impl OutputFolder {
         } else {
             Manifest::read(path)
         };
+        if manifest.is_some() {
+            // A folder mien wrote: what a killed run's whole-file writes left there.
+            atomic_file::remove_temporaries(path, atomic_file::LEFTOVER_AGE);
+        }
         if !created_root && manifest.is_none() && !force {
             let empty = std::fs::read_dir(path)
                 .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(path))))?
