@@ -497,54 +497,26 @@ impl Renderer {
                 }
                 _ => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
-            {
-                // Outside the box every pixel is background: cleared to 0, the
-                // rows there read as near the silhouette, as they are.
-                let mut rows = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                    label: Some("edge rows"),
-                    color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                        view: &targets.rows_view,
-                        depth_slice: None,
-                        resolve_target: None,
-                        ops: wgpu::Operations {
-                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
-                            store: wgpu::StoreOp::Store,
-                        },
-                    })],
-                    depth_stencil_attachment: None,
-                    timestamp_writes: None,
-                    occlusion_query_set: None,
-                    multiview_mask: None,
-                });
-                if let Some((x, y, w, h)) = scissor {
-                    rows.set_scissor_rect(x, y, w, h);
-                }
-                rows.set_pipeline(&self.edge_pass.rows);
-                rows.set_bind_group(0, &targets.rows_group, &[]);
-                rows.draw(0..3, 0..1);
-            }
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("edges"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &targets.inked_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load,
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            if let Some((x, y, w, h)) = scissor {
-                pass.set_scissor_rect(x, y, w, h);
-            }
-            pass.set_pipeline(&self.edge_pass.pipeline);
-            pass.set_bind_group(0, &targets.edge_group, &[]);
-            pass.draw(0..3, 0..1);
+            // Outside the box every pixel is background: cleared to 0, the rows there
+            // read as near the silhouette, as they are.
+            fullscreen_pass(
+                &mut encoder,
+                "edge rows",
+                &targets.rows_view,
+                wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                scissor,
+                &self.edge_pass.rows,
+                &targets.rows_group,
+            );
+            fullscreen_pass(
+                &mut encoder,
+                "edges",
+                &targets.inked_view,
+                load,
+                scissor,
+                &self.edge_pass.pipeline,
+                &targets.edge_group,
+            );
         }
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
@@ -796,4 +768,39 @@ fn check(scope: wgpu::ErrorScopeGuard, during: &'static str) -> Result<(), Rende
         }),
         None => Ok(()),
     }
+}
+
+/// One full-screen triangle drawn by `pipeline` with `group` into `view` (cleared or
+/// kept as `load` says), limited to `scissor` where given.
+fn fullscreen_pass(
+    encoder: &mut wgpu::CommandEncoder,
+    label: &str,
+    view: &wgpu::TextureView,
+    load: wgpu::LoadOp<wgpu::Color>,
+    scissor: Option<(u32, u32, u32, u32)>,
+    pipeline: &wgpu::RenderPipeline,
+    group: &wgpu::BindGroup,
+) {
+    let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some(label),
+        color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+            view,
+            depth_slice: None,
+            resolve_target: None,
+            ops: wgpu::Operations {
+                load,
+                store: wgpu::StoreOp::Store,
+            },
+        })],
+        depth_stencil_attachment: None,
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    });
+    if let Some((x, y, w, h)) = scissor {
+        pass.set_scissor_rect(x, y, w, h);
+    }
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, group, &[]);
+    pass.draw(0..3, 0..1);
 }
