@@ -2,67 +2,32 @@
 //! `assets/rigs/arkit52.ron` by default), for exports that carry weights rather than a
 //! face: Live Link Face CSV and Audio2Face JSON.
 
+use std::sync::LazyLock;
+
 use mien_core::{Channel, Frame};
 
 use crate::rig_map::{Input, RigMap};
 use crate::target_name::key;
 
 /// The 52 ARKit blend shapes in Apple's order (`ARFaceAnchor.BlendShapeLocation`, the
-/// Live Link Face wire order), as ARKit spells them.
-pub const ARKIT_SHAPES: [&str; 52] = [
-    "eyeBlinkLeft",
-    "eyeLookDownLeft",
-    "eyeLookInLeft",
-    "eyeLookOutLeft",
-    "eyeLookUpLeft",
-    "eyeSquintLeft",
-    "eyeWideLeft",
-    "eyeBlinkRight",
-    "eyeLookDownRight",
-    "eyeLookInRight",
-    "eyeLookOutRight",
-    "eyeLookUpRight",
-    "eyeSquintRight",
-    "eyeWideRight",
-    "jawForward",
-    "jawLeft",
-    "jawRight",
-    "jawOpen",
-    "mouthClose",
-    "mouthFunnel",
-    "mouthPucker",
-    "mouthLeft",
-    "mouthRight",
-    "mouthSmileLeft",
-    "mouthSmileRight",
-    "mouthFrownLeft",
-    "mouthFrownRight",
-    "mouthDimpleLeft",
-    "mouthDimpleRight",
-    "mouthStretchLeft",
-    "mouthStretchRight",
-    "mouthRollLower",
-    "mouthRollUpper",
-    "mouthShrugLower",
-    "mouthShrugUpper",
-    "mouthPressLeft",
-    "mouthPressRight",
-    "mouthLowerDownLeft",
-    "mouthLowerDownRight",
-    "mouthUpperUpLeft",
-    "mouthUpperUpRight",
-    "browDownLeft",
-    "browDownRight",
-    "browInnerUp",
-    "browOuterUpLeft",
-    "browOuterUpRight",
-    "cheekPuff",
-    "cheekSquintLeft",
-    "cheekSquintRight",
-    "noseSneerLeft",
-    "noseSneerRight",
-    "tongueOut",
-];
+/// Live Link Face wire order), as ARKit spells them: `assets/rigs/arkit52_shapes.txt`,
+/// which the head generator reads too.
+pub static ARKIT_SHAPES: LazyLock<[&str; 52]> = LazyLock::new(|| {
+    shape_names(ARKIT52_SHAPES_TXT)
+        .collect::<Vec<_>>()
+        .try_into()
+        .expect("assets/rigs/arkit52_shapes.txt names 52 shapes")
+});
+
+/// The shipped list of the ARKit shapes.
+const ARKIT52_SHAPES_TXT: &str = include_str!("../../../assets/rigs/arkit52_shapes.txt");
+
+/// The names of a shape list: one a line, `#` comments and blank lines skipped.
+fn shape_names(text: &str) -> impl Iterator<Item = &str> {
+    text.lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with('#'))
+}
 
 /// Eye rotations in −1..1 as Live Link Face sends them: yaw, pitch, roll of each eye.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -154,6 +119,20 @@ impl ArkitWeights {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_shipped_list_names_52_shapes_each_right_after_its_left() {
+        assert_eq!(ARKIT_SHAPES[0], "eyeBlinkLeft");
+        assert_eq!(ARKIT_SHAPES[51], "tongueOut");
+        for (i, name) in ARKIT_SHAPES.iter().enumerate() {
+            if let Some(stem) = name.strip_suffix("Right") {
+                assert!(
+                    ARKIT_SHAPES[..i].contains(&format!("{stem}Left").as_str()),
+                    "{name}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn the_shipped_map_drives_the_shapes_it_has_channels_for() {
