@@ -141,16 +141,26 @@ fn drawing(n: vec3<f32>, base: vec3<f32>) -> vec3<f32> {
 }
 
 // The surface's base colour and alpha: factor × texture × vertex colour; in the
-// drawing the texture's tones are posterised, so it still reads as a drawing.
+// drawing the texture is flattened, so it still reads as a drawing.
 fn base_colour(in: VertexOut) -> vec4<f32> {
     if !TEXTURED {
         return material.base_colour * in.colour;
     }
-    var texel = textureSample(base_texture, base_sampler, in.uv);
+    var texel: vec4<f32>;
     if DRAWING {
-        texel = vec4<f32>(floor(texel.rgb * 5.0 + 0.5) / 5.0, texel.a);
+        texel = drawn_texel(in.uv);
+    } else {
+        texel = textureSample(base_texture, base_sampler, in.uv);
     }
     return material.base_colour * texel * in.colour;
+}
+
+// A texel as the drawing shows it: from a level coarser (pores, stubble and skin
+// grain are not drawn; irises and lips stay). Its colours are kept: banding
+// each channel on its own turned skin and beards green and yellow, and banding
+// lightness put pale blotches on cheeks; the drawing's tones come from its light.
+fn drawn_texel(uv: vec2<f32>) -> vec4<f32> {
+    return textureSampleBias(base_texture, base_sampler, uv, 1.0);
 }
 
 // The normal, bent by the normal map in a tangent frame found from the
