@@ -428,10 +428,10 @@ fn shards_run_at_once_plus_a_resume_equal_one_run() {
         stderr(&third)
     );
     assert_eq!(tree(&split), tree(&whole));
-    // A run killed half way: one line gone, one file half written. The rerun makes
-    // those two again and skips the rest.
+    // A run killed half way: one line gone, one whose record never landed. The rerun
+    // makes those two again and skips the rest.
     std::fs::remove_dir_all(split.join("en_bread")).unwrap();
-    std::fs::write(split.join("de_bread/weights.csv"), "Timecode,Blend").unwrap();
+    std::fs::remove_file(split.join("de_bread/.mien-item.json")).unwrap();
     let resume = Command::new(env!("CARGO_BIN_EXE_mien"))
         .args(args(&split))
         .output()
@@ -443,6 +443,35 @@ fn shards_run_at_once_plus_a_resume_equal_one_run() {
         stderr(&resume)
     );
     assert_eq!(tree(&split), tree(&whole));
+    // The user's files in line folders: a note beside a line stays when the line is
+    // made again (another format list), and a file the user edited is never replaced:
+    // that line fails, with its file as the user left it; the format dropped goes.
+    std::fs::write(split.join("es_greeting/notes.txt"), "take 2 is better").unwrap();
+    std::fs::write(split.join("fr_greeting/weights.csv"), "edited by hand").unwrap();
+    let mut fewer = args(&split);
+    fewer[7] = "arkit-csv,channels".into();
+    let remade = Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(&fewer)
+        .output()
+        .unwrap();
+    assert_eq!(remade.status.code(), Some(2), "{}", stderr(&remade));
+    assert!(
+        stderr(&remade).contains("9 written, 0 already complete, 1 failed")
+            && stderr(&remade).contains("fr_greeting/weights.csv exists and mien did not write it"),
+        "{}",
+        stderr(&remade)
+    );
+    assert_eq!(
+        std::fs::read_to_string(split.join("es_greeting/notes.txt")).unwrap(),
+        "take 2 is better"
+    );
+    assert_eq!(
+        std::fs::read_to_string(split.join("fr_greeting/weights.csv")).unwrap(),
+        "edited by hand"
+    );
+    assert!(!split.join("es_greeting/animation_only.glb").exists());
+    assert!(split.join("es_greeting/weights.csv").exists());
+    assert_eq!(summary(&split)["fr_greeting"][0], "failed");
 }
 
 #[test]

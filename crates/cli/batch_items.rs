@@ -1,22 +1,25 @@
-//! Resumable batches: many items (an experiment's trials, a set of voice lines) written
-//! into one output folder, each whole or not at all, by one process or by many sharing
-//! the folder (cluster job arrays).
+//! Resumable batches: many items (an experiment's trials, `mien lines`' voice lines)
+//! written into one output folder, each whole or not at all, by one process or by many
+//! sharing the folder (cluster job arrays).
 //!
 //! The folder holds a marker, `.mien-batch`, with the command and a fingerprint of what
-//! the batch is made from (an experiment's resolved design). A run:
+//! the batch is made from (an experiment's resolved design; for lines, whose items each
+//! have their own inputs, the format). Each item has a key of what it is made from: the
+//! batch's fingerprint, or its own (a line's recording, cues and template). A run:
 //!
 //! 1. [`Batch::open`]: creates the folder, or resumes one with the same fingerprint; a
 //!    folder with another fingerprint is refused unless `force` (then every item is
 //!    redone); a non-empty folder mien did not mark is refused unless `force`, and even
 //!    then the batch's own top-level files may not already be there.
-//! 2. [`Batch::complete`]: an item is complete when its record (`.mien-item.json`, with
-//!    the fingerprint and every file's size and SHA-256) matches the files on disk;
-//!    complete items are skipped.
-//! 3. [`Batch::write_item`]: writes an item's files through an [`OutputFolder`] on the
-//!    item's own subfolder (staged, then renamed into place with its record; a run
-//!    killed half way leaves a staging folder that the next run removes, and an item
-//!    whose files do not match its record, which the next run redoes). A user's file in
-//!    an item's folder is never replaced.
+//! 2. [`Batch::complete`], [`Batch::item`]: an item is complete when its record
+//!    (`.mien-item.json`, with its key, every file's size and SHA-256 and the command's
+//!    own details of it) matches the files on disk; complete items are skipped.
+//! 3. [`Batch::write_item`], [`Batch::write_item_as`]: writes an item's files through an
+//!    [`OutputFolder`] on the item's own subfolder (staged, then renamed into place with
+//!    its record; a run killed half way leaves a staging folder that the next run
+//!    removes, and an item whose files do not match its record, which the next run
+//!    redoes). A user's file in an item's folder is never replaced or removed, and
+//!    [`Batch::remove_item`] takes away only mien's own files of an item.
 //! 4. [`Batch::write_file`]: top-level files (an index of all items), replaced whole.
 //!
 //! Items written by different processes touch different subfolders, so shards that
@@ -64,12 +67,25 @@ pub struct ItemFile {
 }
 
 /// The record of a complete item.
-#[derive(Debug, Clone, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
 struct ItemRecord {
     version: u32,
+    /// The key of what the item is made from.
     fingerprint: String,
     files: Vec<ItemFile>,
+    /// What the command records of the item besides its files (a line's length).
+    #[serde(default, skip_serializing_if = "serde_json::Value::is_null")]
+    details: serde_json::Value,
+}
+
+/// A complete item: its files and the command's details of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// Its files, in path order.
+    pub files: Vec<ItemFile>,
+    /// What the command recorded of it besides (`null` where nothing).
+    pub details: serde_json::Value,
 }
 
 /// An open batch folder.
@@ -192,24 +208,31 @@ impl Batch {
         })
     }
 
-    /// The files of the item in subfolder `rel` when it is complete: its record is this
-    /// batch's and every file it lists is on disk with the recorded bytes. A run that
-    /// writes the folder also clears what a killed write left in a complete item (a
-    /// temporary manifest): no other process writes an item that is complete.
+    /// The files of the item in subfolder `rel` when it is complete for the batch's
+    /// fingerprint (see [`Batch::item`]).
     pub fn complete(&self, rel: &str) -> Option<Vec<ItemFile>> {
-        let files = self.recorded(rel)?;
+        self.item(rel, &self.fingerprint).map(|item| item.files)
+    }
+
+    /// The item in subfolder `rel` when it is complete for `key`: its record is this
+    /// batch's with that key and every file it lists is on disk with the recorded
+    /// bytes. A run that writes the folder also clears what a killed write left in a
+    /// complete item (a temporary manifest): no other process writes an item that is
+    /// complete.
+    pub fn item(&self, rel: &str, key: &str) -> Option<Item> {
+        let item = self.recorded(rel, key)?;
         if self.writes {
             atomic_file::remove_temporaries(&self.root.join(rel), std::time::Duration::ZERO);
         }
-        Some(files)
+        Some(item)
     }
 
-    /// [`Batch::complete`] without clearing anything.
-    fn recorded(&self, rel: &str) -> Option<Vec<ItemFile>> {
+    /// [`Batch::item`] without clearing anything.
+    fn recorded(&self, rel: &str, key: &str) -> Option<Item> {
         let dir = self.root.join(rel);
         let bytes = std::fs::read(dir.join(ITEM_RECORD)).ok()?;
         let record: ItemRecord = serde_json::from_slice(&bytes).ok()?;
-        if record.version != BATCH_VERSION || record.fingerprint != self.fingerprint {
+        if record.version != BATCH_VERSION || record.fingerprint != key {
             return None;
         }
         for file in &record.files {
@@ -222,17 +245,35 @@ impl Batch {
                 return None;
             }
         }
-        Some(record.files)
+        Some(Item {
+            files: record.files,
+            details: record.details,
+        })
     }
 
-    /// Writes the item in subfolder `rel`: `fill` writes its files into the item's
-    /// output folder (paths relative to it), then the record is added and everything is
-    /// put in place. Returns the item's files.
+    /// Writes the item in subfolder `rel` for the batch's fingerprint (see
+    /// [`Batch::write_item_as`]). Returns the item's files.
     pub fn write_item(
         &self,
         rel: &str,
         fill: impl FnOnce(&mut OutputFolder) -> Result<(), CliError>,
     ) -> Result<Vec<ItemFile>, CliError> {
+        let key = self.fingerprint.clone();
+        self.write_item_as(rel, &key, serde_json::Value::Null, fill)
+            .map(|item| item.files)
+    }
+
+    /// Writes the item in subfolder `rel` made from `key`: `fill` writes its files into
+    /// the item's output folder (paths relative to it), then the record (with `details`)
+    /// is added and everything is put in place. mien's files of an earlier version of
+    /// the item that this one lacks are removed; nothing else in the folder is touched.
+    pub fn write_item_as(
+        &self,
+        rel: &str,
+        key: &str,
+        details: serde_json::Value,
+        fill: impl FnOnce(&mut OutputFolder) -> Result<(), CliError>,
+    ) -> Result<Item, CliError> {
         let dir = self.root.join(rel);
         let mut out = OutputFolder::open(&dir, self.command, false, &self.access)?;
         fill(&mut out)?;
@@ -249,14 +290,42 @@ impl Batch {
         }
         let record = ItemRecord {
             version: BATCH_VERSION,
-            fingerprint: self.fingerprint.clone(),
-            files: files.clone(),
+            fingerprint: key.to_owned(),
+            files,
+            details,
         };
         let mut text = serde_json::to_string_pretty(&record).map_err(CliError::internal)?;
         text.push('\n');
         out.write(ITEM_RECORD, text.as_bytes())?;
         out.commit()?;
-        Ok(files)
+        Ok(Item {
+            files: record.files,
+            details: record.details,
+        })
+    }
+
+    /// Removes mien's files of the item in subfolder `rel` (it failed this time, so
+    /// they no longer match the batch's index), and the folder when nothing else is
+    /// in it; a folder mien did not write, and a user's file in one it did, stay.
+    pub fn remove_item(&self, rel: &str) -> Result<(), CliError> {
+        let dir = self.root.join(rel);
+        if !dir.join(crate::output_folder::MARKER).is_file() {
+            return Ok(());
+        }
+        let Ok(out) = OutputFolder::open(&dir, self.command, false, &self.access) else {
+            return Ok(());
+        };
+        out.commit()?;
+        let only_manifest = std::fs::read_dir(&dir).is_ok_and(|entries| {
+            entries
+                .filter_map(Result::ok)
+                .all(|e| e.file_name() == crate::output_folder::MARKER)
+        });
+        if only_manifest {
+            let _ = std::fs::remove_file(dir.join(crate::output_folder::MARKER));
+            let _ = std::fs::remove_dir(&dir);
+        }
+        Ok(())
     }
 
     /// Replaces the top-level file `rel` whole with `bytes` (see [`write_shared`]).
@@ -381,6 +450,54 @@ mod tests {
         // A failed item leaves nothing.
         let failed = batch.write_item("items/two", |_| Err(CliError::internal("disk full")));
         assert!(failed.is_err() && !dir.join("items/two").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn items_keyed_by_their_own_inputs_keep_the_users_files() {
+        let dir = scratch("keyed");
+        let batch = open(&dir, "a", false).unwrap();
+        let details = serde_json::json!({ "frames": 91 });
+        let item = batch
+            .write_item_as("line", "k1", details.clone(), |out| {
+                out.write("weights.csv", b"1")?;
+                out.write("channels.csv", b"2")
+            })
+            .unwrap();
+        assert_eq!(item.details, details);
+        assert_eq!(batch.item("line", "k1"), Some(item));
+        assert!(batch.item("line", "k2").is_none());
+        assert!(batch.complete("line").is_none(), "not the batch's key");
+        // Made again from other inputs with fewer files: mien's dropped file goes, the
+        // user's note stays.
+        std::fs::write(dir.join("line/notes.txt"), "mine").unwrap();
+        batch
+            .write_item_as("line", "k2", serde_json::Value::Null, |out| {
+                out.write("weights.csv", b"3")
+            })
+            .unwrap();
+        assert!(batch.item("line", "k2").is_some());
+        assert!(!dir.join("line/channels.csv").exists());
+        // Removed (it failed): only mien's files go, and the folder stays for the note.
+        batch.remove_item("line").unwrap();
+        assert!(batch.item("line", "k2").is_none());
+        assert!(!dir.join("line/weights.csv").exists());
+        assert_eq!(
+            std::fs::read_to_string(dir.join("line/notes.txt")).unwrap(),
+            "mine"
+        );
+        // A folder of mien's files alone goes whole; one mien did not write stays.
+        batch
+            .write_item_as("solo", "k", serde_json::Value::Null, |out| {
+                out.write("f", b"1")
+            })
+            .unwrap();
+        batch.remove_item("solo").unwrap();
+        assert!(!dir.join("solo").exists());
+        std::fs::create_dir(dir.join("theirs")).unwrap();
+        std::fs::write(dir.join("theirs/f"), "x").unwrap();
+        batch.remove_item("theirs").unwrap();
+        assert_eq!(std::fs::read_to_string(dir.join("theirs/f")).unwrap(), "x");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -8,12 +8,12 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use mien_files::{FileAccess, shown};
 use mien_timeline::{LoadOptions, Template};
 
+use crate::batch_items::Batch;
 use crate::error::CliError;
 use crate::lines_csv::{self, LineSpec};
 use crate::lines_formats::Formats;
 use crate::lines_render::Shared;
-use crate::lines_store::LineStore;
-use crate::lines_summary::{self, Row};
+use crate::lines_summary::{self, LineRecord, Row};
 use crate::output_folder;
 use crate::rules_arg;
 use crate::shard::Shard;
@@ -78,6 +78,14 @@ pub struct LinesArgs {
     force: bool,
 }
 
+/// The name `mien lines` gives its batches (in the folder's marker).
+const COMMAND: &str = "lines";
+
+/// The batch fingerprint of every lines folder: each line is keyed by its own inputs
+/// (recording, cues, template, formats, mien), so a changed CSV redoes only the lines
+/// it changed, and any lines folder resumes.
+const FINGERPRINT: &str = "each line keyed by its own inputs";
+
 /// How one line went.
 enum Outcome {
     Written(Row),
@@ -86,9 +94,13 @@ enum Outcome {
 }
 
 /// Makes one line, or finds it complete.
-fn one(shared: &Shared, store: &LineStore, spec: &LineSpec) -> Outcome {
+fn one(shared: &Shared, batch: &Batch, spec: &LineSpec) -> Outcome {
     let failed = |error: String| {
-        store.remove(&spec.id);
+        // Its old files no longer match the summary; a user's files in its folder stay.
+        let error = match batch.remove_item(&spec.id) {
+            Ok(()) => error,
+            Err(e) => format!("{error}; and its earlier files could not be removed: {e}"),
+        };
         Outcome::Failed(Row {
             id: spec.id.clone(),
             record: None,
@@ -99,7 +111,10 @@ fn one(shared: &Shared, store: &LineStore, spec: &LineSpec) -> Outcome {
         Ok(inputs) => inputs,
         Err(e) => return failed(e),
     };
-    if let Some(record) = store.completed(&spec.id, &inputs.key) {
+    if let Some(record) = batch
+        .item(&spec.id, &inputs.key)
+        .and_then(LineRecord::from_item)
+    {
         return Outcome::Skipped(Row {
             id: spec.id.clone(),
             record: Some(record),
@@ -117,13 +132,25 @@ fn one(shared: &Shared, store: &LineStore, spec: &LineSpec) -> Outcome {
             mien_core::escape_control(w)
         );
     }
-    match store.write(&spec.id, &inputs.key, &rendered) {
-        Ok(record) => Outcome::Written(Row {
+    let written = batch.write_item_as(
+        &spec.id,
+        &inputs.key,
+        LineRecord::details(rendered.duration_s, rendered.frames),
+        |out| {
+            for (name, bytes) in &rendered.files {
+                out.write(name, bytes)?;
+            }
+            Ok(())
+        },
+    );
+    match written.map(LineRecord::from_item) {
+        Ok(Some(record)) => Outcome::Written(Row {
             id: spec.id.clone(),
             record: Some(record),
             error: String::new(),
         }),
-        Err(e) => failed(e),
+        Ok(None) => failed("its record was written without its length".to_owned()),
+        Err(e) => failed(e.to_string()),
     }
 }
 
@@ -167,7 +194,14 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
         .out
         .clone()
         .unwrap_or_else(|| output_folder::default_for(&args.lines));
-    let store = LineStore::open(&out, args.force, access)?;
+    let batch = Batch::open(
+        &out,
+        COMMAND,
+        FINGERPRINT,
+        args.force,
+        access,
+        &[lines_summary::SUMMARY, lines_summary::PARTS],
+    )?;
     let mine: Vec<&LineSpec> = specs.iter().filter(|s| shard.contains(s.index)).collect();
     let jobs = args.jobs.map_or_else(
         || std::thread::available_parallelism().map_or(1, |n| n.get()),
@@ -181,7 +215,7 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
                 loop {
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(spec) = mine.get(i) else { break };
-                    let outcome = one(&shared, &store, spec);
+                    let outcome = one(&shared, &batch, spec);
                     if let Ok(mut all) = outcomes.lock() {
                         all[i] = Some(outcome);
                     }
@@ -217,10 +251,9 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
         };
         rows.push(row);
     }
-    lines_summary::write_part(store.root(), shard, &rows)?;
-    let merged = lines_summary::merge(store.root(), &specs)?;
-    let root = store.root().to_path_buf();
-    store.close();
+    lines_summary::write_part(&out, shard, &rows)?;
+    let merged = lines_summary::merge(&out, &specs)?;
+    let root = out;
     let share = if shard.is_whole() {
         String::new()
     } else {

@@ -16,9 +16,9 @@ use std::time::SystemTime;
 use mien_files::shown;
 
 use crate::atomic_file;
+use crate::batch_items::{Item, ItemFile};
 use crate::error::CliError;
 use crate::lines_csv::LineSpec;
-use crate::lines_store::Record;
 use crate::shard::Shard;
 
 /// The summary's columns.
@@ -26,7 +26,45 @@ pub const HEADER: [&str; 6] = ["id", "status", "duration_s", "frames", "files", 
 /// The summary's name in the output folder.
 pub const SUMMARY: &str = "lines.csv";
 /// The folder of the runs' parts.
-const PARTS: &str = ".mien-lines-parts";
+pub const PARTS: &str = ".mien-lines-parts";
+
+/// What the summary says of a line that was written, or found complete.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineRecord {
+    /// The line's length (seconds).
+    pub duration_s: f64,
+    /// Its number of frames.
+    pub frames: usize,
+    /// Its files, in path order.
+    pub files: Vec<ItemFile>,
+}
+
+/// A line's details in its item record, besides its files.
+#[derive(Debug, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LineDetails {
+    duration_s: f64,
+    frames: usize,
+}
+
+impl LineRecord {
+    /// The details of a line of `duration_s` seconds and `frames` frames, as its item
+    /// record keeps them.
+    pub fn details(duration_s: f64, frames: usize) -> serde_json::Value {
+        serde_json::to_value(LineDetails { duration_s, frames }).unwrap_or_default()
+    }
+
+    /// The line's record from its complete item; `None` when the item has no line's
+    /// details (then it is made again).
+    pub fn from_item(item: Item) -> Option<LineRecord> {
+        let details: LineDetails = serde_json::from_value(item.details).ok()?;
+        Some(LineRecord {
+            duration_s: details.duration_s,
+            frames: details.frames,
+            files: item.files,
+        })
+    }
+}
 
 /// One line's row.
 #[derive(Debug, Clone, PartialEq)]
@@ -34,7 +72,7 @@ pub struct Row {
     /// The line's id.
     pub id: String,
     /// Its record when it was written (or found complete); `None` when it failed.
-    pub record: Option<Record>,
+    pub record: Option<LineRecord>,
     /// Why it failed (empty when it did not).
     pub error: String,
 }
@@ -50,7 +88,7 @@ impl Row {
                 r.frames.to_string(),
                 r.files
                     .iter()
-                    .map(|f| format!("{}={}", f.name, f.sha256))
+                    .map(|f| format!("{}={}", f.path, f.sha256))
                     .collect::<Vec<_>>()
                     .join(";"),
                 String::new(),
@@ -174,13 +212,20 @@ mod tests {
     fn row(id: &str, ok: bool) -> Row {
         Row {
             id: id.into(),
-            record: ok.then(|| {
-                serde_json::from_str(
-                    r#"{"version":1,"key":"k","duration_s":1.25,"frames":76,"files":[{"name":"weights.csv","sha256":"ab"}]}"#,
-                )
-                .unwrap()
+            record: ok.then(|| LineRecord {
+                duration_s: 1.25,
+                frames: 76,
+                files: vec![ItemFile {
+                    path: "weights.csv".into(),
+                    bytes: 3,
+                    sha256: "ab".into(),
+                }],
             }),
-            error: if ok { String::new() } else { "lines.csv:3:4: no such file, \"x\"".into() },
+            error: if ok {
+                String::new()
+            } else {
+                "lines.csv:3:4: no such file, \"x\"".into()
+            },
         }
     }
 

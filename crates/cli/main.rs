@@ -16,7 +16,6 @@ mod lines;
 mod lines_csv;
 mod lines_formats;
 mod lines_render;
-mod lines_store;
 mod lines_summary;
 mod lipsync;
 mod lipsync_frames;
