@@ -53,6 +53,34 @@ fn serves_its_page_the_face_and_the_voice_by_id_and_nothing_else() {
 }
 
 #[test]
+fn serves_a_web_packed_face_as_mien_draws_it() {
+    // meshopt, quantized attributes and a KTX2 texture: the page's stock glTF loader
+    // reads none of them, so /face is the face mien decoded, upright, with its texture
+    // as PNG and each mesh naming its slice of the weights.
+    let studio = Studio::start(&[
+        "timelines/greeting.ron",
+        "--face",
+        "tests/fixtures/faces/web_face.glb",
+    ]);
+    let (status, face) = studio.request("GET", "/face", "");
+    assert_eq!(status, 200);
+    assert!(face.starts_with("glTF"));
+    for extension in [
+        "EXT_meshopt_compression",
+        "KHR_mesh_quantization",
+        "KHR_texture_basisu",
+        "KHR_texture_transform",
+        "extensionsRequired",
+    ] {
+        assert!(!face.contains(extension), "{extension} in /face");
+    }
+    assert!(face.contains(r#""mimeType":"image/png""#));
+    assert!(face.contains(r#""baseColorTexture""#));
+    assert!(face.contains(r#""mien":{"count":"#) || face.contains(r#""mien":{"offset":"#));
+    assert!(face.contains(r#""targetNames""#));
+}
+
+#[test]
 fn computes_frames_with_the_library_and_refuses_bad_state() {
     let studio = Studio::start(&["timelines/greeting.ron"]);
     let (status, info) = studio.request("GET", "/api/info", "");

@@ -42,7 +42,8 @@ pub struct FrameAnswer<'a> {
     lip_aperture: f64,
     /// The 15 viseme weights, in `info.visemes` order.
     visemes: Vec<f64>,
-    /// The face's morph weights, in the binding's buffer order (`info.face.meshes`).
+    /// The face's morph weights, in the binding's buffer order (each mesh of `/face` names
+    /// its slice in `extras.mien`).
     weights: Vec<f32>,
     tracks: Vec<TrackAnswer<'a>>,
     /// The dampening sliders as timeline RON.

@@ -44,8 +44,6 @@ struct FaceInfo<'a> {
     label: &'a str,
     url: &'static str,
     weight_count: usize,
-    /// The driven meshes: glTF mesh index, where its weights start, how many.
-    meshes: Vec<[usize; 3]>,
 }
 
 #[derive(Serialize)]
@@ -102,11 +100,6 @@ pub fn info_json(
             label: &face.label,
             url: "/face",
             weight_count: face.binding.weight_count(),
-            meshes: face
-                .binding
-                .driven_meshes()
-                .map(|(m, offset)| [m.mesh, offset, m.targets.len()])
-                .collect(),
         },
         timeline: content.timeline.as_ref().map(|t| {
             let c = &t.characters[0];

@@ -5,14 +5,13 @@
 use std::path::{Path, PathBuf};
 use std::time::SystemTime;
 
-use mien_core::limits::MAX_BINARY_BYTES;
 use mien_core::{BUILTIN_RULE_SETS, BlendMode, RuleSet};
 use mien_files::{FileAccess, shown};
 use mien_rig::RigBinding;
 use mien_timeline::Timeline;
 
 use crate::error::CliError;
-use crate::face_arg::{self, FaceSource, SHIPPED_HEAD_GLB};
+use crate::face_arg;
 use crate::{rules_arg, timeline_arg};
 
 /// What `mien studio` was asked to show.
@@ -36,7 +35,7 @@ pub struct Sources {
 pub struct StudioFace {
     /// The face's name in messages.
     pub label: String,
-    /// The binary glTF the page loads.
+    /// The binary glTF the page loads: the face as mien draws it ([`mien_render::plain_glb`]).
     pub glb: Vec<u8>,
     /// Channels to morph weights.
     pub binding: RigBinding,
@@ -79,48 +78,15 @@ pub fn load_face(sources: &Sources, timeline: Option<&Timeline>) -> Result<Studi
             &sources.access,
         )?,
     };
-    let glb = match &bound.source {
-        FaceSource::Shipped => SHIPPED_HEAD_GLB.to_vec(),
-        FaceSource::File(path) => {
-            let bytes = sources
-                .access
-                .read(path, MAX_BINARY_BYTES, "the face")
-                .map_err(CliError::input)?;
-            check_self_contained(path, &bytes)?;
-            bytes
-        }
-    };
+    // The page shows the face as mien draws it (upright, decoded, textured), so it
+    // needs no glTF extension of its own and a file beside a .gltf is read here.
+    let glb = mien_render::plain_glb(&bound.face, &bound.binding)
+        .map_err(|e| CliError::input(format!("{}: {e}", bound.source.label())))?;
     Ok(StudioFace {
         label: bound.source.label(),
         glb,
         binding: bound.binding,
     })
-}
-
-/// Refuses a `.gltf` that names files beside it: the page loads the face as one
-/// document from `/face` and the server serves no other file of it.
-fn check_self_contained(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    if bytes.starts_with(b"glTF") {
-        return Ok(());
-    }
-    let json: serde_json::Value = serde_json::from_slice(bytes)
-        .map_err(|e| CliError::input(format!("{}: not glTF JSON: {e}", shown(path))))?;
-    for list in ["buffers", "images"] {
-        let items = json.get(list).and_then(|v| v.as_array());
-        for item in items.into_iter().flatten() {
-            if let Some(uri) = item.get("uri").and_then(|u| u.as_str())
-                && !uri.starts_with("data:")
-            {
-                return Err(CliError::input(format!(
-                    "{}: the studio shows faces in one file, and this one reads `{}` beside it; \
-                     give the face as .glb (or with its buffers embedded)",
-                    shown(path),
-                    mien_core::quote_token(uri)
-                )));
-            }
-        }
-    }
-    Ok(())
 }
 
 impl Content {

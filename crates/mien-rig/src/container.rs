@@ -101,7 +101,7 @@ fn read_glb(bytes: &[u8]) -> Result<Container<'_>, LoadError> {
 
 /// Writes a `.glb`: the JSON padded with spaces and the BIN chunk padded with zeros
 /// to four bytes, as the glTF 2.0 binary format requires.
-pub(crate) fn write_glb(json: &[u8], bin: &[u8]) -> Vec<u8> {
+pub fn write_glb(json: &[u8], bin: &[u8]) -> Vec<u8> {
     let json_padded = json.len().next_multiple_of(4);
     let bin_padded = bin.len().next_multiple_of(4);
     let total = 12 + 8 + json_padded + if bin.is_empty() { 0 } else { 8 + bin_padded };

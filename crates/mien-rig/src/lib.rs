@@ -46,6 +46,7 @@ pub mod target_name;
 pub use arkit_weights::{ARKIT_SHAPES, ArkitWeights, EyeRotations};
 pub use bake::bake;
 pub use binding::{BoundMesh, BoundTarget, Drive, MapChoice, RigBinding, TargetStatus};
+pub use container::write_glb;
 pub use error::{BakeError, BindError, LoadError, WeightBufferError};
 pub use export_a2f::write_a2f_json;
 pub use export_anim::animation_only;

@@ -10,7 +10,7 @@ let renderer = null;
 let software = false;
 let pixelRatio = 1;
 // What the page asked for last: the look and whether the point is being dragged.
-const view = { size: 512, style: "realistic", dragging: false, meshes: [] };
+const view = { size: 512, style: "realistic", dragging: false };
 // Multisampling is left to a real GPU: on a software rasteriser it would cost most of
 // each frame while dragging.
 function makeRenderer(canvas) {
@@ -35,7 +35,7 @@ function softwareRasteriser() {
 const DRAG_SCALE = 0.6;
 const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(THREE.MathUtils.radToDeg(0.28), 1, 0.01, 100);
-let faceMeshes = []; // { mesh, outline, gltfMesh }
+let faceMeshes = []; // { mesh, outline, slot, surface, edges, morph }
 let faceLoaded = false;
 
 // The looks of `mien render` (crates/mien-render/src/style.rs and shaders/face.wgsl):
@@ -66,7 +66,17 @@ uniform vec2 viewport;
 uniform float outline;
 varying vec3 vWorld;
 varying vec3 vNormal;
+varying vec2 vUv;
+varying vec4 vColour;
 void main() {
+  vUv = uv;
+#if defined( USE_COLOR_ALPHA )
+  vColour = color;
+#elif defined( USE_COLOR )
+  vColour = vec4(color, 1.0);
+#else
+  vColour = vec4(1.0);
+#endif
   #include <beginnormal_vertex>
   #include <morphnormal_vertex>
   #include <begin_vertex>
@@ -98,11 +108,25 @@ uniform vec3 sky;
 uniform vec3 ground;
 uniform vec3 ink;
 uniform vec4 styleParams;
-uniform vec3 baseColour;
+uniform vec4 baseColour;
+uniform sampler2D map;
+uniform float hasMap;
+uniform float alphaCutoff;
+uniform float blended;
 uniform float roughness;
 uniform float outline;
 varying vec3 vWorld;
 varying vec3 vNormal;
+varying vec2 vUv;
+varying vec4 vColour;
+
+// The base colour as face.wgsl's base_colour: factor × texture × vertex colour; the
+// drawing reads the texture a mip level coarser.
+vec4 surfaceColour() {
+  vec4 c = baseColour * vColour;
+  if (hasMap > 0.5) c *= styleParams.x < 0.5 ? texture2D(map, vUv) : texture2D(map, vUv, 1.0);
+  return c;
+}
 
 vec3 realistic(vec3 n, vec3 v, vec3 base) {
   vec3 wrap = vec3(0.45, 0.28, 0.22);
@@ -134,29 +158,44 @@ vec3 drawing(vec3 n, vec3 base) {
 }
 
 void main() {
+  vec4 base = surfaceColour();
+  // A masked surface is hidden below its cutoff, and so is its outline.
+  if (alphaCutoff >= 0.0 && base.a < alphaCutoff) discard;
   if (outline > 0.5) {
     gl_FragColor = vec4(ink, 1.0);
   } else {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(eye - vWorld);
-    vec3 c = styleParams.x < 0.5 ? realistic(n, v, baseColour) : drawing(n, baseColour);
-    gl_FragColor = vec4(c, 1.0);
+    vec3 c = styleParams.x < 0.5 ? realistic(n, v, base.rgb) : drawing(n, base.rgb);
+    gl_FragColor = vec4(c, blended > 0.5 ? base.a : 1.0);
   }
   #include <colorspace_fragment>
 }`;
 
+// The face's own material (the glTF's, as the loader read it from /face: the base
+// colour factor and texture, vertex colours, alpha mode and sides) in the looks above.
 function faceMaterial(original, outline) {
   const colour = original && original.color ? original.color : new THREE.Color(0.8, 0.8, 0.8);
+  const opacity = original && original.opacity !== undefined ? original.opacity : 1;
+  const map = original && original.map ? original.map : null;
+  const blended = !outline && !!(original && original.transparent);
   return new THREE.ShaderMaterial({
     uniforms: {
       ...shared,
-      baseColour: { value: new THREE.Vector3(colour.r, colour.g, colour.b) },
+      baseColour: { value: new THREE.Vector4(colour.r, colour.g, colour.b, opacity) },
+      map: { value: map },
+      hasMap: { value: map ? 1 : 0 },
+      alphaCutoff: { value: original && original.alphaTest > 0 ? original.alphaTest : -1 },
+      blended: { value: blended ? 1 : 0 },
       roughness: { value: original && original.roughness !== undefined ? original.roughness : 1 },
       outline: { value: outline ? 1 : 0 },
     },
     vertexShader: VERTEX,
     fragmentShader: FRAGMENT,
+    vertexColors: !!(original && original.vertexColors),
+    transparent: blended,
+    depthWrite: !blended,
     side: outline ? THREE.BackSide : original && original.side === THREE.DoubleSide ? THREE.DoubleSide : THREE.FrontSide,
   });
 }
@@ -262,8 +301,11 @@ function makeEdgePass() {
   return { target, rowsTarget, rows, material, overlay, camera: new THREE.Camera() };
 }
 
-async function loadFace(url, slots) {
-  view.meshes = slots;
+// The face at /face is the one mien draws (crates/mien-render/src/plain_glb.rs):
+// upright, in world space, decoded, one mesh per primitive, each naming in
+// `extras.mien` its slice of the weights mien sends ({offset, count}) or that its own
+// weights hold ({fixed}), and each material its identity (`extras.mien.id`).
+async function loadFace(url) {
   const bytes = await (await fetch(url)).arrayBuffer();
   const loader = new THREE.GLTFLoader();
   const gltf = await new Promise((resolve, reject) => loader.parse(bytes, "", resolve, reject));
@@ -273,15 +315,14 @@ async function loadFace(url, slots) {
   const meshes = [];
   gltf.scene.traverse((object) => object.isMesh && meshes.push(object));
   for (const object of meshes) {
-    const association = gltf.parser.associations.get(object);
-    const gltfMesh = association ? association.meshes : undefined;
+    const slot = object.userData.mien || { fixed: true };
     const original = object.material;
-    const materialIndex = gltf.parser.associations.get(original);
+    const identity = original && original.userData.mien ? original.userData.mien.id : 0;
     object.material = faceMaterial(original, false);
     const edges = new THREE.ShaderMaterial({
       uniforms: {
         ...shared,
-        materialId: { value: materialIndex && materialIndex.materials !== undefined ? materialIndex.materials + 1 : 0.0 },
+        materialId: { value: identity },
         outline: { value: 0 },
       },
       vertexShader: VERTEX,
@@ -291,12 +332,15 @@ async function loadFace(url, slots) {
     const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
     outline.visible = false;
     object.add(outline);
-    faceMeshes.push({ mesh: object, outline, gltfMesh, surface: object.material, edges });
+    const rest = object.morphTargetInfluences ? Array.from(object.morphTargetInfluences) : [];
+    faceMeshes.push({ mesh: object, outline, slot, rest, surface: object.material, edges });
   }
   scene.add(gltf.scene);
   frame();
   for (const f of faceMeshes) {
     f.morph = blendOnCpu(f.mesh.geometry);
+    // A mesh mien does not drive shows its own weights.
+    if (f.slot.fixed) blend(f.morph, (k) => f.rest[k] || 0);
     for (const m of [f.mesh, f.outline]) {
       delete m.morphTargetInfluences;
       delete m.morphTargetDictionary;
@@ -388,19 +432,18 @@ function blend(morph, weight) {
 // The portrait framing of `mien render` (crates/mien-render/src/camera.rs): the box of
 // every vertex a driven target moves, grown by the head around it, seen from the front.
 function frame() {
-  const driven = new Set(view.meshes.map((m) => m[0]));
   const expression = new THREE.Box3();
   const points = [];
   const p = new THREE.Vector3();
   const d = new THREE.Vector3();
-  for (const { mesh, gltfMesh } of faceMeshes) {
+  for (const { mesh, slot } of faceMeshes) {
     const position = mesh.geometry.attributes.position;
     const targets = mesh.geometry.morphAttributes.position || [];
     const relative = mesh.geometry.morphTargetsRelative;
     for (let i = 0; i < position.count; i++) {
       p.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld);
       points.push(p.clone());
-      if (!driven.has(gltfMesh)) continue;
+      if (slot.fixed) continue;
       for (const target of targets) {
         d.fromBufferAttribute(target, i);
         const moved = relative ? d.lengthSq() > 0 : !d.equals(p);
@@ -440,11 +483,9 @@ function frame() {
 }
 
 function applyWeights(weights) {
-  for (const { gltfMesh, morph } of faceMeshes) {
-    if (!morph || !morph.moves.length) continue;
-    const slot = view.meshes.find((m) => m[0] === gltfMesh);
-    const [, offset, count] = slot || [0, 0, 0];
-    blend(morph, (k) => (k < count ? weights[offset + k] : 0));
+  for (const { slot, morph } of faceMeshes) {
+    if (!morph || !morph.moves.length || slot.fixed) continue;
+    blend(morph, (k) => (k < slot.count ? weights[slot.offset + k] : 0));
   }
 }
 
@@ -499,8 +540,7 @@ function render() {
   }
 }
 
-// Messages: `load` (the canvas, the face's URL and its meshes' weight slots, the device
-// pixel ratio), then `draw` (weights, when they changed, and the look). Draws asked for
+// Messages: `load` (the canvas, the face's URL, the device pixel ratio), then `draw` (weights, when they changed, and the look). Draws asked for
 // while one is being made are made once, with the newest; each `drawn` and `shown`
 // answer says how many asks it covers.
 let asked = 0;
@@ -511,7 +551,7 @@ onmessage = ({ data }) => {
     pixelRatio = data.pixelRatio;
     makeRenderer(data.canvas);
     edgePass = makeEdgePass();
-    loadFace(data.url, data.meshes).then(
+    loadFace(data.url).then(
       () => postMessage({ type: "loaded" }),
       (e) => postMessage({ type: "error", message: `the face did not load: ${e.message || e}` }),
     );

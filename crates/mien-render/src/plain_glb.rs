@@ -1,0 +1,292 @@
+//! The face as mien draws it, written back as a plain binary glTF, for a page (the
+//! studio's) that shows it with a stock glTF loader: upright and in world space as the
+//! renderer lays it out, every encoding decoded (meshopt, quantized attributes, KTX2
+//! and Basis Universal), base colour textures as PNG with their transforms applied to
+//! the texture coordinates, one mesh per primitive with its morph targets, and in each
+//! mesh's `extras.mien` where its weights come from. The page then needs no decoders,
+//! and shows the face `mien render` draws, not its own reading of the file.
+
+use mien_rig::material::Wrap;
+use mien_rig::{Face, RigBinding};
+use serde_json::{Value, json};
+
+use crate::RenderError;
+use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
+use crate::image::Image;
+
+/// `face` bound by `binding` as a plain `.glb` (see the module's documentation).
+///
+/// Each mesh's `extras.mien` is `{"offset": K, "count": N}` when its weights are the
+/// binding's weight buffer from `K` on (targets past `N` rest at 0), else
+/// `{"fixed": true}` (its `weights` hold them). Each material's `extras.mien.id` is
+/// its identity in the source (the drawing style inks where it changes).
+pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
+    let geometry = Geometry::from_face(face, binding)?;
+    let mut out = Writer::default();
+    let mut images = Vec::new();
+    let mut textures = Vec::new();
+    let mut samplers = Vec::new();
+    for texture in &geometry.textures {
+        let picture = &texture.picture;
+        let png = Image::from_rgba(picture.width, picture.height, picture.rgba.clone())
+            .ok_or_else(|| RenderError::Png("a texture has the wrong size".to_owned()))?
+            .to_png()?;
+        let view = out.view(&png, None);
+        images.push(json!({ "bufferView": view, "mimeType": "image/png" }));
+        samplers.push(json!({
+            "magFilter": if texture.sampler.nearest { 9728 } else { 9729 },
+            "minFilter": 9987,
+            "wrapS": wrap(texture.sampler.wrap_s),
+            "wrapT": wrap(texture.sampler.wrap_t),
+        }));
+        textures.push(json!({ "source": images.len() - 1, "sampler": samplers.len() - 1 }));
+    }
+    let mut meshes = Vec::new();
+    let mut materials = Vec::new();
+    for primitive in &geometry.primitives {
+        materials.push(material(primitive));
+        let names = match primitive.weights {
+            WeightSource::Binding { mesh, .. } => face
+                .meshes()
+                .iter()
+                .find(|m| m.index == mesh)
+                .map(|m| m.target_names.clone())
+                .unwrap_or_default(),
+            WeightSource::Fixed(_) => Vec::new(),
+        };
+        meshes.push(mesh(&mut out, primitive, materials.len() - 1, &names));
+    }
+    let nodes: Vec<Value> = (0..meshes.len()).map(|i| json!({ "mesh": i })).collect();
+    let mut document = json!({
+        "asset": {
+            "version": "2.0",
+            "generator": concat!("mien ", env!("CARGO_PKG_VERSION"), " (the face as mien draws it)"),
+        },
+        "scene": 0,
+        "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }],
+        "nodes": nodes,
+        "meshes": meshes,
+        "materials": materials,
+        "accessors": out.accessors,
+        "bufferViews": out.views,
+        "buffers": [{ "byteLength": out.bin.len() }],
+    });
+    if !images.is_empty() {
+        document["images"] = Value::Array(images);
+        document["textures"] = Value::Array(textures);
+        document["samplers"] = Value::Array(samplers);
+    }
+    let text = serde_json::to_vec(&document).map_err(|e| RenderError::Png(e.to_string()))?;
+    Ok(mien_rig::write_glb(&text, &out.bin))
+}
+
+/// The glTF sampler wrap code of `wrap`.
+fn wrap(wrap: Wrap) -> u32 {
+    match wrap {
+        Wrap::Repeat => 10497,
+        Wrap::MirroredRepeat => 33648,
+        Wrap::ClampToEdge => 33071,
+    }
+}
+
+/// The glTF material of `primitive`.
+fn material(primitive: &Primitive) -> Value {
+    let m = &primitive.material;
+    let mut pbr = json!({
+        "baseColorFactor": m.base_colour,
+        "metallicFactor": 0.0,
+        "roughnessFactor": m.roughness,
+    });
+    if let Some(texture) = m.texture {
+        pbr["baseColorTexture"] = json!({ "index": texture });
+    }
+    let mut material = json!({
+        "pbrMetallicRoughness": pbr,
+        "doubleSided": m.double_sided,
+        "extras": { "mien": { "id": m.id } },
+    });
+    match m.blend {
+        Blend::Opaque => {}
+        Blend::Mask(cutoff) => {
+            material["alphaMode"] = json!("MASK");
+            material["alphaCutoff"] = json!(cutoff);
+        }
+        Blend::Transparent => material["alphaMode"] = json!("BLEND"),
+    }
+    material
+}
+
+/// The glTF mesh of `primitive` with its targets' `names` (where the source names them),
+/// its data appended to `out`.
+fn mesh(out: &mut Writer, primitive: &Primitive, material: usize, names: &[String]) -> Value {
+    let mut attributes = json!({
+        "POSITION": out.vec3s(&primitive.positions, true),
+        "NORMAL": out.vec3s(&primitive.normals, false),
+        "TEXCOORD_0": out.floats(primitive.uvs.as_flattened(), "VEC2"),
+    });
+    if primitive.colours.iter().any(|c| *c != [1.0; 4]) {
+        attributes["COLOR_0"] = out.floats(primitive.colours.as_flattened(), "VEC4").into();
+    }
+    let targets: Vec<Value> = primitive
+        .position_deltas
+        .iter()
+        .zip(&primitive.normal_deltas)
+        .map(|(dp, dn)| json!({ "POSITION": out.vec3s(dp, true), "NORMAL": out.vec3s(dn, false) }))
+        .collect();
+    let indices = out.indices(&primitive.indices);
+    let mut primitive_json = json!({
+        "attributes": attributes,
+        "indices": indices,
+        "material": material,
+        "mode": 4,
+    });
+    let (weights, source) = match &primitive.weights {
+        WeightSource::Binding { offset, .. } => (
+            vec![0.0; targets.len()],
+            json!({ "offset": offset, "count": targets.len() }),
+        ),
+        WeightSource::Fixed(fixed) => {
+            let mut weights = fixed.clone();
+            weights.resize(targets.len(), 0.0);
+            (weights, json!({ "fixed": true }))
+        }
+    };
+    let mut mesh = json!({ "extras": { "mien": source } });
+    if !names.is_empty() && names.len() == targets.len() {
+        mesh["extras"]["targetNames"] = json!(names);
+    }
+    if !targets.is_empty() {
+        primitive_json["targets"] = Value::Array(targets);
+        mesh["weights"] = json!(weights);
+    }
+    mesh["primitives"] = json!([primitive_json]);
+    mesh
+}
+
+/// The BIN chunk being written, with its buffer views and accessors.
+#[derive(Default)]
+struct Writer {
+    bin: Vec<u8>,
+    views: Vec<Value>,
+    accessors: Vec<Value>,
+}
+
+impl Writer {
+    /// Appends `bytes` (at a 4-byte boundary) as a buffer view; returns its index.
+    fn view(&mut self, bytes: &[u8], target: Option<u32>) -> usize {
+        self.bin.resize(self.bin.len().next_multiple_of(4), 0);
+        let mut view =
+            json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
+        if let Some(target) = target {
+            view["target"] = json!(target);
+        }
+        self.bin.extend_from_slice(bytes);
+        self.views.push(view);
+        self.views.len() - 1
+    }
+
+    /// Appends an accessor; returns its index.
+    fn accessor(&mut self, accessor: Value) -> usize {
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+
+    /// 3-vectors of floats, with their bounds when `bounded` (glTF asks them of positions).
+    fn vec3s(&mut self, values: &[[f32; 3]], bounded: bool) -> usize {
+        let index = self.floats(values.as_flattened(), "VEC3");
+        if bounded && !values.is_empty() {
+            let mut min = [f32::INFINITY; 3];
+            let mut max = [f32::NEG_INFINITY; 3];
+            for v in values {
+                for k in 0..3 {
+                    min[k] = min[k].min(v[k]);
+                    max[k] = max[k].max(v[k]);
+                }
+            }
+            self.accessors[index]["min"] = json!(min);
+            self.accessors[index]["max"] = json!(max);
+        }
+        index
+    }
+
+    /// Floats grouped as `kind` (`VEC2`, `VEC3`, `VEC4`).
+    fn floats(&mut self, values: &[f32], kind: &str) -> usize {
+        let width = match kind {
+            "VEC2" => 2,
+            "VEC3" => 3,
+            _ => 4,
+        };
+        let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let view = self.view(&bytes, Some(34962));
+        self.accessor(json!({
+            "bufferView": view,
+            "componentType": 5126,
+            "count": values.len() / width,
+            "type": kind,
+        }))
+    }
+
+    /// Triangle indices.
+    fn indices(&mut self, indices: &[u32]) -> usize {
+        let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+        let view = self.view(&bytes, Some(34963));
+        self.accessor(json!({
+            "bufferView": view,
+            "componentType": 5125,
+            "count": indices.len(),
+            "type": "SCALAR",
+        }))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn shipped() -> (Face, RigBinding) {
+        let bytes = std::fs::read(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../assets/faces/head.glb"
+        ))
+        .unwrap();
+        let face = Face::from_slice(&bytes).unwrap();
+        let binding = RigBinding::automatic(&face).unwrap();
+        (face, binding)
+    }
+
+    #[test]
+    fn the_plain_face_reads_back_as_the_same_geometry_and_weight_layout() {
+        let (face, binding) = shipped();
+        let glb = plain_glb(&face, &binding).unwrap();
+        assert_eq!(plain_glb(&face, &binding).unwrap(), glb, "deterministic");
+        let plain = Face::from_slice(&glb).unwrap();
+        let length = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+        let document: Value = serde_json::from_slice(&glb[20..20 + length]).unwrap();
+        let original = Geometry::from_face(&face, &binding).unwrap();
+        let mut driven_targets = 0;
+        for (k, p) in original.primitives.iter().enumerate() {
+            let mesh = &document["meshes"][k];
+            match &p.weights {
+                WeightSource::Binding { offset, .. } => {
+                    assert_eq!(mesh["extras"]["mien"]["offset"], json!(offset));
+                    driven_targets += p.target_count();
+                }
+                WeightSource::Fixed(_) => assert_eq!(mesh["extras"]["mien"]["fixed"], json!(true)),
+            }
+        }
+        assert!(driven_targets > 0);
+        // Read back by mien: the same vertices, already upright and in world space.
+        let plain_binding = RigBinding::automatic(&plain).unwrap();
+        let again = Geometry::from_face(&plain, &plain_binding).unwrap();
+        assert_eq!(again.primitives.len(), original.primitives.len());
+        for (a, b) in again.primitives.iter().zip(&original.primitives) {
+            assert_eq!(a.indices, b.indices);
+            assert_eq!(a.target_count(), b.target_count());
+            for (p, q) in a.positions.iter().zip(&b.positions) {
+                for k in 0..3 {
+                    assert!((p[k] - q[k]).abs() < 1e-5, "{p:?} {q:?}");
+                }
+            }
+        }
+    }
+}
