@@ -533,11 +533,25 @@ pub fn analyse_fallback(
         .zip(&speaking)
         .map(|(f, &s)| if s { f.level_dbfs } else { SILENCE_DBFS })
         .collect();
+    // The closures' own view of speech: the gate's open frames, less those under the
+    // closures' gap level (a stop's silence the gate, set low for weak sounds, spans).
+    let gap_db = (reference - g.open_below_reference_db.0)
+        .max(noise + g.above_noise_db.0)
+        .max(noise + cl.gap_above_noise_share.0 * (reference - noise));
+    let sounding: Vec<bool> = levels.iter().map(|&l| l >= gap_db).collect();
+    let closure_levels: Vec<f64> = levels
+        .iter()
+        .zip(&sounding)
+        .map(|(&l, &s)| if s { l } else { SILENCE_DBFS })
+        .collect();
     let in_dip: Vec<bool> = (0..n)
         .map(|i| {
             let (lo, hi) = (i.saturating_sub(context), (i + context + 1).min(n));
-            let peak = levels[lo..hi].iter().copied().fold(SILENCE_DBFS, f64::max);
-            levels[i] < peak - cl.dip_db.0
+            let peak = closure_levels[lo..hi]
+                .iter()
+                .copied()
+                .fold(SILENCE_DBFS, f64::max);
+            closure_levels[i] < peak - cl.dip_db.0
         })
         .collect();
     let mut i = 0;
@@ -551,8 +565,8 @@ pub fn analyse_fallback(
             i += 1;
         }
         let end = i;
-        let left = start > 0 && speaking[start - 1];
-        let right = end < n && speaking[end];
+        let left = start > 0 && sounding[start - 1];
+        let right = end < n && sounding[end];
         let len = end - start;
         let (from, to) = if left && right {
             if len > max_len {
@@ -562,7 +576,7 @@ pub fn analyse_fallback(
         } else if left || right {
             // The start or end of speech: a short closure just outside it.
             let edge = frames_of(cl.edge_s.0);
-            if edge == 0 || speaking[start..end].iter().any(|&s| s) {
+            if edge == 0 || sounding[start..end].iter().any(|&s| s) {
                 continue;
             }
             if right {
@@ -585,7 +599,7 @@ pub fn analyse_fallback(
         .collect();
         // A dip the gate stayed open through needs F2 to fall into it; a gap (or the
         // edge of speech) needs gap_f2_fall_hz.
-        let needed = if speaking[start..end].iter().all(|&s| s) {
+        let needed = if sounding[start..end].iter().all(|&s| s) {
             cl.f2_fall_hz
         } else {
             cl.gap_f2_fall_hz

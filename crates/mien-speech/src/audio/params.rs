@@ -239,6 +239,10 @@ pub struct Closures {
     pub f2_fall_hz: f64,
     /// The same for a gap (frames the gate shut) and the edges of speech.
     pub gap_f2_fall_hz: f64,
+    /// A frame of speech under the level this share of the way from the clip's noise
+    /// floor up to its reference (or the gate's own floors above it) is, for the
+    /// closures, a gap (as a frame the gate shut is).
+    pub gap_above_noise_share: Fraction,
     /// At the start or end of speech, a closure of this length (seconds) is shown just
     /// outside it when F2 moves as it would out of (into) a labial closure.
     pub edge_s: NonNegative,
