@@ -936,6 +936,44 @@ mod tests {
     }
 
     #[test]
+    fn in_a_noisy_room_weak_sounds_speak_and_a_stop_still_closes_the_lips() {
+        let rate = 16_000;
+        // A room's steady noise (a fixed pseudo-random sequence) about 23 dB under the
+        // vowels, under everything.
+        let mut seed = 12_345u32;
+        let mut noise = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.06
+        };
+        let speech = [
+            vec![0.0; 6400],
+            vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+            // A weak consonant, 14 dB under the vowels (less than a dip or the gate's
+            // release asks) and 9 dB over the noise: more than a fifth of the way up
+            // to the vowels (the gate opens), less than half (a gap for the closures).
+            vowel(rate, 0.08, 120.0, [300.0, 900.0], 0.1),
+            vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+            vec![0.0; 6400],
+        ]
+        .concat();
+        let audio = clip(vec![speech.iter().map(|&s| s + noise()).collect()]);
+        let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+        // The weak stretch spans 0.7 .. 0.78 s; the pauses are shut.
+        let weak = &track.frames[70..78];
+        assert!(
+            weak.iter().filter(|f| f.jaw_open > 0.0).count() >= weak.len() / 2,
+            "{weak:?}"
+        );
+        assert!(weak.iter().any(|f| f.viseme == Viseme::PP), "{weak:?}");
+        assert!(track.frames[..30].iter().all(|f| f.viseme == Viseme::Sil));
+        assert!(
+            track.frames[track.frames.len() - 30..]
+                .iter()
+                .all(|f| f.viseme == Viseme::Sil)
+        );
+    }
+
+    #[test]
     fn classes_follow_the_spectrum() {
         let rate = 16_000;
         let class_with = |formants: [f64; 2], p: &AudioFallbackParams| {
