@@ -9,7 +9,9 @@
 //! noise (shut), and a run's quiet tail is shut. The level above the gate sets how far. The
 //! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
 //! (an `m`), an energy dip with the second formant falling into it, or a short gap in
-//! speech or the edge of speech; each closure is shown for a
+//! speech or the edge of speech (frames low in the clip's range from noise to speech
+//! count as a gap there even where the gate, set lower for weak sounds, stays open; a
+//! dip or gap that hisses is a fricative, no closure); each closure is shown for a
 //! moment at its middle. Other short gaps inside speech are a stop's closure, shown
 //! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
 //! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
@@ -604,6 +606,17 @@ pub fn analyse_fallback(
         } else {
             cl.gap_f2_fall_hz
         };
+        // A stretch that hisses is a fricative the gate or the dip took in, not the
+        // silence of closed lips.
+        let hissing = features[start..end]
+            .iter()
+            .filter(|f| {
+                f.level_dbfs > noise + cl.hiss_above_noise_db.0 && is_fricative(f, &params.classify)
+            })
+            .count();
+        if hissing as f64 > cl.max_hissing_share.0 * len as f64 {
+            continue;
+        }
         if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= needed {
             decided[from..to]
                 .iter_mut()
@@ -971,6 +984,45 @@ mod tests {
                 .iter()
                 .all(|f| f.viseme == Viseme::Sil)
         );
+    }
+
+    #[test]
+    fn a_hiss_between_vowels_is_no_lip_closure() {
+        let rate = 16_000;
+        let mut seed = 777u32;
+        let mut white = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5
+        };
+        let with_gap = |gap: Vec<f32>| {
+            let audio = clip(vec![
+                vec![0.0; 4000],
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                gap,
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                vec![0.0; 4000],
+            ]);
+            let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+            // The gap spans 0.55 .. 0.63 s.
+            track.frames[54..65]
+                .iter()
+                .filter(|f| f.viseme == Viseme::PP)
+                .count()
+        };
+        // A voiceless fricative: 80 ms of differentiated (high-frequency) noise some
+        // 25 dB under the vowels ...
+        let mut previous = 0.0;
+        let hiss: Vec<f32> = (0..1280)
+            .map(|_| {
+                let w = white();
+                let s = (w - previous) * 0.05;
+                previous = w;
+                s as f32
+            })
+            .collect();
+        assert_eq!(with_gap(hiss), 0, "a hiss");
+        // ... where the silence of a stop closes the lips.
+        assert!(with_gap(vec![0.0; 1280]) >= 1, "a silence");
     }
 
     #[test]

@@ -243,6 +243,11 @@ pub struct Closures {
     /// floor up to its reference (or the gate's own floors above it) is, for the
     /// closures, a gap (as a frame the gate shut is).
     pub gap_above_noise_share: Fraction,
+    /// A dip or gap more than this share of whose frames hiss (a fricative's spectrum,
+    /// more than `hiss_above_noise_db` over the noise floor) is no closure.
+    pub max_hissing_share: Fraction,
+    /// See `max_hissing_share`.
+    pub hiss_above_noise_db: NonNegative,
     /// At the start or end of speech, a closure of this length (seconds) is shown just
     /// outside it when F2 moves as it would out of (into) a labial closure.
     pub edge_s: NonNegative,
