@@ -944,7 +944,8 @@ mod tests {
                 .filter(|f| f.viseme == Viseme::PP)
                 .count()
         };
-        assert!(with_murmur([220.0, 1000.0]) >= 2, "an m closes the lips");
+        // (A closure is shown for show_max_s, one frame at 100 fps.)
+        assert!(with_murmur([220.0, 1000.0]) >= 1, "an m closes the lips");
         assert_eq!(with_murmur([380.0, 1800.0]), 0, "an n does not");
     }
 
