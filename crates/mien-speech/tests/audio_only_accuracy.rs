@@ -173,12 +173,12 @@ fn the_fallback_on_human_speech() {
     assert!(all.bilabials_closed >= HUMAN_FLOOR_BILABIALS, "{all:?}");
 }
 
-/// Exact-shape agreement on the human clips today (63.6), rounded down.
-const HUMAN_FLOOR_EXACT: f64 = 63.0;
-/// Openness agreement on the human clips today (71.1), rounded down.
-const HUMAN_FLOOR_OPENNESS: f64 = 71.0;
+/// Exact-shape agreement on the human clips today (66.1), rounded down.
+const HUMAN_FLOOR_EXACT: f64 = 66.0;
+/// Openness agreement on the human clips today (73.4), rounded down.
+const HUMAN_FLOOR_OPENNESS: f64 = 73.0;
 /// P/b/m closed on the human clips today (of 22).
-const HUMAN_FLOOR_BILABIALS: usize = 18;
+const HUMAN_FLOOR_BILABIALS: usize = 19;
 
 #[test]
 fn the_fallback_on_the_demo_voices() {
@@ -233,8 +233,8 @@ fn the_fallback_on_the_demo_voices() {
 }
 
 /// Exact-shape agreement of the fallback today, rounded down.
-const FLOOR_EXACT: f64 = 62.0;
+const FLOOR_EXACT: f64 = 64.0;
 /// Openness agreement of the fallback today, rounded down.
-const FLOOR_OPENNESS: f64 = 80.0;
+const FLOOR_OPENNESS: f64 = 82.0;
 /// Share of p/b/m the fallback closes today, rounded down.
 const FLOOR_BILABIAL: f64 = 95.0;
