@@ -9,7 +9,9 @@
 //! noise (shut), and a run's quiet tail is shut. The level above the gate sets how far. The
 //! lips close (`PP`) only on evidence: a quiet nasal murmur with a low second resonance
 //! (an `m`), an energy dip with the second formant falling into it, or a short gap in
-//! speech or the edge of speech; each closure is shown for a
+//! speech or the edge of speech (frames low in the clip's range from noise to speech
+//! count as a gap there even where the gate, set lower for weak sounds, stays open; a
+//! dip or gap that hisses is a fricative, no closure); each closure is shown for a
 //! moment at its middle. Other short gaps inside speech are a stop's closure, shown
 //! mid-open (`DD`); long ones are `sil`. The remaining speaking frames are classed by
 //! cost, from their LPC formants (F1 for openness, F2 for rounding): the mid-open
@@ -533,11 +535,25 @@ pub fn analyse_fallback(
         .zip(&speaking)
         .map(|(f, &s)| if s { f.level_dbfs } else { SILENCE_DBFS })
         .collect();
+    // The closures' own view of speech: the gate's open frames, less those under the
+    // closures' gap level (a stop's silence the gate, set low for weak sounds, spans).
+    let gap_db = (reference - g.open_below_reference_db.0)
+        .max(noise + g.above_noise_db.0)
+        .max(noise + cl.gap_above_noise_share.0 * (reference - noise));
+    let sounding: Vec<bool> = levels.iter().map(|&l| l >= gap_db).collect();
+    let closure_levels: Vec<f64> = levels
+        .iter()
+        .zip(&sounding)
+        .map(|(&l, &s)| if s { l } else { SILENCE_DBFS })
+        .collect();
     let in_dip: Vec<bool> = (0..n)
         .map(|i| {
             let (lo, hi) = (i.saturating_sub(context), (i + context + 1).min(n));
-            let peak = levels[lo..hi].iter().copied().fold(SILENCE_DBFS, f64::max);
-            levels[i] < peak - cl.dip_db.0
+            let peak = closure_levels[lo..hi]
+                .iter()
+                .copied()
+                .fold(SILENCE_DBFS, f64::max);
+            closure_levels[i] < peak - cl.dip_db.0
         })
         .collect();
     let mut i = 0;
@@ -551,8 +567,8 @@ pub fn analyse_fallback(
             i += 1;
         }
         let end = i;
-        let left = start > 0 && speaking[start - 1];
-        let right = end < n && speaking[end];
+        let left = start > 0 && sounding[start - 1];
+        let right = end < n && sounding[end];
         let len = end - start;
         let (from, to) = if left && right {
             if len > max_len {
@@ -562,7 +578,7 @@ pub fn analyse_fallback(
         } else if left || right {
             // The start or end of speech: a short closure just outside it.
             let edge = frames_of(cl.edge_s.0);
-            if edge == 0 || speaking[start..end].iter().any(|&s| s) {
+            if edge == 0 || sounding[start..end].iter().any(|&s| s) {
                 continue;
             }
             if right {
@@ -585,11 +601,22 @@ pub fn analyse_fallback(
         .collect();
         // A dip the gate stayed open through needs F2 to fall into it; a gap (or the
         // edge of speech) needs gap_f2_fall_hz.
-        let needed = if speaking[start..end].iter().all(|&s| s) {
+        let needed = if sounding[start..end].iter().all(|&s| s) {
             cl.f2_fall_hz
         } else {
             cl.gap_f2_fall_hz
         };
+        // A stretch that hisses is a fricative the gate or the dip took in, not the
+        // silence of closed lips.
+        let hissing = features[start..end]
+            .iter()
+            .filter(|f| {
+                f.level_dbfs > noise + cl.hiss_above_noise_db.0 && is_fricative(f, &params.classify)
+            })
+            .count();
+        if hissing as f64 > cl.max_hissing_share.0 * len as f64 {
+            continue;
+        }
         if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= needed {
             decided[from..to]
                 .iter_mut()
@@ -917,8 +944,86 @@ mod tests {
                 .filter(|f| f.viseme == Viseme::PP)
                 .count()
         };
-        assert!(with_murmur([220.0, 1000.0]) >= 2, "an m closes the lips");
+        // (A closure is shown for show_max_s, one frame at 100 fps.)
+        assert!(with_murmur([220.0, 1000.0]) >= 1, "an m closes the lips");
         assert_eq!(with_murmur([380.0, 1800.0]), 0, "an n does not");
+    }
+
+    #[test]
+    fn in_a_noisy_room_weak_sounds_speak_and_a_stop_still_closes_the_lips() {
+        let rate = 16_000;
+        // A room's steady noise (a fixed pseudo-random sequence) about 23 dB under the
+        // vowels, under everything.
+        let mut seed = 12_345u32;
+        let mut noise = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.06
+        };
+        let speech = [
+            vec![0.0; 6400],
+            vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+            // A weak consonant, 14 dB under the vowels (less than a dip or the gate's
+            // release asks) and 9 dB over the noise: more than a fifth of the way up
+            // to the vowels (the gate opens), less than half (a gap for the closures).
+            vowel(rate, 0.08, 120.0, [300.0, 900.0], 0.1),
+            vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+            vec![0.0; 6400],
+        ]
+        .concat();
+        let audio = clip(vec![speech.iter().map(|&s| s + noise()).collect()]);
+        let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+        // The weak stretch spans 0.7 .. 0.78 s; the pauses are shut.
+        let weak = &track.frames[70..78];
+        assert!(
+            weak.iter().filter(|f| f.jaw_open > 0.0).count() >= weak.len() / 2,
+            "{weak:?}"
+        );
+        assert!(weak.iter().any(|f| f.viseme == Viseme::PP), "{weak:?}");
+        assert!(track.frames[..30].iter().all(|f| f.viseme == Viseme::Sil));
+        assert!(
+            track.frames[track.frames.len() - 30..]
+                .iter()
+                .all(|f| f.viseme == Viseme::Sil)
+        );
+    }
+
+    #[test]
+    fn a_hiss_between_vowels_is_no_lip_closure() {
+        let rate = 16_000;
+        let mut seed = 777u32;
+        let mut white = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5
+        };
+        let with_gap = |gap: Vec<f32>| {
+            let audio = clip(vec![
+                vec![0.0; 4000],
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                gap,
+                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
+                vec![0.0; 4000],
+            ]);
+            let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+            // The gap spans 0.55 .. 0.63 s.
+            track.frames[54..65]
+                .iter()
+                .filter(|f| f.viseme == Viseme::PP)
+                .count()
+        };
+        // A voiceless fricative: 80 ms of differentiated (high-frequency) noise some
+        // 25 dB under the vowels ...
+        let mut previous = 0.0;
+        let hiss: Vec<f32> = (0..1280)
+            .map(|_| {
+                let w = white();
+                let s = (w - previous) * 0.05;
+                previous = w;
+                s as f32
+            })
+            .collect();
+        assert_eq!(with_gap(hiss), 0, "a hiss");
+        // ... where the silence of a stop closes the lips.
+        assert!(with_gap(vec![0.0; 1280]) >= 1, "a silence");
     }
 
     #[test]
