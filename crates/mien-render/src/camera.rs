@@ -142,6 +142,11 @@ pub(crate) struct Camera {
     pub eye: [f32; 3],
     /// The view-projection matrix (world to clip).
     pub view_projection: Mat4,
+    /// The vertical field of view (radians).
+    pub fov_y: f32,
+    /// The near and far planes' distances.
+    pub near: f32,
+    pub far: f32,
 }
 
 impl Camera {
@@ -178,10 +183,14 @@ impl Camera {
             (eye, math::scale(out, -1.0), near, far)
         };
         let view = math::look_to(eye, forward, [0.0, 1.0, 0.0]);
-        let projection = math::perspective(FOV_Y, aspect, near.max(1e-4), far);
+        let near = near.max(1e-4);
+        let projection = math::perspective(FOV_Y, aspect, near, far);
         Camera {
             eye,
             view_projection: math::mul(&projection, &view),
+            fov_y: FOV_Y,
+            near,
+            far,
         }
     }
 }

@@ -158,6 +158,41 @@ pub(crate) struct Geometry {
 }
 
 impl Geometry {
+    /// The box of every vertex a driven target moves, at rest and at full weight;
+    /// the face box where no target moves anything.
+    pub fn expression_bounds(&self) -> Bounds {
+        let mut bounds = Bounds::EMPTY;
+        for p in &self.primitives {
+            if !matches!(p.weights, WeightSource::Binding { .. }) {
+                continue;
+            }
+            for deltas in &p.position_deltas {
+                for (rest, d) in p.positions.iter().zip(deltas) {
+                    if *d != [0.0; 3] {
+                        bounds.grow(*rest);
+                        bounds.grow([rest[0] + d[0], rest[1] + d[1], rest[2] + d[2]]);
+                    }
+                }
+            }
+        }
+        if bounds.is_empty() {
+            self.face_bounds
+        } else {
+            bounds
+        }
+    }
+
+    /// The box a portrait frames (see [`camera::portrait`](crate::camera::portrait)).
+    pub fn portrait_bounds(&self) -> Bounds {
+        crate::camera::portrait(
+            &self.expression_bounds(),
+            self.primitives
+                .iter()
+                .flat_map(|p| p.positions.iter().copied()),
+            &self.face_bounds,
+        )
+    }
+
     /// Lays out `face`'s model for `binding`, upright.
     pub fn from_face(face: &Face, binding: &RigBinding) -> Result<Geometry, RenderError> {
         check_binding(face, binding)?;

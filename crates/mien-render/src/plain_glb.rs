@@ -2,15 +2,18 @@
 //! studio's) that shows it with a stock glTF loader: upright and in world space as the
 //! renderer lays it out, every encoding decoded (meshopt, quantized attributes, KTX2
 //! and Basis Universal), base colour textures as PNG with their transforms applied to
-//! the texture coordinates, one mesh per primitive with its morph targets, and in each
-//! mesh's `extras.mien` where its weights come from. The page then needs no decoders,
-//! and shows the face `mien render` draws, not its own reading of the file.
+//! the texture coordinates, one mesh per primitive with its morph targets, in each
+//! mesh's `extras.mien` where its weights come from, and the portrait camera of
+//! `mien render` (a square image, from the front) as the file's camera. The page then
+//! needs no decoders, and shows the face `mien render` draws and frames, not its own
+//! reading of the file.
 
 use mien_rig::material::Wrap;
 use mien_rig::{Face, RigBinding};
 use serde_json::{Value, json};
 
 use crate::RenderError;
+use crate::camera::{Camera, Orbit};
 use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::image::Image;
 
@@ -56,7 +59,15 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
         };
         meshes.push(mesh(&mut out, primitive, materials.len() - 1, &names));
     }
-    let nodes: Vec<Value> = (0..meshes.len()).map(|i| json!({ "mesh": i })).collect();
+    let mut nodes: Vec<Value> = (0..meshes.len()).map(|i| json!({ "mesh": i })).collect();
+    // glTF cameras look along their node's -Z with +Y up: the front portrait's view.
+    let portrait = Camera::framing(
+        &geometry.portrait_bounds(),
+        &geometry.scene_bounds,
+        1.0,
+        &Orbit::FRONT,
+    );
+    nodes.push(json!({ "name": "portrait", "camera": 0, "translation": portrait.eye }));
     let mut document = json!({
         "asset": {
             "version": "2.0",
@@ -65,6 +76,15 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
         "scene": 0,
         "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }],
         "nodes": nodes,
+        "cameras": [{
+            "type": "perspective",
+            "perspective": {
+                "yfov": portrait.fov_y,
+                "aspectRatio": 1.0,
+                "znear": portrait.near,
+                "zfar": portrait.far,
+            },
+        }],
         "meshes": meshes,
         "materials": materials,
         "accessors": out.accessors,
@@ -275,6 +295,25 @@ mod tests {
             }
         }
         assert!(driven_targets > 0);
+        // The portrait camera of `mien render`, from the front of a square image.
+        let portrait = Camera::framing(
+            &original.portrait_bounds(),
+            &original.scene_bounds,
+            1.0,
+            &Orbit::FRONT,
+        );
+        let node = document["nodes"]
+            .as_array()
+            .unwrap()
+            .last()
+            .unwrap()
+            .clone();
+        assert_eq!(node["camera"], json!(0));
+        assert_eq!(node["translation"], json!(portrait.eye));
+        assert_eq!(
+            document["cameras"][0]["perspective"]["znear"],
+            json!(portrait.near)
+        );
         // Read back by mien: the same vertices, already upright and in world space.
         let plain_binding = RigBinding::automatic(&plain).unwrap();
         let again = Geometry::from_face(&plain, &plain_binding).unwrap();

@@ -4,8 +4,8 @@
 use mien_rig::RigBinding;
 use wgpu::util::DeviceExt;
 
-use crate::camera::{self, Camera};
-use crate::geometry::{Blend, Geometry, Primitive, Texture, WeightSource};
+use crate::camera::Camera;
+use crate::geometry::{Blend, Geometry, Primitive, Texture};
 use crate::math::Bounds;
 use crate::morph;
 use crate::pipelines::{MATERIAL_SIZE, MorphPath, Shading};
@@ -66,15 +66,8 @@ impl FaceScene {
         binding: &RigBinding,
         path: MorphPath,
     ) -> FaceScene {
-        let expression_bounds = expression_bounds(&geometry);
-        let portrait_bounds = camera::portrait(
-            &expression_bounds,
-            geometry
-                .primitives
-                .iter()
-                .flat_map(|p| p.positions.iter().copied()),
-            &geometry.face_bounds,
-        );
+        let expression_bounds = geometry.expression_bounds();
+        let portrait_bounds = geometry.portrait_bounds();
         let mut primitives = Vec::with_capacity(geometry.primitives.len());
         let mut scratch = Vec::new();
         let white = Texture {
@@ -439,28 +432,4 @@ fn half(rgba: &[u8], w: u32, h: u32) -> (Vec<u8>, u32, u32) {
         }
     }
     (out, nw, nh)
-}
-
-/// The box of every vertex a driven target moves, at rest and at full weight;
-/// the face box where no target moves anything.
-fn expression_bounds(geometry: &Geometry) -> Bounds {
-    let mut bounds = Bounds::EMPTY;
-    for p in &geometry.primitives {
-        if !matches!(p.weights, WeightSource::Binding { .. }) {
-            continue;
-        }
-        for deltas in &p.position_deltas {
-            for (rest, d) in p.positions.iter().zip(deltas) {
-                if *d != [0.0; 3] {
-                    bounds.grow(*rest);
-                    bounds.grow([rest[0] + d[0], rest[1] + d[1], rest[2] + d[2]]);
-                }
-            }
-        }
-    }
-    if bounds.is_empty() {
-        geometry.face_bounds
-    } else {
-        bounds
-    }
 }

@@ -336,7 +336,7 @@ async function loadFace(url) {
     faceMeshes.push({ mesh: object, outline, slot, rest, surface: object.material, edges });
   }
   scene.add(gltf.scene);
-  frame();
+  frame(gltf);
   for (const f of faceMeshes) {
     f.morph = blendOnCpu(f.mesh.geometry);
     // A mesh mien does not drive shows its own weights.
@@ -429,55 +429,17 @@ function blend(morph, weight) {
   if (morph.normal) morph.normal.needsUpdate = true;
 }
 
-// The portrait framing of `mien render` (crates/mien-render/src/camera.rs): the box of
-// every vertex a driven target moves, grown by the head around it, seen from the front.
-function frame() {
-  const expression = new THREE.Box3();
-  const points = [];
-  const p = new THREE.Vector3();
-  const d = new THREE.Vector3();
-  for (const { mesh, slot } of faceMeshes) {
-    const position = mesh.geometry.attributes.position;
-    const targets = mesh.geometry.morphAttributes.position || [];
-    const relative = mesh.geometry.morphTargetsRelative;
-    for (let i = 0; i < position.count; i++) {
-      p.fromBufferAttribute(position, i).applyMatrix4(mesh.matrixWorld);
-      points.push(p.clone());
-      if (slot.fixed) continue;
-      for (const target of targets) {
-        d.fromBufferAttribute(target, i);
-        const moved = relative ? d.lengthSq() > 0 : !d.equals(p);
-        if (moved) {
-          const rest = new THREE.Vector3().fromBufferAttribute(position, i);
-          const end = relative ? rest.clone().add(d) : d.clone();
-          expression.expandByPoint(rest.applyMatrix4(mesh.matrixWorld));
-          expression.expandByPoint(end.applyMatrix4(mesh.matrixWorld));
-        }
-      }
-    }
-  }
-  const whole = new THREE.Box3().setFromPoints(points);
-  let box = whole;
-  const size = Math.max(expression.max.y - expression.min.y, expression.max.x - expression.min.x);
-  if (!expression.isEmpty() && size > 1e-6 && Number.isFinite(size)) {
-    const cx = (expression.min.x + expression.max.x) / 2;
-    const bottom = expression.min.y;
-    const top = expression.max.y + 1.0 * size;
-    box = expression.clone();
-    for (const q of points) {
-      if (q.y >= bottom && q.y <= top && Math.abs(q.x - cx) <= 0.8 * size) box.expandByPoint(q);
-    }
-    box.min.y -= 0.04 * (box.max.y - box.min.y);
-  }
-  const centre = box.getCenter(new THREE.Vector3());
-  const half = box.getSize(new THREE.Vector3()).multiplyScalar(0.5);
-  const fit = Math.max(half.y, half.x, 1e-6) * 1.08;
-  const distance = fit / Math.tan(0.14);
-  camera.position.set(centre.x, centre.y, centre.z + half.z + distance);
-  camera.lookAt(centre.x, centre.y, centre.z + half.z);
-  const reach = Math.max(...whole.getSize(new THREE.Vector3()).toArray()) + fit;
-  camera.near = Math.max(distance * 0.05, 1e-4) * 0.9;
-  camera.far = distance + reach * 3;
+// The portrait framing of `mien render`: the face file's own camera (mien put it there,
+// crates/mien-render/src/plain_glb.rs), where it has one.
+function frame(gltf) {
+  const portrait = gltf.cameras && gltf.cameras[0];
+  if (!portrait) return;
+  portrait.updateMatrixWorld(true);
+  camera.position.setFromMatrixPosition(portrait.matrixWorld);
+  camera.quaternion.setFromRotationMatrix(portrait.matrixWorld);
+  camera.fov = portrait.fov;
+  camera.near = portrait.near;
+  camera.far = portrait.far;
   camera.updateProjectionMatrix();
   shared.eye.value.copy(camera.position);
 }
