@@ -96,6 +96,9 @@ pub struct Batch {
     access: FileAccess,
     /// Whether this run writes the folder (a dry run only reads it).
     writes: bool,
+    /// Whether the run was told to write into folders mien did not write (`--force`):
+    /// then an item's folder that is someone else's gets mien's files beside theirs.
+    force: bool,
 }
 
 /// The SHA-256 of `bytes`, in lowercase hex.
@@ -192,6 +195,7 @@ impl Batch {
             fingerprint: fingerprint.to_owned(),
             access: access.clone(),
             writes: true,
+            force,
         })
     }
 
@@ -205,6 +209,7 @@ impl Batch {
             fingerprint: fingerprint.to_owned(),
             access: FileAccess::unrestricted(),
             writes: false,
+            force: false,
         })
     }
 
@@ -275,7 +280,7 @@ impl Batch {
         fill: impl FnOnce(&mut OutputFolder) -> Result<(), CliError>,
     ) -> Result<Item, CliError> {
         let dir = self.root.join(rel);
-        let mut out = OutputFolder::open(&dir, self.command, false, &self.access)?;
+        let mut out = OutputFolder::open(&dir, self.command, self.force, &self.access)?;
         fill(&mut out)?;
         let mut files = Vec::new();
         for path in out.staged_files() {
@@ -526,8 +531,35 @@ mod tests {
             "a top-level file of the user's"
         );
         std::fs::remove_file(dir.join("index.csv")).unwrap();
+        // An item's folder that is someone else's: refused without --force, and with it
+        // mien's files go in beside theirs.
+        std::fs::create_dir_all(dir.join("items/one")).unwrap();
+        std::fs::write(dir.join("items/one/theirs.txt"), "theirs").unwrap();
         let batch = open(&dir, "a", true).unwrap();
         batch.write_file("index.csv", b"all").unwrap();
+        batch
+            .write_item("items/one", |out| out.write("log.csv", b"1"))
+            .unwrap();
+        assert_eq!(
+            std::fs::read_to_string(dir.join("items/one/theirs.txt")).unwrap(),
+            "theirs"
+        );
+        let careful = Batch::open(
+            &dir,
+            "experiment",
+            "a",
+            false,
+            &FileAccess::unrestricted(),
+            &["index.csv"],
+        )
+        .unwrap();
+        std::fs::create_dir_all(dir.join("items/two")).unwrap();
+        std::fs::write(dir.join("items/two/theirs.txt"), "theirs").unwrap();
+        assert!(
+            careful
+                .write_item("items/two", |out| out.write("log.csv", b"2"))
+                .is_err()
+        );
         assert_eq!(
             std::fs::read_to_string(dir.join("notes.txt")).unwrap(),
             "mine"
