@@ -66,16 +66,6 @@ pub struct Rendered {
     pub warnings: Vec<String>,
 }
 
-/// Lowercase hex of `bytes`.
-pub fn hex(bytes: &[u8]) -> String {
-    use std::fmt::Write as _;
-    let mut s = String::with_capacity(bytes.len() * 2);
-    for b in bytes {
-        let _ = write!(s, "{b:02x}");
-    }
-    s
-}
-
 /// Feeds `bytes` to `hasher` with its length first, so that fields cannot run together.
 fn feed(hasher: &mut Sha256, bytes: &[u8]) {
     hasher.update((bytes.len() as u64).to_le_bytes());
@@ -248,7 +238,7 @@ impl Shared {
             audio,
             cues,
             face,
-            key: hex(&hasher.finalize()),
+            key: crate::batch_items::hex(&hasher.finalize()),
         })
     }
 
