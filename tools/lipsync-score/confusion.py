@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Diagnoses the audio-only fallback from the frame dump of the accuracy test
 (`MIEN_CONFUSION_OUT=FILE cargo test -p mien-speech --test audio_only_accuracy`): lines
-"CLIP FRAME TRUTH PREDICTED" in Rhubarb's shape letters.
+"CLIP FRAME TRUTH PREDICTED REFERENCE-VISEME", the first two in Rhubarb's shape letters
+(openness.py breaks the frames down by the reference viseme).
 
 Usage: confusion.py DUMP [CLIP-PREFIX...]
 
@@ -48,7 +49,7 @@ def matrix(rows):
 def main():
     by_clip = collections.defaultdict(list)
     for line in open(sys.argv[1]):
-        clip, _, t, p = line.split()
+        clip, _, t, p = line.split()[:4]
         by_clip[clip].append((t, p))
     prefixes = sys.argv[2:]
     print(f"{'clip':<18} frames  exact  open | ourVAD+B exact open | perfectVAD+B exact open")

@@ -62,11 +62,17 @@ fn score(
         })
         .collect();
     if let Ok(path) = std::env::var("MIEN_CONFUSION_OUT") {
-        // Tuning aid: append "truth predicted" shape letters per scored frame.
+        // Tuning aid: append the truth's and the prediction's shape letters and the
+        // reference viseme per scored frame (tools/lipsync-score/confusion.py, openness.py).
         let mut text = String::new();
         for (i, &v) in frames.iter().enumerate() {
             if let Some(t) = reference.viseme_at(i as f64 / FPS) {
-                text.push_str(&format!("{line} {i} {} {}\n", shape_of(t), shape_of(v)));
+                text.push_str(&format!(
+                    "{line} {i} {} {} {}\n",
+                    shape_of(t),
+                    shape_of(v),
+                    t.name()
+                ));
             }
         }
         use std::io::Write;
