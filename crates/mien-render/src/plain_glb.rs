@@ -9,7 +9,7 @@
 //! reading of the file.
 
 use mien_rig::material::Wrap;
-use mien_rig::{Face, RigBinding};
+use mien_rig::{BufferWriter, Face, RigBinding};
 use serde_json::{Value, json};
 
 use crate::RenderError;
@@ -25,7 +25,7 @@ use crate::image::Image;
 /// its identity in the source (the drawing style inks where it changes).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
     let geometry = Geometry::from_face(face, binding)?;
-    let mut out = Writer::default();
+    let mut out = BufferWriter::default();
     let mut images = Vec::new();
     let mut textures = Vec::new();
     let mut samplers = Vec::new();
@@ -138,7 +138,7 @@ fn material(primitive: &Primitive) -> Value {
 
 /// The glTF mesh of `primitive` with its targets' `names` (where the source names them),
 /// its data appended to `out`.
-fn mesh(out: &mut Writer, primitive: &Primitive, material: usize, names: &[String]) -> Value {
+fn mesh(out: &mut BufferWriter, primitive: &Primitive, material: usize, names: &[String]) -> Value {
     let mut attributes = json!({
         "POSITION": out.vec3s(&primitive.positions, true),
         "NORMAL": out.vec3s(&primitive.normals, false),
@@ -181,82 +181,6 @@ fn mesh(out: &mut Writer, primitive: &Primitive, material: usize, names: &[Strin
     }
     mesh["primitives"] = json!([primitive_json]);
     mesh
-}
-
-/// The BIN chunk being written, with its buffer views and accessors.
-#[derive(Default)]
-struct Writer {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
-}
-
-impl Writer {
-    /// Appends `bytes` (at a 4-byte boundary) as a buffer view; returns its index.
-    fn view(&mut self, bytes: &[u8], target: Option<u32>) -> usize {
-        self.bin.resize(self.bin.len().next_multiple_of(4), 0);
-        let mut view =
-            json!({ "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len() });
-        if let Some(target) = target {
-            view["target"] = json!(target);
-        }
-        self.bin.extend_from_slice(bytes);
-        self.views.push(view);
-        self.views.len() - 1
-    }
-
-    /// Appends an accessor; returns its index.
-    fn accessor(&mut self, accessor: Value) -> usize {
-        self.accessors.push(accessor);
-        self.accessors.len() - 1
-    }
-
-    /// 3-vectors of floats, with their bounds when `bounded` (glTF asks them of positions).
-    fn vec3s(&mut self, values: &[[f32; 3]], bounded: bool) -> usize {
-        let index = self.floats(values.as_flattened(), "VEC3");
-        if bounded && !values.is_empty() {
-            let mut min = [f32::INFINITY; 3];
-            let mut max = [f32::NEG_INFINITY; 3];
-            for v in values {
-                for k in 0..3 {
-                    min[k] = min[k].min(v[k]);
-                    max[k] = max[k].max(v[k]);
-                }
-            }
-            self.accessors[index]["min"] = json!(min);
-            self.accessors[index]["max"] = json!(max);
-        }
-        index
-    }
-
-    /// Floats grouped as `kind` (`VEC2`, `VEC3`, `VEC4`).
-    fn floats(&mut self, values: &[f32], kind: &str) -> usize {
-        let width = match kind {
-            "VEC2" => 2,
-            "VEC3" => 3,
-            _ => 4,
-        };
-        let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
-        let view = self.view(&bytes, Some(34962));
-        self.accessor(json!({
-            "bufferView": view,
-            "componentType": 5126,
-            "count": values.len() / width,
-            "type": kind,
-        }))
-    }
-
-    /// Triangle indices.
-    fn indices(&mut self, indices: &[u32]) -> usize {
-        let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
-        let view = self.view(&bytes, Some(34963));
-        self.accessor(json!({
-            "bufferView": view,
-            "componentType": 5125,
-            "count": indices.len(),
-            "type": "SCALAR",
-        }))
-    }
 }
 
 #[cfg(test)]

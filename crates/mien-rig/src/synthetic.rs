@@ -5,6 +5,7 @@
 
 use serde_json::{Value, json};
 
+use crate::buffer_writer::BufferWriter;
 use crate::container;
 
 /// One morph target of a synthetic mesh.
@@ -90,12 +91,12 @@ impl SyntheticFace {
 
     /// The document and its buffer; `uri` names the buffer outside a `.glb`.
     fn document(&self, uri: Option<String>) -> (Value, Vec<u8>) {
-        let mut w = Writer::default();
+        let mut w = BufferWriter::default();
         let mut meshes = Vec::new();
         let mut nodes = Vec::new();
         for (m, mesh) in self.meshes.iter().enumerate() {
             let x = m as f32;
-            let positions = w.vec3s(&[[x, 0.0, 0.0], [x + 1.0, 0.0, 0.0], [x, 1.0, 0.0]]);
+            let positions = w.vec3s(&[[x, 0.0, 0.0], [x + 1.0, 0.0, 0.0], [x, 1.0, 0.0]], true);
             let targets: Vec<Value> = mesh
                 .targets
                 .iter()
@@ -103,7 +104,7 @@ impl SyntheticFace {
                 .map(|(i, t)| {
                     let mut deltas = [[0.0f32; 3]; 3];
                     deltas[i % 3] = t.delta;
-                    json!({"POSITION": w.vec3s(&deltas)})
+                    json!({"POSITION": w.vec3s(&deltas, true)})
                 })
                 .collect();
             let mut attributes = json!({"POSITION": positions});
@@ -159,7 +160,7 @@ impl SyntheticFace {
             document["skins"] =
                 json!([{"joints": [nodes.len() - 1], "inverseBindMatrices": matrices}]);
         }
-        let Writer {
+        let BufferWriter {
             bin,
             views,
             accessors,
@@ -181,52 +182,6 @@ impl SyntheticFace {
             document["extensionsRequired"] = json!(self.required_extensions);
         }
         (document, bin)
-    }
-}
-
-/// The buffer, buffer views and accessors of a synthetic face as they grow.
-#[derive(Default)]
-struct Writer {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
-}
-
-impl Writer {
-    /// Appends `bytes` with a view and the accessor `accessor`; returns the accessor's index.
-    fn raw(&mut self, bytes: &[u8], mut accessor: Value) -> usize {
-        let offset = self.bin.len();
-        self.bin.extend_from_slice(bytes);
-        self.views
-            .push(json!({"buffer": 0, "byteOffset": offset, "byteLength": bytes.len()}));
-        accessor["bufferView"] = json!(self.views.len() - 1);
-        self.accessors.push(accessor);
-        self.accessors.len() - 1
-    }
-
-    /// Appends float `VEC3`s with their `min` and `max`; returns the accessor's index.
-    fn vec3s(&mut self, data: &[[f32; 3]]) -> usize {
-        let mut min = [f32::INFINITY; 3];
-        let mut max = [f32::NEG_INFINITY; 3];
-        for v in data {
-            for k in 0..3 {
-                min[k] = min[k].min(v[k]);
-                max[k] = max[k].max(v[k]);
-            }
-        }
-        let bytes: Vec<u8> = data
-            .iter()
-            .flatten()
-            .flat_map(|c| c.to_le_bytes())
-            .collect();
-        let accessor = json!({
-            "componentType": 5126,
-            "count": data.len(),
-            "type": "VEC3",
-            "min": min.map(f64::from),
-            "max": max.map(f64::from),
-        });
-        self.raw(&bytes, accessor)
     }
 }
 
