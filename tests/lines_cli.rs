@@ -475,6 +475,40 @@ fn shards_run_at_once_plus_a_resume_equal_one_run() {
 }
 
 #[test]
+fn a_folder_of_an_earlier_mien_lines_is_left_as_it_is() {
+    let dir = scratch("lines-earlier");
+    let out = dir.join("out");
+    std::fs::create_dir_all(out.join("a")).unwrap();
+    std::fs::write(out.join(".mien-lines"), "{}").unwrap();
+    std::fs::write(out.join("a/weights.csv"), "old").unwrap();
+    std::fs::write(
+        dir.join("lines.csv"),
+        format!("id,audio\na,{}\n", voice("en_bread.wav")),
+    )
+    .unwrap();
+    let run = mien(&[
+        "lines",
+        dir.join("lines.csv").to_str().unwrap(),
+        "--template",
+        &template(),
+        "--out",
+        out.to_str().unwrap(),
+        "--force",
+    ]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(
+        stderr(&run).contains("lines of an earlier mien"),
+        "{}",
+        stderr(&run)
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("a/weights.csv")).unwrap(),
+        "old"
+    );
+    assert!(!out.join(".mien-batch").exists());
+}
+
+#[test]
 fn a_bad_lines_file_fails_before_anything_is_written_and_a_bad_key_is_placed() {
     let dir = scratch("lines-bad");
     std::fs::write(dir.join("lines.csv"), "id,audio\nok,a.wav\nok,b.wav\n").unwrap();

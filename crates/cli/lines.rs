@@ -86,6 +86,10 @@ const COMMAND: &str = "lines";
 /// it changed, and any lines folder resumes.
 const FINGERPRINT: &str = "each line keyed by its own inputs";
 
+/// The marker of an earlier mien's lines folder (each line kept whole with a
+/// `.mien-line` record, before lines became batch items).
+const EARLIER_MARKER: &str = ".mien-lines";
+
 /// How one line went.
 enum Outcome {
     Written(Row),
@@ -194,6 +198,12 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
         .out
         .clone()
         .unwrap_or_else(|| output_folder::default_for(&args.lines));
+    if out.join(EARLIER_MARKER).is_file() && !out.join(crate::batch_items::BATCH_MARKER).exists() {
+        return Err(CliError::input(format!(
+            "{} holds lines of an earlier mien (its {EARLIER_MARKER} marker), which this one does not resume or add to; choose a new --out (the folder is left as it is)",
+            shown(&out)
+        )));
+    }
     let batch = Batch::open(
         &out,
         COMMAND,
