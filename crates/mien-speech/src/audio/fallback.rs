@@ -926,23 +926,31 @@ mod tests {
         );
     }
 
+    /// The frames shown closed (PP) among `frames` of a 16 kHz clip at 100 fps: a
+    /// quarter second of silence, an open vowel, `middle` (from 0.55 s), the vowel
+    /// again and silence.
+    fn closed_frames_around(middle: Vec<f32>, frames: std::ops::Range<usize>) -> usize {
+        let open = || vowel(16_000, 0.3, 120.0, [750.0, 1200.0], 0.5);
+        let audio = clip(vec![
+            vec![0.0; 4000],
+            open(),
+            middle,
+            open(),
+            vec![0.0; 4000],
+        ]);
+        let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
+        track.frames[frames]
+            .iter()
+            .filter(|f| f.viseme == Viseme::PP)
+            .count()
+    }
+
     #[test]
     fn a_quiet_murmur_with_a_low_second_resonance_closes_the_lips() {
         let rate = 16_000;
+        // The murmur spans 0.55 .. 0.63 s.
         let with_murmur = |formants: [f64; 2]| {
-            let audio = clip(vec![
-                vec![0.0; 4000],
-                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
-                vowel(rate, 0.08, 120.0, formants, 0.1),
-                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
-                vec![0.0; 4000],
-            ]);
-            let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
-            // The murmur spans 0.55 .. 0.63 s.
-            track.frames[55..64]
-                .iter()
-                .filter(|f| f.viseme == Viseme::PP)
-                .count()
+            closed_frames_around(vowel(rate, 0.08, 120.0, formants, 0.1), 55..64)
         };
         // (A closure is shown for show_max_s, one frame at 100 fps.)
         assert!(with_murmur([220.0, 1000.0]) >= 1, "an m closes the lips");
@@ -989,27 +997,13 @@ mod tests {
 
     #[test]
     fn a_hiss_between_vowels_is_no_lip_closure() {
-        let rate = 16_000;
         let mut seed = 777u32;
         let mut white = move || {
             seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
             f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5
         };
-        let with_gap = |gap: Vec<f32>| {
-            let audio = clip(vec![
-                vec![0.0; 4000],
-                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
-                gap,
-                vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
-                vec![0.0; 4000],
-            ]);
-            let track = analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap();
-            // The gap spans 0.55 .. 0.63 s.
-            track.frames[54..65]
-                .iter()
-                .filter(|f| f.viseme == Viseme::PP)
-                .count()
-        };
+        // The gap spans 0.55 .. 0.63 s.
+        let with_gap = |gap: Vec<f32>| closed_frames_around(gap, 54..65);
         // A voiceless fricative: 80 ms of differentiated (high-frequency) noise some
         // 25 dB under the vowels ...
         let mut previous = 0.0;
