@@ -83,6 +83,21 @@ fn summary(dir: &Path) -> BTreeMap<String, Vec<String>> {
         .collect()
 }
 
+/// `mien lines CSV --template <the line template> --out OUT` with `extra` arguments.
+fn lines(csv: &Path, out: &Path, extra: &[&str]) -> std::process::Output {
+    let template = template();
+    let mut args = vec![
+        "lines",
+        csv.to_str().unwrap(),
+        "--template",
+        &template,
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    mien(&args)
+}
+
 fn template() -> String {
     root()
         .join("timelines/line_template.ron")
@@ -486,15 +501,7 @@ fn a_folder_of_an_earlier_mien_lines_is_left_as_it_is() {
         format!("id,audio\na,{}\n", voice("en_bread.wav")),
     )
     .unwrap();
-    let run = mien(&[
-        "lines",
-        dir.join("lines.csv").to_str().unwrap(),
-        "--template",
-        &template(),
-        "--out",
-        out.to_str().unwrap(),
-        "--force",
-    ]);
+    let run = lines(&dir.join("lines.csv"), &out, &["--force"]);
     assert_eq!(run.status.code(), Some(2));
     assert!(
         stderr(&run).contains("lines of an earlier mien"),
@@ -513,14 +520,7 @@ fn a_bad_lines_file_fails_before_anything_is_written_and_a_bad_key_is_placed() {
     let dir = scratch("lines-bad");
     std::fs::write(dir.join("lines.csv"), "id,audio\nok,a.wav\nok,b.wav\n").unwrap();
     let out = dir.join("out");
-    let run = mien(&[
-        "lines",
-        dir.join("lines.csv").to_str().unwrap(),
-        "--template",
-        &template(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = lines(&dir.join("lines.csv"), &out, &[]);
     assert_eq!(run.status.code(), Some(2));
     assert!(
         stderr(&run).contains("lines.csv:3:1: the id `ok` is used twice"),

@@ -5,6 +5,7 @@
 
 mod support;
 
+use mien_rig::BufferWriter;
 use serde_json::{Value, json};
 use support::{mien, root, scratch};
 
@@ -67,49 +68,16 @@ fn split(glb: &[u8]) -> (Value, Vec<u8>) {
     (json, glb[bin_at + 8..bin_at + 8 + bin_len].to_vec())
 }
 
-/// A GLB of `json` and `bin`.
-fn join(json: &Value, mut bin: Vec<u8>) -> Vec<u8> {
-    let mut text = serde_json::to_vec(json).unwrap();
-    while !text.len().is_multiple_of(4) {
-        text.push(b' ');
-    }
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
-    }
-    let total = 12 + 8 + text.len() + 8 + bin.len();
-    let mut out = Vec::with_capacity(total);
-    out.extend_from_slice(b"glTF");
-    out.extend_from_slice(&2u32.to_le_bytes());
-    out.extend_from_slice(&(total as u32).to_le_bytes());
-    out.extend_from_slice(&(text.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"JSON");
-    out.extend_from_slice(&text);
-    out.extend_from_slice(&(bin.len() as u32).to_le_bytes());
-    out.extend_from_slice(b"BIN\0");
-    out.extend_from_slice(&bin);
-    out
-}
-
-/// Appends `bytes` to `bin` as a new buffer view and accessor; returns the accessor.
-fn append(json: &mut Value, bin: &mut Vec<u8>, bytes: &[u8], accessor: Value) -> usize {
-    while !bin.len().is_multiple_of(4) {
-        bin.push(0);
-    }
-    let views = json["bufferViews"].as_array_mut().unwrap();
-    views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": bytes.len()}));
-    let view = views.len() - 1;
-    bin.extend_from_slice(bytes);
-    let mut accessor = accessor;
-    accessor["bufferView"] = json!(view);
-    let accessors = json["accessors"].as_array_mut().unwrap();
-    accessors.push(accessor);
-    accessors.len() - 1
-}
-
 /// The shipped head skinned to the head bone of an armature (Z up, centimetres), its
 /// mesh node turned a quarter round (which glTF says to ignore).
 fn skinned_head() -> Vec<u8> {
-    let (mut json, mut bin) = split(&std::fs::read(root().join("assets/faces/head.glb")).unwrap());
+    let (mut json, bin) = split(&std::fs::read(root().join("assets/faces/head.glb")).unwrap());
+    // New data goes after the head's own, through mien's glTF buffer writer.
+    let mut out = BufferWriter {
+        bin,
+        views: std::mem::take(json["bufferViews"].as_array_mut().unwrap()),
+        accessors: std::mem::take(json["accessors"].as_array_mut().unwrap()),
+    };
     // The armature: Hips, Spine, Neck and Head under a node that turns Z up into Y up
     // and scales centimetres to metres; the head bone turned so that its +Y is up.
     let armature = trs([0.0; 3], -90.0, 0.01);
@@ -129,9 +97,7 @@ fn skinned_head() -> Vec<u8> {
             }
         }
     }
-    let ibm = append(
-        &mut json,
-        &mut bin,
+    let ibm = out.raw(
         &inverse_binds,
         json!({"componentType": 5126, "count": 4, "type": "MAT4"}),
     );
@@ -141,22 +107,18 @@ fn skinned_head() -> Vec<u8> {
         let position = json["meshes"][0]["primitives"][p]["attributes"]["POSITION"]
             .as_u64()
             .unwrap() as usize;
-        let count = json["accessors"][position]["count"].as_u64().unwrap() as usize;
+        let count = out.accessors[position]["count"].as_u64().unwrap() as usize;
         let joints = [3u8, 0, 0, 0].repeat(count);
         let weights: Vec<u8> = [1.0f32, 0.0, 0.0, 0.0]
             .repeat(count)
             .iter()
             .flat_map(|v| v.to_le_bytes())
             .collect();
-        let j = append(
-            &mut json,
-            &mut bin,
+        let j = out.raw(
             &joints,
             json!({"componentType": 5121, "count": count, "type": "VEC4"}),
         );
-        let w = append(
-            &mut json,
-            &mut bin,
+        let w = out.raw(
             &weights,
             json!({"componentType": 5126, "count": count, "type": "VEC4"}),
         );
@@ -175,8 +137,10 @@ fn skinned_head() -> Vec<u8> {
     ]);
     json["skins"] = json!([{"joints": [2, 3, 4, 5], "inverseBindMatrices": ibm, "skeleton": 1}]);
     json["scenes"] = json!([{"nodes": [0, 1]}]);
-    json["buffers"][0]["byteLength"] = json!(bin.len());
-    join(&json, bin)
+    json["buffers"][0]["byteLength"] = json!(out.bin.len());
+    json["bufferViews"] = Value::Array(out.views);
+    json["accessors"] = Value::Array(out.accessors);
+    mien_rig::write_glb(&serde_json::to_vec(&json).unwrap(), &out.bin)
 }
 
 /// Frame 10 of the greeting's first second drawn with `face`, 96 pixels square.

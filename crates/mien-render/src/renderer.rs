@@ -621,40 +621,27 @@ impl Renderer {
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
+        let view_entry = |binding, view| wgpu::BindGroupEntry {
+            binding,
+            resource: wgpu::BindingResource::TextureView(view),
+        };
+        let params_entry = || wgpu::BindGroupEntry {
+            binding: 2,
+            resource: self.edge_params.as_entire_binding(),
+        };
         let rows_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("edge rows"),
             layout: &self.edge_pass.rows_layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&edges_view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: self.edge_params.as_entire_binding(),
-                },
-            ],
+            entries: &[view_entry(1, &edges_view), params_entry()],
         });
         let edge_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("edges"),
             layout: &self.edge_pass.layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&colour_view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::TextureView(&edges_view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 2,
-                    resource: self.edge_params.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 3,
-                    resource: wgpu::BindingResource::TextureView(&rows_view),
-                },
+                view_entry(0, &colour_view),
+                view_entry(1, &edges_view),
+                params_entry(),
+                view_entry(3, &rows_view),
             ],
         });
         let msaa = (samples > 1).then(|| {

@@ -274,31 +274,30 @@ function makeEdgePass() {
   const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
   const rowsTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
   const edgeParams = { value: new THREE.Vector3(1, 0.025, 0.55) };
-  const fullscreen = "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }";
-  const rowsMaterial = new THREE.ShaderMaterial({
-    uniforms: { edges: { value: target.texture }, edgeParams },
-    vertexShader: fullscreen,
-    fragmentShader: ROWS_FRAGMENT,
-    depthTest: false,
-    depthWrite: false,
-  });
-  const rowsQuad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), rowsMaterial);
-  rowsQuad.frustumCulled = false;
-  const rows = new THREE.Scene();
-  rows.add(rowsQuad);
+  const rows = fullscreenScene({ edges: { value: target.texture }, edgeParams }, ROWS_FRAGMENT, false);
+  const overlay = fullscreenScene(
+    { edges: { value: target.texture }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams },
+    INK_FRAGMENT,
+    true,
+  );
+  return { target, rowsTarget, rows, overlay, edgeParams, camera: new THREE.Camera() };
+}
+
+// A scene of one screen-filling quad drawn by `fragmentShader` with `uniforms`.
+function fullscreenScene(uniforms, fragmentShader, transparent) {
   const material = new THREE.ShaderMaterial({
-    uniforms: { edges: { value: target.texture }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams },
-    vertexShader: fullscreen,
-    fragmentShader: INK_FRAGMENT,
-    transparent: true,
+    uniforms,
+    vertexShader: "void main() { gl_Position = vec4(position.xy, 0.0, 1.0); }",
+    fragmentShader,
+    transparent,
     depthTest: false,
     depthWrite: false,
   });
   const quad = new THREE.Mesh(new THREE.PlaneGeometry(2, 2), material);
   quad.frustumCulled = false;
-  const overlay = new THREE.Scene();
-  overlay.add(quad);
-  return { target, rowsTarget, rows, material, overlay, camera: new THREE.Camera() };
+  const scene = new THREE.Scene();
+  scene.add(quad);
+  return scene;
 }
 
 // The face at /face is the one mien draws (crates/mien-render/src/plain_glb.rs):
@@ -476,7 +475,7 @@ function render() {
       edgePass.target.setSize(px, px);
       edgePass.rowsTarget.setSize(px, px);
     }
-    edgePass.material.uniforms.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
+    edgePass.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
       f.outline.visible = false;
