@@ -24,34 +24,36 @@ pub(crate) fn active_list(primitive: &Primitive, weights: &[f32], out: &mut Vec<
 
 /// The primitive's vertices (position, normal, texture coordinates, colour)
 /// morphed by `weights`, as the vertex buffer's bytes; with no weights, the rest shape.
+/// Each vertex is summed from the targets that move it, straight into `out` (kept
+/// from frame to frame, so a frame allocates no vertex data).
 pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>) {
-    let mut positions = primitive.positions.clone();
-    let mut normals = primitive.normals.clone();
-    for t in 0..primitive.target_count() {
-        let w = primitive.weight(weights, t);
-        if w == 0.0 || !w.is_finite() || !primitive.target_moves[t] {
-            continue;
-        }
-        for (p, d) in positions.iter_mut().zip(&primitive.position_deltas[t]) {
-            for (v, dv) in p.iter_mut().zip(d) {
-                *v += w * dv;
-            }
-        }
-        for (n, d) in normals.iter_mut().zip(&primitive.normal_deltas[t]) {
-            for (v, dv) in n.iter_mut().zip(d) {
-                *v += w * dv;
-            }
-        }
-    }
+    let active: Vec<(usize, f32)> = (0..primitive.target_count())
+        .map(|t| (t, primitive.weight(weights, t)))
+        .filter(|&(t, w)| w != 0.0 && w.is_finite() && primitive.target_moves[t])
+        .collect();
     out.clear();
-    out.reserve(positions.len() * crate::pipelines::VERTEX_STRIDE as usize);
-    for (((p, n), uv), c) in positions
+    out.reserve(primitive.positions.len() * crate::pipelines::VERTEX_STRIDE as usize);
+    for (i, (((p, n), uv), c)) in primitive
+        .positions
         .iter()
-        .zip(&normals)
+        .zip(&primitive.normals)
         .zip(&primitive.uvs)
         .zip(&primitive.colours)
+        .enumerate()
     {
-        for v in p.iter().chain(n).chain(uv).chain(c) {
+        let (mut p, mut n) = (*p, *n);
+        for &(t, w) in &active {
+            let delta = |deltas: &[Vec<[f32; 3]>]| deltas[t].get(i).copied().unwrap_or_default();
+            let (dp, dn) = (
+                delta(&primitive.position_deltas),
+                delta(&primitive.normal_deltas),
+            );
+            for k in 0..3 {
+                p[k] += w * dp[k];
+                n[k] += w * dn[k];
+            }
+        }
+        for v in p.iter().chain(&n).chain(uv).chain(c) {
             out.extend_from_slice(&v.to_le_bytes());
         }
     }

@@ -81,12 +81,14 @@ struct Targets {
 /// Which pipelines a primitive draws with.
 type PipelineKey = (MorphPath, Style, Shading);
 
-/// What renders hold in turn: the target of the last size and the pipelines
-/// each morph path, style and shading has needed (built on first use).
+/// What renders hold in turn: the target of the last size, the pipelines
+/// each morph path, style and shading has needed (built on first use), and the
+/// bytes each frame's morph step is written into before it is uploaded.
 #[derive(Default)]
 struct FrameState {
     targets: Option<Targets>,
     pipelines: Vec<(PipelineKey, Pipelines)>,
+    morph_bytes: Vec<u8>,
 }
 
 /// The renderer: a device, its pipelines and an offscreen target.
@@ -336,16 +338,16 @@ impl Renderer {
         });
         if let (Some((scene, weights)), Some(camera)) = (content, &camera) {
             queue.write_buffer(&self.globals, 0, &style::globals(view, camera));
-            let mut scratch = Vec::new();
+            let scratch = &mut state.morph_bytes;
             for p in &scene.primitives {
                 match (&p.active, scene.path) {
                     (Some(active), MorphPath::Gpu) => {
-                        morph::active_list(&p.geometry, weights, &mut scratch);
-                        queue.write_buffer(active, 0, &scratch);
+                        morph::active_list(&p.geometry, weights, scratch);
+                        queue.write_buffer(active, 0, scratch);
                     }
                     _ if p.geometry.target_count() > 0 => {
-                        morph::vertices(&p.geometry, weights, &mut scratch);
-                        queue.write_buffer(&p.vertices, 0, &scratch);
+                        morph::vertices(&p.geometry, weights, scratch);
+                        queue.write_buffer(&p.vertices, 0, scratch);
                     }
                     _ => {}
                 }
