@@ -21,6 +21,9 @@ struct Info<'a> {
     layers: [&'static str; 2],
     rule_sets: Vec<RuleSetInfo<'a>>,
     face: FaceInfo<'a>,
+    /// The styles' lights and colours (`assets/render/looks.ron`), which the page
+    /// draws the face with as `mien render` does.
+    looks: &'static mien_render::Looks,
     timeline: Option<TimelineInfo<'a>>,
 }
 
@@ -101,6 +104,7 @@ pub fn info_json(
             url: "/face",
             weight_count: face.binding.weight_count(),
         },
+        looks: mien_render::Looks::shipped(),
         timeline: content.timeline.as_ref().map(|t| {
             let c = &t.characters[0];
             TimelineInfo {

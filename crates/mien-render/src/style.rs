@@ -5,6 +5,7 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::camera::{Camera, Orbit};
+use crate::looks::Looks;
 
 /// How a face is drawn.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
@@ -30,14 +31,9 @@ impl Style {
         }
     }
 
-    /// The background colour, linear RGB.
+    /// The background colour, linear RGB (`assets/render/looks.ron`).
     pub(crate) fn background(self) -> [f64; 3] {
-        match self {
-            // sRGB (0.56, 0.57, 0.58): a neutral mid grey.
-            Style::Realistic => [0.2747, 0.2831, 0.2918],
-            // sRGB (0.96, 0.94, 0.89): paper.
-            Style::Drawing => [0.9131, 0.8714, 0.7681],
-        }
+        Looks::shipped().of(self).background.map(f64::from)
     }
 }
 
@@ -109,26 +105,27 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
     // drawing's tone bands follow a frontal key from a little above, so they
     // mark only form shadows (under the nose, lips and chin, the sides of the
     // head) and leave both halves of a face at rest alike.
-    let key = match view.style {
-        Style::Realistic => unit([-0.42, 0.55, 0.72]),
-        Style::Drawing => unit([0.0, 0.6, 0.8]),
+    let looks = Looks::shipped();
+    let look = looks.of(view.style);
+    let key = unit(look.key_direction);
+    let fill = unit(looks.fill_direction);
+    let (style, outline) = match view.style {
+        Style::Realistic => (0.0, 0.0),
+        Style::Drawing => (1.0, outline_width(view)),
     };
-    let fill = unit([0.65, 0.05, 0.6]);
-    let (style, bands, outline, specular) = match view.style {
-        Style::Realistic => (0.0, 3.0, 0.0, 0.35),
-        Style::Drawing => (1.0, 3.0, outline_width(view), 0.0),
-    };
+    let (bands, specular) = (looks.tone_bands as f32, look.specular);
+    let rgb1 = |c: [f32; 3]| [c[0], c[1], c[2], 1.0];
     let w = view.width as f32;
     let h = view.height as f32;
     let vectors: [[f32; 4]; 10] = [
         [camera.eye[0], camera.eye[1], camera.eye[2], 1.0],
-        [key[0], key[1], key[2], 1.0],
-        [1.55, 1.47, 1.38, 1.0],
-        [fill[0], fill[1], fill[2], 1.0],
-        [0.32, 0.35, 0.42, 1.0],
-        [0.26, 0.27, 0.30, 1.0],
-        [0.13, 0.11, 0.10, 1.0],
-        [0.018, 0.012, 0.010, 1.0],
+        rgb1(key),
+        rgb1(looks.key_colour),
+        rgb1(fill),
+        rgb1(looks.fill_colour),
+        rgb1(looks.sky),
+        rgb1(looks.ground),
+        rgb1(looks.ink),
         [style, bands, outline, specular],
         [w, h, 1.0 / w, 1.0 / h],
     ];

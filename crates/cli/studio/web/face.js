@@ -10,7 +10,7 @@ let renderer = null;
 let software = false;
 let pixelRatio = 1;
 // What the page asked for last: the look and whether the point is being dragged.
-const view = { size: 512, style: "realistic", dragging: false };
+const view = { size: 512, style: "realistic", dragging: false, bands: 3 };
 // Multisampling is left to a real GPU: on a software rasteriser it would cost most of
 // each frame while dragging.
 function makeRenderer(canvas) {
@@ -38,25 +38,37 @@ const camera = new THREE.PerspectiveCamera(THREE.MathUtils.radToDeg(0.28), 1, 0.
 let faceMeshes = []; // { mesh, outline, slot, surface, edges, morph }
 let faceLoaded = false;
 
-// The looks of `mien render` (crates/mien-render/src/style.rs and shaders/face.wgsl):
-// the same lights, colours and shading, in linear RGB.
+// The looks of `mien render` (assets/render/looks.ron, sent in the studio's info):
+// the same lights, colours and shading, in linear RGB; set by `useLooks` on load.
 const unit = (v) => new THREE.Vector3(...v).normalize();
-const LOOK = {
-  realistic: { background: [0.56, 0.57, 0.58], key: unit([-0.42, 0.55, 0.72]), style: 0, specular: 0.35 },
-  drawing: { background: [0.96, 0.94, 0.89], key: unit([0.0, 0.6, 0.8]), style: 1, specular: 0 },
-};
+const LOOK = {};
 const shared = {
   eye: { value: new THREE.Vector3() },
-  keyDirection: { value: LOOK.realistic.key.clone() },
-  keyColour: { value: new THREE.Vector3(1.55, 1.47, 1.38) },
-  fillDirection: { value: unit([0.65, 0.05, 0.6]) },
-  fillColour: { value: new THREE.Vector3(0.32, 0.35, 0.42) },
-  sky: { value: new THREE.Vector3(0.26, 0.27, 0.3) },
-  ground: { value: new THREE.Vector3(0.13, 0.11, 0.1) },
-  ink: { value: new THREE.Vector3(0.018, 0.012, 0.01) },
+  keyDirection: { value: new THREE.Vector3() },
+  keyColour: { value: new THREE.Vector3() },
+  fillDirection: { value: new THREE.Vector3() },
+  fillColour: { value: new THREE.Vector3() },
+  sky: { value: new THREE.Vector3() },
+  ground: { value: new THREE.Vector3() },
+  ink: { value: new THREE.Vector3() },
   styleParams: { value: new THREE.Vector4(0, 3, 0, 0.35) },
   viewport: { value: new THREE.Vector2(512, 512) },
 };
+
+/** Takes the looks mien sent (see crates/mien-render/src/looks.rs). */
+function useLooks(looks) {
+  for (const [name, style] of [["realistic", 0], ["drawing", 1]]) {
+    const look = looks[name];
+    LOOK[name] = { background: look.background, key: unit(look.key_direction), style, specular: look.specular };
+  }
+  shared.keyColour.value.set(...looks.key_colour);
+  shared.fillDirection.value.copy(unit(looks.fill_direction));
+  shared.fillColour.value.set(...looks.fill_colour);
+  shared.sky.value.set(...looks.sky);
+  shared.ground.value.set(...looks.ground);
+  shared.ink.value.set(...looks.ink);
+  view.bands = looks.tone_bands;
+}
 
 const VERTEX = /* glsl */ `
 #include <common>
@@ -466,9 +478,9 @@ function render() {
   shared.viewport.value.set(size * dpr, size * dpr);
   shared.keyDirection.value.copy(look.key);
   const outlineWidth = Math.max((size * dpr) / 128, 1.5);
-  shared.styleParams.value.set(look.style, 3, look.style ? outlineWidth : 0, look.specular);
+  shared.styleParams.value.set(look.style, view.bands, look.style ? outlineWidth : 0, look.specular);
   for (const { outline } of faceMeshes) outline.visible = view.style === "drawing";
-  renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
+  renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.LinearSRGBColorSpace), 1);
   if (view.style === "drawing" && edgePass) {
     const px = size * dpr;
     if (edgePass.target.width !== px) {
@@ -491,7 +503,7 @@ function render() {
       f.mesh.material = f.surface;
       f.outline.visible = true;
     }
-    renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.SRGBColorSpace), 1);
+    renderer.setClearColor(new THREE.Color().setRGB(...look.background, THREE.LinearSRGBColorSpace), 1);
     renderer.render(scene, camera);
     renderer.autoClear = false;
     renderer.render(edgePass.overlay, edgePass.camera);
@@ -501,15 +513,17 @@ function render() {
   }
 }
 
-// Messages: `load` (the canvas, the face's URL, the device pixel ratio), then `draw` (weights, when they changed, and the look). Draws asked for
-// while one is being made are made once, with the newest; each `drawn` and `shown`
-// answer says how many asks it covers.
+// Messages: `load` (the canvas, the face's URL, the looks, the device pixel ratio),
+// then `draw` (weights, when they changed, and the look). Draws asked for while one is
+// being made are made once, with the newest; each `drawn` and `shown` answer says how
+// many asks it covers.
 let asked = 0;
 let due = false;
 let weights = null;
 onmessage = ({ data }) => {
   if (data.type === "load") {
     pixelRatio = data.pixelRatio;
+    useLooks(data.looks);
     makeRenderer(data.canvas);
     edgePass = makeEdgePass();
     loadFace(data.url).then(

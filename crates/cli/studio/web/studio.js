@@ -225,7 +225,7 @@ function loadFace(info) {
   const canvas = faceCanvas.transferControlToOffscreen();
   const loaded = new Promise((resolve) => (faceLoadedNow = resolve));
   faceWorker.postMessage(
-    { type: "load", canvas, url: info.face.url, pixelRatio: Math.min(window.devicePixelRatio || 1, 2) },
+    { type: "load", canvas, url: info.face.url, looks: info.looks, pixelRatio: Math.min(window.devicePixelRatio || 1, 2) },
     [canvas],
   );
   return loaded;

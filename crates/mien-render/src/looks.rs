@@ -1,0 +1,88 @@
+//! The looks of the two styles (`assets/render/looks.ron`): the lights, colours and
+//! shading settings `mien render` draws with and the studio's page draws with too.
+
+use std::sync::LazyLock;
+
+use serde::{Deserialize, Serialize};
+
+use crate::style::Style;
+
+/// The looks file, embedded.
+const LOOKS_RON: &str = include_str!("../../../assets/render/looks.ron");
+
+/// What differs between the styles.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StyleLook {
+    /// The background, linear RGB.
+    pub background: [f32; 3],
+    /// Toward the key light (not normalised).
+    pub key_direction: [f32; 3],
+    /// The highlight's strength (0: none).
+    pub specular: f32,
+}
+
+/// The looks of both styles and the lights they share.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Looks {
+    /// The file format's version (1).
+    pub version: u32,
+    /// The realistic style's.
+    pub realistic: StyleLook,
+    /// The drawing style's.
+    pub drawing: StyleLook,
+    /// The key light's colour, linear RGB.
+    pub key_colour: [f32; 3],
+    /// Toward the fill light (not normalised).
+    pub fill_direction: [f32; 3],
+    /// The fill light's colour.
+    pub fill_colour: [f32; 3],
+    /// The hemisphere light above.
+    pub sky: [f32; 3],
+    /// The hemisphere light below.
+    pub ground: [f32; 3],
+    /// The drawing's ink.
+    pub ink: [f32; 3],
+    /// The drawing's tone bands.
+    pub tone_bands: u32,
+}
+
+static LOOKS: LazyLock<Looks> = LazyLock::new(|| {
+    ron::from_str(LOOKS_RON).expect("assets/render/looks.ron reads (checked by a test)")
+});
+
+impl Looks {
+    /// The shipped looks.
+    pub fn shipped() -> &'static Looks {
+        &LOOKS
+    }
+
+    /// The look of `style`.
+    pub fn of(&self, style: Style) -> &StyleLook {
+        match style {
+            Style::Realistic => &self.realistic,
+            Style::Drawing => &self.drawing,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_looks_read() {
+        let looks: Looks = ron::from_str(LOOKS_RON).unwrap();
+        assert_eq!(looks.version, 1);
+        assert_eq!(looks.tone_bands, 3);
+        assert_eq!(Looks::shipped().of(Style::Drawing).specular, 0.0);
+        assert!(
+            looks
+                .realistic
+                .background
+                .iter()
+                .all(|c| (0.0..=1.0).contains(c))
+        );
+    }
+}
