@@ -66,6 +66,14 @@ impl Material {
     pub fn is_opaque(&self) -> bool {
         !matches!(self.blend, Blend::Transparent)
     }
+
+    /// The highlight, from the roughness: its shininess (a Blinn–Phong exponent, 90
+    /// polished to 6 rough) and its strength (energy-normalised, weaker when rough).
+    pub fn shine(&self) -> [f32; 2] {
+        let roughness = self.roughness.clamp(0.05, 1.0);
+        let shininess = 90.0 + (6.0 - 90.0) * roughness;
+        [shininess, (1.15 - roughness) * (shininess + 8.0) / 8.0]
+    }
 }
 
 /// Where a primitive's morph weights come from.

@@ -21,8 +21,9 @@ use crate::image::Image;
 ///
 /// Each mesh's `extras.mien` is `{"offset": K, "count": N}` when its weights are the
 /// binding's weight buffer from `K` on (targets past `N` rest at 0), else
-/// `{"fixed": true}` (its `weights` hold them). Each material's `extras.mien.id` is
-/// its identity in the source (the drawing style inks where it changes).
+/// `{"fixed": true}` (its `weights` hold them). Each material's `extras.mien` holds its
+/// identity in the source (`id`: the drawing style inks where it changes) and its
+/// highlight (`shine`: shininess and strength, as the renderer shades it).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
     let geometry = Geometry::from_face(face, binding)?;
     let mut out = BufferWriter::default();
@@ -123,7 +124,7 @@ fn material(primitive: &Primitive) -> Value {
     let mut material = json!({
         "pbrMetallicRoughness": pbr,
         "doubleSided": m.double_sided,
-        "extras": { "mien": { "id": m.id } },
+        "extras": { "mien": { "id": m.id, "shine": m.shine() } },
     });
     match m.blend {
         Blend::Opaque => {}

@@ -135,8 +135,7 @@ impl FaceScene {
             });
             let mut material = [0u8; MATERIAL_SIZE as usize];
             // The highlight's sharpness and strength (the shader's once per material).
-            let roughness = p.material.roughness.clamp(0.05, 1.0);
-            let shininess = 90.0 + (6.0 - 90.0) * roughness;
+            let [shininess, strength] = p.material.shine();
             let values = [
                 p.material.base_colour[0],
                 p.material.base_colour[1],
@@ -151,7 +150,7 @@ impl FaceScene {
                 },
                 p.material.normal_map.map_or(0.0, |(_, scale)| scale),
                 shininess,
-                (1.15 - roughness) * (shininess + 8.0) / 8.0,
+                strength,
                 0.0,
                 0.0,
             ];

@@ -125,7 +125,8 @@ uniform sampler2D map;
 uniform float hasMap;
 uniform float alphaCutoff;
 uniform float blended;
-uniform float roughness;
+// The highlight as mien shades the material: shininess and strength (its extras).
+uniform vec2 shine;
 uniform float outline;
 varying vec3 vWorld;
 varying vec3 vNormal;
@@ -146,14 +147,11 @@ vec3 realistic(vec3 n, vec3 v, vec3 base) {
   vec3 f = clamp((vec3(dot(n, fillDirection)) + wrap) / (1.0 + wrap), 0.0, 1.0);
   vec3 hemi = mix(ground, sky, n.y * 0.5 + 0.5);
   vec3 diffuse = base * (keyColour * k * k + fillColour * f * f + hemi);
-  float r = clamp(roughness, 0.05, 1.0);
   vec3 h = normalize(keyDirection + v);
-  float shininess = mix(90.0, 6.0, r);
   float c = 1.0 - max(dot(h, v), 0.0);
   float c2 = c * c;
   float fresnel = 0.04 + 0.96 * c2 * c2 * c;
-  float spec = pow(max(dot(n, h), 0.0), shininess) * styleParams.w * (1.15 - r) * fresnel
-      * (shininess + 8.0) / 8.0;
+  float spec = pow(max(dot(n, h), 0.0), shine.x) * styleParams.w * shine.y * fresnel;
   float g = 1.0 - max(dot(n, v), 0.0);
   float rim = g * g * g * g * 0.06;
   vec3 colour = diffuse + keyColour * spec + sky * rim;
@@ -200,7 +198,7 @@ function faceMaterial(original, outline) {
       hasMap: { value: map ? 1 : 0 },
       alphaCutoff: { value: original && original.alphaTest > 0 ? original.alphaTest : -1 },
       blended: { value: blended ? 1 : 0 },
-      roughness: { value: original && original.roughness !== undefined ? original.roughness : 1 },
+      shine: { value: new THREE.Vector2(...(original && original.userData.mien ? original.userData.mien.shine : [6, 0.15])) },
       outline: { value: outline ? 1 : 0 },
     },
     vertexShader: VERTEX,
