@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Scores `mien lipsync --audio X --fps 100 --format json` against phone alignments by
 the rule of issue 12: each frame's top viseme mapped to Rhubarb's shapes, exact shape and
-openness frame by frame, and p/b/m closed when a run with PP on top overlaps it (±50 ms).
+openness frame by frame, and p/b/m (a run of touching PP cues) closed when a run with PP
+on top overlaps it (±50 ms).
 
 Usage: score.py MIEN_BINARY DIR...   (every NAME.wav with a NAME.TextGrid in each DIR)
 
@@ -52,7 +53,15 @@ def score(mien, grid, wav):
         exact += SHAPE[truth] == SHAPE[v]
         opened += openness(SHAPE[truth]) == openness(SHAPE[v])
     pp = [i / FPS for i, v in enumerate(track) if v == "PP"]
-    bil = [r for r in ref if r[2] == "PP"]
+    # Touching PP cues are one closure (TIMIT's closure and release, "bcl b").
+    bil = []
+    for r in ref:
+        if r[2] != "PP":
+            continue
+        if bil and r[0] <= bil[-1][1] + 1e-9:
+            bil[-1] = (bil[-1][0], max(bil[-1][1], r[1]), "PP")
+        else:
+            bil.append(r)
     closed = sum(any(r[0] - 0.05 <= t <= r[1] + 0.05 for t in pp) for r in bil)
     return n, exact, opened, len(bil), closed
 

@@ -5,8 +5,9 @@
 //! Both tracks are reduced to Rhubarb's shape letters at each frame. A viseme becomes a
 //! shape by [`shape_of`] (`sil`→X, `PP`→A, `FF`→G, `TH DD kk CH SS nn RR ih`→B, `aa`→D,
 //! `E`→C, `oh`→E, `ou`→F), and a shape an openness class: closed {A, X}, mid
-//! {B, E, F, G, H}, open {C, D}. A bilabial of the reference counts as closed when the
-//! scored track shows `PP` on some frame within [`BILABIAL_WINDOW_S`] of it.
+//! {B, E, F, G, H}, open {C, D}. A bilabial of the reference (a run of touching `PP`
+//! cues) counts as closed when the scored track shows `PP` on some frame within
+//! [`BILABIAL_WINDOW_S`] of it.
 
 use mien_core::Viseme;
 
@@ -14,6 +15,20 @@ use crate::VisemeTrack;
 
 /// How far from a reference p/b/m a `PP` frame may be and still close it, in seconds.
 pub const BILABIAL_WINDOW_S: f64 = 0.05;
+
+/// The reference's lip closures, (start, end) in seconds: each run of touching `PP`
+/// cues is one (a TIMIT stop's closure and release, `bcl b`, are two phones of one
+/// closure).
+fn bilabial_runs(reference: &VisemeTrack) -> Vec<(f64, f64)> {
+    let mut runs: Vec<(f64, f64)> = Vec::new();
+    for cue in reference.cues().iter().filter(|c| c.viseme == Viseme::PP) {
+        match runs.last_mut() {
+            Some(last) if cue.start_s <= last.1 + 1e-9 => last.1 = last.1.max(cue.end_s),
+            _ => runs.push((cue.start_s, cue.end_s)),
+        }
+    }
+    runs
+}
 
 /// Rhubarb's mouth shape for a viseme.
 pub fn shape_of(viseme: Viseme) -> char {
@@ -67,10 +82,10 @@ impl LipsyncScore {
             score.exact += usize::from(a == b);
             score.openness += usize::from(openness_of(a) == openness_of(b));
         }
-        for cue in reference.cues().iter().filter(|c| c.viseme == Viseme::PP) {
+        for (start_s, end_s) in bilabial_runs(reference) {
             score.bilabials += 1;
-            let from = ((cue.start_s - BILABIAL_WINDOW_S) * fps).ceil().max(0.0) as usize;
-            let to = ((cue.end_s + BILABIAL_WINDOW_S) * fps).floor().max(0.0) as usize;
+            let from = ((start_s - BILABIAL_WINDOW_S) * fps).ceil().max(0.0) as usize;
+            let to = ((end_s + BILABIAL_WINDOW_S) * fps).floor().max(0.0) as usize;
             let closed = frames
                 .get(from..=to.min(frames.len().saturating_sub(1)))
                 .is_some_and(|f| f.contains(&Viseme::PP));
@@ -169,5 +184,23 @@ mod tests {
         let s = LipsyncScore::of_frames(&reference, &late, fps);
         assert_eq!(s.bilabials_closed, 0);
         assert!((s.exact_percent() - 700.0 / 9.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn touching_bilabial_cues_are_one_closure() {
+        // TIMIT's "bcl b": a closure and its release, two PP cues that touch; then a
+        // vowel and a second, separate m.
+        let reference = track(&[
+            (0.0, 0.2, Viseme::Sil),
+            (0.2, 0.3, Viseme::PP),
+            (0.3, 0.4, Viseme::PP),
+            (0.4, 0.8, Viseme::Aa),
+            (0.8, 0.9, Viseme::PP),
+            (0.9, 1.0, Viseme::Sil),
+        ]);
+        let mut frames = [Viseme::Aa; 10];
+        frames[3] = Viseme::PP;
+        let s = LipsyncScore::of_frames(&reference, &frames, 10.0);
+        assert_eq!((s.bilabials, s.bilabials_closed), (2, 1));
     }
 }
