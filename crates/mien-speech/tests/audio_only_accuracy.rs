@@ -6,8 +6,8 @@
 //!
 //! For tuning, `MIEN_FALLBACK_RON=FILE` scores with other parameters, and
 //! `MIEN_TUNING_DIR=DIR` also scores every `NAME.wav` with a `NAME.TextGrid` or a TIMIT
-//! `NAME.phn` beside it anywhere under `DIR` (a TIMIT tree as it comes; printed, not held
-//! to the floors).
+//! `NAME.phn` beside it anywhere under `DIR` (a TIMIT tree with RIFF WAV files, as
+//! NLTK's sample has them; printed, not held to the floors).
 
 use std::path::{Path, PathBuf};
 
