@@ -76,6 +76,18 @@ fn a_flag_that_does_not_apply_is_an_error() {
             ],
             "--loudness-jaw",
         ),
+        (
+            vec![
+                "lipsync",
+                "--phonemes",
+                &grid,
+                "--audio",
+                &wav,
+                "--audio-fallback",
+                "any.ron",
+            ],
+            "--audio-fallback",
+        ),
     ] {
         let out = mien(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
@@ -86,6 +98,56 @@ fn a_flag_that_does_not_apply_is_an_error() {
         );
         assert!(out.stdout.is_empty());
     }
+}
+
+#[test]
+fn the_analysis_parameters_can_be_given_as_a_file() {
+    let dir = scratch("audio-fallback-file");
+    let wav = voice("en_bread.wav");
+    let shipped = std::fs::read_to_string(root().join("assets/speech/audio_fallback.ron")).unwrap();
+    let track = |file: Option<&std::path::Path>| {
+        let mut args = vec![
+            "lipsync".to_owned(),
+            "--audio".to_owned(),
+            wav.clone(),
+            "--visemes".to_owned(),
+        ];
+        if let Some(f) = file {
+            args.extend(["--audio-fallback".to_owned(), f.display().to_string()]);
+        }
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        mien(&args)
+    };
+    let builtin = track(None);
+    assert!(builtin.status.success(), "{}", stderr(&builtin));
+    // A copy of the shipped file gives the built-in track ...
+    let copy = dir.join("copy.ron");
+    std::fs::write(&copy, &shipped).unwrap();
+    let same = track(Some(&copy));
+    assert!(same.status.success(), "{}", stderr(&same));
+    assert_eq!(same.stdout, builtin.stdout);
+    // ... an edited one another (the gate opening far lower: more of the line speaks) ...
+    let edited = dir.join("edited.ron");
+    let open = "open_below_reference_db: 28.0,";
+    assert!(shipped.contains(open));
+    std::fs::write(
+        &edited,
+        shipped.replace(open, "open_below_reference_db: 5.0,"),
+    )
+    .unwrap();
+    let other = track(Some(&edited));
+    assert!(other.status.success(), "{}", stderr(&other));
+    assert_ne!(other.stdout, builtin.stdout);
+    // ... and a bad value is an error at its line and column, exit 2, nothing printed.
+    let bad = dir.join("bad.ron");
+    let window = "window_s: 0.03,";
+    let line = shipped.lines().position(|l| l.contains(window)).unwrap() + 1;
+    std::fs::write(&bad, shipped.replace(window, "window_s: -1.0,")).unwrap();
+    let refused = track(Some(&bad));
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(refused.stdout.is_empty());
+    let err = stderr(&refused);
+    assert!(err.contains(&format!("bad.ron:{line}:")), "{err}");
 }
 
 #[test]

@@ -114,6 +114,11 @@ pub struct LipsyncArgs {
     /// Coarticulation parameters (RON, like assets/speech/coarticulation.ron) instead of the built-in ones.
     #[arg(long, value_name = "FILE")]
     coarticulation: Option<PathBuf>,
+
+    /// Audio analysis parameters (RON, like assets/speech/audio_fallback.ron) instead of
+    /// the built-in ones: for the audio-only fallback, and for --loudness-jaw's envelope.
+    #[arg(long, value_name = "FILE")]
+    audio_fallback: Option<PathBuf>,
 }
 
 fn parse_input_format(s: &str) -> Result<InputFormat, String> {
@@ -143,6 +148,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         args.coarticulation.as_deref(),
         access,
     )?;
+    let analysis = load_analysis(args.audio_fallback.as_deref(), access)?;
     let Some(phonemes) = &args.phonemes else {
         let (path, decoded) = audio.as_ref().ok_or_else(|| {
             CliError::input(
@@ -151,7 +157,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         })?;
         eprintln!("mien: note: {FALLBACK_NOTE}");
         crate::fps_arg::checked_frame_count(decoded.duration_s(), fps)?;
-        let fallback = analyse_fallback(decoded, fps, &AudioFallbackParams::builtin())
+        let fallback = analyse_fallback(decoded, fps, &analysis)
             .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
         let text = if args.cues || args.visemes {
             // The analyser's result as a timed viseme track: a cue file to save, reuse
@@ -239,9 +245,8 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         let motion = SpeechMotion::new(&mapped.track, &params);
         let envelope = match (&audio, args.loudness_jaw) {
             (Some((path, decoded)), true) => {
-                let mut envelope =
-                    LoudnessEnvelope::compute(decoded, fps, &AudioFallbackParams::builtin())
-                        .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
+                let mut envelope = LoudnessEnvelope::compute(decoded, fps, &analysis)
+                    .map_err(|e| CliError::input(format!("{}: {e}", shown(path))))?;
                 envelope.jaw_scaling_enabled = true;
                 Some(envelope)
             }
@@ -285,6 +290,12 @@ fn check_flags(args: &LipsyncArgs) -> Result<(), CliError> {
             return refuse(flag, why);
         }
     }
+    if args.phonemes.is_some() && args.audio_fallback.is_some() && !args.loudness_jaw {
+        return refuse(
+            "--audio-fallback",
+            "with --phonemes unless --loudness-jaw: the cues, not the audio analysis, drive the mouth",
+        );
+    }
     if args.cues || args.visemes {
         let mode = if args.cues { "--cues" } else { "--visemes" };
         let frame_flags = [
@@ -303,6 +314,20 @@ fn check_flags(args: &LipsyncArgs) -> Result<(), CliError> {
         }
     }
     Ok(())
+}
+
+/// Reads the audio analysis parameters, or the built-in ones where none is given.
+fn load_analysis(
+    path: Option<&Path>,
+    access: &FileAccess,
+) -> Result<AudioFallbackParams, CliError> {
+    match path {
+        None => Ok(AudioFallbackParams::builtin()),
+        Some(p) => {
+            let text = input_file::read_text(access, p, "the audio fallback parameters")?;
+            AudioFallbackParams::from_ron(&shown(p), &text).map_err(CliError::input)
+        }
+    }
 }
 
 /// Reads coarticulation files, or the built-in ones where none is given.
