@@ -8,7 +8,7 @@
 //! needs no decoders, and shows the face `mien render` draws and frames, not its own
 //! reading of the file.
 
-use mien_rig::material::Wrap;
+use mien_rig::material::{GLTF_LINEAR, GLTF_LINEAR_MIPMAP_LINEAR, GLTF_NEAREST};
 use mien_rig::{BufferWriter, Face, RigBinding};
 use serde_json::{Value, json};
 
@@ -37,11 +37,12 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
             .to_png()?;
         let view = out.view(&png, None);
         images.push(json!({ "bufferView": view, "mimeType": "image/png" }));
+        let sampler = &texture.sampler;
         samplers.push(json!({
-            "magFilter": if texture.sampler.nearest { 9728 } else { 9729 },
-            "minFilter": 9987,
-            "wrapS": wrap(texture.sampler.wrap_s),
-            "wrapT": wrap(texture.sampler.wrap_t),
+            "magFilter": if sampler.nearest { GLTF_NEAREST } else { GLTF_LINEAR },
+            "minFilter": GLTF_LINEAR_MIPMAP_LINEAR,
+            "wrapS": sampler.wrap_s.gltf_code(),
+            "wrapT": sampler.wrap_t.gltf_code(),
         }));
         textures.push(json!({ "source": images.len() - 1, "sampler": samplers.len() - 1 }));
     }
@@ -97,17 +98,11 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
         document["textures"] = Value::Array(textures);
         document["samplers"] = Value::Array(samplers);
     }
-    let text = serde_json::to_vec(&document).map_err(|e| RenderError::Png(e.to_string()))?;
-    Ok(mien_rig::write_glb(&text, &out.bin))
-}
-
-/// The glTF sampler wrap code of `wrap`.
-fn wrap(wrap: Wrap) -> u32 {
-    match wrap {
-        Wrap::Repeat => 10497,
-        Wrap::MirroredRepeat => 33648,
-        Wrap::ClampToEdge => 33071,
-    }
+    // A JSON value always prints.
+    Ok(mien_rig::write_glb(
+        document.to_string().as_bytes(),
+        &out.bin,
+    ))
 }
 
 /// The glTF material of `primitive`.

@@ -29,6 +29,38 @@ pub enum Wrap {
     ClampToEdge,
 }
 
+impl Wrap {
+    /// The wrap of a glTF sampler's `wrapS`/`wrapT` code; glTF's default, `REPEAT`,
+    /// for none or one it does not define.
+    pub fn from_gltf(code: Option<u64>) -> Wrap {
+        match code {
+            Some(CLAMP_TO_EDGE) => Wrap::ClampToEdge,
+            Some(MIRRORED_REPEAT) => Wrap::MirroredRepeat,
+            _ => Wrap::Repeat,
+        }
+    }
+
+    /// Its glTF sampler code.
+    pub fn gltf_code(self) -> u64 {
+        match self {
+            Wrap::Repeat => REPEAT,
+            Wrap::MirroredRepeat => MIRRORED_REPEAT,
+            Wrap::ClampToEdge => CLAMP_TO_EDGE,
+        }
+    }
+}
+
+/// glTF's sampler codes (the OpenGL enums it takes).
+const REPEAT: u64 = 10497;
+const MIRRORED_REPEAT: u64 = 33648;
+const CLAMP_TO_EDGE: u64 = 33071;
+/// glTF's `NEAREST` magnification filter.
+pub const GLTF_NEAREST: u64 = 9728;
+/// glTF's `LINEAR` magnification filter.
+pub const GLTF_LINEAR: u64 = 9729;
+/// glTF's `LINEAR_MIPMAP_LINEAR` minification filter.
+pub const GLTF_LINEAR_MIPMAP_LINEAR: u64 = 9987;
+
 /// How a texture is sampled.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Sampler {
@@ -205,15 +237,11 @@ fn texture_slot(info: &Value, textures: &[Value], samplers: &[Value]) -> Option<
         }
     }
     let s = index(t.get("sampler")).and_then(|s| samplers.get(s));
-    let wrap = |name: &str| match s.and_then(|s| s.get(name)).and_then(Value::as_u64) {
-        Some(33071) => Wrap::ClampToEdge,
-        Some(33648) => Wrap::MirroredRepeat,
-        _ => Wrap::Repeat,
-    };
+    let code = |name: &str| s.and_then(|s| s.get(name)).and_then(Value::as_u64);
     let sampler = Sampler {
-        wrap_s: wrap("wrapS"),
-        wrap_t: wrap("wrapT"),
-        nearest: s.and_then(|s| s.get("magFilter")).and_then(Value::as_u64) == Some(9728),
+        wrap_s: Wrap::from_gltf(code("wrapS")),
+        wrap_t: Wrap::from_gltf(code("wrapT")),
+        nearest: code("magFilter") == Some(GLTF_NEAREST),
     };
     Some(TextureSlot {
         texture,
