@@ -5,9 +5,9 @@
 use serde_json::{Value, json};
 
 /// `ARRAY_BUFFER`: a view of vertex attributes.
-const ARRAY_BUFFER: u32 = 34962;
+pub const ARRAY_BUFFER: u32 = 34962;
 /// `ELEMENT_ARRAY_BUFFER`: a view of indices.
-const ELEMENT_ARRAY_BUFFER: u32 = 34963;
+pub const ELEMENT_ARRAY_BUFFER: u32 = 34963;
 
 /// A buffer's bytes, views and accessors as they grow.
 #[derive(Debug, Default)]
@@ -35,12 +35,17 @@ impl BufferWriter {
         self.views.len() - 1
     }
 
+    /// Appends the accessor `accessor` (which names its view); returns its index.
+    pub fn accessor(&mut self, accessor: Value) -> usize {
+        self.accessors.push(accessor);
+        self.accessors.len() - 1
+    }
+
     /// Appends `bytes` as a view with no target and the accessor `accessor` on it;
     /// returns the accessor's index.
     pub fn raw(&mut self, bytes: &[u8], mut accessor: Value) -> usize {
         accessor["bufferView"] = json!(self.view(bytes, None));
-        self.accessors.push(accessor);
-        self.accessors.len() - 1
+        self.accessor(accessor)
     }
 
     /// Appends float vertex attributes of `kind` (`VEC2`, `VEC3`, `VEC4`); returns
@@ -54,13 +59,12 @@ impl BufferWriter {
         };
         let bytes: Vec<u8> = values.iter().flat_map(|v| v.to_le_bytes()).collect();
         let view = self.view(&bytes, Some(ARRAY_BUFFER));
-        self.accessors.push(json!({
+        self.accessor(json!({
             "bufferView": view,
             "componentType": 5126,
             "count": values.len() / width,
             "type": kind,
-        }));
-        self.accessors.len() - 1
+        }))
     }
 
     /// Appends float `VEC3`s, with their `min` and `max` where `bounded` (glTF asks
@@ -86,13 +90,12 @@ impl BufferWriter {
     pub fn indices(&mut self, indices: &[u32]) -> usize {
         let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
         let view = self.view(&bytes, Some(ELEMENT_ARRAY_BUFFER));
-        self.accessors.push(json!({
+        self.accessor(json!({
             "bufferView": view,
             "componentType": 5125,
             "count": indices.len(),
             "type": "SCALAR",
-        }));
-        self.accessors.len() - 1
+        }))
     }
 }
 

@@ -7,8 +7,9 @@
 use serde_json::{Value, json};
 
 use crate::Face;
+use crate::buffer_writer::{ARRAY_BUFFER, BufferWriter, ELEMENT_ARRAY_BUFFER};
 use crate::container;
-use crate::material::AlphaMode;
+use crate::material::{AlphaMode, GLTF_LINEAR, GLTF_LINEAR_MIPMAP_LINEAR};
 
 /// How [`rewrite`] writes the face.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -36,12 +37,11 @@ pub struct Rewrite {
     pub normal_png: Option<Vec<u8>>,
 }
 
-/// The BIN chunk being written and the JSON lists that describe it.
+/// The BIN chunk being written and the JSON lists that describe it: mien's buffer
+/// writer, with views meshopt-compressed where asked.
 #[derive(Default)]
 struct Writer {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
+    out: BufferWriter,
     meshopt: bool,
 }
 
@@ -55,39 +55,34 @@ impl Writer {
         target: Option<u32>,
         encoded: Option<(Vec<u8>, &str)>,
     ) -> usize {
-        let mut view = json!({"buffer": 0, "byteLength": data.len()});
-        match encoded.filter(|_| self.meshopt) {
+        let index = match encoded.filter(|_| self.meshopt) {
             Some((stream, mode)) => {
-                self.bin.resize(self.bin.len().next_multiple_of(4), 0);
-                let offset = self.bin.len();
-                self.bin.extend_from_slice(&stream);
+                let bin = &mut self.out.bin;
+                bin.resize(bin.len().next_multiple_of(4), 0);
+                let offset = bin.len();
+                bin.extend_from_slice(&stream);
                 // The fallback buffer (1) holds nothing: readers decode the stream.
-                view["buffer"] = json!(1);
-                view["byteOffset"] = json!(0);
+                let mut view = json!({"buffer": 1, "byteOffset": 0, "byteLength": data.len()});
                 view["extensions"] = json!({"EXT_meshopt_compression": {
                     "buffer": 0, "byteOffset": offset, "byteLength": stream.len(),
                     "byteStride": stride, "count": data.len() / stride, "mode": mode
                 }});
+                if let Some(t) = target {
+                    view["target"] = json!(t);
+                }
+                self.out.views.push(view);
+                self.out.views.len() - 1
             }
-            None => {
-                self.bin.resize(self.bin.len().next_multiple_of(4), 0);
-                view["byteOffset"] = json!(self.bin.len());
-                self.bin.extend_from_slice(data);
-            }
+            None => self.out.view(data, target),
+        };
+        if target == Some(ARRAY_BUFFER) {
+            self.out.views[index]["byteStride"] = json!(stride);
         }
-        if mode_is_attribute(target) {
-            view["byteStride"] = json!(stride);
-        }
-        if let Some(t) = target {
-            view["target"] = json!(t);
-        }
-        self.views.push(view);
-        self.views.len() - 1
+        index
     }
 
     fn accessor(&mut self, accessor: Value) -> usize {
-        self.accessors.push(accessor);
-        self.accessors.len() - 1
+        self.out.accessor(accessor)
     }
 
     /// Vertex vectors: floats, or normalised shorts/bytes; returns the accessor.
@@ -101,7 +96,7 @@ impl Writer {
         let view = self.view(
             &bytes,
             stride,
-            Some(34962),
+            Some(ARRAY_BUFFER),
             stream.map(|s| (s, "ATTRIBUTES")),
         );
         let mut accessor = json!({
@@ -117,10 +112,6 @@ impl Writer {
         }
         self.accessor(accessor)
     }
-}
-
-fn mode_is_attribute(target: Option<u32>) -> bool {
-    target == Some(34962)
 }
 
 /// How a vector attribute is stored.
@@ -316,7 +307,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 let stream = meshopt::encode_vertex_buffer(&values)
                     .ok()
                     .map(|s| (s, "ATTRIBUTES"));
-                let view = w.view(&uv, 8, Some(34962), stream);
+                let view = w.view(&uv, 8, Some(ARRAY_BUFFER), stream);
                 attributes["TEXCOORD_0"] = json!(w.accessor(json!({
                     "bufferView": view, "componentType": 5126, "count": positions.len(), "type": "VEC2"
                 })));
@@ -412,7 +403,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             let stream = meshopt::encode_index_buffer(&p.indices, positions.len())
                 .ok()
                 .map(|s| (s, "TRIANGLES"));
-            let view = w.view(&index_bytes, 4, Some(34963), stream);
+            let view = w.view(&index_bytes, 4, Some(ELEMENT_ARRAY_BUFFER), stream);
             let indices = w.accessor(json!({
                 "bufferView": view, "componentType": 5125, "count": p.indices.len(), "type": "SCALAR"
             }));
@@ -516,7 +507,10 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         }
         document["images"] = json!(images);
         document["textures"] = json!(textures);
-        document["samplers"] = json!([{"magFilter": 9729, "minFilter": 9987}]);
+        document["samplers"] = json!([{
+            "magFilter": GLTF_LINEAR,
+            "minFilter": GLTF_LINEAR_MIPMAP_LINEAR
+        }]);
     }
     let mut extensions = Vec::new();
     if options.quantize {
@@ -532,11 +526,15 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         document["extensionsUsed"] = json!(extensions);
         document["extensionsRequired"] = json!(extensions);
     }
-    w.bin.resize(w.bin.len().next_multiple_of(4), 0);
-    let mut buffers = vec![json!({"byteLength": w.bin.len()})];
+    let BufferWriter {
+        mut bin,
+        views,
+        accessors,
+    } = w.out;
+    bin.resize(bin.len().next_multiple_of(4), 0);
+    let mut buffers = vec![json!({"byteLength": bin.len()})];
     if options.meshopt {
-        let fallback: usize = w
-            .views
+        let fallback: usize = views
             .iter()
             .filter(|v| v["buffer"] == json!(1))
             .map(|v| v["byteLength"].as_u64().unwrap_or(0) as usize)
@@ -548,10 +546,9 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         }));
     }
     document["buffers"] = json!(buffers);
-    document["bufferViews"] = json!(w.views);
-    document["accessors"] = json!(w.accessors);
-    let json = serde_json::to_vec(&document).unwrap_or_default();
-    container::write_glb(&json, &w.bin)
+    document["bufferViews"] = json!(views);
+    document["accessors"] = json!(accessors);
+    container::write_glb(document.to_string().as_bytes(), &bin)
 }
 
 fn unit(v: [f32; 3]) -> [f32; 3] {
