@@ -10,27 +10,39 @@ pub(crate) fn active_list(primitive: &Primitive, weights: &[f32], out: &mut Vec<
     out.clear();
     out.extend_from_slice(&[0; 8]);
     let mut count = 0u32;
-    for t in 0..primitive.target_count() {
-        let w = primitive.weight(weights, t);
-        if w != 0.0 && w.is_finite() && primitive.target_moves[t] {
-            out.extend_from_slice(&(t as u32).to_le_bytes());
-            out.extend_from_slice(&w.to_le_bytes());
-            count += 1;
-        }
+    for (t, w) in active_targets(primitive, weights) {
+        out.extend_from_slice(&(t as u32).to_le_bytes());
+        out.extend_from_slice(&w.to_le_bytes());
+        count += 1;
     }
     out[0..4].copy_from_slice(&count.to_le_bytes());
     out[4..8].copy_from_slice(&(primitive.positions.len() as u32).to_le_bytes());
 }
 
-/// The primitive's vertices (position, normal, texture coordinates, colour)
-/// morphed by `weights`, as the vertex buffer's bytes; with no weights, the rest shape.
-/// Each vertex is summed from the targets that move it, straight into `out` (kept
-/// from frame to frame, so a frame allocates no vertex data).
-pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>) {
-    let active: Vec<(usize, f32)> = (0..primitive.target_count())
+/// The targets `weights` move: `(target, weight)` for each whose weight is not zero
+/// and that moves something.
+fn active_targets<'a>(
+    primitive: &'a Primitive,
+    weights: &'a [f32],
+) -> impl Iterator<Item = (usize, f32)> + 'a {
+    (0..primitive.target_count())
         .map(|t| (t, primitive.weight(weights, t)))
         .filter(|&(t, w)| w != 0.0 && w.is_finite() && primitive.target_moves[t])
-        .collect();
+}
+
+/// The primitive's vertices (position, normal, texture coordinates, colour)
+/// morphed by `weights`, as the vertex buffer's bytes; with no weights, the rest shape.
+/// Each vertex is summed from the targets that move it, straight into `out`; `out`
+/// and `active` (the targets that move, found once) are kept from frame to frame, so
+/// a frame allocates nothing.
+pub(crate) fn vertices(
+    primitive: &Primitive,
+    weights: &[f32],
+    active: &mut Vec<(usize, f32)>,
+    out: &mut Vec<u8>,
+) {
+    active.clear();
+    active.extend(active_targets(primitive, weights));
     out.clear();
     out.reserve(primitive.positions.len() * crate::pipelines::VERTEX_STRIDE as usize);
     for (i, (((p, n), uv), c)) in primitive
@@ -42,7 +54,7 @@ pub(crate) fn vertices(primitive: &Primitive, weights: &[f32], out: &mut Vec<u8>
         .enumerate()
     {
         let (mut p, mut n) = (*p, *n);
-        for &(t, w) in &active {
+        for &(t, w) in active.iter() {
             let delta = |deltas: &[Vec<[f32; 3]>]| deltas[t].get(i).copied().unwrap_or_default();
             let (dp, dn) = (
                 delta(&primitive.position_deltas),
@@ -120,7 +132,12 @@ mod tests {
     #[test]
     fn cpu_morphing_sums_weighted_deltas() {
         let mut out = Vec::new();
-        vertices(&primitive(), &[0.0, 0.5, 0.0, 0.25], &mut out);
+        vertices(
+            &primitive(),
+            &[0.0, 0.5, 0.0, 0.25],
+            &mut Vec::new(),
+            &mut out,
+        );
         let floats: Vec<f32> = words(&out).into_iter().map(f32::from_bits).collect();
         assert_eq!(
             floats,

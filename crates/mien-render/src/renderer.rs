@@ -83,12 +83,14 @@ type PipelineKey = (MorphPath, Style, Shading);
 
 /// What renders hold in turn: the target of the last size, the pipelines
 /// each morph path, style and shading has needed (built on first use), and the
-/// bytes each frame's morph step is written into before it is uploaded.
+/// bytes each frame's morph step is written into before it is uploaded (with the
+/// CPU path's list of the targets that move).
 #[derive(Default)]
 struct FrameState {
     targets: Option<Targets>,
     pipelines: Vec<(PipelineKey, Pipelines)>,
     morph_bytes: Vec<u8>,
+    morph_targets: Vec<(usize, f32)>,
 }
 
 /// The renderer: a device, its pipelines and an offscreen target.
@@ -338,7 +340,7 @@ impl Renderer {
         });
         if let (Some((scene, weights)), Some(camera)) = (content, &camera) {
             queue.write_buffer(&self.globals, 0, &style::globals(view, camera));
-            let scratch = &mut state.morph_bytes;
+            let (scratch, active) = (&mut state.morph_bytes, &mut state.morph_targets);
             for p in &scene.primitives {
                 match (&p.active, scene.path) {
                     (Some(active), MorphPath::Gpu) => {
@@ -346,7 +348,7 @@ impl Renderer {
                         queue.write_buffer(active, 0, scratch);
                     }
                     _ if p.geometry.target_count() > 0 => {
-                        morph::vertices(&p.geometry, weights, scratch);
+                        morph::vertices(&p.geometry, weights, active, scratch);
                         queue.write_buffer(&p.vertices, 0, scratch);
                     }
                     _ => {}

@@ -117,7 +117,7 @@ impl FaceScene {
                 .normal_map
                 .and_then(|(t, _)| textures.get(t))
                 .unwrap_or(&flat);
-            morph::vertices(&p, &[], &mut scratch);
+            morph::vertices(&p, &[], &mut Vec::new(), &mut scratch);
             let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
                 label: Some("vertices"),
                 contents: &scratch,
