@@ -465,9 +465,15 @@ pub fn analyse_fallback(
     let noise = percentile(&all_levels, g.noise_percentile.0)
         .filter(|&l| l < reference - g.noise_within_db.0)
         .unwrap_or(SILENCE_DBFS);
-    let open_db = (reference - g.open_below_reference_db.0)
-        .max(noise + g.above_noise_db.0)
-        .max(noise + g.above_noise_share.0 * (reference - noise));
+    // A level that speech reaches: under the reference by at most
+    // open_below_reference_db, and at least above_noise_db and `share` of the way from
+    // the noise floor up to the reference.
+    let speech_level = |share: f64| {
+        (reference - g.open_below_reference_db.0)
+            .max(noise + g.above_noise_db.0)
+            .max(noise + share * (reference - noise))
+    };
+    let open_db = speech_level(g.above_noise_share.0);
     let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
     let mut gate = Gate {
         open_db,
@@ -537,9 +543,7 @@ pub fn analyse_fallback(
         .collect();
     // The closures' own view of speech: the gate's open frames, less those under the
     // closures' gap level (a stop's silence the gate, set low for weak sounds, spans).
-    let gap_db = (reference - g.open_below_reference_db.0)
-        .max(noise + g.above_noise_db.0)
-        .max(noise + cl.gap_above_noise_share.0 * (reference - noise));
+    let gap_db = speech_level(cl.gap_above_noise_share.0);
     let sounding: Vec<bool> = levels.iter().map(|&l| l >= gap_db).collect();
     let closure_levels: Vec<f64> = levels
         .iter()
