@@ -147,13 +147,16 @@ fn one(shared: &Shared, batch: &Batch, spec: &LineSpec) -> Outcome {
             Ok(())
         },
     );
-    match written.map(LineRecord::from_item) {
-        Ok(Some(record)) => Outcome::Written(Row {
+    match written {
+        Ok(item) => Outcome::Written(Row {
             id: spec.id.clone(),
-            record: Some(record),
+            record: Some(LineRecord {
+                duration_s: rendered.duration_s,
+                frames: rendered.frames,
+                files: item.files,
+            }),
             error: String::new(),
         }),
-        Ok(None) => failed("its record was written without its length".to_owned()),
         Err(e) => failed(e.to_string()),
     }
 }
