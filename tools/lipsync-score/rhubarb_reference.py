@@ -8,18 +8,21 @@ How much the openness figure owes to the reference's convention: mien's tables c
 the schwa and ɚ open, Rhubarb's mid. Reads the frame dump of the accuracy test
 (`MIEN_CONFUSION_OUT=FILE MIEN_TUNING_DIR=DIR cargo test -p mien-speech --test
 audio_only_accuracy the_fallback_on_a_tuning_set`, or the human clips' own run) and
-each clip's alignment: NAME.TextGrid (a tier named phone or phones, IPA or ARPAbet) or
-SPEAKER/UTTERANCE.phn of a TIMIT tree.
+each clip's alignment, NAME.TextGrid or SPEAKER/UTTERANCE.phn of a TIMIT tree, as mien
+reads it (`mien lipsync --phonemes FILE --cues --format json`: its phones in IPA,
+ARPAbet or TIMIT's set).
 
-Usage: rhubarb_reference.py DUMP ROOT
+Usage: rhubarb_reference.py MIEN_BINARY DUMP ROOT
 
 Prints, for the schwa read as C and as B, exact shape and openness against the first
 shape of each phone's set and against any shape of it, with the perfect-voice-detector
 baseline (closed in silence, B elsewhere) under the same reference.
 """
 import collections
+import json
 import os
 import re
+import subprocess
 import sys
 
 SILENCE = {"", "sil", "sp", "spn", "pau", "h#", "epi", "<sil>"}
@@ -51,32 +54,17 @@ SETS = {
 SCHWA = {"ə", "AX", "AX-H"}
 
 
-def textgrid_tiers(path):
-    text = re.sub(r"\[\d+\]", "", open(path, encoding="utf-8").read())
-    tokens = re.findall(r'"(?:[^"]|"")*"|-?\d+(?:\.\d+)?(?:[eE]-?\d+)?', text)
-    tokens = [t[1:-1] if t.startswith('"') else float(t) for t in tokens]
-    tiers, i = {}, 0
-    while i < len(tokens):
-        if tokens[i] == "IntervalTier":
-            name, count, j = tokens[i + 1], int(tokens[i + 4]), i + 5
-            tiers[name] = [(tokens[j + 3 * k], tokens[j + 3 * k + 1], tokens[j + 3 * k + 2]) for k in range(count)]
-            i = j + 3 * count
-        else:
-            i += 1
-    return tiers
-
-
-def intervals(root, clip):
-    grid = os.path.join(root, clip + ".TextGrid")
-    if os.path.exists(grid):
-        tiers = textgrid_tiers(grid)
-        name = next((n for n in ("phones", "phone") if n in tiers), None)
-        if name is None:
-            sys.exit(f"{grid}: no tier named phone or phones")
-        return tiers[name]
-    speaker, utterance = clip.split("_", 1)
-    rows = [line.split() for line in open(os.path.join(root, speaker, utterance + ".phn")) if line.strip()]
-    return [(int(a) / 16000, int(b) / 16000, p) for a, b, p in rows]
+def intervals(mien, root, clip):
+    """The clip's phones as mien reads them: (start, end, symbol) per cue."""
+    path = os.path.join(root, clip + ".TextGrid")
+    if not os.path.exists(path):
+        speaker, utterance = clip.split("_", 1)
+        path = os.path.join(root, speaker, utterance + ".phn")
+    out = subprocess.run([mien, "lipsync", "--phonemes", path, "--cues", "--format", "json"],
+                         capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(out.stderr.strip())
+    return [(c["start_s"], c["end_s"], c["symbol"]) for c in json.loads(out.stdout)["cues"]]
 
 
 def shape_at(interval, t, schwa):
@@ -108,16 +96,20 @@ def openness(s):
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) != 4:
         sys.exit(__doc__)
+    mien, dump, root = sys.argv[1:]
     shown = collections.defaultdict(dict)
-    for line in open(sys.argv[1]):
+    for line in open(dump):
         clip, frame, _, predicted = line.split()[:4]
         shown[clip][int(frame)] = predicted
+    phones = {}
     for schwa in ("C", "B"):
         n = exact = opened = exact_set = opened_set = base_exact = base_opened = 0
         for clip, frames in shown.items():
-            ivs = intervals(sys.argv[2], clip)
+            if clip not in phones:
+                phones[clip] = intervals(mien, root, clip)
+            ivs = phones[clip]
             for frame, p in frames.items():
                 t = frame / 100
                 interval = next((iv for iv in ivs if iv[0] <= t < iv[1]), None)
