@@ -415,6 +415,31 @@ fn shape(v: Viseme, p: &AudioFallbackParams) -> Option<Shape> {
     }
 }
 
+/// The clip's reference level: the gate's `reference_percentile` of its audible
+/// frames' `levels` (`None` when none is audible).
+fn reference_level(levels: &[f64], g: &super::params::Gate) -> Option<f64> {
+    let audible: Vec<f64> = levels
+        .iter()
+        .copied()
+        .filter(|&l| l > SILENCE_DBFS && l > g.floor_dbfs)
+        .collect();
+    percentile(&audible, g.reference_percentile.0)
+}
+
+/// Every frame's level.
+fn levels_of(features: &[FrameFeatures]) -> Vec<f64> {
+    features.iter().map(|f| f.level_dbfs).collect()
+}
+
+/// The noise floor over every frame's `levels` (digital silence is no noise); one
+/// too close to the reference is no floor but the speech itself (a clip without
+/// pauses), and [`SILENCE_DBFS`] is returned.
+fn noise_floor(levels: &[f64], g: &super::params::Gate, reference: f64) -> f64 {
+    percentile(levels, g.noise_percentile.0)
+        .filter(|&l| l < reference - g.noise_within_db.0)
+        .unwrap_or(SILENCE_DBFS)
+}
+
 /// Runs the fallback on `audio` at `fps` with `params`.
 ///
 /// ```
@@ -437,17 +462,32 @@ pub fn analyse_fallback(
         &params.bands,
         &params.formants,
     );
-    let features: Vec<FrameFeatures> = (0..n)
-        .map(|i| extractor.measure(&audio.samples, i, fps))
-        .collect();
+    let levels = extractor.levels_clip(&audio.samples, n, fps);
 
     let g = &params.gate;
-    let audible: Vec<f64> = features
-        .iter()
-        .map(|f| f.level_dbfs)
-        .filter(|&l| l > SILENCE_DBFS && l > g.floor_dbfs)
-        .collect();
-    let Some(reference) = percentile(&audible, g.reference_percentile.0) else {
+    // In a noisy room (the reference less than clean_above_db over the noise floor,
+    // or the floor too near it to be one), the room's steady noise, the mean spectrum
+    // of the frames at or under the floor, is taken out of every frame's.
+    let noise_spectrum = match (
+        reference_level(&levels, g),
+        percentile(&levels, g.noise_percentile.0),
+    ) {
+        (Some(reference), Some(noise))
+            if noise > SILENCE_DBFS && reference - noise < params.denoise.clean_above_db.0 =>
+        {
+            let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
+            extractor.noise_spectrum(&audio.samples, &quietest, fps)
+        }
+        _ => None,
+    };
+    let features = extractor.measure_clip(
+        &audio.samples,
+        n,
+        fps,
+        noise_spectrum.as_ref().map(|s| (s, &params.denoise)),
+    );
+    let all_levels = levels_of(&features);
+    let Some(reference) = reference_level(&all_levels, g) else {
         let closed = FallbackFrame {
             jaw_open: 0.0,
             lip_open: 0.0,
@@ -458,13 +498,8 @@ pub fn analyse_fallback(
             frames: vec![closed; n],
         });
     };
+    let noise = noise_floor(&all_levels, g, reference);
     let frames_of = |secs: f64| (secs * fps).round() as usize;
-    // The noise floor over every frame (digital silence is no noise); one too close to
-    // the reference is no floor but the speech itself (a clip without pauses).
-    let all_levels: Vec<f64> = features.iter().map(|f| f.level_dbfs).collect();
-    let noise = percentile(&all_levels, g.noise_percentile.0)
-        .filter(|&l| l < reference - g.noise_within_db.0)
-        .unwrap_or(SILENCE_DBFS);
     // A level that speech reaches: under the reference by at most
     // open_below_reference_db, and at least above_noise_db and `share` of the way from
     // the noise floor up to the reference.
@@ -997,6 +1032,58 @@ mod tests {
                 .iter()
                 .all(|f| f.viseme == Viseme::Sil)
         );
+    }
+
+    #[test]
+    fn in_a_very_noisy_room_words_open_and_the_pause_between_them_closes() {
+        let rate = 16_000;
+        let word = || {
+            [
+                vowel(rate, 0.25, 120.0, [750.0, 1200.0], 0.5),
+                vowel(rate, 0.1, 120.0, [400.0, 2000.0], 0.4),
+            ]
+            .concat()
+        };
+        // Two words with a pause of 0.2 s between them, under steady noise that the
+        // vowels barely clear: at the first level, without the noise taken out, the
+        // gate never opens; at the second, it never shuts.
+        for scale in [0.5, 0.7] {
+            let mut seed = 4_242u32;
+            let mut noise = move || {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * scale
+            };
+            let speech = [
+                vec![0.0; 4800],
+                word(),
+                vec![0.0; 3200],
+                word(),
+                vec![0.0; 4800],
+            ]
+            .concat();
+            let audio = clip(vec![speech.iter().map(|&s| s + noise()).collect()]);
+            let closed_and_open = |params: &AudioFallbackParams| {
+                let track = analyse_fallback(&audio, 100.0, params).unwrap();
+                // The pause spans 0.65 .. 0.85 s, the words 0.3 .. 0.65 and 0.85 .. 1.2.
+                let pause = track.frames[68..83]
+                    .iter()
+                    .filter(|f| f.jaw_open == 0.0)
+                    .count();
+                let words = track.frames[33..62]
+                    .iter()
+                    .chain(&track.frames[88..117])
+                    .filter(|f| f.jaw_open > 0.0)
+                    .count();
+                (pause, words)
+            };
+            let (pause, words) = closed_and_open(&AudioFallbackParams::builtin());
+            assert!(pause >= 13, "{scale}: {pause} of 15 pause frames closed");
+            assert!(words >= 54, "{scale}: {words} of 58 word frames open");
+            let mut plain = AudioFallbackParams::builtin();
+            plain.denoise.clean_above_db = crate::audio::params::Positive(1e-3);
+            let (pause, words) = closed_and_open(&plain);
+            assert!(pause < 13 || words < 54, "{scale}: {pause} {words}");
+        }
     }
 
     #[test]

@@ -8,7 +8,7 @@ use realfft::{RealFftPlanner, RealToComplex};
 
 use super::frames::{frame_time_s, sample_at};
 use super::lpc::FormantEstimator;
-use super::params::{Bands, Formants};
+use super::params::{Bands, Denoise, Formants};
 
 /// The level reported for digital silence, in dBFS.
 pub(crate) const SILENCE_DBFS: f64 = -200.0;
@@ -30,6 +30,19 @@ pub(crate) struct FrameFeatures {
     /// The first two formants (Hz) of the window's all-pole model; `None` in silence
     /// or when no stable model fits.
     pub formants: Option<(f64, f64)>,
+}
+
+/// The most spectrum values (8 bytes each) a clip's measurement keeps for a second
+/// look: 64 MiB, five minutes at 16 kHz; a longer clip's spectra are computed again.
+const KEEP_MAX_VALUES: usize = 8 << 20;
+
+/// The mean power spectrum of a clip's steady noise, in the extractor's bins.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct NoiseSpectrum {
+    /// Mean power per bin.
+    power: Vec<f64>,
+    /// Its sum over the voice band.
+    voice: f64,
 }
 
 /// Converts a mean square to dBFS.
@@ -71,6 +84,11 @@ pub(crate) struct FeatureExtractor {
     voice_bins: (usize, usize),
     bin_hz: f64,
     power: Vec<f64>,
+    /// The spectra of the frames [`Self::levels_clip`] measured, one after another
+    /// (none when they would have been more than [`KEEP_MAX_VALUES`]) ...
+    kept: Vec<f64>,
+    /// ... and their levels and zero-crossing rates.
+    kept_levels: Vec<(f64, f64)>,
     lpc: FormantEstimator,
     min_f1_hz: f64,
     min_spacing_hz: f64,
@@ -121,6 +139,8 @@ impl FeatureExtractor {
         );
         FeatureExtractor {
             power: vec![0.0; n_bins],
+            kept: Vec::new(),
+            kept_levels: Vec::new(),
             lpc,
             min_f1_hz: formants.min_f1_hz.0,
             min_spacing_hz: formants.min_spacing_hz.0,
@@ -138,7 +158,93 @@ impl FeatureExtractor {
     }
 
     /// Measures the window centred on frame `i` at `fps`.
+    #[cfg(test)]
     pub(crate) fn measure(&mut self, samples: &[f32], i: usize, fps: f64) -> FrameFeatures {
+        let (level, crossings) = self.load(samples, i, fps);
+        self.features(level, crossings, None)
+    }
+
+    /// The level (dBFS, as [`FrameFeatures::level_dbfs`]) of frames `0..n` of
+    /// `samples` at `fps`, keeping their spectra (within [`KEEP_MAX_VALUES`]) for
+    /// [`Self::measure_clip`] and [`Self::noise_spectrum`].
+    pub(crate) fn levels_clip(&mut self, samples: &[f32], n: usize, fps: f64) -> Vec<f64> {
+        let keep = n.saturating_mul(self.power.len()) <= KEEP_MAX_VALUES;
+        self.kept.clear();
+        self.kept_levels.clear();
+        (0..n)
+            .map(|i| {
+                let (level, crossings) = self.load(samples, i, fps);
+                if keep {
+                    self.kept.extend_from_slice(&self.power);
+                    self.kept_levels.push((level, crossings));
+                }
+                self.voice_level(level, None)
+            })
+            .collect()
+    }
+
+    /// Measures frames `0..n` of `samples` at `fps`, less `noise` where given: the
+    /// samples [`Self::levels_clip`] measured last (whose spectra it may have kept).
+    pub(crate) fn measure_clip(
+        &mut self,
+        samples: &[f32],
+        n: usize,
+        fps: f64,
+        noise: Option<(&NoiseSpectrum, &Denoise)>,
+    ) -> Vec<FrameFeatures> {
+        (0..n)
+            .map(|i| {
+                let (level, crossings) = self.reload(samples, i, fps);
+                self.features(level, crossings, noise)
+            })
+            .collect()
+    }
+
+    /// The mean power spectrum of the windows centred on `frames` at `fps` (of the
+    /// samples [`Self::levels_clip`] measured last, if any): the clip's steady noise
+    /// when they are its quietest; `None` when all are silent.
+    pub(crate) fn noise_spectrum(
+        &mut self,
+        samples: &[f32],
+        frames: &[usize],
+        fps: f64,
+    ) -> Option<NoiseSpectrum> {
+        let mut power = vec![0.0; self.power.len()];
+        let mut counted = 0usize;
+        for &i in frames {
+            if self.reload(samples, i, fps).0 <= SILENCE_DBFS {
+                continue;
+            }
+            counted += 1;
+            for (sum, &p) in power.iter_mut().zip(&self.power) {
+                *sum += p;
+            }
+        }
+        if counted == 0 {
+            return None;
+        }
+        power.iter_mut().for_each(|p| *p /= counted as f64);
+        let voice = power[self.voice_bins.0..self.voice_bins.1].iter().sum();
+        Some(NoiseSpectrum { power, voice })
+    }
+
+    /// As [`Self::load`], from the spectra [`Self::levels_clip`] kept where it kept them.
+    fn reload(&mut self, samples: &[f32], i: usize, fps: f64) -> (f64, f64) {
+        match self.kept_levels.get(i) {
+            Some(&levels) => {
+                let bins = self.power.len();
+                self.power
+                    .copy_from_slice(&self.kept[i * bins..(i + 1) * bins]);
+                levels
+            }
+            None => self.load(samples, i, fps),
+        }
+    }
+
+    /// Fills `self.power` with the spectrum of the window centred on frame `i` at
+    /// `fps`; returns the window's RMS level (dBFS; the spectrum is not filled in
+    /// silence) and its zero crossings per second.
+    fn load(&mut self, samples: &[f32], i: usize, fps: f64) -> (f64, f64) {
         let centre = sample_at(frame_time_s(i, fps), self.rate);
         let level = level_dbfs(samples, centre, self.half);
         let len = samples.len() as i64;
@@ -175,6 +281,48 @@ impl FeatureExtractor {
                 .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
                 .is_err()
         {
+            return (SILENCE_DBFS.min(level), zero_crossings_per_s);
+        }
+        let power = |c: &Complex<f32>| {
+            f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
+        };
+        for (p, c) in self.power.iter_mut().zip(&self.spectrum) {
+            *p = power(c);
+        }
+        (level, zero_crossings_per_s)
+    }
+
+    /// The level within the voice band of the spectrum in `self.power`, of a window at
+    /// RMS `level` (dBFS), less `noise`'s where given: the band's power less the
+    /// noise's, as a whole (a sum over many bins varies little from frame to frame, so
+    /// that a pause falls to the floor).
+    fn voice_level(&self, level: f64, noise: Option<(&NoiseSpectrum, &Denoise)>) -> f64 {
+        if level <= SILENCE_DBFS {
+            return level;
+        }
+        let total: f64 = self.power.iter().sum();
+        let mut voice: f64 = self.power[self.voice_bins.0..self.voice_bins.1]
+            .iter()
+            .sum();
+        if let Some((noise, d)) = noise {
+            voice = (voice - noise.voice).max(d.level_floor.0 * voice);
+        }
+        if total > 0.0 && voice > 0.0 {
+            (level + 10.0 * (voice / total).log10()).max(SILENCE_DBFS)
+        } else {
+            SILENCE_DBFS
+        }
+    }
+
+    /// The measurements of the spectrum in `self.power`, of a window at `level` with
+    /// `zero_crossings_per_s`, less `noise` where given.
+    fn features(
+        &mut self,
+        level: f64,
+        zero_crossings_per_s: f64,
+        noise: Option<(&NoiseSpectrum, &Denoise)>,
+    ) -> FrameFeatures {
+        if level <= SILENCE_DBFS {
             return FrameFeatures {
                 level_dbfs: level,
                 band_share: [0.0; 3],
@@ -184,11 +332,12 @@ impl FeatureExtractor {
                 formants: None,
             };
         }
-        let power = |c: &Complex<f32>| {
-            f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
-        };
-        for (p, c) in self.power.iter_mut().zip(&self.spectrum) {
-            *p = power(c);
+        let level = self.voice_level(level, noise);
+        if let Some((noise, d)) = noise {
+            // Each bin's power less the noise's, for the spectrum's shape.
+            for (p, &n) in self.power.iter_mut().zip(&noise.power) {
+                *p = (*p - d.over_subtraction.0 * n).max(d.spectrum_floor.0 * *p);
+            }
         }
         let mut band = [0.0f64; 3];
         let mut centroid = [0.0f64; 3];
@@ -204,15 +353,6 @@ impl FeatureExtractor {
                 0.0
             };
         }
-        let total: f64 = self.power.iter().sum();
-        let voice: f64 = self.power[self.voice_bins.0..self.voice_bins.1]
-            .iter()
-            .sum();
-        let level = if total > 0.0 && voice > 0.0 {
-            (level + 10.0 * (voice / total).log10()).max(SILENCE_DBFS)
-        } else {
-            SILENCE_DBFS
-        };
         let sum: f64 = band.iter().sum();
         let band_share = if sum > 0.0 {
             band.map(|e| e / sum)
@@ -280,6 +420,57 @@ mod tests {
         assert!((low.zero_crossings_per_s - 600.0).abs() < 60.0);
         let high = fx.measure(&tone(5000.0, rate, 0.5, 0.5), 15, 60.0);
         assert!(high.band_share[2] > 0.95);
+    }
+
+    #[test]
+    fn the_noise_taken_out_leaves_a_pause_at_the_floor_and_a_tone_at_its_level() {
+        let rate = 16_000;
+        let mut seed = 99u32;
+        let mut noise = move || {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.2
+        };
+        // 0.5 s of noise, then 0.5 s of a 300 Hz tone over it.
+        let tone = tone(300.0, rate, 0.5, 0.5);
+        let samples: Vec<f32> = (0..16_000)
+            .map(|k| noise() + if k >= 8_000 { tone[k - 8_000] } else { 0.0 })
+            .collect();
+        let mut fx = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
+        let levels = fx.levels_clip(&samples, 100, 100.0);
+        let plain = fx.measure_clip(&samples, 100, 100.0, None);
+        assert_eq!(levels[40], plain[40].level_dbfs);
+        let quiet: Vec<usize> = (5..45).collect();
+        let spectrum = fx.noise_spectrum(&samples, &quiet, 100.0).unwrap();
+        let d = Denoise {
+            clean_above_db: crate::audio::params::Positive(16.0),
+            level_floor: crate::audio::params::Fraction(0.03),
+            over_subtraction: crate::audio::params::NonNegative(1.0),
+            spectrum_floor: crate::audio::params::Fraction(0.1),
+        };
+        let less = fx.measure_clip(&samples, 100, 100.0, Some((&spectrum, &d)));
+        let (raw, with) = (plain[25].level_dbfs, plain[75].level_dbfs);
+        // What was kept is what is measured afresh.
+        assert_eq!(plain[75], fx.measure(&samples, 75, 100.0));
+        // A pause: at the floor (15 dB under its own level), or near it.
+        assert!(
+            less[25].level_dbfs < raw - 10.0,
+            "{raw} {}",
+            less[25].level_dbfs
+        );
+        // The tone: its own level, about -9 dBFS, where the noise made it louder.
+        let tone_less = less[75];
+        assert!(
+            (tone_less.level_dbfs - -9.03).abs() < 0.5,
+            "{with} {}",
+            tone_less.level_dbfs
+        );
+        assert!(tone_less.level_dbfs < with);
+        let mut fresh = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
+        assert!(
+            fresh
+                .noise_spectrum(&[0.0; 1000], &[0, 1, 2], 100.0)
+                .is_none()
+        );
     }
 
     #[test]

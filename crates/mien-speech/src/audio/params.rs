@@ -28,6 +28,8 @@ pub struct AudioFallbackParams {
     pub bands: Bands,
     /// How formants are estimated.
     pub formants: Formants,
+    /// How a noisy room's steady noise is taken out of every frame's spectrum.
+    pub denoise: Denoise,
     /// How a frame's class is chosen.
     pub classify: Classify,
     /// Where the lips close.
@@ -131,6 +133,23 @@ pub struct Formants {
     pub min_f1_hz: Positive,
     /// F2 is the next peak at least this far above F1 (Hz).
     pub min_spacing_hz: Positive,
+}
+
+/// Spectral subtraction in a noisy room: the mean power spectrum of the clip's
+/// quietest frames (those at or under the gate's noise floor) is taken out of every
+/// frame's before anything is measured on it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Denoise {
+    /// A clip whose reference level lies more than this many dB over its noise floor is
+    /// clean: nothing is subtracted.
+    pub clean_above_db: Positive,
+    /// The voice band's level keeps at least this share of its power (0..1).
+    pub level_floor: Fraction,
+    /// Each bin loses this many times the noise's power in it ...
+    pub over_subtraction: NonNegative,
+    /// ... and keeps at least this share of its own (0..1).
+    pub spectrum_floor: Fraction,
 }
 
 /// The costs by which a speaking frame's class is chosen. Each vowel class has a
