@@ -226,12 +226,16 @@ impl Batch {
     /// The item in subfolder `rel` when it is complete for `key`: its record is this
     /// batch's with that key and every file it lists is on disk with the recorded
     /// bytes. A run that writes the folder also clears what a killed write left in a
-    /// complete item (a temporary manifest): no other process writes an item that is
-    /// complete.
+    /// complete item (a temporary manifest, a commit killed after its files moved into
+    /// place): no other process writes an item that is complete.
     pub fn item(&self, rel: &str, key: &str) -> Option<Item> {
         let item = self.recorded(rel, key)?;
         if self.writes {
-            atomic_file::remove_temporaries(&self.root.join(rel), std::time::Duration::ZERO);
+            let dir = self.root.join(rel);
+            atomic_file::remove_temporaries(&dir, std::time::Duration::ZERO);
+            if let Err(e) = crate::output_folder::finish_interrupted_commit(&dir) {
+                eprintln!("mien: warning: {e}");
+            }
         }
         Some(item)
     }
@@ -459,6 +463,56 @@ mod tests {
         // A failed item leaves nothing.
         let failed = batch.write_item("items/two", |_| Err(CliError::internal("disk full")));
         assert!(failed.is_err() && !dir.join("items/two").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_run_killed_while_an_item_moved_into_place_is_finished_by_the_next() {
+        let dir = scratch("killed-commit");
+        let batch = open(&dir, "a", false).unwrap();
+        let files = batch
+            .write_item("items/one", |out| out.write("log.csv", b"1,2\n"))
+            .unwrap();
+        let item = dir.join("items/one");
+        let manifest = std::fs::read(item.join(crate::output_folder::MARKER)).unwrap();
+        // Killed after the files moved, before the manifest was final: it still names
+        // the (empty) staging folder.
+        let mut during: serde_json::Value = serde_json::from_slice(&manifest).unwrap();
+        during["staging"] = serde_json::Value::from(".mien-staging-4242");
+        std::fs::write(
+            item.join(crate::output_folder::MARKER),
+            serde_json::to_string_pretty(&during).unwrap() + "\n",
+        )
+        .unwrap();
+        std::fs::create_dir(item.join(".mien-staging-4242")).unwrap();
+        let dry = Batch::existing(&dir, "experiment", "a").unwrap();
+        assert_eq!(dry.complete("items/one"), Some(files.clone()));
+        assert!(
+            item.join(".mien-staging-4242").exists(),
+            "a dry look changes nothing"
+        );
+        assert_eq!(batch.complete("items/one"), Some(files));
+        assert!(!item.join(".mien-staging-4242").exists());
+        assert_eq!(
+            std::fs::read(item.join(crate::output_folder::MARKER)).unwrap(),
+            manifest,
+            "the manifest as the commit would have left it"
+        );
+        // Killed while the item's folder was being created: only its manifest's
+        // temporary file is there, and the item is written as into an empty folder.
+        let two = dir.join("items/two");
+        std::fs::create_dir_all(&two).unwrap();
+        std::fs::write(two.join("..mien-output.mien-tmp-4242"), "half").unwrap();
+        assert!(batch.complete("items/two").is_none());
+        batch
+            .write_item("items/two", |out| out.write("log.csv", b"3\n"))
+            .unwrap();
+        let mut names: Vec<String> = std::fs::read_dir(&two)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        assert_eq!(names, [".mien-item.json", ".mien-output", "log.csv"]);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -120,6 +120,38 @@ impl Manifest {
     }
 }
 
+/// Finishes in `root` a commit that a run killed while its files moved into place left
+/// half done, once they are all in place (a batch item whose record checks out): the
+/// staging folder the manifest names goes, and the manifest keeps one entry per file,
+/// the one its bytes on disk match, as the commit would have left it.
+pub fn finish_interrupted_commit(root: &Path) -> Result<(), CliError> {
+    let Some(mut manifest) = Manifest::read(root) else {
+        return Ok(());
+    };
+    let Some(staging) = manifest.staging.take() else {
+        return Ok(());
+    };
+    let _ = std::fs::remove_dir_all(root.join(staging));
+    let mut files: Vec<Entry> = Vec::new();
+    for entry in &manifest.files {
+        let matches = |e: &Entry| {
+            Manifest {
+                files: vec![e.clone()],
+                ..Manifest::default()
+            }
+            .owns(root, &e.path)
+        };
+        match files.iter().position(|kept| kept.path == entry.path) {
+            None => files.push(entry.clone()),
+            Some(i) if !matches(&files[i]) && matches(entry) => files[i] = entry.clone(),
+            Some(_) => {}
+        }
+    }
+    manifest.files = files;
+    manifest.folders.retain(|f| root.join(f).is_dir());
+    manifest.write(root)
+}
+
 /// A path of plain names below a folder: no root, no `..`, no `.`, not the manifest.
 fn is_plain_relative(rel: &str) -> bool {
     !rel.is_empty()
@@ -179,10 +211,22 @@ impl OutputFolder {
             atomic_file::remove_temporaries(path, atomic_file::LEFTOVER_AGE);
         }
         if !created_root && manifest.is_none() && !force {
-            let empty = std::fs::read_dir(path)
+            // A folder whose manifest was being created when mien was killed holds only
+            // that manifest's temporary file: it is as empty as it was.
+            let marker_temporary = format!(".{MARKER}.");
+            let entries: Vec<_> = std::fs::read_dir(path)
                 .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(path))))?
-                .next()
-                .is_none();
+                .filter_map(Result::ok)
+                .map(|e| e.file_name().to_string_lossy().into_owned())
+                .collect();
+            let empty = entries
+                .iter()
+                .all(|name| name.starts_with(&marker_temporary) && atomic_file::is_temporary(name));
+            if empty {
+                for name in &entries {
+                    let _ = std::fs::remove_file(path.join(name));
+                }
+            }
             if !empty {
                 let why = if path.join(MARKER).exists() {
                     format!("its {MARKER} is not a manifest this mien wrote")
