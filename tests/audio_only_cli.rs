@@ -225,3 +225,141 @@ fn cues_past_their_audio_are_refused_or_trimmed() {
     assert!(end <= 2.41, "the track ends with the audio: {end}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_timeline_voice_and_a_batch_of_lines_take_their_own_analysis_file() {
+    let dir = scratch("audio-fallback-timeline");
+    let shipped = std::fs::read_to_string(root().join("assets/speech/audio_fallback.ron")).unwrap();
+    // A gate nothing this quiet opens: the mouth stays shut.
+    let floor = "floor_dbfs: -90.0,";
+    assert!(shipped.contains(floor));
+    std::fs::write(
+        dir.join("shut.ron"),
+        shipped.replace(floor, "floor_dbfs: -1.0,"),
+    )
+    .unwrap();
+    let window = "window_s: 0.03,";
+    let bad_line = shipped.lines().position(|l| l.contains(window)).unwrap() + 1;
+    std::fs::write(
+        dir.join("bad.ron"),
+        shipped.replace(window, "window_s: -1.0,"),
+    )
+    .unwrap();
+    let timeline = |name: &str, voice_fields: &str| {
+        let path = dir.join(name);
+        std::fs::write(
+            &path,
+            format!(
+                "(version: 1, fps: 30, duration_s: 2.5, characters: [(name: \"Mia\",\n    \
+                 voices: [(start_s: 0.0, audio: \"{}\", {voice_fields})])])",
+                voice("en_bread.wav")
+            ),
+        )
+        .unwrap();
+        path.display().to_string()
+    };
+    let open_frames = |t: &str| {
+        let play = mien(&["play", t]);
+        assert!(play.status.success(), "{}", stderr(&play));
+        let text = stdout(&play);
+        let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+        let jaw = header.iter().position(|h| *h == "OpenCloseJaw").unwrap();
+        text.lines()
+            .skip(1)
+            .filter(|row| row.split(',').nth(jaw).unwrap().parse::<f64>().unwrap() < -5.0)
+            .count()
+    };
+    let plain = timeline("plain.ron", "");
+    let own = timeline("own.ron", "audio_fallback: \"shut.ron\"");
+    assert!(open_frames(&plain) > 10);
+    assert_eq!(open_frames(&own), 0, "the voice's own gate keeps it shut");
+    let check = mien(&["check", &own]);
+    assert!(check.status.success(), "{}", stderr(&check));
+    assert!(
+        stdout(&check).contains("timed by the audio-only analyser with ")
+            && stdout(&check).contains("shut.ron"),
+        "{}",
+        stdout(&check)
+    );
+    // A bad file is refused at its own line and column; beside a cue file, the field
+    // is refused where it is written.
+    let bad = timeline("bad-own.ron", "audio_fallback: \"bad.ron\"");
+    let run = mien(&["check", &bad]);
+    assert_eq!(run.status.code(), Some(2));
+    assert!(
+        stderr(&run).contains(&format!("bad.ron:{bad_line}:")),
+        "{}",
+        stderr(&run)
+    );
+    let both = timeline(
+        "both.ron",
+        &format!(
+            "cues: \"{}\", audio_fallback: \"shut.ron\"",
+            voice("en_bread.TextGrid")
+        ),
+    );
+    let run = mien(&["check", &both]);
+    assert_eq!(run.status.code(), Some(2));
+    let err = stderr(&run);
+    assert!(
+        err.contains("both.ron:2:")
+            && err.contains("`audio_fallback` applies only to a voice without `cues`"),
+        "{err}"
+    );
+
+    // `mien lines --audio-fallback`: the lines without cues use it.
+    std::fs::write(
+        dir.join("lines.csv"),
+        format!("id,audio\nbread,{}\n", voice("en_bread.wav")),
+    )
+    .unwrap();
+    let template = root().join("timelines/line_template.ron");
+    let batch = |out: &str, extra: &[&str]| {
+        let mut args: Vec<String> = vec![
+            "lines".to_owned(),
+            dir.join("lines.csv").display().to_string(),
+            "--template".to_owned(),
+            template.display().to_string(),
+            "--formats".to_owned(),
+            "channels".to_owned(),
+            "--out".to_owned(),
+            dir.join(out).display().to_string(),
+        ];
+        args.extend(extra.iter().map(|s| s.to_string()));
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        mien(&args)
+    };
+    // (A gate that opens far lower: more of the line speaks.)
+    let open = "open_below_reference_db: 28.0,";
+    assert!(shipped.contains(open));
+    let lower = dir.join("lower.ron");
+    std::fs::write(
+        &lower,
+        shipped.replace(open, "open_below_reference_db: 5.0,"),
+    )
+    .unwrap();
+    let builtin = batch("lines-builtin", &[]);
+    assert!(builtin.status.success(), "{}", stderr(&builtin));
+    let with = batch(
+        "lines-lower",
+        &["--audio-fallback", &lower.display().to_string()],
+    );
+    assert!(with.status.success(), "{}", stderr(&with));
+    let channels = |out: &str| std::fs::read(dir.join(out).join("bread/channels.csv")).unwrap();
+    assert_ne!(channels("lines-builtin"), channels("lines-lower"));
+    let refused = batch(
+        "lines-bad",
+        &[
+            "--audio-fallback",
+            &dir.join("bad.ron").display().to_string(),
+        ],
+    );
+    assert_eq!(refused.status.code(), Some(2));
+    assert!(
+        stderr(&refused).contains(&format!("bad.ron:{bad_line}:")),
+        "{}",
+        stderr(&refused)
+    );
+    assert!(!dir.join("lines-bad").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

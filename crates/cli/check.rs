@@ -51,8 +51,12 @@ pub fn run(args: CheckArgs, access: &FileAccess) -> Result<(), CliError> {
             c.envelopes.len()
         ));
         for v in c.voices.iter().filter(|v| v.cues.is_none()) {
+            let with = v
+                .audio_fallback
+                .as_ref()
+                .map_or(String::new(), |p| format!(" with {}", shown(p)));
             text.push_str(&format!(
-                "    voice at {}: {} has no cue file: timed by the audio-only analyser\n",
+                "    voice at {}: {} has no cue file: timed by the audio-only analyser{with}\n",
                 mien_core::seconds(v.start_s),
                 shown(&v.audio)
             ));

@@ -73,6 +73,11 @@ pub struct LinesArgs {
     #[arg(long, value_name = "FILE")]
     map: Vec<PathBuf>,
 
+    /// Audio analysis parameters (RON, like assets/speech/audio_fallback.ron) for the
+    /// lines without a cue file, instead of the built-in ones (say, for a noisy room).
+    #[arg(long, value_name = "FILE")]
+    audio_fallback: Option<PathBuf>,
+
     /// Add the lines to an existing folder that mien did not write (nothing else in it is touched).
     #[arg(long)]
     force: bool,
@@ -187,12 +192,22 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
             "the template",
         )
         .map_err(CliError::input)?;
+    let analysis = match &args.audio_fallback {
+        None => None,
+        Some(path) => {
+            let text = crate::input_file::read_text(access, path, "the audio fallback parameters")?;
+            mien_speech::AudioFallbackParams::from_ron(&mien_files::shown(path), &text)
+                .map_err(CliError::input)?;
+            Some((path.clone(), text.into_bytes()))
+        }
+    };
     let shared = Shared::new(
         template,
         &template_text,
         args.formats.clone(),
         csv_name.clone(),
         args.map.clone(),
+        analysis,
         access.clone(),
     )
     .map_err(CliError::input)?;

@@ -10,7 +10,7 @@ use mien_core::limits::{MAX_BINARY_BYTES, MAX_TEXT_BYTES};
 use mien_core::quote_token;
 use mien_files::FileAccess;
 use mien_rig::{ArkitWeights, Face, animation_only};
-use mien_timeline::{CueFile, Template, Voice, VoiceFiles, VoiceOptions};
+use mien_timeline::{AnalysisFile, CueFile, Template, Voice, VoiceFiles, VoiceOptions};
 use sha2::{Digest, Sha256};
 
 use crate::face_arg::{self, BoundFace};
@@ -39,6 +39,8 @@ pub struct Shared {
     arkit: ArkitWeights,
     access: FileAccess,
     maps: Vec<PathBuf>,
+    /// The audio analysis parameter file for lines without cues (path, bytes), if given.
+    analysis: Option<(PathBuf, Vec<u8>)>,
     /// Faces by path (`None`: the template's own, else the shipped head).
     faces: Mutex<BTreeMap<Option<PathBuf>, Arc<FaceEntry>>>,
     /// The hash of everything every line's output depends on besides the line's own files.
@@ -81,6 +83,7 @@ impl Shared {
         formats: Formats,
         csv_name: String,
         maps: Vec<PathBuf>,
+        analysis: Option<(PathBuf, Vec<u8>)>,
         access: FileAccess,
     ) -> Result<Shared, String> {
         let mut hasher = Sha256::new();
@@ -111,6 +114,7 @@ impl Shared {
             arkit: ArkitWeights::shipped(),
             access,
             maps,
+            analysis,
             faces: Mutex::new(BTreeMap::new()),
             shared_key: hasher.finalize().into(),
         };
@@ -221,7 +225,13 @@ impl Shared {
                 feed(&mut hasher, written.as_bytes());
                 feed(&mut hasher, bytes);
             }
-            _ => feed(&mut hasher, b"(audio only)"),
+            _ => {
+                // A line without cues depends on the analysis parameters too.
+                feed(&mut hasher, b"(audio only)");
+                if let Some((_, bytes)) = &self.analysis {
+                    feed(&mut hasher, bytes);
+                }
+            }
         }
         feed(&mut hasher, spec.arc.as_deref().unwrap_or("").as_bytes());
         if let Some(entry) = &face {
@@ -256,6 +266,11 @@ impl Shared {
             cues: cue_path
                 .zip(inputs.cues.as_deref())
                 .map(|(path, bytes)| CueFile { path, bytes }),
+            analysis: self
+                .analysis
+                .as_ref()
+                .filter(|_| cue_path.is_none())
+                .map(|(path, bytes)| AnalysisFile { path, bytes }),
         };
         let options = VoiceOptions {
             gain: 1.0,

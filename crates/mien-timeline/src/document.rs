@@ -232,6 +232,8 @@ pub(crate) struct RawVoice {
     pub tier: Option<String>,
     #[serde(default)]
     pub gain: Option<Located<f64>>,
+    #[serde(default)]
+    pub audio_fallback: Option<Located<String>>,
 }
 
 /// Which layer a dampening envelope scales.

@@ -50,4 +50,6 @@ pub use problem::{MAX_PROBLEMS, Problem, TimelineError};
 pub use sampler::{SampledFrame, Sampler};
 pub use template::{DEFAULT_LINE_START_S, DEFAULT_LINE_TAIL_S, LineTiming, Template};
 pub use timeline::{Character, DEFAULT_FPS, Envelope, Timeline, Track, Voice};
-pub use voice_build::{AUDIO_ONLY_FPS, BuiltVoice, CueFile, VoiceError, VoiceFiles, VoiceOptions};
+pub use voice_build::{
+    AUDIO_ONLY_FPS, AnalysisFile, BuiltVoice, CueFile, VoiceError, VoiceFiles, VoiceOptions,
+};

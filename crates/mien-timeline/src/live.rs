@@ -423,6 +423,7 @@ impl Voice {
                 cues: cue_bytes
                     .as_ref()
                     .map(|(path, bytes)| CueFile { path, bytes }),
+                analysis: None,
             },
             options,
         )

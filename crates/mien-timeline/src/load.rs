@@ -26,7 +26,9 @@ use crate::key_place::{
 use crate::located::{Located, with_numbering};
 use crate::problem::{MAX_PROBLEMS, Problem, TimelineError};
 use crate::timeline::{Character, DEFAULT_FPS, Timeline, Voice};
-use crate::voice_build::{CueFile, VoiceError, VoiceFiles, VoiceOptions, build_voice};
+use crate::voice_build::{
+    AnalysisFile, CueFile, VoiceError, VoiceFiles, VoiceOptions, build_voice,
+};
 use mien_core::{checked_frame_count, frame_count};
 
 /// The timeline format's version.
@@ -886,12 +888,28 @@ impl Checker {
             Some(c) => Some(Some(self.read(c, "cue file")?)),
             None => Some(None),
         };
+        let analysis = match (&v.audio_fallback, &v.cues) {
+            (Some(a), Some(_)) => {
+                self.problem(
+                    a,
+                    "`audio_fallback` applies only to a voice without `cues` (its recording \
+                     is then timed by the audio-only analyser); this voice has a cue file",
+                );
+                None
+            }
+            (Some(a), None) => Some(Some(self.read(a, "audio analysis file")?)),
+            (None, _) => Some(None),
+        };
         let (audio_path, audio_bytes) = audio?;
         let cues = cues?;
+        let analysis = analysis?;
         let files = VoiceFiles {
             audio_path: &audio_path,
             audio: &audio_bytes,
             cues: cues.as_ref().map(|(path, bytes)| CueFile { path, bytes }),
+            analysis: analysis
+                .as_ref()
+                .map(|(path, bytes)| AnalysisFile { path, bytes }),
         };
         let options = VoiceOptions {
             gain,
@@ -915,6 +933,18 @@ impl Checker {
                         file: shown(&path),
                         position,
                         message: source.kind.to_string(),
+                    },
+                ));
+                None
+            }
+            Err(VoiceError::AnalysisParams { path, source }) => {
+                let at = v.audio_fallback.as_ref().map_or(v.audio.id, |a| a.id);
+                self.external.push((
+                    at,
+                    Problem {
+                        file: shown(&path),
+                        position: Some((source.line, source.column)),
+                        message: source.message,
                     },
                 ));
                 None

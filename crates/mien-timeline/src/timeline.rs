@@ -38,6 +38,8 @@ pub struct Voice {
     pub audio: PathBuf,
     /// The cue file, or `None` for a recording timed by the audio-only analyser.
     pub cues: Option<PathBuf>,
+    /// The audio-only analyser's parameter file, where the voice names one.
+    pub audio_fallback: Option<PathBuf>,
     /// The coarticulated mouth motion, in clip time.
     pub motion: SpeechMotion,
 }

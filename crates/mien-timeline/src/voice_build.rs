@@ -10,6 +10,7 @@ use std::hash::{Hash, Hasher};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+use mien_core::LocatedError;
 use mien_files::{FileError, shown};
 use mien_speech::{
     AnalysisError, AudioFallbackParams, AudioInfo, CoarticulationParams, CueTrack, DecodeError,
@@ -29,6 +30,19 @@ pub struct VoiceFiles<'a> {
     pub audio: &'a [u8],
     /// The cue file, or `None` for a recording alone (the audio-only analyser times it).
     pub cues: Option<CueFile<'a>>,
+    /// The audio-only analyser's parameters for a recording alone (`None`: the built-in
+    /// ones, `assets/speech/audio_fallback.ron`); an error beside a cue file.
+    pub analysis: Option<AnalysisFile<'a>>,
+}
+
+/// A file of audio analysis parameters (RON, like `assets/speech/audio_fallback.ron`),
+/// already read into memory.
+#[derive(Debug, Clone, Copy)]
+pub struct AnalysisFile<'a> {
+    /// Its path (problems name it).
+    pub path: &'a Path,
+    /// Its bytes.
+    pub bytes: &'a [u8],
 }
 
 /// A cue file, already read into memory.
@@ -108,6 +122,26 @@ pub enum VoiceError {
         /// The reason, with the line and column where known.
         source: ImportError,
     },
+    /// The audio analysis parameters are not valid.
+    #[error("{source}")]
+    AnalysisParams {
+        /// The parameter file's path.
+        path: PathBuf,
+        /// The reason, with its line and column.
+        source: LocatedError,
+    },
+    /// Audio analysis parameters were given for a voice that has a cue file.
+    #[error(
+        "`{}`: audio analysis parameters apply only to a recording without a cue file (the audio-only analyser); this voice has `{}`",
+        shown(path),
+        shown(cues)
+    )]
+    AnalysisWithCues {
+        /// The parameter file's path.
+        path: PathBuf,
+        /// The voice's cue file.
+        cues: PathBuf,
+    },
     /// The audio-only analyser could not time the recording.
     #[error("`{}`: the audio-only analyser cannot time it: {source}", shown(path))]
     Analysis {
@@ -134,19 +168,26 @@ pub enum VoiceError {
 /// The most recordings whose audio-only timing is kept in memory.
 const AUDIO_ONLY_CACHE_ENTRIES: usize = 256;
 
-/// The audio-only analyser's viseme track of a recording, computed once per recording
-/// (by its bytes) in this process: a timeline that plays one line twice, or a game that
-/// loads many timelines sharing lines, analyses each recording once.
-fn audio_only_track(audio: &[u8], decoded: &DecodedAudio) -> Result<CueTrack, AnalysisError> {
+/// The audio-only analyser's viseme track of a recording under `params`, computed once
+/// per recording and parameter file (by their bytes; `params_bytes` is `None` for the
+/// built-in parameters) in this process: a timeline that plays one line twice, or a game
+/// that loads many timelines sharing lines, analyses each recording once.
+fn audio_only_track(
+    audio: &[u8],
+    decoded: &DecodedAudio,
+    params: &AudioFallbackParams,
+    params_bytes: Option<&[u8]>,
+) -> Result<CueTrack, AnalysisError> {
     type Cache = BTreeMap<(usize, u64), CueTrack>;
     static CACHE: Mutex<Cache> = Mutex::new(BTreeMap::new());
     let mut hasher = std::hash::DefaultHasher::new();
     audio.hash(&mut hasher);
+    params_bytes.hash(&mut hasher);
     let key = (audio.len(), hasher.finish());
     if let Some(track) = CACHE.lock().ok().and_then(|c| c.get(&key).cloned()) {
         return Ok(track);
     }
-    let fallback = analyse_fallback(decoded, AUDIO_ONLY_FPS, &AudioFallbackParams::builtin())?;
+    let fallback = analyse_fallback(decoded, AUDIO_ONLY_FPS, params)?;
     let track = fallback.cue_track(decoded.duration_s());
     if let Ok(mut cache) = CACHE.lock() {
         if cache.len() >= AUDIO_ONLY_CACHE_ENTRIES {
@@ -155,6 +196,20 @@ fn audio_only_track(audio: &[u8], decoded: &DecodedAudio) -> Result<CueTrack, An
         cache.insert(key, track.clone());
     }
     Ok(track)
+}
+
+/// The audio analysis parameters `analysis` holds, or the built-in ones.
+fn analysis_params(analysis: Option<AnalysisFile<'_>>) -> Result<AudioFallbackParams, VoiceError> {
+    match analysis {
+        None => Ok(AudioFallbackParams::builtin()),
+        Some(file) => {
+            AudioFallbackParams::from_ron(&shown(file.path), &String::from_utf8_lossy(file.bytes))
+                .map_err(|source| VoiceError::AnalysisParams {
+                    path: file.path.to_path_buf(),
+                    source,
+                })
+        }
+    }
 }
 
 /// Reads a voice's cue file into a cue track, timed against its recording.
@@ -189,6 +244,17 @@ pub(crate) fn build_voice(
     options: &VoiceOptions,
     start_s: f64,
 ) -> Result<BuiltVoice, VoiceError> {
+    if let (Some(analysis), Some(cues)) = (files.analysis, files.cues) {
+        return Err(VoiceError::AnalysisWithCues {
+            path: analysis.path.to_path_buf(),
+            cues: cues.path.to_path_buf(),
+        });
+    }
+    let params = files
+        .cues
+        .is_none()
+        .then(|| analysis_params(files.analysis))
+        .transpose()?;
     let hint = files.audio_path.extension().and_then(|e| e.to_str());
     let decoded = decode_with_hint(files.audio, hint).map_err(|source| VoiceError::Audio {
         path: files.audio_path.to_path_buf(),
@@ -217,11 +283,17 @@ pub(crate) fn build_voice(
             imported
         }
         None => {
-            let track =
-                audio_only_track(files.audio, &decoded).map_err(|source| VoiceError::Analysis {
-                    path: files.audio_path.to_path_buf(),
-                    source,
-                })?;
+            let params = params.unwrap_or_else(AudioFallbackParams::builtin);
+            let track = audio_only_track(
+                files.audio,
+                &decoded,
+                &params,
+                files.analysis.map(|a| a.bytes),
+            )
+            .map_err(|source| VoiceError::Analysis {
+                path: files.audio_path.to_path_buf(),
+                source,
+            })?;
             Imported {
                 origins: vec![None; track.cues().len()],
                 track,
@@ -246,6 +318,7 @@ pub(crate) fn build_voice(
             gain: options.gain,
             audio: files.audio_path.to_path_buf(),
             cues: files.cues.map(|c| c.path.to_path_buf()),
+            audio_fallback: files.analysis.map(|a| a.path.to_path_buf()),
             motion: SpeechMotion::new(&mapped.track, &CoarticulationParams::builtin()),
         },
         warnings,

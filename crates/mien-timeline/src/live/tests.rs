@@ -3,6 +3,7 @@ use std::path::{Path, PathBuf};
 use mien_core::{BlendError, BlendMode, MixError, MixRules, Region, RegionSet, RuleSet};
 
 use super::*;
+use crate::voice_build::AnalysisFile;
 
 fn live(blend: BlendMode) -> Timeline {
     let mut timeline = Timeline::live(RuleSet::arya2009(), MixRules::builtin(), blend, 60.0);
@@ -325,6 +326,7 @@ fn files<'a>(audio: &'a [u8], cues: &'a [u8]) -> VoiceFiles<'a> {
             path: Path::new("line.TextGrid"),
             bytes: cues,
         }),
+        analysis: None,
     }
 }
 
@@ -376,15 +378,70 @@ fn voice_files_that_cannot_be_used_say_why() {
             audio_path: Path::new("line.wav"),
             audio: &audio,
             cues: None,
+            analysis: None,
         },
         &options,
     )
     .unwrap();
     assert_eq!(alone.voice.cues, None);
-    let mut frame = mien_core::Frame::NEUTRAL;
-    let opened = (0..200).any(|i| {
-        alone.voice.motion.sample(i as f64 * 0.01, &mut frame);
-        frame[mien_core::Channel::OpenCloseJaw] < -5.0
-    });
-    assert!(opened, "the jaw opens while the line is spoken");
+    let opens = |voice: &Voice| {
+        let mut frame = mien_core::Frame::NEUTRAL;
+        (0..200).any(|i| {
+            voice.motion.sample(i as f64 * 0.01, &mut frame);
+            frame[mien_core::Channel::OpenCloseJaw] < -5.0
+        })
+    };
+    assert!(
+        opens(&alone.voice),
+        "the jaw opens while the line is spoken"
+    );
+
+    // With its own analysis parameters: a gate that nothing this quiet opens.
+    let shut = mien_speech::AUDIO_FALLBACK_RON.replace("floor_dbfs: -90.0", "floor_dbfs: -1.0");
+    assert_ne!(shut, mien_speech::AUDIO_FALLBACK_RON);
+    let with = |bytes: &[u8], cues: Option<CueFile<'_>>| {
+        Voice::from_bytes(
+            &VoiceFiles {
+                audio_path: Path::new("line.wav"),
+                audio: &audio,
+                cues,
+                analysis: Some(AnalysisFile {
+                    path: Path::new("quiet-room.ron"),
+                    bytes,
+                }),
+            },
+            &options,
+        )
+    };
+    let closed = with(shut.as_bytes(), None).unwrap();
+    assert!(
+        !opens(&closed.voice),
+        "the edited gate keeps the mouth shut"
+    );
+    assert_eq!(
+        closed.voice.audio_fallback.as_deref(),
+        Some(Path::new("quiet-room.ron"))
+    );
+    // The shipped figures, from a file, give what the built-in ones give.
+    let same = with(mien_speech::AUDIO_FALLBACK_RON.as_bytes(), None).unwrap();
+    assert_eq!(same.voice.motion, alone.voice.motion);
+    let bad = mien_speech::AUDIO_FALLBACK_RON.replacen("window_s: 0.03", "window_s: -1", 1);
+    match with(bad.as_bytes(), None) {
+        Err(VoiceError::AnalysisParams { source, .. }) => {
+            assert!(
+                source.to_string().starts_with("quiet-room.ron:"),
+                "{source}"
+            );
+            assert!(source.line > 1, "{source}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let cue_file = CueFile {
+        path: Path::new("line.TextGrid"),
+        bytes: &cues,
+    };
+    assert!(matches!(
+        with(shut.as_bytes(), Some(cue_file)),
+        Err(VoiceError::AnalysisWithCues { .. })
+    ));
 }

@@ -42,6 +42,7 @@ fn voice(start_s: f64, tsv: &str, gain: f64) -> Voice {
         gain,
         audio: PathBuf::from("line.wav"),
         cues: Some(PathBuf::from("line.tsv")),
+        audio_fallback: None,
         motion: SpeechMotion::new(&mapped.track, &CoarticulationParams::builtin()),
     }
 }
