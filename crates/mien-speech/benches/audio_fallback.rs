@@ -1,5 +1,7 @@
 //! The audio-only fallback on a 60-second recording (the demo voice lines, repeated),
-//! at 60 fps. Criterion reports the time per run; divide 60 s by it for times-real-time.
+//! at 60 fps, as it is and with steady noise mixed in (a noisy room: the analysis takes
+//! the noise out and measures every frame again). Criterion reports the time per run;
+//! divide 60 s by it for times-real-time.
 
 use std::path::Path;
 
@@ -38,14 +40,46 @@ fn sixty_seconds_of_speech() -> DecodedAudio {
     }
 }
 
+/// `audio` with white noise (a fixed pseudo-random sequence) that its vowels clear by
+/// less than 16 dB mixed in.
+fn in_a_noisy_room(audio: &DecodedAudio) -> DecodedAudio {
+    let mut seed = 2_024u32;
+    let samples = audio
+        .samples
+        .iter()
+        .map(|&s| {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            s + (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.5
+        })
+        .collect();
+    DecodedAudio {
+        samples,
+        ..audio.clone()
+    }
+}
+
 fn bench(c: &mut Criterion) {
     let audio = sixty_seconds_of_speech();
+    let noisy = in_a_noisy_room(&audio);
     let params = AudioFallbackParams::builtin();
+    // The noisy room takes the second look: without it the result differs.
+    let mut one_look = params.clone();
+    one_look.denoise.clean_above_db = mien_speech::Positive(1e-3);
+    assert_ne!(
+        analyse_fallback(&noisy, 60.0, &params).expect("analysis runs"),
+        analyse_fallback(&noisy, 60.0, &one_look).expect("analysis runs"),
+        "the noise is taken out"
+    );
     let mut group = c.benchmark_group("audio_fallback_60s");
     group.throughput(Throughput::Elements(audio.samples.len() as u64));
     group.bench_function("analyse_fallback_60fps", |b| {
         b.iter(|| {
             analyse_fallback(std::hint::black_box(&audio), 60.0, &params).expect("analysis runs")
+        })
+    });
+    group.bench_function("analyse_fallback_60fps_noisy_room", |b| {
+        b.iter(|| {
+            analyse_fallback(std::hint::black_box(&noisy), 60.0, &params).expect("analysis runs")
         })
     });
     group.bench_function("loudness_envelope_60fps", |b| {

@@ -462,30 +462,26 @@ pub fn analyse_fallback(
         &params.bands,
         &params.formants,
     );
-    let levels = extractor.levels_clip(&audio.samples, n, fps);
+    let mut features = extractor.measure_clip(&audio.samples, n, fps);
 
     let g = &params.gate;
     // In a noisy room (the reference less than clean_above_db over the noise floor,
     // or the floor too near it to be one), the room's steady noise, the mean spectrum
-    // of the frames at or under the floor, is taken out of every frame's.
-    let noise_spectrum = match (
+    // of the frames at or under the floor, is taken out of every frame's, and every
+    // frame measured again.
+    let levels = levels_of(&features);
+    if let (Some(reference), Some(noise)) = (
         reference_level(&levels, g),
         percentile(&levels, g.noise_percentile.0),
-    ) {
-        (Some(reference), Some(noise))
-            if noise > SILENCE_DBFS && reference - noise < params.denoise.clean_above_db.0 =>
-        {
-            let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
-            extractor.noise_spectrum(&audio.samples, &quietest, fps)
+    ) && noise > SILENCE_DBFS
+        && reference - noise < params.denoise.clean_above_db.0
+    {
+        let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
+        if let Some(spectrum) = extractor.noise_spectrum(&audio.samples, &quietest, fps) {
+            features =
+                extractor.measure_clip_less(&audio.samples, n, fps, &spectrum, &params.denoise);
         }
-        _ => None,
-    };
-    let features = extractor.measure_clip(
-        &audio.samples,
-        n,
-        fps,
-        noise_spectrum.as_ref().map(|s| (s, &params.denoise)),
-    );
+    }
     let all_levels = levels_of(&features);
     let Some(reference) = reference_level(&all_levels, g) else {
         let closed = FallbackFrame {

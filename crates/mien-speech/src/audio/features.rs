@@ -32,10 +32,6 @@ pub(crate) struct FrameFeatures {
     pub formants: Option<(f64, f64)>,
 }
 
-/// The most spectrum values (8 bytes each) a clip's measurement keeps for a second
-/// look: 64 MiB, five minutes at 16 kHz; a longer clip's spectra are computed again.
-const KEEP_MAX_VALUES: usize = 8 << 20;
-
 /// The mean power spectrum of a clip's steady noise, in the extractor's bins.
 #[derive(Debug, Clone, PartialEq)]
 pub(crate) struct NoiseSpectrum {
@@ -84,10 +80,8 @@ pub(crate) struct FeatureExtractor {
     voice_bins: (usize, usize),
     bin_hz: f64,
     power: Vec<f64>,
-    /// The spectra of the frames [`Self::levels_clip`] measured, one after another
-    /// (none when they would have been more than [`KEEP_MAX_VALUES`]) ...
-    kept: Vec<f64>,
-    /// ... and their levels and zero-crossing rates.
+    /// The RMS levels and zero-crossing rates of the frames [`Self::measure_clip`]
+    /// measured last.
     kept_levels: Vec<(f64, f64)>,
     lpc: FormantEstimator,
     min_f1_hz: f64,
@@ -139,7 +133,6 @@ impl FeatureExtractor {
         );
         FeatureExtractor {
             power: vec![0.0; n_bins],
-            kept: Vec::new(),
             kept_levels: Vec::new(),
             lpc,
             min_f1_hz: formants.min_f1_hz.0,
@@ -164,44 +157,44 @@ impl FeatureExtractor {
         self.features(level, crossings, None)
     }
 
-    /// The level (dBFS, as [`FrameFeatures::level_dbfs`]) of frames `0..n` of
-    /// `samples` at `fps`, keeping their spectra (within [`KEEP_MAX_VALUES`]) for
-    /// [`Self::measure_clip`] and [`Self::noise_spectrum`].
-    pub(crate) fn levels_clip(&mut self, samples: &[f32], n: usize, fps: f64) -> Vec<f64> {
-        let keep = n.saturating_mul(self.power.len()) <= KEEP_MAX_VALUES;
-        self.kept.clear();
-        self.kept_levels.clear();
-        (0..n)
-            .map(|i| {
-                let (level, crossings) = self.load(samples, i, fps);
-                if keep {
-                    self.kept.extend_from_slice(&self.power);
-                    self.kept_levels.push((level, crossings));
-                }
-                self.voice_level(level, None)
-            })
-            .collect()
-    }
-
-    /// Measures frames `0..n` of `samples` at `fps`, less `noise` where given: the
-    /// samples [`Self::levels_clip`] measured last (whose spectra it may have kept).
+    /// Measures frames `0..n` of `samples` at `fps`, keeping their levels and
+    /// zero-crossing rates for [`Self::measure_clip_less`] and [`Self::noise_spectrum`].
     pub(crate) fn measure_clip(
         &mut self,
         samples: &[f32],
         n: usize,
         fps: f64,
-        noise: Option<(&NoiseSpectrum, &Denoise)>,
+    ) -> Vec<FrameFeatures> {
+        self.kept_levels.clear();
+        (0..n)
+            .map(|i| {
+                let (level, crossings) = self.load(samples, i, fps);
+                self.kept_levels.push((level, crossings));
+                self.features(level, crossings, None)
+            })
+            .collect()
+    }
+
+    /// Measures frames `0..n` of `samples` at `fps` again, less `noise`: the samples
+    /// [`Self::measure_clip`] measured last (only their spectra are computed again).
+    pub(crate) fn measure_clip_less(
+        &mut self,
+        samples: &[f32],
+        n: usize,
+        fps: f64,
+        noise: &NoiseSpectrum,
+        d: &Denoise,
     ) -> Vec<FrameFeatures> {
         (0..n)
             .map(|i| {
                 let (level, crossings) = self.reload(samples, i, fps);
-                self.features(level, crossings, noise)
+                self.features(level, crossings, Some((noise, d)))
             })
             .collect()
     }
 
     /// The mean power spectrum of the windows centred on `frames` at `fps` (of the
-    /// samples [`Self::levels_clip`] measured last, if any): the clip's steady noise
+    /// samples [`Self::measure_clip`] measured last, if any): the clip's steady noise
     /// when they are its quietest; `None` when all are silent.
     pub(crate) fn noise_spectrum(
         &mut self,
@@ -228,14 +221,15 @@ impl FeatureExtractor {
         Some(NoiseSpectrum { power, voice })
     }
 
-    /// As [`Self::load`], from the spectra [`Self::levels_clip`] kept where it kept them.
+    /// As [`Self::load`], with the level and zero-crossing rate [`Self::measure_clip`]
+    /// kept where it measured frame `i`.
     fn reload(&mut self, samples: &[f32], i: usize, fps: f64) -> (f64, f64) {
         match self.kept_levels.get(i) {
-            Some(&levels) => {
-                let bins = self.power.len();
-                self.power
-                    .copy_from_slice(&self.kept[i * bins..(i + 1) * bins]);
-                levels
+            Some(&(level, crossings)) => {
+                if level > SILENCE_DBFS && !self.spectrum_at(samples, i, fps) {
+                    return (SILENCE_DBFS, crossings);
+                }
+                (level, crossings)
             }
             None => self.load(samples, i, fps),
         }
@@ -249,21 +243,10 @@ impl FeatureExtractor {
         let level = level_dbfs(samples, centre, self.half);
         let len = samples.len() as i64;
         let start = centre - self.half;
-        self.input.iter_mut().for_each(|x| *x = 0.0);
-        // The window's samples inside the clip (outside it the input stays 0, which
-        // counts no crossing).
+        // The window's samples inside the clip (a window wholly past the end has none).
         let lo = start.clamp(0, len);
         let hi = (start + self.window.len() as i64).clamp(lo, len);
-        // (A window wholly past the end has lo = hi = len, and nothing inside.)
-        let offset = if hi > lo { (lo - start) as usize } else { 0 };
         let inside = &samples[lo as usize..hi as usize];
-        for ((x, &s), &w) in self.input[offset..]
-            .iter_mut()
-            .zip(inside)
-            .zip(&self.window[offset..])
-        {
-            *x = s * w;
-        }
         let mut crossings = 0usize;
         let mut previous: Option<bool> = None;
         for &s in inside.iter().filter(|&&s| s != 0.0) {
@@ -275,13 +258,36 @@ impl FeatureExtractor {
         }
         let zero_crossings_per_s =
             crossings as f64 * f64::from(self.rate) / self.window.len() as f64;
-        if level <= SILENCE_DBFS
-            || self
-                .fft
-                .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
-                .is_err()
-        {
+        if level <= SILENCE_DBFS || !self.spectrum_at(samples, i, fps) {
             return (SILENCE_DBFS.min(level), zero_crossings_per_s);
+        }
+        (level, zero_crossings_per_s)
+    }
+
+    /// Fills `self.power` with the power spectrum of the window centred on frame `i` at
+    /// `fps` (zeros outside the clip); `false` if the transform failed.
+    fn spectrum_at(&mut self, samples: &[f32], i: usize, fps: f64) -> bool {
+        let centre = sample_at(frame_time_s(i, fps), self.rate);
+        let len = samples.len() as i64;
+        let start = centre - self.half;
+        self.input.iter_mut().for_each(|x| *x = 0.0);
+        let lo = start.clamp(0, len);
+        let hi = (start + self.window.len() as i64).clamp(lo, len);
+        let offset = if hi > lo { (lo - start) as usize } else { 0 };
+        let inside = &samples[lo as usize..hi as usize];
+        for ((x, &s), &w) in self.input[offset..]
+            .iter_mut()
+            .zip(inside)
+            .zip(&self.window[offset..])
+        {
+            *x = s * w;
+        }
+        if self
+            .fft
+            .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
+            .is_err()
+        {
+            return false;
         }
         let power = |c: &Complex<f32>| {
             f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
@@ -289,7 +295,7 @@ impl FeatureExtractor {
         for (p, c) in self.power.iter_mut().zip(&self.spectrum) {
             *p = power(c);
         }
-        (level, zero_crossings_per_s)
+        true
     }
 
     /// The level within the voice band of the spectrum in `self.power`, of a window at
@@ -436,9 +442,7 @@ mod tests {
             .map(|k| noise() + if k >= 8_000 { tone[k - 8_000] } else { 0.0 })
             .collect();
         let mut fx = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
-        let levels = fx.levels_clip(&samples, 100, 100.0);
-        let plain = fx.measure_clip(&samples, 100, 100.0, None);
-        assert_eq!(levels[40], plain[40].level_dbfs);
+        let plain = fx.measure_clip(&samples, 100, 100.0);
         let quiet: Vec<usize> = (5..45).collect();
         let spectrum = fx.noise_spectrum(&samples, &quiet, 100.0).unwrap();
         let d = Denoise {
@@ -447,9 +451,9 @@ mod tests {
             over_subtraction: crate::audio::params::NonNegative(1.0),
             spectrum_floor: crate::audio::params::Fraction(0.1),
         };
-        let less = fx.measure_clip(&samples, 100, 100.0, Some((&spectrum, &d)));
+        let less = fx.measure_clip_less(&samples, 100, 100.0, &spectrum, &d);
         let (raw, with) = (plain[25].level_dbfs, plain[75].level_dbfs);
-        // What was kept is what is measured afresh.
+        // Measured again without the noise, a frame is what it was.
         assert_eq!(plain[75], fx.measure(&samples, 75, 100.0));
         // A pause: at the floor (15 dB under its own level), or near it.
         assert!(
