@@ -54,9 +54,28 @@ fn score_clip(
     line: &str,
     params: &AudioFallbackParams,
 ) -> (LipsyncScore, LipsyncScore) {
+    score_clip_in_noise(wav, alignment, line, params, 0.0)
+}
+
+/// [`score_clip`] with white noise up to `noise` of full scale (a fixed pseudo-random
+/// sequence, uniform, as sox's `synth whitenoise vol NOISE`) mixed into the recording.
+fn score_clip_in_noise(
+    wav: &Path,
+    alignment: &Path,
+    line: &str,
+    params: &AudioFallbackParams,
+    noise: f32,
+) -> (LipsyncScore, LipsyncScore) {
     let audio = std::fs::read(wav).unwrap();
     let aligned = std::fs::read(alignment).unwrap();
-    let decoded = decode(&audio).unwrap();
+    let mut decoded = decode(&audio).unwrap();
+    if noise > 0.0 {
+        let mut seed = 31_337u32;
+        for s in &mut decoded.samples {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            *s += (f64::from(seed >> 8) / f64::from(1u32 << 23) - 1.0) as f32 * noise;
+        }
+    }
     let imported = import(
         &aligned,
         &ImportOptions {
@@ -210,6 +229,45 @@ fn the_fallback_on_human_speech() {
     assert!(all.openness_percent() >= HUMAN_FLOOR_OPENNESS, "{all:?}");
     assert!(all.bilabials_closed >= HUMAN_FLOOR_BILABIALS, "{all:?}");
 }
+
+#[test]
+fn the_fallback_on_human_speech_in_a_noisy_room() {
+    // The eight clips with white noise mixed in (as tools/lipsync-score/make_hard.sh
+    // does with sox): the noise is taken out before the gate and the formants see it.
+    let params = params();
+    let mut all = LipsyncScore::default();
+    for line in HUMAN_TUNING.iter().chain(&HUMAN_HELD_OUT) {
+        let dir = human();
+        let (s, _) = score_clip_in_noise(
+            &dir.join(format!("{line}.wav")),
+            &dir.join(format!("{line}.TextGrid")),
+            line,
+            &params,
+            0.03,
+        );
+        all.add(&s);
+    }
+    println!(
+        "human clips with noise: {} frames, exact {:.1} %, openness {:.1} %, p/b/m {}/{}",
+        all.frames,
+        all.exact_percent(),
+        all.openness_percent(),
+        all.bilabials_closed,
+        all.bilabials
+    );
+    assert!(all.exact_percent() >= NOISY_FLOOR_EXACT, "{all:?}");
+    assert!(all.openness_percent() >= NOISY_FLOOR_OPENNESS, "{all:?}");
+    assert!(all.bilabials_closed >= NOISY_FLOOR_BILABIALS, "{all:?}");
+}
+
+/// Exact-shape agreement on the human clips with noise today (55.5; 52.7 without the
+/// noise taken out), rounded down.
+const NOISY_FLOOR_EXACT: f64 = 55.0;
+/// Openness agreement on the human clips with noise today (63.1; 59.9 without), rounded
+/// down.
+const NOISY_FLOOR_OPENNESS: f64 = 63.0;
+/// P/b/m closed on the human clips with noise today (of 22; 17 without).
+const NOISY_FLOOR_BILABIALS: usize = 20;
 
 /// Exact-shape agreement on the human clips today (66.4), rounded down.
 const HUMAN_FLOOR_EXACT: f64 = 66.0;
