@@ -26,7 +26,7 @@ use mien_core::Viseme;
 
 use crate::{Cue, CueTrack, SymbolSet};
 
-use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS};
+use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS, measure_frames};
 use super::frames::{check_input, frame_count, frame_time_s};
 use super::params::{AudioFallbackParams, Shape};
 use super::smoothing::{AttackRelease, percentile};
@@ -456,13 +456,7 @@ pub fn analyse_fallback(
 ) -> Result<FallbackTrack, AnalysisError> {
     check_input(audio, fps)?;
     let n = frame_count(audio.duration_s(), fps);
-    let mut extractor = FeatureExtractor::new(
-        audio.sample_rate,
-        params.window_s.0,
-        &params.bands,
-        &params.formants,
-    );
-    let mut features = extractor.measure_clip(&audio.samples, n, fps);
+    let mut features = measure_frames(audio, params, n, fps, None);
 
     let g = &params.gate;
     // In a noisy room (the reference less than clean_above_db over the noise floor,
@@ -477,9 +471,14 @@ pub fn analyse_fallback(
         && reference - noise < params.denoise.clean_above_db.0
     {
         let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
+        let mut extractor = FeatureExtractor::new(
+            audio.sample_rate,
+            params.window_s.0,
+            &params.bands,
+            &params.formants,
+        );
         if let Some(spectrum) = extractor.noise_spectrum(&audio.samples, &quietest, fps) {
-            features =
-                extractor.measure_clip_less(&audio.samples, n, fps, &spectrum, &params.denoise);
+            features = measure_frames(audio, params, n, fps, Some((&spectrum, &params.denoise)));
         }
     }
     let all_levels = levels_of(&features);

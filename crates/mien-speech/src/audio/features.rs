@@ -6,9 +6,10 @@ use std::sync::Arc;
 use realfft::num_complex::Complex;
 use realfft::{RealFftPlanner, RealToComplex};
 
+use super::DecodedAudio;
 use super::frames::{frame_time_s, sample_at};
 use super::lpc::FormantEstimator;
-use super::params::{Bands, Denoise, Formants};
+use super::params::{AudioFallbackParams, Bands, Denoise, Formants};
 
 /// The level reported for digital silence, in dBFS.
 pub(crate) const SILENCE_DBFS: f64 = -200.0;
@@ -65,6 +66,55 @@ pub(crate) fn level_dbfs(samples: &[f32], centre: i64, half: i64) -> f64 {
     mean_square_to_db(sum / n)
 }
 
+/// The fewest frames worth a thread of their own in [`measure_frames`] (a few seconds).
+const FRAMES_PER_THREAD: usize = 500;
+
+/// The most threads [`measure_frames`] uses.
+const MAX_THREADS: usize = 8;
+
+/// Measures frames `0..n` of `audio` at `fps` with `params`' window, bands and
+/// formants, less `noise` where given. Long clips are measured on several threads, one
+/// extractor each on consecutive stretches of frames: a frame's measurement depends on
+/// its window alone, so the result is the same on any number of threads.
+pub(crate) fn measure_frames(
+    audio: &DecodedAudio,
+    params: &AudioFallbackParams,
+    n: usize,
+    fps: f64,
+    noise: Option<(&NoiseSpectrum, &Denoise)>,
+) -> Vec<FrameFeatures> {
+    let measure = |frames: std::ops::Range<usize>| {
+        let mut extractor = FeatureExtractor::new(
+            audio.sample_rate,
+            params.window_s.0,
+            &params.bands,
+            &params.formants,
+        );
+        frames
+            .map(|i| extractor.measure(&audio.samples, i, fps, noise))
+            .collect::<Vec<_>>()
+    };
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |p| p.get())
+        .min(MAX_THREADS)
+        .min(n / FRAMES_PER_THREAD)
+        .max(1);
+    if threads == 1 {
+        return measure(0..n);
+    }
+    let stretch = n.div_ceil(threads);
+    let measure = &measure;
+    std::thread::scope(|scope| {
+        let parts: Vec<_> = (0..threads)
+            .map(|t| scope.spawn(move || measure(t * stretch..((t + 1) * stretch).min(n))))
+            .collect();
+        parts
+            .into_iter()
+            .flat_map(|part| part.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
+            .collect()
+    })
+}
+
 /// Measures every frame of a clip; owns its FFT plan and buffers.
 pub(crate) struct FeatureExtractor {
     rate: u32,
@@ -80,9 +130,6 @@ pub(crate) struct FeatureExtractor {
     voice_bins: (usize, usize),
     bin_hz: f64,
     power: Vec<f64>,
-    /// The RMS levels and zero-crossing rates of the frames [`Self::measure_clip`]
-    /// measured last.
-    kept_levels: Vec<(f64, f64)>,
     lpc: FormantEstimator,
     min_f1_hz: f64,
     min_spacing_hz: f64,
@@ -133,7 +180,6 @@ impl FeatureExtractor {
         );
         FeatureExtractor {
             power: vec![0.0; n_bins],
-            kept_levels: Vec::new(),
             lpc,
             min_f1_hz: formants.min_f1_hz.0,
             min_spacing_hz: formants.min_spacing_hz.0,
@@ -150,52 +196,20 @@ impl FeatureExtractor {
         }
     }
 
-    /// Measures the window centred on frame `i` at `fps`.
-    #[cfg(test)]
-    pub(crate) fn measure(&mut self, samples: &[f32], i: usize, fps: f64) -> FrameFeatures {
+    /// Measures the window centred on frame `i` at `fps`, less `noise` where given.
+    pub(crate) fn measure(
+        &mut self,
+        samples: &[f32],
+        i: usize,
+        fps: f64,
+        noise: Option<(&NoiseSpectrum, &Denoise)>,
+    ) -> FrameFeatures {
         let (level, crossings) = self.load(samples, i, fps);
-        self.features(level, crossings, None)
+        self.features(level, crossings, noise)
     }
 
-    /// Measures frames `0..n` of `samples` at `fps`, keeping their levels and
-    /// zero-crossing rates for [`Self::measure_clip_less`] and [`Self::noise_spectrum`].
-    pub(crate) fn measure_clip(
-        &mut self,
-        samples: &[f32],
-        n: usize,
-        fps: f64,
-    ) -> Vec<FrameFeatures> {
-        self.kept_levels.clear();
-        (0..n)
-            .map(|i| {
-                let (level, crossings) = self.load(samples, i, fps);
-                self.kept_levels.push((level, crossings));
-                self.features(level, crossings, None)
-            })
-            .collect()
-    }
-
-    /// Measures frames `0..n` of `samples` at `fps` again, less `noise`: the samples
-    /// [`Self::measure_clip`] measured last (only their spectra are computed again).
-    pub(crate) fn measure_clip_less(
-        &mut self,
-        samples: &[f32],
-        n: usize,
-        fps: f64,
-        noise: &NoiseSpectrum,
-        d: &Denoise,
-    ) -> Vec<FrameFeatures> {
-        (0..n)
-            .map(|i| {
-                let (level, crossings) = self.reload(samples, i, fps);
-                self.features(level, crossings, Some((noise, d)))
-            })
-            .collect()
-    }
-
-    /// The mean power spectrum of the windows centred on `frames` at `fps` (of the
-    /// samples [`Self::measure_clip`] measured last, if any): the clip's steady noise
-    /// when they are its quietest; `None` when all are silent.
+    /// The mean power spectrum of the windows centred on `frames` at `fps`: the clip's
+    /// steady noise when they are its quietest; `None` when all are silent.
     pub(crate) fn noise_spectrum(
         &mut self,
         samples: &[f32],
@@ -205,7 +219,7 @@ impl FeatureExtractor {
         let mut power = vec![0.0; self.power.len()];
         let mut counted = 0usize;
         for &i in frames {
-            if self.reload(samples, i, fps).0 <= SILENCE_DBFS {
+            if self.load(samples, i, fps).0 <= SILENCE_DBFS {
                 continue;
             }
             counted += 1;
@@ -219,20 +233,6 @@ impl FeatureExtractor {
         power.iter_mut().for_each(|p| *p /= counted as f64);
         let voice = power[self.voice_bins.0..self.voice_bins.1].iter().sum();
         Some(NoiseSpectrum { power, voice })
-    }
-
-    /// As [`Self::load`], with the level and zero-crossing rate [`Self::measure_clip`]
-    /// kept where it measured frame `i`.
-    fn reload(&mut self, samples: &[f32], i: usize, fps: f64) -> (f64, f64) {
-        match self.kept_levels.get(i) {
-            Some(&(level, crossings)) => {
-                if level > SILENCE_DBFS && !self.spectrum_at(samples, i, fps) {
-                    return (SILENCE_DBFS, crossings);
-                }
-                (level, crossings)
-            }
-            None => self.load(samples, i, fps),
-        }
     }
 
     /// Fills `self.power` with the spectrum of the window centred on frame `i` at
@@ -414,7 +414,7 @@ mod tests {
     fn a_tone_lands_in_its_band_at_its_level() {
         let rate = 16_000;
         let mut fx = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
-        let low = fx.measure(&tone(300.0, rate, 0.5, 0.5), 15, 60.0);
+        let low = fx.measure(&tone(300.0, rate, 0.5, 0.5), 15, 60.0, None);
         // RMS of a 0.5 sine: 0.5/sqrt(2) → about -9 dBFS.
         assert!((low.level_dbfs - -9.03).abs() < 0.2, "{}", low.level_dbfs);
         assert!(low.band_share[0] > 0.95);
@@ -424,7 +424,7 @@ mod tests {
             low.low_centroid_hz
         );
         assert!((low.zero_crossings_per_s - 600.0).abs() < 60.0);
-        let high = fx.measure(&tone(5000.0, rate, 0.5, 0.5), 15, 60.0);
+        let high = fx.measure(&tone(5000.0, rate, 0.5, 0.5), 15, 60.0, None);
         assert!(high.band_share[2] > 0.95);
     }
 
@@ -442,7 +442,9 @@ mod tests {
             .map(|k| noise() + if k >= 8_000 { tone[k - 8_000] } else { 0.0 })
             .collect();
         let mut fx = FeatureExtractor::new(rate, 0.03, &bands(), &formants());
-        let plain = fx.measure_clip(&samples, 100, 100.0);
+        let plain: Vec<_> = (0..100)
+            .map(|i| fx.measure(&samples, i, 100.0, None))
+            .collect();
         let quiet: Vec<usize> = (5..45).collect();
         let spectrum = fx.noise_spectrum(&samples, &quiet, 100.0).unwrap();
         let d = Denoise {
@@ -451,10 +453,12 @@ mod tests {
             over_subtraction: crate::audio::params::NonNegative(1.0),
             spectrum_floor: crate::audio::params::Fraction(0.1),
         };
-        let less = fx.measure_clip_less(&samples, 100, 100.0, &spectrum, &d);
+        let less: Vec<_> = (0..100)
+            .map(|i| fx.measure(&samples, i, 100.0, Some((&spectrum, &d))))
+            .collect();
         let (raw, with) = (plain[25].level_dbfs, plain[75].level_dbfs);
         // Measured again without the noise, a frame is what it was.
-        assert_eq!(plain[75], fx.measure(&samples, 75, 100.0));
+        assert_eq!(plain[75], fx.measure(&samples, 75, 100.0, None));
         // A pause: at the floor (15 dB under its own level), or near it.
         assert!(
             less[25].level_dbfs < raw - 10.0,
@@ -478,14 +482,42 @@ mod tests {
     }
 
     #[test]
+    fn a_long_clip_measures_the_same_on_threads_as_on_one() {
+        let rate = 16_000;
+        let mut seed = 7u32;
+        // 12 s of a tone under noise: 1200 frames at 100 fps, two threads' worth.
+        let samples: Vec<f32> = tone(220.0, rate, 12.0, 0.3)
+            .into_iter()
+            .map(|s| {
+                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+                s + (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.05
+            })
+            .collect();
+        let audio = DecodedAudio {
+            sample_rate: rate,
+            samples,
+            channels_in_source: 1,
+        };
+        let params = AudioFallbackParams::builtin();
+        let n = 1200;
+        let threaded = measure_frames(&audio, &params, n, 100.0, None);
+        let mut fx =
+            FeatureExtractor::new(rate, params.window_s.0, &params.bands, &params.formants);
+        let one: Vec<_> = (0..n)
+            .map(|i| fx.measure(&audio.samples, i, 100.0, None))
+            .collect();
+        assert_eq!(threaded, one);
+    }
+
+    #[test]
     fn silence_and_edges_are_quiet_not_errors() {
         let mut fx = FeatureExtractor::new(8000, 0.03, &bands(), &formants());
-        let f = fx.measure(&[0.0; 100], 0, 60.0);
+        let f = fx.measure(&[0.0; 100], 0, 60.0, None);
         assert_eq!(f.level_dbfs, SILENCE_DBFS);
         assert_eq!(f.band_share, [0.0; 3]);
         // A frame past the end of the samples is silence.
-        let f = fx.measure(&[0.5; 100], 100, 60.0);
+        let f = fx.measure(&[0.5; 100], 100, 60.0, None);
         assert_eq!(f.level_dbfs, SILENCE_DBFS);
-        assert!(fx.measure(&[], 0, 60.0).level_dbfs <= SILENCE_DBFS);
+        assert!(fx.measure(&[], 0, 60.0, None).level_dbfs <= SILENCE_DBFS);
     }
 }
