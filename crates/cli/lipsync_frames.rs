@@ -60,10 +60,10 @@ pub fn from_fallback(track: &FallbackTrack, params: &CoarticulationParams) -> Ve
 #[derive(Serialize)]
 struct JsonFrame {
     time: f64,
-    channels: OrderedMap<f64>,
+    channels: OrderedMap<f64, &'static str>,
     #[serde(rename = "LipAperture")]
     lip_aperture: f64,
-    visemes: OrderedMap<f64>,
+    visemes: OrderedMap<f64, &'static str>,
 }
 
 /// The whole `--format json` document.
