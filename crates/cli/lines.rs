@@ -74,7 +74,8 @@ pub struct LinesArgs {
     map: Vec<PathBuf>,
 
     /// Audio analysis parameters (RON, like assets/speech/audio_fallback.ron) for the
-    /// lines without a cue file, instead of the built-in ones (say, for a noisy room).
+    /// lines without a cue file, instead of the built-in ones (say, with the gate set
+    /// for one speaker or room).
     #[arg(long, value_name = "FILE")]
     audio_fallback: Option<PathBuf>,
 
