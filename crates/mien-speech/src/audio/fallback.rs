@@ -426,6 +426,39 @@ fn reference_level(levels: &[f64], g: &super::params::Gate) -> Option<f64> {
     percentile(&audible, g.reference_percentile.0)
 }
 
+/// Frames `0..n` of `audio` at `fps` measured; in a noisy room (the reference less than
+/// `clean_above_db` over the noise floor, or the floor too near it to be one), measured
+/// again less the room's steady noise, the mean spectrum of the frames at or under the
+/// floor.
+fn measured(
+    audio: &DecodedAudio,
+    params: &AudioFallbackParams,
+    n: usize,
+    fps: f64,
+) -> Vec<FrameFeatures> {
+    let features = measure_frames(audio, params, n, fps, None);
+    let g = &params.gate;
+    let levels = levels_of(&features);
+    let (Some(reference), Some(noise)) = (
+        reference_level(&levels, g),
+        percentile(&levels, g.noise_percentile.0),
+    ) else {
+        return features;
+    };
+    if noise <= SILENCE_DBFS || reference - noise >= params.denoise.clean_above_db.0 {
+        return features;
+    }
+    let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
+    match FeatureExtractor::for_params(audio.sample_rate, params).noise_spectrum(
+        &audio.samples,
+        &quietest,
+        fps,
+    ) {
+        Some(spectrum) => measure_frames(audio, params, n, fps, Some((&spectrum, &params.denoise))),
+        None => features,
+    }
+}
+
 /// Every frame's level.
 fn levels_of(features: &[FrameFeatures]) -> Vec<f64> {
     features.iter().map(|f| f.level_dbfs).collect()
@@ -456,31 +489,8 @@ pub fn analyse_fallback(
 ) -> Result<FallbackTrack, AnalysisError> {
     check_input(audio, fps)?;
     let n = frame_count(audio.duration_s(), fps);
-    let mut features = measure_frames(audio, params, n, fps, None);
-
+    let features = measured(audio, params, n, fps);
     let g = &params.gate;
-    // In a noisy room (the reference less than clean_above_db over the noise floor,
-    // or the floor too near it to be one), the room's steady noise, the mean spectrum
-    // of the frames at or under the floor, is taken out of every frame's, and every
-    // frame measured again.
-    let levels = levels_of(&features);
-    if let (Some(reference), Some(noise)) = (
-        reference_level(&levels, g),
-        percentile(&levels, g.noise_percentile.0),
-    ) && noise > SILENCE_DBFS
-        && reference - noise < params.denoise.clean_above_db.0
-    {
-        let quietest: Vec<usize> = (0..n).filter(|&i| levels[i] <= noise).collect();
-        let mut extractor = FeatureExtractor::new(
-            audio.sample_rate,
-            params.window_s.0,
-            &params.bands,
-            &params.formants,
-        );
-        if let Some(spectrum) = extractor.noise_spectrum(&audio.samples, &quietest, fps) {
-            features = measure_frames(audio, params, n, fps, Some((&spectrum, &params.denoise)));
-        }
-    }
     let all_levels = levels_of(&features);
     let Some(reference) = reference_level(&all_levels, g) else {
         let closed = FallbackFrame {
@@ -996,11 +1006,8 @@ mod tests {
         let rate = 16_000;
         // A room's steady noise (a fixed pseudo-random sequence) about 23 dB under the
         // vowels, under everything.
-        let mut seed = 12_345u32;
-        let mut noise = move || {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.06
-        };
+        let mut white = crate::audio::white_noise(12_345);
+        let mut noise = move || white() as f32 * 0.06;
         let speech = [
             vec![0.0; 6400],
             vowel(rate, 0.3, 120.0, [750.0, 1200.0], 0.5),
@@ -1043,11 +1050,8 @@ mod tests {
         // vowels barely clear: at the first level, without the noise taken out, the
         // gate never opens; at the second, it never shuts.
         for scale in [0.5, 0.7] {
-            let mut seed = 4_242u32;
-            let mut noise = move || {
-                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-                (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * scale
-            };
+            let mut white = crate::audio::white_noise(4_242);
+            let mut noise = move || white() as f32 * scale;
             let speech = [
                 vec![0.0; 4800],
                 word(),
@@ -1083,11 +1087,7 @@ mod tests {
 
     #[test]
     fn a_hiss_between_vowels_is_no_lip_closure() {
-        let mut seed = 777u32;
-        let mut white = move || {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5
-        };
+        let mut white = crate::audio::white_noise(777);
         // The gap spans 0.55 .. 0.63 s.
         let with_gap = |gap: Vec<f32>| closed_frames_around(gap, 54..65);
         // A voiceless fricative: 80 ms of differentiated (high-frequency) noise some

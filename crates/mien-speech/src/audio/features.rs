@@ -84,12 +84,7 @@ pub(crate) fn measure_frames(
     noise: Option<(&NoiseSpectrum, &Denoise)>,
 ) -> Vec<FrameFeatures> {
     let measure = |frames: std::ops::Range<usize>| {
-        let mut extractor = FeatureExtractor::new(
-            audio.sample_rate,
-            params.window_s.0,
-            &params.bands,
-            &params.formants,
-        );
+        let mut extractor = FeatureExtractor::for_params(audio.sample_rate, params);
         frames
             .map(|i| extractor.measure(&audio.samples, i, fps, noise))
             .collect::<Vec<_>>()
@@ -136,8 +131,8 @@ pub(crate) struct FeatureExtractor {
 }
 
 impl FeatureExtractor {
-    /// An extractor for audio at `rate` Hz with a window of `window_s` seconds.
-    /// with formants estimated as `formants` says.
+    /// An extractor for audio at `rate` Hz with a window of `window_s` seconds, bands
+    /// `bands` and formants estimated as `formants` says.
     pub(crate) fn new(
         rate: u32,
         window_s: f64,
@@ -196,6 +191,11 @@ impl FeatureExtractor {
         }
     }
 
+    /// An extractor for audio at `rate` Hz with `params`' window, bands and formants.
+    pub(crate) fn for_params(rate: u32, params: &AudioFallbackParams) -> FeatureExtractor {
+        FeatureExtractor::new(rate, params.window_s.0, &params.bands, &params.formants)
+    }
+
     /// Measures the window centred on frame `i` at `fps`, less `noise` where given.
     pub(crate) fn measure(
         &mut self,
@@ -243,10 +243,21 @@ impl FeatureExtractor {
         let level = level_dbfs(samples, centre, self.half);
         let len = samples.len() as i64;
         let start = centre - self.half;
-        // The window's samples inside the clip (a window wholly past the end has none).
+        self.input.iter_mut().for_each(|x| *x = 0.0);
+        // The window's samples inside the clip (outside it the input stays 0, which
+        // counts no crossing).
         let lo = start.clamp(0, len);
         let hi = (start + self.window.len() as i64).clamp(lo, len);
+        // (A window wholly past the end has lo = hi = len, and nothing inside.)
+        let offset = if hi > lo { (lo - start) as usize } else { 0 };
         let inside = &samples[lo as usize..hi as usize];
+        for ((x, &s), &w) in self.input[offset..]
+            .iter_mut()
+            .zip(inside)
+            .zip(&self.window[offset..])
+        {
+            *x = s * w;
+        }
         let mut crossings = 0usize;
         let mut previous: Option<bool> = None;
         for &s in inside.iter().filter(|&&s| s != 0.0) {
@@ -258,36 +269,13 @@ impl FeatureExtractor {
         }
         let zero_crossings_per_s =
             crossings as f64 * f64::from(self.rate) / self.window.len() as f64;
-        if level <= SILENCE_DBFS || !self.spectrum_at(samples, i, fps) {
+        if level <= SILENCE_DBFS
+            || self
+                .fft
+                .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
+                .is_err()
+        {
             return (SILENCE_DBFS.min(level), zero_crossings_per_s);
-        }
-        (level, zero_crossings_per_s)
-    }
-
-    /// Fills `self.power` with the power spectrum of the window centred on frame `i` at
-    /// `fps` (zeros outside the clip); `false` if the transform failed.
-    fn spectrum_at(&mut self, samples: &[f32], i: usize, fps: f64) -> bool {
-        let centre = sample_at(frame_time_s(i, fps), self.rate);
-        let len = samples.len() as i64;
-        let start = centre - self.half;
-        self.input.iter_mut().for_each(|x| *x = 0.0);
-        let lo = start.clamp(0, len);
-        let hi = (start + self.window.len() as i64).clamp(lo, len);
-        let offset = if hi > lo { (lo - start) as usize } else { 0 };
-        let inside = &samples[lo as usize..hi as usize];
-        for ((x, &s), &w) in self.input[offset..]
-            .iter_mut()
-            .zip(inside)
-            .zip(&self.window[offset..])
-        {
-            *x = s * w;
-        }
-        if self
-            .fft
-            .process_with_scratch(&mut self.input, &mut self.spectrum, &mut self.scratch)
-            .is_err()
-        {
-            return false;
         }
         let power = |c: &Complex<f32>| {
             f64::from(c.re) * f64::from(c.re) + f64::from(c.im) * f64::from(c.im)
@@ -295,7 +283,7 @@ impl FeatureExtractor {
         for (p, c) in self.power.iter_mut().zip(&self.spectrum) {
             *p = power(c);
         }
-        true
+        (level, zero_crossings_per_s)
     }
 
     /// The level within the voice band of the spectrum in `self.power`, of a window at
@@ -303,9 +291,6 @@ impl FeatureExtractor {
     /// noise's, as a whole (a sum over many bins varies little from frame to frame, so
     /// that a pause falls to the floor).
     fn voice_level(&self, level: f64, noise: Option<(&NoiseSpectrum, &Denoise)>) -> f64 {
-        if level <= SILENCE_DBFS {
-            return level;
-        }
         let total: f64 = self.power.iter().sum();
         let mut voice: f64 = self.power[self.voice_bins.0..self.voice_bins.1]
             .iter()
@@ -431,11 +416,8 @@ mod tests {
     #[test]
     fn the_noise_taken_out_leaves_a_pause_at_the_floor_and_a_tone_at_its_level() {
         let rate = 16_000;
-        let mut seed = 99u32;
-        let mut noise = move || {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.2
-        };
+        let mut white = crate::audio::white_noise(99);
+        let mut noise = move || white() as f32 * 0.2;
         // 0.5 s of noise, then 0.5 s of a 300 Hz tone over it.
         let tone = tone(300.0, rate, 0.5, 0.5);
         let samples: Vec<f32> = (0..16_000)
@@ -484,14 +466,11 @@ mod tests {
     #[test]
     fn a_long_clip_measures_the_same_on_threads_as_on_one() {
         let rate = 16_000;
-        let mut seed = 7u32;
+        let mut noise = crate::audio::white_noise(7);
         // 12 s of a tone under noise: 1200 frames at 100 fps, two threads' worth.
         let samples: Vec<f32> = tone(220.0, rate, 12.0, 0.3)
             .into_iter()
-            .map(|s| {
-                seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-                s + (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.05
-            })
+            .map(|s| s + noise() as f32 * 0.05)
             .collect();
         let audio = DecodedAudio {
             sample_rate: rate,
