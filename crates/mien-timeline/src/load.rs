@@ -888,17 +888,9 @@ impl Checker {
             Some(c) => Some(Some(self.read(c, "cue file")?)),
             None => Some(None),
         };
-        let analysis = match (&v.audio_fallback, &v.cues) {
-            (Some(a), Some(_)) => {
-                self.problem(
-                    a,
-                    "`audio_fallback` applies only to a voice without `cues` (its recording \
-                     is then timed by the audio-only analyser); this voice has a cue file",
-                );
-                None
-            }
-            (Some(a), None) => Some(Some(self.read(a, "audio analysis file")?)),
-            (None, _) => Some(None),
+        let analysis = match &v.audio_fallback {
+            Some(a) => Some(Some(self.read(a, "audio analysis file")?)),
+            None => Some(None),
         };
         let (audio_path, audio_bytes) = audio?;
         let cues = cues?;
@@ -935,6 +927,16 @@ impl Checker {
                         message: source.kind.to_string(),
                     },
                 ));
+                None
+            }
+            Err(VoiceError::AnalysisWithCues { .. }) => {
+                if let Some(a) = &v.audio_fallback {
+                    self.problem(
+                        a,
+                        "`audio_fallback` applies only to a voice without `cues` (its recording \
+                         is then timed by the audio-only analyser); this voice has a cue file",
+                    );
+                }
                 None
             }
             Err(VoiceError::AnalysisParams { path, source }) => {

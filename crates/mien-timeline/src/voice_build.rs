@@ -250,11 +250,6 @@ pub(crate) fn build_voice(
             cues: cues.path.to_path_buf(),
         });
     }
-    let params = files
-        .cues
-        .is_none()
-        .then(|| analysis_params(files.analysis))
-        .transpose()?;
     let hint = files.audio_path.extension().and_then(|e| e.to_str());
     let decoded = decode_with_hint(files.audio, hint).map_err(|source| VoiceError::Audio {
         path: files.audio_path.to_path_buf(),
@@ -283,7 +278,7 @@ pub(crate) fn build_voice(
             imported
         }
         None => {
-            let params = params.unwrap_or_else(AudioFallbackParams::builtin);
+            let params = analysis_params(files.analysis)?;
             let track = audio_only_track(
                 files.audio,
                 &decoded,
