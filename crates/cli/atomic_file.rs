@@ -33,6 +33,13 @@ pub fn is_temporary(name: &str) -> bool {
     name.starts_with('.') && name.contains(TEMPORARY)
 }
 
+/// Whether the file name `name` is a temporary file of a write of the file `file`.
+pub fn is_temporary_of(name: &str, file: &str) -> bool {
+    name.strip_prefix('.')
+        .and_then(|rest| rest.strip_prefix(file))
+        .is_some_and(|rest| rest.starts_with(TEMPORARY))
+}
+
 /// Removes the temporary files in `dir` that are at least `min_age` old: what writes
 /// killed half way left (a write takes milliseconds, so a younger one may be another
 /// process's, still being written).
@@ -90,6 +97,16 @@ pub fn replace(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_temporary_is_told_apart_by_the_file_it_writes() {
+        let name = temporary_with(Path::new("dir/.mien-output"), "42");
+        let name = name.file_name().unwrap().to_string_lossy();
+        assert!(is_temporary_of(&name, ".mien-output"));
+        assert!(!is_temporary_of(&name, ".mien-item.json"));
+        assert!(!is_temporary_of(".mien-output", ".mien-output"));
+        assert!(!is_temporary_of("notes.txt", ".mien-output"));
+    }
 
     #[test]
     fn temporaries_are_told_by_name_and_cleared_when_old_enough() {

@@ -394,11 +394,9 @@ fn read_marker(path: &Path) -> Option<Marker> {
 fn is_empty(root: &Path) -> Result<bool, CliError> {
     let entries = std::fs::read_dir(root)
         .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(root))))?;
-    let marker = format!(".{BATCH_MARKER}.");
-    Ok(entries.filter_map(Result::ok).all(|e| {
-        let name = e.file_name().to_string_lossy().into_owned();
-        name.starts_with(&marker) && atomic_file::is_temporary(&name)
-    }))
+    Ok(entries
+        .filter_map(Result::ok)
+        .all(|e| atomic_file::is_temporary_of(&e.file_name().to_string_lossy(), BATCH_MARKER)))
 }
 
 #[cfg(test)]

@@ -59,6 +59,13 @@ struct Entry {
     fnv1a64: String,
 }
 
+impl Entry {
+    /// Whether this entry describes a file of `on_disk`'s length and hash.
+    fn describes(&self, on_disk: &(u64, String)) -> bool {
+        self.bytes == on_disk.0 && self.fnv1a64 == on_disk.1
+    }
+}
+
 /// The manifest: what mien wrote into a folder.
 #[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -94,23 +101,14 @@ impl Manifest {
 
     /// Whether the file at `rel` in `root` is one mien wrote, byte for byte.
     fn owns(&self, root: &Path, rel: &str) -> bool {
-        let candidates: Vec<&Entry> = self.files.iter().filter(|e| e.path == rel).collect();
-        if candidates.is_empty() {
+        let mut candidates = self.files.iter().filter(|e| e.path == rel).peekable();
+        if candidates.peek().is_none() {
             return false;
         }
-        let Ok(meta) = std::fs::symlink_metadata(root.join(rel)) else {
+        let Some(on_disk) = on_disk(root, rel) else {
             return false;
         };
-        if !meta.is_file() {
-            return false;
-        }
-        let Ok(bytes) = std::fs::read(root.join(rel)) else {
-            return false;
-        };
-        let hash = fnv1a64_hex(&bytes);
-        candidates
-            .iter()
-            .any(|e| e.bytes == bytes.len() as u64 && e.fnv1a64 == hash)
+        candidates.any(|e| e.describes(&on_disk))
     }
 
     fn write(&self, root: &Path) -> Result<(), CliError> {
@@ -134,22 +132,31 @@ pub fn finish_interrupted_commit(root: &Path) -> Result<(), CliError> {
     let _ = std::fs::remove_dir_all(root.join(staging));
     let mut files: Vec<Entry> = Vec::new();
     for entry in &manifest.files {
-        let matches = |e: &Entry| {
-            Manifest {
-                files: vec![e.clone()],
-                ..Manifest::default()
-            }
-            .owns(root, &e.path)
-        };
         match files.iter().position(|kept| kept.path == entry.path) {
             None => files.push(entry.clone()),
-            Some(i) if !matches(&files[i]) && matches(entry) => files[i] = entry.clone(),
-            Some(_) => {}
+            Some(i) => {
+                let disk = on_disk(root, &entry.path);
+                let describes = |e: &Entry| disk.as_ref().is_some_and(|d| e.describes(d));
+                if !describes(&files[i]) && describes(entry) {
+                    files[i] = entry.clone();
+                }
+            }
         }
     }
     manifest.files = files;
     manifest.folders.retain(|f| root.join(f).is_dir());
     manifest.write(root)
+}
+
+/// The length and FNV-1a hash of the regular file at `rel` in `root`; `None` when there
+/// is none.
+fn on_disk(root: &Path, rel: &str) -> Option<(u64, String)> {
+    let meta = std::fs::symlink_metadata(root.join(rel)).ok()?;
+    if !meta.is_file() {
+        return None;
+    }
+    let bytes = std::fs::read(root.join(rel)).ok()?;
+    Some((bytes.len() as u64, fnv1a64_hex(&bytes)))
 }
 
 /// A path of plain names below a folder: no root, no `..`, no `.`, not the manifest.
@@ -213,7 +220,6 @@ impl OutputFolder {
         if !created_root && manifest.is_none() && !force {
             // A folder whose manifest was being created when mien was killed holds only
             // that manifest's temporary file: it is as empty as it was.
-            let marker_temporary = format!(".{MARKER}.");
             let entries: Vec<_> = std::fs::read_dir(path)
                 .map_err(|e| CliError::input(format!("cannot read {}: {e}", shown(path))))?
                 .filter_map(Result::ok)
@@ -221,13 +227,12 @@ impl OutputFolder {
                 .collect();
             let empty = entries
                 .iter()
-                .all(|name| name.starts_with(&marker_temporary) && atomic_file::is_temporary(name));
+                .all(|name| atomic_file::is_temporary_of(name, MARKER));
             if empty {
                 for name in &entries {
                     let _ = std::fs::remove_file(path.join(name));
                 }
-            }
-            if !empty {
+            } else {
                 let why = if path.join(MARKER).exists() {
                     format!("its {MARKER} is not a manifest this mien wrote")
                 } else {
