@@ -193,12 +193,11 @@ pub fn run(args: LinesArgs, access: &FileAccess) -> Result<(), CliError> {
             "the template",
         )
         .map_err(CliError::input)?;
+    // Checked now, so that a bad file fails the batch before anything is written.
     let analysis = match &args.audio_fallback {
         None => None,
         Some(path) => {
-            let text = crate::input_file::read_text(access, path, "the audio fallback parameters")?;
-            mien_speech::AudioFallbackParams::from_ron(&mien_files::shown(path), &text)
-                .map_err(CliError::input)?;
+            let (text, _) = crate::audio_fallback_arg::read(access, path)?;
             Some((path.clone(), text.into_bytes()))
         }
     };

@@ -6,10 +6,9 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_speech::{
-    AudioFallbackParams, AudioInfo, COARTICULATION_RON, CoarticulationParams, DecodedAudio,
-    FALLBACK_NOTE, ImportOptions, Imported, InputFormat, LoudnessEnvelope, Mapped, SpeechMotion,
-    SymbolSet, VISEME_TARGETS_RON, VisemeMaps, analyse_fallback, check_cue_duration,
-    decode_with_hint, import,
+    AudioInfo, COARTICULATION_RON, CoarticulationParams, DecodedAudio, FALLBACK_NOTE,
+    ImportOptions, Imported, InputFormat, LoudnessEnvelope, Mapped, SpeechMotion, SymbolSet,
+    VISEME_TARGETS_RON, VisemeMaps, analyse_fallback, check_cue_duration, decode_with_hint, import,
 };
 
 use mien_core::limits;
@@ -148,7 +147,7 @@ pub fn run(args: LipsyncArgs, access: &FileAccess) -> Result<(), CliError> {
         args.coarticulation.as_deref(),
         access,
     )?;
-    let analysis = load_analysis(args.audio_fallback.as_deref(), access)?;
+    let analysis = crate::audio_fallback_arg::or_builtin(args.audio_fallback.as_deref(), access)?;
     let Some(phonemes) = &args.phonemes else {
         let (path, decoded) = audio.as_ref().ok_or_else(|| {
             CliError::input(
@@ -314,20 +313,6 @@ fn check_flags(args: &LipsyncArgs) -> Result<(), CliError> {
         }
     }
     Ok(())
-}
-
-/// Reads the audio analysis parameters, or the built-in ones where none is given.
-fn load_analysis(
-    path: Option<&Path>,
-    access: &FileAccess,
-) -> Result<AudioFallbackParams, CliError> {
-    match path {
-        None => Ok(AudioFallbackParams::builtin()),
-        Some(p) => {
-            let text = input_file::read_text(access, p, "the audio fallback parameters")?;
-            AudioFallbackParams::from_ron(&shown(p), &text).map_err(CliError::input)
-        }
-    }
 }
 
 /// Reads coarticulation files, or the built-in ones where none is given.

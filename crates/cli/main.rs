@@ -1,6 +1,7 @@
 //! `mien`: perceptually valid faces for game and research characters.
 
 mod atomic_file;
+mod audio_fallback_arg;
 mod bake;
 mod batch_items;
 mod check;
