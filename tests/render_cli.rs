@@ -217,23 +217,50 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
     assert!(out.status.success(), "{message}");
     assert!(!message.contains("warning"), "{message}");
     assert!(out_dir.join("frames/000010.png").is_file());
-    // A texture mien cannot decode: drawn in its material's colour, with a warning.
+    // A WebP texture (EXT_texture_webp, required, as VRoid and other web exports
+    // write it), made by libwebp: decoded and drawn, no warning. Its gradient,
+    // red at the top, gives the forehead another colour than the PNG's.
     let webp = dir.join("webp_face.glb");
-    std::fs::write(&webp, face(b"RIFF\0\0\0\0WEBPVP8 \0\0\0\0".to_vec())).unwrap();
+    let lossy = std::fs::read(root().join("tests/fixtures/faces/gradient_lossy.webp")).unwrap();
+    std::fs::write(&webp, face(lossy)).unwrap();
+    let webp_out = dir.join("webp");
     let out = mien(&[
         "render",
         &t,
         "--face",
         &webp.display().to_string(),
         "--size",
+        "64",
+        "--camera",
+        "yaw=-25,pitch=5,distance=1.2",
+        "--out",
+        &webp_out.display().to_string(),
+    ]);
+    let message = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{message}");
+    assert!(!message.contains("warning"), "{message}");
+    let (png_frame, webp_frame) = (
+        std::fs::read(out_dir.join("frames/000000.png")).unwrap(),
+        std::fs::read(webp_out.join("frames/000000.png")).unwrap(),
+    );
+    assert_ne!(png_frame, webp_frame, "the WebP texture is drawn");
+    // A texture mien cannot decode: drawn in its material's colour, with a warning.
+    let avif = dir.join("avif_face.glb");
+    std::fs::write(&avif, face(b"\0\0\0\x1cftypavif\0\0\0\0".to_vec())).unwrap();
+    let out = mien(&[
+        "render",
+        &t,
+        "--face",
+        &avif.display().to_string(),
+        "--size",
         "32",
         "--out",
-        &dir.join("webp").display().to_string(),
+        &dir.join("avif").display().to_string(),
     ]);
     let message = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{message}");
     assert!(
-        message.contains("warning") && message.contains("image/webp"),
+        message.contains("warning") && message.contains("image/avif"),
         "{message}"
     );
     let out = mien(&["render", &t, "--camera", "roll=10"]);

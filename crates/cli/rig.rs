@@ -195,7 +195,11 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
                     format!("(at rest: {map} knows it, mien has no channel for it)")
                 }
                 TargetStatus::NotChosen { map } => {
-                    format!("(at rest: {map} not used for this face)")
+                    if binding.maps().iter().any(|m| &m.name == map && m.used) {
+                        format!("(at rest: {map} is used, but the visemes carry speech)")
+                    } else {
+                        format!("(at rest: {map} not used for this face)")
+                    }
                 }
                 TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
             };

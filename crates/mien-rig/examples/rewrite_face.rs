@@ -1,6 +1,6 @@
 //! Writes a face again in the encodings web-delivered faces use, to look at or
 //! to try mien on: `cargo run -p mien-rig --example rewrite_face -- IN.glb OUT.glb
-//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--texture FILE.png|FILE.ktx2]`.
+//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--texture FILE.png|FILE.ktx2|FILE.webp]`.
 
 use mien_rig::Face;
 use mien_rig::rewrite::{Rewrite, rewrite};
@@ -22,7 +22,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--minus-z-up" => options.minus_z_up = true,
             "--texture" => {
                 options.texture = Some(std::fs::read(
-                    args.next().ok_or("--texture needs a PNG or KTX2")?,
+                    args.next().ok_or("--texture needs a PNG, KTX2 or WebP")?,
                 )?)
             }
             other => return Err(format!("unknown option {other}").into()),

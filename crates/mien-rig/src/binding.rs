@@ -3,9 +3,12 @@
 //!
 //! Which maps drive a face without configuration ([`RigBinding::automatic`]):
 //! the ARKit 52 map always, for whatever ARKit targets the face has; the Oculus
-//! viseme map only when the face has **no ARKit mouth target that can speak**: no
+//! viseme map only when the face has **no ARKit mouth that can speak**: no
 //! target that a jaw or lip channel drives (`jawOpen`, `mouthFunnel`,
-//! `mouthPress…`, …). Corner shapes alone (`mouthSmile…`) do not count: they
+//! `mouthPress…`, …) and that moves, or, where it has viseme targets that move,
+//! no `jawOpen` that moves (lips without a jaw cannot open for speech: exporters
+//! that add ARKit names to a face rigged with visemes may leave some empty).
+//! Corner shapes alone (`mouthSmile…`) do not count: they
 //! cannot form speech, so such a face keeps its viseme targets for the speech
 //! layer and its smile for the expression layer. A face with ARKit jaw or lip
 //! shapes is driven through the mouth channels, which carry the speech layer and the
@@ -116,9 +119,22 @@ impl RigBinding {
     pub fn automatic(face: &Face) -> Result<RigBinding, BindError> {
         let arkit = RigMap::arkit52();
         let oculus = RigMap::oculus15();
-        let mouth = arkit_mouth_matches(face, &arkit);
+        let from = |regions: RegionSet| move |input: Input| matches!(input, Input::Channel(c, _) if regions.contains(c.region()));
+        let mouth = moving_matches(face, &arkit, from(SPEECH_REGIONS));
+        let jaw = moving_matches(face, &arkit, from(RegionSet::of(&[Region::Jaw])));
+        let visemes = moving_matches(face, &oculus, |_| true);
         let arkit_matched = matches_of(face, &arkit);
-        let (arkit_reason, use_visemes, oculus_reason) = if mouth > 0 {
+        let (arkit_reason, use_visemes, oculus_reason) = if mouth > 0 && jaw == 0 && visemes > 0 {
+            (
+                format!(
+                    "the face's {mouth} ARKit lip targets have no jaw that moves; its visemes carry speech"
+                ),
+                true,
+                format!(
+                    "the face has {visemes} viseme targets that move and no ARKit jaw that does"
+                ),
+            )
+        } else if mouth > 0 {
             (
                 format!("the face has {mouth} ARKit jaw and lip targets"),
                 false,
@@ -136,11 +152,18 @@ impl RigBinding {
                 "the face has no ARKit jaw or lip targets".to_owned(),
             )
         };
+        // Where visemes carry speech beside ARKit lips, the lips rest: one layer
+        // of speech, not two.
+        let resting = if use_visemes {
+            SPEECH_REGIONS
+        } else {
+            RegionSet::EMPTY
+        };
         RigBinding::bind(
             face,
             vec![
-                (arkit, true, arkit_reason),
-                (oculus, use_visemes, oculus_reason),
+                (arkit, true, arkit_reason, resting),
+                (oculus, use_visemes, oculus_reason, RegionSet::EMPTY),
             ],
         )
     }
@@ -149,15 +172,19 @@ impl RigBinding {
     pub fn with_maps(face: &Face, maps: &[RigMap]) -> Result<RigBinding, BindError> {
         let maps = maps
             .iter()
-            .map(|m| (m.clone(), true, "given".to_owned()))
+            .map(|m| (m.clone(), true, "given".to_owned(), RegionSet::EMPTY))
             .collect();
         RigBinding::bind(face, maps)
     }
 
-    /// Resolves every target of every mesh against the maps; unused maps only
-    /// label the targets they would have driven.
-    fn bind(face: &Face, maps: Vec<(RigMap, bool, String)>) -> Result<RigBinding, BindError> {
-        let indexed: Vec<MapIndex> = maps.iter().map(|(m, _, _)| MapIndex::new(m)).collect();
+    /// Resolves every target of every mesh against the maps `(map, used, why,
+    /// resting)`; unused maps, and a used map's entries read from a channel of
+    /// its `resting` regions, only label the targets they would have driven.
+    fn bind(
+        face: &Face,
+        maps: Vec<(RigMap, bool, String, RegionSet)>,
+    ) -> Result<RigBinding, BindError> {
+        let indexed: Vec<MapIndex> = maps.iter().map(|(m, ..)| MapIndex::new(m)).collect();
         let mut matched = vec![0usize; maps.len()];
         let mut meshes = Vec::new();
         let mut terms = Vec::new();
@@ -169,7 +196,7 @@ impl RigBinding {
                 let mut drives = Vec::new();
                 let mut known = None;
                 let mut not_chosen = None;
-                for (m, ((map, used, _), idx)) in maps.iter().zip(&indexed).enumerate() {
+                for (m, ((map, used, _, resting), idx)) in maps.iter().zip(&indexed).enumerate() {
                     if name.is_empty() {
                         continue;
                     }
@@ -177,15 +204,20 @@ impl RigBinding {
                     let entries = idx.entries.get(&k).map_or(&[][..], Vec::as_slice);
                     if !entries.is_empty() {
                         matched[m] += 1;
-                        if *used {
-                            drives.extend(entries.iter().map(|&e| Drive {
+                        let rests = |e: &usize| matches!(map.entries[*e].input, Input::Channel(c, _) if resting.contains(c.region()));
+                        let driving: Vec<Drive> = entries
+                            .iter()
+                            .filter(|e| *used && !rests(e))
+                            .map(|&e| Drive {
                                 map: map.name.clone(),
                                 input: map.entries[e].input,
                                 gain: map.entries[e].gain,
-                            }));
-                        } else {
+                            })
+                            .collect();
+                        if driving.is_empty() {
                             not_chosen.get_or_insert_with(|| map.name.clone());
                         }
+                        drives.extend(driving);
                     } else if *used && idx.without_channel.contains(&k) {
                         known.get_or_insert_with(|| map.name.clone());
                     }
@@ -237,7 +269,7 @@ impl RigBinding {
         let choices: Vec<MapChoice> = maps
             .iter()
             .zip(&matched)
-            .map(|((map, used, reason), &matched)| MapChoice {
+            .map(|((map, used, reason, _), &matched)| MapChoice {
                 name: map.name.clone(),
                 used: *used,
                 reason: reason.clone(),
@@ -406,19 +438,30 @@ impl RigBinding {
                     unmapped.join(", ")
                 ));
             }
-            let not_chosen: Vec<&str> = mesh
-                .targets
-                .iter()
-                .filter(|t| matches!(t.status, TargetStatus::NotChosen { .. }))
-                .map(|t| t.name.as_str())
-                .collect();
-            if !not_chosen.is_empty() {
-                out.push(format!(
-                    "{}: {} viseme targets stay at rest because the face's ARKit jaw and lip targets carry speech: {}",
-                    mesh.label,
-                    not_chosen.len(),
-                    not_chosen.join(", ")
-                ));
+            for (map, why) in [
+                (
+                    "oculus15",
+                    "viseme targets stay at rest because the face's ARKit jaw and lip targets carry speech",
+                ),
+                (
+                    "arkit52",
+                    "ARKit lip targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves)",
+                ),
+            ] {
+                let not_chosen: Vec<&str> = mesh
+                    .targets
+                    .iter()
+                    .filter(|t| matches!(&t.status, TargetStatus::NotChosen { map: m } if m == map))
+                    .map(|t| t.name.as_str())
+                    .collect();
+                if !not_chosen.is_empty() {
+                    out.push(format!(
+                        "{}: {} {why}: {}",
+                        mesh.label,
+                        not_chosen.len(),
+                        not_chosen.join(", ")
+                    ));
+                }
             }
         }
         let channels = self.unmapped_channels();
@@ -477,17 +520,25 @@ fn matches_of(face: &Face, map: &RigMap) -> usize {
         .count()
 }
 
-/// How many of the face's targets `map` drives from a jaw or lip channel: the
-/// targets that can form speech.
-fn arkit_mouth_matches(face: &Face, map: &RigMap) -> usize {
+/// How many of the face's targets that move `map` drives from an input that
+/// `counts` (for the channels of [`SPEECH_REGIONS`]: the targets that can form
+/// speech).
+fn moving_matches(face: &Face, map: &RigMap, counts: impl Fn(Input) -> bool) -> usize {
     let index = MapIndex::new(map);
     face.meshes()
         .iter()
-        .flat_map(|m| &m.target_names)
-        .filter(|n| {
-            index.entries.get(&key(n, &map.prefixes)).is_some_and(|es| {
-                es.iter().any(|&e| matches!(map.entries[e].input, Input::Channel(c, _) if SPEECH_REGIONS.contains(c.region())))
-            })
+        .flat_map(|m| {
+            m.target_names
+                .iter()
+                .enumerate()
+                .map(move |(i, n)| (m, i, n))
+        })
+        .filter(|(m, i, n)| {
+            m.target_moves(*i)
+                && index
+                    .entries
+                    .get(&key(n, &map.prefixes))
+                    .is_some_and(|es| es.iter().any(|&e| counts(map.entries[e].input)))
         })
         .count()
 }

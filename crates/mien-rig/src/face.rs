@@ -94,6 +94,16 @@ impl FaceMesh {
             .clone()
             .unwrap_or_else(|| format!("mesh {}", self.index))
     }
+
+    /// Whether target `index` moves a vertex of some primitive (a target whose
+    /// deltas cannot be read counts as moving).
+    pub fn target_moves(&self, index: usize) -> bool {
+        self.primitives.iter().any(|p| {
+            p.targets
+                .get(index)
+                .is_some_and(|t| t.max_displacement != Some(0.0))
+        })
+    }
 }
 
 /// One node that shows a mesh.

@@ -1,5 +1,5 @@
-//! A face's images decoded to RGBA: PNG and JPEG through the `image` crate,
-//! KTX2 with Basis Universal (ETC1S or UASTC, as `KHR_texture_basisu` stores
+//! A face's images decoded to RGBA: PNG, JPEG and WebP (lossy, lossless, with
+//! alpha; `EXT_texture_webp`) through the `image` crate, KTX2 with Basis Universal (ETC1S or UASTC, as `KHR_texture_basisu` stores
 //! them) through the `basisu` transcoder; anything else is refused by name.
 
 /// The largest side of an image mien decodes.
@@ -50,15 +50,16 @@ pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
     let picture = match kind {
         Some("image/png") => raster(bytes, image::ImageFormat::Png)?,
         Some("image/jpeg") => raster(bytes, image::ImageFormat::Jpeg)?,
+        Some("image/webp") => raster(bytes, image::ImageFormat::WebP)?,
         Some("image/ktx2") => basis(bytes)?,
         Some(other) => {
             return Err(format!(
-                "it is {other}, which mien does not decode (it reads PNG, JPEG and KTX2 with Basis Universal)"
+                "it is {other}, which mien does not decode (it reads PNG, JPEG, WebP and KTX2 with Basis Universal)"
             ));
         }
         None => {
             return Err(
-                "it is no image mien knows (it reads PNG, JPEG and KTX2 with Basis Universal)"
+                "it is no image mien knows (it reads PNG, JPEG, WebP and KTX2 with Basis Universal)"
                     .to_owned(),
             );
         }
@@ -66,7 +67,7 @@ pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
     Ok(picture)
 }
 
-/// Decodes a PNG or JPEG.
+/// Decodes a PNG, JPEG or WebP.
 fn raster(bytes: &[u8], format: image::ImageFormat) -> Result<Picture, String> {
     let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
     let mut limits = image::Limits::default();
@@ -120,8 +121,8 @@ mod tests {
         let picture = decode(&png, None).unwrap();
         assert_eq!((picture.width, picture.height), (3, 2));
         assert_eq!(&picture.rgba[4 * 4..4 * 5], &[80, 200, 7, 255]);
-        let webp = b"RIFF\0\0\0\0WEBPVP8 ";
-        assert!(decode(webp, None).unwrap_err().contains("image/webp"));
+        let avif = b"\0\0\0\x1cftypavif\0\0\0\0";
+        assert!(decode(avif, None).unwrap_err().contains("image/avif"));
         assert!(
             decode(b"\xABKTX 20\xBB\r\n\x1a\n\0\0", None)
                 .unwrap_err()
@@ -165,6 +166,53 @@ mod tests {
             let mean = error / (128.0 * 128.0 * 3.0);
             assert!(mean < tolerance, "{name}: mean error {mean}");
             // A truncated file is refused, not read past its end.
+            assert!(decode(&bytes[..bytes.len() / 2], None).is_err(), "{name}");
+        }
+    }
+
+    /// The mean error of `picture` against the gradient, per channel value, over
+    /// its opaque pixels (an encoder may drop the colour under clear ones), and
+    /// its alpha values.
+    fn gradient_error(picture: &Picture) -> (f32, Vec<u8>) {
+        assert_eq!((picture.width, picture.height), (128, 128));
+        let (mut error, mut count) = (0.0, 0.0);
+        let mut alpha = Vec::new();
+        for (i, p) in picture.rgba.chunks_exact(4).enumerate() {
+            alpha.push(p[3]);
+            if p[3] < 128 {
+                continue;
+            }
+            let want = gradient(i as u32 % 128, i as u32 / 128);
+            for c in 0..3 {
+                error += (f32::from(p[c]) - want[c]).abs();
+            }
+            count += 3.0;
+        }
+        (error / count, alpha)
+    }
+
+    #[test]
+    fn real_lossy_lossless_and_alpha_webp_files_decode_to_their_image() {
+        let dir =
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/faces");
+        for (name, tolerance) in [
+            ("gradient_lossy.webp", 4.0),
+            ("gradient_lossless.webp", 0.5),
+            ("gradient_alpha.webp", 4.0),
+        ] {
+            let bytes = std::fs::read(dir.join(name)).unwrap();
+            let picture = decode(&bytes, Some("image/webp")).unwrap();
+            let (mean, alpha) = gradient_error(&picture);
+            assert!(mean < tolerance, "{name}: mean error {mean}");
+            if name == "gradient_alpha.webp" {
+                // Opaque on the left half, clear on the right.
+                for (i, a) in alpha.iter().enumerate() {
+                    let want = if i % 128 < 64 { 255 } else { 0 };
+                    assert!(a.abs_diff(want) <= 8, "{name}: alpha {a} at {i}");
+                }
+            } else {
+                assert!(alpha.iter().all(|&a| a == 255), "{name}");
+            }
             assert!(decode(&bytes[..bytes.len() / 2], None).is_err(), "{name}");
         }
     }

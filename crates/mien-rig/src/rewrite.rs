@@ -26,8 +26,8 @@ pub struct Rewrite {
     pub minus_z_up: bool,
     /// An image for the first material's base colour texture, mapped by a
     /// planar projection from the front (the image's top at the top of the
-    /// head): a PNG, or a KTX2 with Basis Universal data (then the texture
-    /// names it through `KHR_texture_basisu`, as web faces do).
+    /// head): a PNG, a KTX2 with Basis Universal data or a WebP (then the texture
+    /// names it through `KHR_texture_basisu` or `EXT_texture_webp`, as web faces do).
     pub texture: Option<Vec<u8>>,
     /// The first material's alpha mode instead of its own (with `texture`,
     /// whose alpha then masks or blends the surface).
@@ -484,19 +484,23 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         "meshes": meshes,
         "materials": materials,
     });
-    let ktx2 = options
+    // A KTX2 or WebP image is named through its extension, as web faces do.
+    let extension = options
         .texture
         .as_deref()
-        .is_some_and(|t| crate::picture::sniff(t) == Some("image/ktx2"));
+        .and_then(|t| match crate::picture::sniff(t) {
+            Some("image/ktx2") => Some(("image/ktx2", "KHR_texture_basisu")),
+            Some("image/webp") => Some(("image/webp", "EXT_texture_webp")),
+            _ => None,
+        });
     if let Some(image) = &options.texture {
         let view = w.view(image, 1, None, None);
-        let (mime, texture) = if ktx2 {
-            (
-                "image/ktx2",
-                json!({"extensions": {"KHR_texture_basisu": {"source": 0}}, "sampler": 0}),
-            )
-        } else {
-            ("image/png", json!({"source": 0, "sampler": 0}))
+        let (mime, texture) = match extension {
+            Some((mime, name)) => (
+                mime,
+                json!({"extensions": {name: {"source": 0}}, "sampler": 0}),
+            ),
+            None => ("image/png", json!({"source": 0, "sampler": 0})),
         };
         let mut images = vec![json!({"bufferView": view, "mimeType": mime})];
         let mut textures = vec![texture];
@@ -519,8 +523,8 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     if options.meshopt {
         extensions.push("EXT_meshopt_compression");
     }
-    if ktx2 {
-        extensions.push("KHR_texture_basisu");
+    if let Some((_, name)) = extension {
+        extensions.push(name);
     }
     if !extensions.is_empty() {
         document["extensionsUsed"] = json!(extensions);

@@ -317,3 +317,47 @@ fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
     let w = weights(&binding, &frame);
     assert_eq!((w[13], w[15], w[16]), (0.75, 0.0, 0.8));
 }
+
+#[test]
+fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
+    // An exporter that added ARKit names to a face rigged with visemes: its
+    // jawOpen moves nothing, its funnel does.
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.extend(["jawOpen", "mouthFunnel", "mouthSmileLeft"]);
+    let mut mesh = SyntheticMesh::new("face", &names);
+    mesh.targets[15].delta = [0.0; 3];
+    let binding = RigBinding::automatic(&face(vec![mesh.clone()])).unwrap();
+    assert!(
+        binding.maps().iter().all(|m| m.used),
+        "{:?}",
+        binding.maps()
+    );
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Aa.index()] = 1.0;
+    frame[Channel::OpenCloseJaw] = -50.0;
+    frame[Channel::PushPullTopLip] = 40.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 30.0;
+    let w = weights(&binding, &frame);
+    // The viseme speaks; the ARKit jaw and lips rest (one layer of speech);
+    // the smile, no speech shape, still follows its corner.
+    assert_eq!(w[10], 1.0);
+    assert_eq!((w[15], w[16], w[17]), (0.0, 0.0, 0.6));
+    assert!(matches!(
+        &binding.meshes()[0].targets[16].status,
+        TargetStatus::NotChosen { map } if map == "arkit52"
+    ));
+    assert!(
+        binding.warnings().iter().any(|w| w
+            .contains("2 ARKit lip targets stay at rest because the face's visemes carry speech")),
+        "{:?}",
+        binding.warnings()
+    );
+
+    // The same face with a jaw that moves speaks through its ARKit targets.
+    let mut moving = mesh;
+    moving.targets[15].delta = [0.0, 0.25, 0.0];
+    let binding = RigBinding::automatic(&face(vec![moving])).unwrap();
+    assert!(!binding.maps()[1].used);
+    let w = weights(&binding, &frame);
+    assert_eq!((w[10], w[15], w[16], w[17]), (0.0, 0.8, 0.2, 0.6));
+}
