@@ -73,7 +73,7 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
     );
     assert!(text.contains("(at rest: no map matches it)"), "{text}");
     assert!(
-        text.contains("OpenCloseJaw-") && text.contains("head/jawOpen ×1.6, teeth/jawOpen ×1.6"),
+        text.contains("OpenCloseJaw-") && text.contains("head/jawOpen ×1, teeth/jawOpen ×1"),
         "{text}"
     );
     let messages = stderr(&out);

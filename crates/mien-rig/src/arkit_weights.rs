@@ -146,7 +146,7 @@ mod tests {
         let mut out = [0.0; 52];
         weights.weights(&frame, &mut out);
         let at = |name: &str| out[ARKIT_SHAPES.iter().position(|s| *s == name).unwrap()];
-        assert_eq!(at("jawOpen"), 0.8);
+        assert_eq!(at("jawOpen"), 0.5);
         assert_eq!(at("mouthSmileLeft"), 1.0);
         assert_eq!(at("mouthSmileRight"), 0.0);
         assert_eq!(at("eyeLookOutLeft"), 0.3);

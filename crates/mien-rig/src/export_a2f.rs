@@ -75,7 +75,7 @@ mod tests {
         let rows = v["weightMat"].as_array().unwrap();
         assert_eq!(rows.len(), 2);
         assert_eq!(rows[1].as_array().unwrap().len(), 52);
-        assert_eq!(rows[1][17], 0.8);
+        assert_eq!(rows[1][17], 0.5);
         assert_eq!(rows[0][17], 0.0);
     }
 }

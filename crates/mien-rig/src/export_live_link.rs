@@ -201,6 +201,6 @@ mod tests {
         let row: Vec<&str> = lines[2].split(',').collect();
         assert_eq!(row.len(), header.len());
         let jaw = header.iter().position(|h| *h == "JawOpen").unwrap();
-        assert_eq!((row[0], row[1], row[jaw]), ("00:00:00:01.000", "61", "0.8"));
+        assert_eq!((row[0], row[1], row[jaw]), ("00:00:00:01.000", "61", "0.5"));
     }
 }

@@ -16,10 +16,10 @@
 //! let face = Face::from_slice(&glb).unwrap();
 //! let binding = RigBinding::automatic(&face).unwrap();
 //! let mut frame = Frame::NEUTRAL;
-//! frame[Channel::OpenCloseJaw] = -50.0; // the jaw open 50 %: jawOpen 0.8 at the map's gain of 1.6
+//! frame[Channel::OpenCloseJaw] = -50.0; // the jaw open 50 %: jawOpen 0.5
 //! let mut weights = vec![0.0; binding.weight_count()];
 //! binding.weights(&frame, &mut weights).unwrap();
-//! assert_eq!(weights, [0.8, 0.0]);
+//! assert_eq!(weights, [0.5, 0.0]);
 //! let baked = bake(&face, &binding, &[Frame::NEUTRAL, frame], 60.0, "greeting").unwrap();
 //! assert!(baked.starts_with(b"glTF"));
 //! ```

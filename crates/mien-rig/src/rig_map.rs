@@ -306,7 +306,7 @@ mod tests {
             jaw.input,
             Input::Channel(Channel::OpenCloseJaw, Side::Negative)
         );
-        assert_eq!(jaw.gain, 1.6);
+        assert_eq!(jaw.gain, 1.0);
         let oculus = RigMap::oculus15();
         assert!(!oculus.reads_channels());
         let visemes: BTreeSet<Viseme> = oculus

@@ -81,10 +81,10 @@ fn a_bake_reloads_with_its_weights_for_every_driven_node() {
     assert_eq!(channels[0].0, "head");
     assert_eq!(
         floats(&gltf, channels[0].1),
-        [0.0, 0.0, 0.0, 0.8, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 1.0, 0.0]
+        [0.0, 0.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 1.0, 0.0]
     );
     assert_eq!(channels[1].0, "teeth");
-    assert_eq!(floats(&gltf, channels[1].1), [0.0, 0.8, 1.0, 0.0]);
+    assert_eq!(floats(&gltf, channels[1].1), [0.0, 0.5, 1.0, 0.0]);
     // The re-loaded bake is a face mien reads again, skin and all.
     let again = Face::from_slice(&glb).unwrap();
     assert_eq!(again.meshes(), face.meshes());

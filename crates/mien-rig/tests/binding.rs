@@ -43,7 +43,7 @@ fn both_naming_styles_give_the_same_exact_weights() {
         let face = face(vec![SyntheticMesh::new("head", &names)]);
         let binding = RigBinding::automatic(&face).unwrap();
         assert_eq!(binding.weight_count(), 6);
-        let expected = [0.64f32, 0.6, 0.0, 0.0, 0.4, 0.75];
+        let expected = [0.4f32, 0.6, 0.0, 0.0, 0.4, 0.75];
         assert_eq!(weights(&binding, &frame), expected, "{names:?}");
         assert!(
             binding.maps()[0].used && !binding.maps()[1].used,
@@ -103,7 +103,7 @@ fn meshes_sharing_names_each_follow_the_jaw() {
     assert_eq!(driven, [("head", 0), ("teeth", 2)]);
     let mut frame = Frame::NEUTRAL;
     frame[Channel::OpenCloseJaw] = -50.0;
-    assert_eq!(weights(&binding, &frame), [0.0, 0.8, 0.8]);
+    assert_eq!(weights(&binding, &frame), [0.0, 0.5, 0.5]);
     assert_eq!(
         binding.meshes()[2].targets[0].status,
         TargetStatus::Unmapped
@@ -197,7 +197,7 @@ fn arkit_mouth_targets_win_over_viseme_targets() {
     frame[Channel::OpenCloseJaw] = -50.0;
     let w = weights(&binding, &frame);
     assert_eq!(&w[..15], &[0.0; 15]);
-    assert_eq!(&w[15..], &[0.8, 0.0]);
+    assert_eq!(&w[15..], &[0.5, 0.0]);
     assert!(matches!(
         binding.meshes()[0].targets[10].status,
         TargetStatus::NotChosen { .. }
@@ -359,5 +359,5 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
     let binding = RigBinding::automatic(&face(vec![moving])).unwrap();
     assert!(!binding.maps()[1].used);
     let w = weights(&binding, &frame);
-    assert_eq!((w[10], w[15], w[16], w[17]), (0.0, 0.8, 0.2, 0.6));
+    assert_eq!((w[10], w[15], w[16], w[17]), (0.0, 0.5, 0.2, 0.6));
 }

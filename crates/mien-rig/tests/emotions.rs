@@ -1,6 +1,7 @@
 //! The default rule set through the ARKit rig map: each of the six emotions at full
 //! strength shows its FACS prototype's shapes, mixes show both components, and the
-//! map's gains bring the strongest values to the full shapes.
+//! map's gains bring the strongest values to the full shapes (the jaw to two thirds of
+//! ARKit's widest).
 
 use std::collections::BTreeMap;
 
@@ -36,11 +37,15 @@ fn show(mix: &str, w: &BTreeMap<String, f64>) -> String {
 }
 
 /// Asserts each of `high` (a shape, or shapes joined by `|` of which the largest
-/// counts) is ≥ `min` and each of `low` < 0.1.
+/// counts; `shape:min` with its own minimum) is ≥ `min` and each of `low` < 0.1.
 fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
     let (w, _) = weights(mix);
     eprintln!("{}", show(mix, &w));
     for shape in high {
+        // `shape:min` sets its own minimum.
+        let (shape, min) = shape
+            .split_once(':')
+            .map_or((*shape, min), |(s, m)| (s, m.parse().unwrap()));
         let value = shape
             .split('|')
             .map(|s| *w.get(s).unwrap_or_else(|| panic!("no shape {s}")))
@@ -146,7 +151,7 @@ fn fear_is_brows_up_and_together_eyes_wide_lips_stretched() {
             "eyeWideRight",
             "mouthStretchLeft",
             "mouthStretchRight",
-            "jawOpen",
+            "jawOpen:0.3",
         ],
         0.4,
         &[
@@ -170,7 +175,7 @@ fn anger_is_brows_down_a_glare_and_a_square_open_mouth() {
             "eyeSquintRight",
             "mouthUpperUpLeft",
             "mouthLowerDownLeft",
-            "jawOpen",
+            "jawOpen:0.3",
         ],
         0.4,
         &[
@@ -304,6 +309,14 @@ fn the_strongest_values_reach_the_full_shapes() {
             continue;
         }
         let value = strongest[name];
+        if name == "jawOpen" {
+            // ARKit's jawOpen 1 is a yawn: surprise's jaw drop stops short of it.
+            assert!(
+                (0.55..=0.75).contains(&value),
+                "jawOpen peaks at {value:.3} over the emotions and their mixes; at gain 1 the widest jaw (surprise) should open it about two thirds"
+            );
+            continue;
+        }
         assert!(
             (0.95..=1.3).contains(&value),
             "{name} (from {channel}) peaks at {value:.3} over the emotions and their mixes; its gains should bring the strongest value to about 1"

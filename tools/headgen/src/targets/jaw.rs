@@ -7,12 +7,17 @@ use crate::anatomy::Anatomy;
 use crate::model::{Lip, Part, Tag};
 use crate::targets::regions::{jaw_lens, jaw_weight, lip_weight};
 
-/// Jaw rotation at `jawOpen` = 1, radians about the hinge's X axis.
-const JAW_OPEN_RAD: f32 = 0.30;
+/// A turn of the jaw about the hinge's X axis, in radians ...
+const JAW_TURN_RAD: f32 = 0.30;
+
+/// ... whose path, this many times over, is `jawOpen` = 1: the widest a jaw opens,
+/// as ARKit has it (a face's own `aa` viseme is about 0.4 of it, speech peaks near
+/// 0.45 and surprise at 0.65 through mien's map), not the widest the head shows.
+const JAW_OPEN_REACH: f32 = 1.6;
 
 /// Where a point carried rigidly by the jaw goes at full `jawOpen`.
 fn jaw_rotate(a: &Anatomy, p: Vec3) -> Vec3 {
-    a.hinge + Quat::from_rotation_x(JAW_OPEN_RAD) * (p - a.hinge) - p
+    (a.hinge + Quat::from_rotation_x(JAW_TURN_RAD) * (p - a.hinge) - p) * JAW_OPEN_REACH
 }
 
 /// `jawOpen`: the lower lip, chin, lower teeth and tongue turn down about the jaw hinge.
