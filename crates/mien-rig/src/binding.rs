@@ -96,6 +96,15 @@ pub struct MapChoice {
     pub matched: usize,
 }
 
+/// A map offered to [`RigBinding::bind`]: whether it drives the face, why, and
+/// the channel regions whose entries stay at rest even so.
+struct MapUse {
+    map: RigMap,
+    used: bool,
+    reason: String,
+    resting: RegionSet,
+}
+
 /// One term of the per-frame sum.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Term {
@@ -162,8 +171,18 @@ impl RigBinding {
         RigBinding::bind(
             face,
             vec![
-                (arkit, true, arkit_reason, resting),
-                (oculus, use_visemes, oculus_reason, RegionSet::EMPTY),
+                MapUse {
+                    map: arkit,
+                    used: true,
+                    reason: arkit_reason,
+                    resting,
+                },
+                MapUse {
+                    map: oculus,
+                    used: use_visemes,
+                    reason: oculus_reason,
+                    resting: RegionSet::EMPTY,
+                },
             ],
         )
     }
@@ -172,19 +191,21 @@ impl RigBinding {
     pub fn with_maps(face: &Face, maps: &[RigMap]) -> Result<RigBinding, BindError> {
         let maps = maps
             .iter()
-            .map(|m| (m.clone(), true, "given".to_owned(), RegionSet::EMPTY))
+            .map(|m| MapUse {
+                map: m.clone(),
+                used: true,
+                reason: "given".to_owned(),
+                resting: RegionSet::EMPTY,
+            })
             .collect();
         RigBinding::bind(face, maps)
     }
 
-    /// Resolves every target of every mesh against the maps `(map, used, why,
-    /// resting)`; unused maps, and a used map's entries read from a channel of
-    /// its `resting` regions, only label the targets they would have driven.
-    fn bind(
-        face: &Face,
-        maps: Vec<(RigMap, bool, String, RegionSet)>,
-    ) -> Result<RigBinding, BindError> {
-        let indexed: Vec<MapIndex> = maps.iter().map(|(m, ..)| MapIndex::new(m)).collect();
+    /// Resolves every target of every mesh against the maps; unused maps, and a
+    /// used map's entries read from a channel of its resting regions, only label
+    /// the targets they would have driven.
+    fn bind(face: &Face, maps: Vec<MapUse>) -> Result<RigBinding, BindError> {
+        let indexed: Vec<MapIndex> = maps.iter().map(|m| MapIndex::new(&m.map)).collect();
         let mut matched = vec![0usize; maps.len()];
         let mut meshes = Vec::new();
         let mut terms = Vec::new();
@@ -196,7 +217,16 @@ impl RigBinding {
                 let mut drives = Vec::new();
                 let mut known = None;
                 let mut not_chosen = None;
-                for (m, ((map, used, _, resting), idx)) in maps.iter().zip(&indexed).enumerate() {
+                for (
+                    m,
+                    (
+                        MapUse {
+                            map, used, resting, ..
+                        },
+                        idx,
+                    ),
+                ) in maps.iter().zip(&indexed).enumerate()
+                {
                     if name.is_empty() {
                         continue;
                     }
@@ -269,12 +299,19 @@ impl RigBinding {
         let choices: Vec<MapChoice> = maps
             .iter()
             .zip(&matched)
-            .map(|((map, used, reason, _), &matched)| MapChoice {
-                name: map.name.clone(),
-                used: *used,
-                reason: reason.clone(),
-                matched,
-            })
+            .map(
+                |(
+                    MapUse {
+                        map, used, reason, ..
+                    },
+                    &matched,
+                )| MapChoice {
+                    name: map.name.clone(),
+                    used: *used,
+                    reason: reason.clone(),
+                    matched,
+                },
+            )
             .collect();
         if terms.is_empty() {
             let names: Vec<&str> = meshes
