@@ -4,8 +4,14 @@
 
 use mien_core::quote_token;
 
+/// The longest message [`tidy`] returns, in characters: a quoted span can hold
+/// its own quote (serde_json does not escape a field name's backticks), and what
+/// follows it is then no span to cut.
+const MAX_CHARS: usize = 240;
+
 /// `message` with every span quoted in backticks, single or double quotes cut by
-/// [`quote_token`], and every control character escaped.
+/// [`quote_token`], every control character escaped, and the whole cut to
+/// [`MAX_CHARS`].
 pub(crate) fn tidy(message: &str) -> String {
     let chars: Vec<char> = message.chars().collect();
     let mut out = String::with_capacity(message.len());
@@ -29,7 +35,10 @@ pub(crate) fn tidy(message: &str) -> String {
             }
         }
     }
-    out
+    match out.char_indices().nth(MAX_CHARS) {
+        Some((cut, _)) => format!("{}…", &out[..cut]),
+        None => out,
+    }
 }
 
 /// The index of the quote `q` closing a span that starts at `from` (a quote after a
@@ -69,6 +78,16 @@ pub(crate) fn without_position(message: &str) -> &str {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_span_holding_its_own_quote_still_gives_a_short_message() {
+        let field = format!("<a>`{}end", "<mouthCues>".repeat(200));
+        let message = tidy(&format!(
+            "unknown field `{field}`, expected one of `start_s`, `end_s`"
+        ));
+        assert_eq!(message.chars().count(), MAX_CHARS + 1, "{message}");
+        assert!(message.starts_with("unknown field `<a>`") && message.ends_with('…'));
+    }
 
     #[test]
     fn quoted_spans_are_cut_and_escaped() {
