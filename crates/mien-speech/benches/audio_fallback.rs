@@ -5,6 +5,9 @@
 
 use std::path::Path;
 
+#[path = "../src/audio/test_noise.rs"]
+mod test_noise;
+
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use mien_speech::{
     AudioFallbackParams, DecodedAudio, LoudnessEnvelope, analyse_fallback, decode_file,
@@ -43,14 +46,11 @@ fn sixty_seconds_of_speech() -> DecodedAudio {
 /// `audio` with white noise (a fixed pseudo-random sequence) that its vowels clear by
 /// less than 16 dB mixed in.
 fn in_a_noisy_room(audio: &DecodedAudio) -> DecodedAudio {
-    let mut seed = 2_024u32;
+    let mut noise = test_noise::white_noise(2_024);
     let samples = audio
         .samples
         .iter()
-        .map(|&s| {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            s + (f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5) as f32 * 0.5
-        })
+        .map(|&s| s + noise() as f32 * 0.5)
         .collect();
     DecodedAudio {
         samples,

@@ -37,15 +37,10 @@ mod params;
 mod smoothing;
 mod viterbi;
 
-/// Uniform white noise in -0.5..0.5 from a fixed linear congruential sequence started at
-/// `seed`: the same samples on every run, for the analyses' tests.
 #[cfg(test)]
-fn white_noise(mut seed: u32) -> impl FnMut() -> f64 {
-    move || {
-        seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-        f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5
-    }
-}
+mod test_noise;
+#[cfg(test)]
+use test_noise::white_noise;
 
 pub use decode::{
     DecodeError, DecodedAudio, SUPPORTED_FORMATS, decode, decode_file, decode_path,

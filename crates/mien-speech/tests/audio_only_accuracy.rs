@@ -11,6 +11,9 @@
 
 use std::path::{Path, PathBuf};
 
+#[path = "../src/audio/test_noise.rs"]
+mod test_noise;
+
 use mien_speech::{
     AudioFallbackParams, ImportOptions, LipsyncScore, VisemeMaps, analyse_fallback, decode, import,
     shape_of,
@@ -70,10 +73,10 @@ fn score_clip_in_noise(
     let aligned = std::fs::read(alignment).unwrap();
     let mut decoded = decode(&audio).unwrap();
     if noise > 0.0 {
-        let mut seed = 31_337u32;
+        // Uniform in -1..1 times `noise`.
+        let mut white = test_noise::white_noise(31_337);
         for s in &mut decoded.samples {
-            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-            *s += (f64::from(seed >> 8) / f64::from(1u32 << 23) - 1.0) as f32 * noise;
+            *s += (2.0 * white()) as f32 * noise;
         }
     }
     let imported = import(

@@ -480,8 +480,7 @@ mod tests {
         let params = AudioFallbackParams::builtin();
         let n = 1200;
         let threaded = measure_frames(&audio, &params, n, 100.0, None);
-        let mut fx =
-            FeatureExtractor::new(rate, params.window_s.0, &params.bands, &params.formants);
+        let mut fx = FeatureExtractor::for_params(rate, &params);
         let one: Vec<_> = (0..n)
             .map(|i| fx.measure(&audio.samples, i, 100.0, None))
             .collect();
