@@ -494,7 +494,7 @@ fn resolve_images(
             continue;
         }
         match resolve(uri) {
-            Ok(bytes) => match picture::sniff(&bytes).or(mime_type.and_then(known_mime)) {
+            Ok(bytes) => match picture::sniff(&bytes).or(mime_type.and_then(picture::known_mime)) {
                 Some(mime) => out.push((image.index(), mime, bytes)),
                 None => warnings.push(format!(
                     "image {} (`{uri}`) is of a kind mien does not know; the bake refers to it by its URI",
@@ -508,19 +508,6 @@ fn resolve_images(
         }
     }
     out
-}
-
-/// A MIME type glTF images use, as a static string.
-fn known_mime(mime: &str) -> Option<&'static str> {
-    [
-        "image/png",
-        "image/jpeg",
-        "image/webp",
-        "image/ktx2",
-        "image/avif",
-    ]
-    .into_iter()
-    .find(|m| *m == mime)
 }
 
 /// A URI short enough for a message.

@@ -17,6 +17,20 @@ pub struct Picture {
     pub rgba: Vec<u8>,
 }
 
+/// `mime` as a static string where it is a MIME type of the images glTF faces hold
+/// (those mien decodes, and AVIF, which it names when it cannot).
+pub(crate) fn known_mime(mime: &str) -> Option<&'static str> {
+    [
+        "image/png",
+        "image/jpeg",
+        "image/ktx2",
+        "image/webp",
+        "image/avif",
+    ]
+    .into_iter()
+    .find(|m| *m == mime)
+}
+
 /// The kind of image in `bytes`, from its magic number.
 pub(crate) fn sniff(bytes: &[u8]) -> Option<&'static str> {
     if bytes.starts_with(b"\x89PNG\r\n\x1a\n") {
@@ -36,17 +50,7 @@ pub(crate) fn sniff(bytes: &[u8]) -> Option<&'static str> {
 
 /// Decodes `bytes` (its kind found by its magic number, else `mime`).
 pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
-    let kind = sniff(bytes).or(mime.and_then(|m| {
-        [
-            "image/png",
-            "image/jpeg",
-            "image/ktx2",
-            "image/webp",
-            "image/avif",
-        ]
-        .into_iter()
-        .find(|k| *k == m)
-    }));
+    let kind = sniff(bytes).or(mime.and_then(known_mime));
     let picture = match kind {
         Some("image/png") => raster(bytes, image::ImageFormat::Png)?,
         Some("image/jpeg") => raster(bytes, image::ImageFormat::Jpeg)?,
