@@ -52,9 +52,9 @@ pub(crate) fn sniff(bytes: &[u8]) -> Option<&'static str> {
 pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
     let kind = sniff(bytes).or(mime.and_then(known_mime));
     let picture = match kind {
-        Some("image/png") => raster(bytes, image::ImageFormat::Png)?,
-        Some("image/jpeg") => raster(bytes, image::ImageFormat::Jpeg)?,
-        Some("image/webp") => raster(bytes, image::ImageFormat::WebP)?,
+        Some("image/png") => raster(bytes, image::ImageFormat::Png, "PNG")?,
+        Some("image/jpeg") => raster(bytes, image::ImageFormat::Jpeg, "JPEG")?,
+        Some("image/webp") => raster(bytes, image::ImageFormat::WebP, "WebP")?,
         Some("image/ktx2") => basis(bytes)?,
         Some(other) => {
             return Err(format!(
@@ -71,14 +71,17 @@ pub fn decode(bytes: &[u8], mime: Option<&str>) -> Result<Picture, String> {
     Ok(picture)
 }
 
-/// Decodes a PNG, JPEG or WebP.
-fn raster(bytes: &[u8], format: image::ImageFormat) -> Result<Picture, String> {
+/// Decodes a PNG, JPEG or WebP (`name` in messages).
+fn raster(bytes: &[u8], format: image::ImageFormat, name: &str) -> Result<Picture, String> {
     let mut reader = image::ImageReader::with_format(std::io::Cursor::new(bytes), format);
     let mut limits = image::Limits::default();
     limits.max_image_width = Some(MAX_SIDE);
     limits.max_image_height = Some(MAX_SIDE);
     reader.limits(limits);
-    let decoded = reader.decode().map_err(|e| e.to_string())?.to_rgba8();
+    let decoded = reader
+        .decode()
+        .map_err(|e| format!("its {name} data is damaged or cut short ({e})"))?
+        .to_rgba8();
     Ok(Picture {
         width: decoded.width(),
         height: decoded.height(),
@@ -219,5 +222,11 @@ mod tests {
             }
             assert!(decode(&bytes[..bytes.len() / 2], None).is_err(), "{name}");
         }
+        let cut = std::fs::read(dir.join("gradient_lossy.webp")).unwrap();
+        let message = decode(&cut[..40], None).unwrap_err();
+        assert!(
+            message.starts_with("its WebP data is damaged or cut short"),
+            "{message}"
+        );
     }
 }
