@@ -200,21 +200,23 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
     let good = dir.join("web_face.glb");
     std::fs::write(&good, face(png)).unwrap();
     let t = timeline.display().to_string();
+    // Renders the timeline with `face` into `out` (at 64 pixels from a turned camera,
+    // or at 32 from the front); it succeeds, and its messages are returned.
+    let render = |face: &std::path::Path, out: &std::path::Path, turned: bool| {
+        let (face, out) = (face.display().to_string(), out.display().to_string());
+        let mut args = vec!["render", &t, "--face", &face, "--out", &out];
+        args.extend(if turned {
+            ["--size", "64", "--camera", "yaw=-25,pitch=5,distance=1.2"].as_slice()
+        } else {
+            ["--size", "32"].as_slice()
+        });
+        let run = mien(&args);
+        let message = String::from_utf8_lossy(&run.stderr).into_owned();
+        assert!(run.status.success(), "{message}");
+        message
+    };
     let out_dir = dir.join("out");
-    let out = mien(&[
-        "render",
-        &t,
-        "--face",
-        &good.display().to_string(),
-        "--size",
-        "64",
-        "--camera",
-        "yaw=-25,pitch=5,distance=1.2",
-        "--out",
-        &out_dir.display().to_string(),
-    ]);
-    let message = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{message}");
+    let message = render(&good, &out_dir, true);
     assert!(!message.contains("warning"), "{message}");
     assert!(out_dir.join("frames/000010.png").is_file());
     // A WebP texture (EXT_texture_webp, required, as VRoid and other web exports
@@ -224,20 +226,7 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
     let lossy = std::fs::read(root().join("tests/fixtures/faces/gradient_lossy.webp")).unwrap();
     std::fs::write(&webp, face(lossy)).unwrap();
     let webp_out = dir.join("webp");
-    let out = mien(&[
-        "render",
-        &t,
-        "--face",
-        &webp.display().to_string(),
-        "--size",
-        "64",
-        "--camera",
-        "yaw=-25,pitch=5,distance=1.2",
-        "--out",
-        &webp_out.display().to_string(),
-    ]);
-    let message = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{message}");
+    let message = render(&webp, &webp_out, true);
     assert!(!message.contains("warning"), "{message}");
     let (png_frame, webp_frame) = (
         std::fs::read(out_dir.join("frames/000000.png")).unwrap(),
@@ -247,18 +236,7 @@ fn a_compressed_turned_textured_face_renders_from_another_camera() {
     // A texture mien cannot decode: drawn in its material's colour, with a warning.
     let avif = dir.join("avif_face.glb");
     std::fs::write(&avif, face(b"\0\0\0\x1cftypavif\0\0\0\0".to_vec())).unwrap();
-    let out = mien(&[
-        "render",
-        &t,
-        "--face",
-        &avif.display().to_string(),
-        "--size",
-        "32",
-        "--out",
-        &dir.join("avif").display().to_string(),
-    ]);
-    let message = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{message}");
+    let message = render(&avif, &dir.join("avif"), false);
     assert!(
         message.contains("warning") && message.contains("image/avif"),
         "{message}"
