@@ -13,7 +13,12 @@
 //! layer and its smile for the expression layer. A face with ARKit jaw or lip
 //! shapes is driven through the mouth channels, which carry the speech layer and the
 //! expression layer's smile or frown together; its viseme targets, if any, stay
-//! at rest. A user's maps ([`RigBinding::with_maps`]) are all used as given.
+//! at rest. The VRoid map drives a face's VRoid expression shapes (`Fcl_…`) that
+//! move, in each region where no ARKit target moves (a model with both, such as a
+//! "Perfect Sync" VRoid face, has ARKit shapes made for tracking: they drive), and
+//! its jaw and lips only where no viseme targets carry speech; so no region is moved
+//! by two shapes of the same kind. A user's maps ([`RigBinding::with_maps`]) are all
+//! used as given.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -168,6 +173,7 @@ impl RigBinding {
         } else {
             RegionSet::EMPTY
         };
+        let vroid = vroid_use(face, &arkit, resting, use_visemes && visemes > 0);
         RigBinding::bind(
             face,
             vec![
@@ -183,6 +189,7 @@ impl RigBinding {
                     reason: oculus_reason,
                     resting: RegionSet::EMPTY,
                 },
+                vroid,
             ],
         )
     }
@@ -235,7 +242,7 @@ impl RigBinding {
                     if !entries.is_empty() {
                         matched[m] += 1;
                         let rests = |e: &usize| matches!(map.entries[*e].input, Input::Channel(c, _) if resting.contains(c.region()));
-                        let driving: Vec<Drive> = entries
+                        let mut driving: Vec<Drive> = entries
                             .iter()
                             .filter(|e| *used && !rests(e))
                             .map(|&e| Drive {
@@ -244,6 +251,10 @@ impl RigBinding {
                                 gain: map.entries[e].gain,
                             })
                             .collect();
+                        // Subtractions alone never move a target: it rests.
+                        if driving.iter().all(|d| d.gain <= 0.0) {
+                            driving.clear();
+                        }
                         if driving.is_empty() {
                             not_chosen.get_or_insert_with(|| map.name.clone());
                         }
@@ -484,6 +495,10 @@ impl RigBinding {
                     "arkit52",
                     "ARKit lip targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves)",
                 ),
+                (
+                    "vroid",
+                    "VRoid shapes stay at rest because the face's ARKit targets move those regions or its visemes carry speech",
+                ),
             ] {
                 let not_chosen: Vec<&str> = mesh
                     .targets
@@ -555,6 +570,54 @@ fn matches_of(face: &Face, map: &RigMap) -> usize {
         .flat_map(|m| &m.target_names)
         .filter(|n| index.entries.contains_key(&key(n, &map.prefixes)))
         .count()
+}
+
+/// How the VRoid map drives `face`: where its shapes move, in the regions where
+/// none of the ARKit map's targets (as `arkit_resting` leaves them) moves, and in the
+/// jaw and lips only where `visemes_speak` is false.
+fn vroid_use(face: &Face, arkit: &RigMap, arkit_resting: RegionSet, visemes_speak: bool) -> MapUse {
+    let map = RigMap::vroid();
+    let in_region = |region: Region| move |input: Input| matches!(input, Input::Channel(c, _) if c.region() == region);
+    let arkit_regions = Region::ALL
+        .into_iter()
+        .filter(|r| !arkit_resting.contains(*r) && moving_matches(face, arkit, in_region(*r)) > 0)
+        .fold(RegionSet::EMPTY, |set, r| set.union(RegionSet::of(&[r])));
+    let resting = if visemes_speak {
+        arkit_regions.union(SPEECH_REGIONS)
+    } else {
+        arkit_regions
+    };
+    let moving = moving_matches(face, &map, |_| true);
+    let free = moving_matches(
+        face,
+        &map,
+        |input| matches!(input, Input::Channel(c, _) if !resting.contains(c.region())),
+    );
+    let (used, reason) = if moving == 0 {
+        (false, "no target of the face matches that moves".to_owned())
+    } else {
+        let mut reason = format!("the face has {moving} VRoid expression shapes that move");
+        let by_arkit: Vec<&str> = arkit_regions.iter().map(Region::name).collect();
+        if !by_arkit.is_empty() {
+            reason.push_str(&format!(
+                "; its ARKit targets drive its {}",
+                by_arkit.join(", ")
+            ));
+        }
+        if visemes_speak {
+            reason.push_str("; its visemes carry speech");
+        }
+        if free == 0 {
+            reason.push_str("; so none is driven");
+        }
+        (free > 0, reason)
+    };
+    MapUse {
+        map,
+        used,
+        reason,
+        resting,
+    }
 }
 
 /// How many of the face's targets that move `map` drives from an input that

@@ -1,9 +1,9 @@
 //! Rig maps: data that says which morph target each side of a channel, and each
 //! viseme, drives and with what gain.
 //!
-//! The shipped maps are `assets/rigs/arkit52.ron` (the ARKit 52 blend shapes) and
-//! `assets/rigs/oculus15.ron` (the 15 Oculus visemes); their comments document the
-//! format. A user's map in the same format replaces them.
+//! The shipped maps are `assets/rigs/arkit52.ron` (the ARKit 52 blend shapes),
+//! `assets/rigs/oculus15.ron` (the 15 Oculus visemes) and `assets/rigs/vroid.ron`
+//! (VRoid Studio's `Fcl_` expression shapes); their comments document the format. A user's map in the same format replaces them.
 
 use std::collections::BTreeSet;
 use std::fmt;
@@ -16,6 +16,8 @@ use serde::de::{self, Deserializer};
 pub const ARKIT52_RON: &str = include_str!("../../../assets/rigs/arkit52.ron");
 /// The text of the shipped Oculus viseme map.
 pub const OCULUS15_RON: &str = include_str!("../../../assets/rigs/oculus15.ron");
+/// The text of the shipped VRoid map.
+pub const VROID_RON: &str = include_str!("../../../assets/rigs/vroid.ron");
 /// The version of the rig-map format this build reads.
 pub const RIG_MAP_VERSION: u32 = 1;
 
@@ -78,7 +80,8 @@ pub struct MapEntry {
     pub aliases: Vec<String>,
     /// What the entry reads.
     pub input: Input,
-    /// The weight the target gets when the input is full (0..1).
+    /// The weight the target gets when the input is full (−4..4; a negative gain
+    /// subtracts from the target's sum, which is clamped to 0..1).
     pub gain: f64,
 }
 
@@ -109,6 +112,13 @@ impl RigMap {
         // The embedded file is checked by the tests; reading it cannot fail.
         RigMap::from_ron("assets/rigs/oculus15.ron", OCULUS15_RON)
             .expect("the embedded viseme map is valid")
+    }
+
+    /// The shipped map for VRoid Studio faces (`Fcl_BRW_…`, `Fcl_EYE_…`, `Fcl_MTH_…`).
+    pub fn vroid() -> RigMap {
+        // The embedded file is checked by the tests; reading it cannot fail.
+        RigMap::from_ron("assets/rigs/vroid.ron", VROID_RON)
+            .expect("the embedded VRoid map is valid")
     }
 
     /// Reads and validates a rig map from RON `text`; `source_name` names it in errors.
@@ -273,17 +283,18 @@ impl<'de> Deserialize<'de> for VisemeName {
     }
 }
 
-/// A gain in 0..4 (a channel's percentages reach a full target before 100 %
-/// where the model's largest values stay well below it).
+/// A gain in −4..4 (a channel's percentages reach a full target before 100 %
+/// where the model's largest values stay well below it; a negative gain subtracts,
+/// so that a target shows one action only where another is weaker).
 struct Gain(f64);
 
 impl<'de> Deserialize<'de> for Gain {
     fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
         let g = f64::deserialize(d)?;
-        if (0.0..=4.0).contains(&g) {
+        if (-4.0..=4.0).contains(&g) {
             Ok(Gain(g))
         } else {
-            Err(de::Error::custom(format!("gain {g} is outside 0..4")))
+            Err(de::Error::custom(format!("gain {g} is outside -4..4")))
         }
     }
 }
@@ -337,6 +348,101 @@ mod tests {
         }
     }
 
+    /// The expression shapes every VRoid Studio face carries, as VRoid names them.
+    const VROID_SHAPES: [&str; 57] = [
+        "Fcl_ALL_Neutral",
+        "Fcl_ALL_Angry",
+        "Fcl_ALL_Fun",
+        "Fcl_ALL_Joy",
+        "Fcl_ALL_Sorrow",
+        "Fcl_ALL_Surprised",
+        "Fcl_BRW_Angry",
+        "Fcl_BRW_Fun",
+        "Fcl_BRW_Joy",
+        "Fcl_BRW_Sorrow",
+        "Fcl_BRW_Surprised",
+        "Fcl_EYE_Natural",
+        "Fcl_EYE_Angry",
+        "Fcl_EYE_Close",
+        "Fcl_EYE_Close_R",
+        "Fcl_EYE_Close_L",
+        "Fcl_EYE_Fun",
+        "Fcl_EYE_Joy",
+        "Fcl_EYE_Joy_R",
+        "Fcl_EYE_Joy_L",
+        "Fcl_EYE_Sorrow",
+        "Fcl_EYE_Surprised",
+        "Fcl_EYE_Spread",
+        "Fcl_EYE_Iris_Hide",
+        "Fcl_EYE_Highlight_Hide",
+        "Fcl_MTH_Close",
+        "Fcl_MTH_Up",
+        "Fcl_MTH_Down",
+        "Fcl_MTH_Angry",
+        "Fcl_MTH_Small",
+        "Fcl_MTH_Large",
+        "Fcl_MTH_Neutral",
+        "Fcl_MTH_Fun",
+        "Fcl_MTH_Joy",
+        "Fcl_MTH_Sorrow",
+        "Fcl_MTH_Surprised",
+        "Fcl_MTH_SkinFung",
+        "Fcl_MTH_SkinFung_R",
+        "Fcl_MTH_SkinFung_L",
+        "Fcl_MTH_A",
+        "Fcl_MTH_I",
+        "Fcl_MTH_U",
+        "Fcl_MTH_E",
+        "Fcl_MTH_O",
+        "Fcl_HA_Hide",
+        "Fcl_HA_Fung1",
+        "Fcl_HA_Fung1_Low",
+        "Fcl_HA_Fung1_Up",
+        "Fcl_HA_Fung2",
+        "Fcl_HA_Fung2_Low",
+        "Fcl_HA_Fung2_Up",
+        "Fcl_HA_Fung3",
+        "Fcl_HA_Fung3_Up",
+        "Fcl_HA_Fung3_Low",
+        "Fcl_HA_Short",
+        "Fcl_HA_Short_Up",
+        "Fcl_HA_Short_Low",
+    ];
+
+    #[test]
+    fn the_vroid_map_accounts_for_every_vroid_shape() {
+        let vroid = RigMap::vroid();
+        assert_eq!(vroid.name, "vroid");
+        let key = |n: &str| crate::target_name::key(n, &vroid.prefixes);
+        let driven: BTreeSet<String> = vroid.entries.iter().map(|e| key(&e.target)).collect();
+        let known: BTreeSet<String> = vroid.without_channel.iter().map(|n| key(n)).collect();
+        assert!(
+            driven.is_disjoint(&known),
+            "{:?}",
+            driven.intersection(&known)
+        );
+        let all: BTreeSet<String> = VROID_SHAPES.iter().map(|n| key(n)).collect();
+        assert_eq!(all.len(), 57, "every shape has its own key");
+        let listed: BTreeSet<String> = driven.union(&known).cloned().collect();
+        assert_eq!(listed, all);
+        // The sorrowful brow and eye, the wide eye and the open jaw subtract.
+        let subtracting: BTreeSet<&str> = vroid
+            .entries
+            .iter()
+            .filter(|e| e.gain < 0.0)
+            .map(|e| e.target.as_str())
+            .collect();
+        assert_eq!(
+            subtracting,
+            BTreeSet::from([
+                "Fcl_BRW_Sorrow",
+                "Fcl_EYE_Sorrow",
+                "Fcl_EYE_Spread",
+                "Fcl_MTH_A"
+            ])
+        );
+    }
+
     fn error(text: &str) -> LocatedError {
         RigMap::from_ron("my.ron", text).unwrap_err()
     }
@@ -367,7 +473,11 @@ mod tests {
         let e = error(
             "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", gain: 4.5)])",
         );
-        assert!(e.message.contains("outside 0..4"), "{e}");
+        assert!(e.message.contains("outside -4..4"), "{e}");
+        let e = error(
+            "(version: 1, name: \"x\", entries: [(target: \"a\", viseme: \"aa\", gain: -4.5)])",
+        );
+        assert!(e.message.contains("outside -4..4"), "{e}");
         let e = error(
             "(version: 1, name: \"x\", entries: [(target: \"a_L\", viseme: \"aa\", gain: 0.5), (target: \"aLeft\", viseme: \"aa\", gain: 0.5)])",
         );

@@ -216,7 +216,13 @@ fn a_face_with_eye_targets_and_viseme_mouth_uses_both_maps() {
     names.push("eyeBlinkLeft");
     let face = face(vec![SyntheticMesh::new("avatar", &names)]);
     let binding = RigBinding::automatic(&face).unwrap();
-    assert!(binding.maps().iter().all(|m| m.used));
+    assert!(
+        binding
+            .maps()
+            .iter()
+            .filter(|m| m.name != "vroid")
+            .all(|m| m.used)
+    );
     let mut frame = Frame::NEUTRAL;
     frame.visemes[Viseme::PP.index()] = 1.0;
     frame[Channel::CloseEyelidTopLeft] = 100.0;
@@ -307,7 +313,11 @@ fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
     let face = face(vec![SyntheticMesh::new("avatar", &names)]);
     let binding = RigBinding::automatic(&face).unwrap();
     assert!(
-        binding.maps().iter().all(|m| m.used),
+        binding
+            .maps()
+            .iter()
+            .filter(|m| m.name != "vroid")
+            .all(|m| m.used),
         "{:?}",
         binding.maps()
     );
@@ -328,7 +338,11 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
     mesh.targets[15].delta = [0.0; 3];
     let binding = RigBinding::automatic(&face(vec![mesh.clone()])).unwrap();
     assert!(
-        binding.maps().iter().all(|m| m.used),
+        binding
+            .maps()
+            .iter()
+            .filter(|m| m.name != "vroid")
+            .all(|m| m.used),
         "{:?}",
         binding.maps()
     );
@@ -360,4 +374,127 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
     assert!(!binding.maps()[1].used);
     let w = weights(&binding, &frame);
     assert_eq!((w[10], w[15], w[16], w[17]), (0.0, 0.5, 0.2, 0.6));
+}
+
+/// Some of the expression shapes of a VRoid Studio face, as VRoid names them.
+const VROID: [&str; 8] = [
+    "Fcl_BRW_Sorrow",
+    "Fcl_BRW_Surprised",
+    "Fcl_EYE_Close_L",
+    "Fcl_EYE_Close_R",
+    "Fcl_EYE_Joy_L",
+    "Fcl_MTH_Fun",
+    "Fcl_MTH_A",
+    "Fcl_ALL_Joy",
+];
+
+fn close(actual: &[f32], expected: &[f32]) -> bool {
+    actual.len() == expected.len()
+        && actual
+            .iter()
+            .zip(expected)
+            .all(|(a, e)| (a - e).abs() < 1e-6)
+}
+
+#[test]
+fn a_vroid_face_is_driven_through_its_expression_shapes() {
+    let face = face(vec![SyntheticMesh::new("Face", &VROID)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let vroid = binding.maps().iter().find(|m| m.name == "vroid").unwrap();
+    assert!(vroid.used, "{vroid:?}");
+    assert_eq!(vroid.matched, 7, "{vroid:?}");
+
+    // Inner brows raised above the outer ones: the sorrowful brows, by the
+    // difference; the outer raise alone gives the surprised ones.
+    let mut frame = Frame::NEUTRAL;
+    for (channel, value) in [
+        (Channel::LowerRaiseEyebrowInnerLeft, 50.0),
+        (Channel::LowerRaiseEyebrowInnerRight, 50.0),
+        (Channel::LowerRaiseEyebrowOuterLeft, 20.0),
+        (Channel::LowerRaiseEyebrowOuterRight, 20.0),
+        (Channel::CloseEyelidTopLeft, 100.0),
+        (Channel::LiftCheekLeft, 40.0),
+        (Channel::LowerRaiseMouthCornerLeft, 30.0),
+        (Channel::LowerRaiseMouthCornerRight, 30.0),
+        (Channel::OpenCloseJaw, -50.0),
+    ] {
+        frame[channel] = value;
+    }
+    let w = weights(&binding, &frame);
+    // The character's own left eye closes: VRoid's `_L`.
+    assert!(
+        close(&w, &[0.51, 0.34, 1.0, 0.0, 0.4, 0.54, 0.8, 0.0]),
+        "{w:?}"
+    );
+
+    // The whole brow raised (surprise): no sorrow left; the raised top lip
+    // (anger's snarl) closes the jaw's vowel.
+    frame[Channel::LowerRaiseEyebrowOuterLeft] = 60.0;
+    frame[Channel::LowerRaiseEyebrowOuterRight] = 60.0;
+    frame[Channel::LowerRaiseTopLip] = 30.0;
+    let w = weights(&binding, &frame);
+    assert_eq!(w[0], 0.0, "{w:?}");
+    assert!(
+        (w[1] - 1.0).abs() < 1e-6 && (w[6] - 0.5).abs() < 1e-6,
+        "{w:?}"
+    );
+    // A whole-face preset is known and stays at rest.
+    assert!(matches!(
+        &binding.meshes()[0].targets[7].status,
+        TargetStatus::WithoutChannel { map } if map == "vroid"
+    ));
+}
+
+#[test]
+fn arkit_shapes_that_move_keep_their_regions_on_a_vroid_face() {
+    // A "Perfect Sync" VRoid face: ARKit lids and jaw beside VRoid's own shapes.
+    let mut names: Vec<&str> = VROID.to_vec();
+    names.extend(["eyeBlinkLeft", "eyeBlinkRight", "jawOpen"]);
+    let face = face(vec![SyntheticMesh::new("Face", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::CloseEyelidTopLeft] = 100.0;
+    frame[Channel::LiftCheekLeft] = 40.0;
+    frame[Channel::OpenCloseJaw] = -50.0;
+    let w = weights(&binding, &frame);
+    // The ARKit lid and jaw move; VRoid's lid and vowel rest; VRoid's smiling eye,
+    // in the cheeks, where no ARKit target moves, follows the cheek.
+    assert_eq!((w[8], w[10]), (1.0, 0.5), "{w:?}");
+    assert_eq!((w[2], w[6]), (0.0, 0.0), "{w:?}");
+    assert!((w[4] - 0.4).abs() < 1e-6, "{w:?}");
+    let status = |i: usize| &binding.meshes()[0].targets[i].status;
+    assert!(matches!(status(2), TargetStatus::NotChosen { map } if map == "vroid"));
+    assert!(matches!(status(6), TargetStatus::NotChosen { map } if map == "vroid"));
+    let vroid = binding.maps().iter().find(|m| m.name == "vroid").unwrap();
+    assert!(
+        vroid
+            .reason
+            .contains("its ARKit targets drive its eyelids, jaw"),
+        "{vroid:?}"
+    );
+    assert!(
+        binding
+            .warnings()
+            .iter()
+            .any(|w| w.contains("3 VRoid shapes stay at rest")),
+        "{:?}",
+        binding.warnings()
+    );
+}
+
+#[test]
+fn visemes_carry_speech_on_a_vroid_face_that_has_them() {
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.extend(["Fcl_MTH_A", "Fcl_MTH_Fun"]);
+    let face = face(vec![SyntheticMesh::new("Face", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Aa.index()] = 1.0;
+    frame[Channel::OpenCloseJaw] = -50.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 30.0;
+    let w = weights(&binding, &frame);
+    // The viseme speaks, VRoid's vowel rests (speech is shown once); the smile,
+    // no speech shape, follows the corner.
+    assert_eq!((w[10], w[15]), (1.0, 0.0), "{w:?}");
+    assert!((w[16] - 0.27).abs() < 1e-6, "{w:?}");
 }

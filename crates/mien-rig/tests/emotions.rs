@@ -1,7 +1,7 @@
 //! The default rule set through the ARKit rig map: each of the six emotions at full
 //! strength shows its FACS prototype's shapes, mixes show both components, and the
 //! map's gains bring the strongest values to the full shapes (the jaw to two thirds of
-//! ARKit's widest).
+//! ARKit's widest). Through the VRoid map, each emotion shows its own regions' looks.
 
 use std::collections::BTreeMap;
 
@@ -11,12 +11,18 @@ use mien_rig::{Input, RigMap};
 /// The ARKit weights (clamped to 0..1) of the default set at `mix`, and the sums
 /// before clamping.
 fn weights(mix: &str) -> (BTreeMap<String, f64>, BTreeMap<String, f64>) {
+    weights_through(&RigMap::arkit52(), mix)
+}
+
+/// The weights (clamped to 0..1) `map` gives the default set at `mix`, and the sums
+/// before clamping.
+fn weights_through(map: &RigMap, mix: &str) -> (BTreeMap<String, f64>, BTreeMap<String, f64>) {
     let rules = RuleSet::default_set();
     let mix = EmotionMix::parse(mix, rules.emotions()).expect("a valid mix");
     let mut eval = rules.new_evaluation();
     rules.evaluate(mix.point(rules.emotions()), &mut eval);
     let mut raw = BTreeMap::new();
-    for entry in RigMap::arkit52().entries {
+    for entry in &map.entries {
         *raw.entry(entry.target.clone()).or_insert(0.0) +=
             entry.gain * entry.input.read(&eval.frame);
     }
@@ -39,7 +45,12 @@ fn show(mix: &str, w: &BTreeMap<String, f64>) -> String {
 /// Asserts each of `high` (a shape, or shapes joined by `|` of which the largest
 /// counts; `shape:min` with its own minimum) is ≥ `min` and each of `low` < 0.1.
 fn check(mix: &str, high: &[&str], min: f64, low: &[&str]) {
-    let (w, _) = weights(mix);
+    check_through(&RigMap::arkit52(), mix, high, min, low);
+}
+
+/// [`check`] through `map`.
+fn check_through(map: &RigMap, mix: &str, high: &[&str], min: f64, low: &[&str]) {
+    let (w, _) = weights_through(map, mix);
     eprintln!("{}", show(mix, &w));
     for shape in high {
         // `shape:min` sets its own minimum.
@@ -322,4 +333,79 @@ fn the_strongest_values_reach_the_full_shapes() {
             "{name} (from {channel}) peaks at {value:.3} over the emotions and their mixes; its gains should bring the strongest value to about 1"
         );
     }
+}
+
+/// A VRoid face's looks, one emotion at a time: the shapes each emotion's actions
+/// choose, and the looks of the others kept away.
+#[test]
+fn each_emotion_chooses_its_own_vroid_looks() {
+    let vroid = RigMap::vroid();
+    let check = |mix: &str, high: &[&str], min: f64, low: &[&str]| {
+        check_through(&vroid, mix, high, min, low)
+    };
+    check(
+        "joy=100",
+        &["Fcl_MTH_Fun", "Fcl_EYE_Joy_L:0.5", "Fcl_EYE_Joy_R:0.5"],
+        0.9,
+        &[
+            "Fcl_MTH_Down",
+            "Fcl_BRW_Sorrow",
+            "Fcl_BRW_Angry",
+            "Fcl_EYE_Spread",
+        ],
+    );
+    check(
+        "sadness=100",
+        &["Fcl_BRW_Sorrow", "Fcl_MTH_Down", "Fcl_EYE_Sorrow:0.6"],
+        0.9,
+        &[
+            "Fcl_MTH_Fun",
+            "Fcl_BRW_Surprised",
+            "Fcl_BRW_Angry",
+            "Fcl_EYE_Spread",
+            "Fcl_MTH_A",
+        ],
+    );
+    check(
+        "fear=100",
+        // Wide eyes and stretched lips; the brows both raised and, by a half, sorrowful.
+        &[
+            "Fcl_EYE_Spread",
+            "Fcl_MTH_Large",
+            "Fcl_BRW_Sorrow:0.3",
+            "Fcl_BRW_Surprised:0.4",
+        ],
+        0.9,
+        &["Fcl_MTH_Fun", "Fcl_BRW_Angry", "Fcl_EYE_Angry"],
+    );
+    check(
+        "anger=100",
+        // The glare: brows down and the eyes narrowed from above, not widened; the
+        // snarl's raised lip closes the vowel into the angry mouth.
+        &["Fcl_BRW_Angry", "Fcl_EYE_Angry:0.7", "Fcl_MTH_Angry:0.5"],
+        0.9,
+        &[
+            "Fcl_EYE_Spread",
+            "Fcl_BRW_Sorrow",
+            "Fcl_BRW_Surprised",
+            "Fcl_MTH_Fun",
+        ],
+    );
+    check(
+        "disgust=100",
+        &["Fcl_BRW_Angry", "Fcl_MTH_Angry:0.6", "Fcl_MTH_Down:0.4"],
+        0.85,
+        &["Fcl_EYE_Spread", "Fcl_MTH_A", "Fcl_MTH_Fun"],
+    );
+    check(
+        "surprise=100",
+        &["Fcl_BRW_Surprised", "Fcl_EYE_Spread", "Fcl_MTH_A:0.8"],
+        0.95,
+        &[
+            "Fcl_BRW_Sorrow",
+            "Fcl_EYE_Sorrow",
+            "Fcl_BRW_Angry",
+            "Fcl_MTH_Large",
+        ],
+    );
 }
