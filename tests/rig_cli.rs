@@ -241,3 +241,47 @@ fn sparse_quantized_and_compressed_targets_report_their_true_deltas() {
         assert!((got - want).abs() < 1e-5, "{got} vs {want}");
     }
 }
+
+#[test]
+fn a_vroid_face_needs_no_map_and_bakes() {
+    // VRoid Studio's names: its shapes drive the face without a map.
+    let face = SyntheticFace::new(vec![SyntheticMesh::new(
+        "Face",
+        &[
+            "Fcl_ALL_Joy",
+            "Fcl_BRW_Sorrow",
+            "Fcl_EYE_Close_L",
+            "Fcl_EYE_Joy_L",
+            "Fcl_MTH_Fun",
+            "Fcl_MTH_A",
+        ],
+    )]);
+    let path = write("vroid.glb", &face.to_glb());
+    let out = mien(&["rig", "inspect", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("vroid      used")
+            && text.contains("the face has 5 VRoid expression shapes that move"),
+        "{text}"
+    );
+    assert!(
+        text.contains("LowerRaiseEyebrowInnerLeft+ ×0.85")
+            && text.contains("LowerRaiseEyebrowOuterLeft+ ×-0.85")
+            && text.contains("LiftCheekLeft+ ×1")
+            && text.contains("vroid knows it, mien has no channel for it"),
+        "{text}"
+    );
+    let dir = support::scratch("vroid_bake");
+    let out_dir = dir.join("out");
+    let out = mien(&[
+        "bake",
+        "timelines/six-emotions.ron",
+        "--face",
+        &path,
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    assert!(out_dir.join("animation.glb").is_file());
+}
