@@ -68,7 +68,9 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
         "{text}"
     );
     assert!(
-        text.contains("(at rest: oculus15 not used for this face)"),
+        text.contains(
+            "(at rest: oculus15 matches it, but the face's ARKit jaw and lip targets carry speech)"
+        ),
         "{text}"
     );
     assert!(text.contains("(at rest: no map matches it)"), "{text}");
@@ -79,13 +81,13 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
     let messages = stderr(&out);
     assert!(
         messages.contains(&format!(
-            "mien: warning: {path}: head: 1 targets match no rig map and stay at rest: hatTilt"
+            "mien: warning: {path}: head: 1 target matches no rig map and stays at rest: hatTilt"
         )),
         "{messages}"
     );
     assert!(
         messages.contains(&format!(
-            "mien: warning: {path}: head: 1 viseme targets stay at rest"
+            "mien: warning: {path}: head: 1 viseme target stays at rest because the face's ARKit jaw and lip targets carry speech: viseme_aa"
         )),
         "{messages}"
     );

@@ -198,12 +198,8 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
                 TargetStatus::WithoutChannel { map } => {
                     format!("(at rest: {map} knows it, mien has no channel for it)")
                 }
-                TargetStatus::NotChosen { map } => {
-                    if binding.maps().iter().any(|m| &m.name == map && m.used) {
-                        format!("(at rest: {map} is used, but the visemes carry speech)")
-                    } else {
-                        format!("(at rest: {map} not used for this face)")
-                    }
+                TargetStatus::NotChosen { map, reason } => {
+                    format!("(at rest: {map} matches it, but {reason})")
                 }
                 TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
             };
@@ -298,7 +294,7 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
                             }).collect::<Vec<_>>()),
                         ),
                         TargetStatus::WithoutChannel { map } => ("without_channel", json!(map)),
-                        TargetStatus::NotChosen { map } => ("not_chosen", json!(map)),
+                        TargetStatus::NotChosen { map, .. } => ("not_chosen", json!(map)),
                         TargetStatus::Unmapped => ("unmapped", Value::Null),
                     };
                     let mut v = json!({"index": t.index, "name": t.name, "status": status});
@@ -306,6 +302,9 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
                         "driven" => v["drives"] = extra,
                         "unmapped" => {}
                         _ => v["map"] = extra,
+                    }
+                    if let TargetStatus::NotChosen { reason, .. } = &t.status {
+                        v["reason"] = json!(reason);
                     }
                     v
                 })

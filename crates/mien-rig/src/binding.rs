@@ -53,10 +53,12 @@ pub enum TargetStatus {
         /// The map that knows the name.
         map: String,
     },
-    /// Matched by a shipped map that was not chosen for this face; stays at rest.
+    /// Matched by a map that does not drive it on this face; stays at rest.
     NotChosen {
         /// The map that would have driven it.
         map: String,
+        /// Why it rests, to follow "at rest because": "the face's visemes carry speech".
+        reason: String,
     },
     /// Matched by no map; stays at rest.
     Unmapped,
@@ -101,13 +103,39 @@ pub struct MapChoice {
     pub matched: usize,
 }
 
-/// A map offered to [`RigBinding::bind`]: whether it drives the face, why, and
-/// the channel regions whose entries stay at rest even so.
+/// A map offered to [`RigBinding::bind`]: whether it drives the face, why, why
+/// its targets rest where it does not, and the channel regions whose entries stay
+/// at rest even so, each with the reason.
 struct MapUse {
     map: RigMap,
     used: bool,
     reason: String,
-    resting: RegionSet,
+    unused_reason: String,
+    resting: Vec<(RegionSet, String)>,
+}
+
+impl MapUse {
+    /// A map used as given, nothing of it resting.
+    fn given(map: RigMap) -> MapUse {
+        MapUse {
+            map,
+            used: true,
+            reason: "given".to_owned(),
+            unused_reason: String::new(),
+            resting: Vec::new(),
+        }
+    }
+
+    /// Why an entry reading `input` rests, if it does.
+    fn rests(&self, input: Input) -> Option<&str> {
+        let Input::Channel(channel, _) = input else {
+            return None;
+        };
+        self.resting
+            .iter()
+            .find(|(regions, _)| regions.contains(channel.region()))
+            .map(|(_, why)| why.as_str())
+    }
 }
 
 /// One term of the per-frame sum.
@@ -169,11 +197,17 @@ impl RigBinding {
         // Where visemes carry speech beside ARKit lips, the lips rest: one layer
         // of speech, not two.
         let resting = if use_visemes {
-            SPEECH_REGIONS
+            vec![(
+                SPEECH_REGIONS,
+                "the face's visemes carry speech (it has no ARKit jaw that moves)".to_owned(),
+            )]
         } else {
-            RegionSet::EMPTY
+            Vec::new()
         };
-        let vroid = vroid_use(face, &arkit, resting, use_visemes && visemes > 0);
+        let arkit_resting = resting
+            .iter()
+            .fold(RegionSet::EMPTY, |set, (r, _)| set.union(*r));
+        let vroid = vroid_use(face, &arkit, arkit_resting, use_visemes && visemes > 0);
         RigBinding::bind(
             face,
             vec![
@@ -181,13 +215,15 @@ impl RigBinding {
                     map: arkit,
                     used: true,
                     reason: arkit_reason,
+                    unused_reason: String::new(),
                     resting,
                 },
                 MapUse {
                     map: oculus,
                     used: use_visemes,
                     reason: oculus_reason,
-                    resting: RegionSet::EMPTY,
+                    unused_reason: "the face's ARKit jaw and lip targets carry speech".to_owned(),
+                    resting: Vec::new(),
                 },
                 vroid,
             ],
@@ -196,15 +232,7 @@ impl RigBinding {
 
     /// Binds `face` to `maps`, all of them used.
     pub fn with_maps(face: &Face, maps: &[RigMap]) -> Result<RigBinding, BindError> {
-        let maps = maps
-            .iter()
-            .map(|m| MapUse {
-                map: m.clone(),
-                used: true,
-                reason: "given".to_owned(),
-                resting: RegionSet::EMPTY,
-            })
-            .collect();
+        let maps = maps.iter().cloned().map(MapUse::given).collect();
         RigBinding::bind(face, maps)
     }
 
@@ -224,16 +252,8 @@ impl RigBinding {
                 let mut drives = Vec::new();
                 let mut known = None;
                 let mut not_chosen = None;
-                for (
-                    m,
-                    (
-                        MapUse {
-                            map, used, resting, ..
-                        },
-                        idx,
-                    ),
-                ) in maps.iter().zip(&indexed).enumerate()
-                {
+                for (m, (map_use, idx)) in maps.iter().zip(&indexed).enumerate() {
+                    let MapUse { map, used, .. } = map_use;
                     if name.is_empty() {
                         continue;
                     }
@@ -241,10 +261,9 @@ impl RigBinding {
                     let entries = idx.entries.get(&k).map_or(&[][..], Vec::as_slice);
                     if !entries.is_empty() {
                         matched[m] += 1;
-                        let rests = |e: &usize| matches!(map.entries[*e].input, Input::Channel(c, _) if resting.contains(c.region()));
                         let mut driving: Vec<Drive> = entries
                             .iter()
-                            .filter(|e| *used && !rests(e))
+                            .filter(|&&e| *used && map_use.rests(map.entries[e].input).is_none())
                             .map(|&e| Drive {
                                 map: map.name.clone(),
                                 input: map.entries[e].input,
@@ -256,7 +275,20 @@ impl RigBinding {
                             driving.clear();
                         }
                         if driving.is_empty() {
-                            not_chosen.get_or_insert_with(|| map.name.clone());
+                            not_chosen.get_or_insert_with(|| {
+                                let reason = if !*used {
+                                    map_use.unused_reason.clone()
+                                } else if let Some(why) = entries
+                                    .iter()
+                                    .filter(|&&e| map.entries[e].gain > 0.0)
+                                    .find_map(|&e| map_use.rests(map.entries[e].input))
+                                {
+                                    why.to_owned()
+                                } else {
+                                    format!("only subtractions in {} would move it", map.name)
+                                };
+                                (map.name.clone(), reason)
+                            });
                         }
                         drives.extend(driving);
                     } else if *used && idx.without_channel.contains(&k) {
@@ -265,8 +297,8 @@ impl RigBinding {
                 }
                 let status = if !drives.is_empty() {
                     TargetStatus::Driven(drives)
-                } else if let Some(map) = not_chosen {
-                    TargetStatus::NotChosen { map }
+                } else if let Some((map, reason)) = not_chosen {
+                    TargetStatus::NotChosen { map, reason }
                 } else if let Some(map) = known {
                     TargetStatus::WithoutChannel { map }
                 } else {
@@ -480,40 +512,46 @@ impl RigBinding {
                 ));
             } else if !unmapped.is_empty() {
                 out.push(format!(
-                    "{}: {} targets match no rig map and stay at rest: {}",
+                    "{}: {} {} at rest: {}",
                     mesh.label,
                     unmapped.len(),
+                    if unmapped.len() == 1 {
+                        "target matches no rig map and stays"
+                    } else {
+                        "targets match no rig map and stay"
+                    },
                     unmapped.join(", ")
                 ));
             }
-            for (map, why) in [
-                (
-                    "oculus15",
-                    "viseme targets stay at rest because the face's ARKit jaw and lip targets carry speech",
-                ),
-                (
-                    "arkit52",
-                    "ARKit lip targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves)",
-                ),
-                (
-                    "vroid",
-                    "VRoid shapes stay at rest because the face's ARKit targets move those regions or its visemes carry speech",
-                ),
-            ] {
-                let not_chosen: Vec<&str> = mesh
-                    .targets
-                    .iter()
-                    .filter(|t| matches!(&t.status, TargetStatus::NotChosen { map: m } if m == map))
-                    .map(|t| t.name.as_str())
-                    .collect();
-                if !not_chosen.is_empty() {
-                    out.push(format!(
-                        "{}: {} {why}: {}",
-                        mesh.label,
-                        not_chosen.len(),
-                        not_chosen.join(", ")
-                    ));
+            // Resting targets, by map and reason, in the order first met.
+            let mut resting: Vec<(&str, &str, Vec<&str>)> = Vec::new();
+            for t in &mesh.targets {
+                if let TargetStatus::NotChosen { map, reason } = &t.status {
+                    match resting.iter_mut().find(|(m, r, _)| m == map && r == reason) {
+                        Some((_, _, names)) => names.push(&t.name),
+                        None => resting.push((map, reason, vec![&t.name])),
+                    }
                 }
+            }
+            for (map, reason, names) in resting {
+                let one = names.len() == 1;
+                let noun = match (map, one) {
+                    ("oculus15", true) => "viseme target".to_owned(),
+                    ("oculus15", false) => "viseme targets".to_owned(),
+                    ("arkit52", true) => "ARKit target".to_owned(),
+                    ("arkit52", false) => "ARKit targets".to_owned(),
+                    ("vroid", true) => "VRoid shape".to_owned(),
+                    ("vroid", false) => "VRoid shapes".to_owned(),
+                    (other, true) => format!("target of {other}"),
+                    (other, false) => format!("targets of {other}"),
+                };
+                out.push(format!(
+                    "{}: {} {noun} {} at rest because {reason}: {}",
+                    mesh.label,
+                    names.len(),
+                    if one { "stays" } else { "stay" },
+                    names.join(", ")
+                ));
             }
         }
         let channels = self.unmapped_channels();
@@ -582,22 +620,38 @@ fn vroid_use(face: &Face, arkit: &RigMap, arkit_resting: RegionSet, visemes_spea
         .into_iter()
         .filter(|r| !arkit_resting.contains(*r) && moving_matches(face, arkit, in_region(*r)) > 0)
         .fold(RegionSet::EMPTY, |set, r| set.union(RegionSet::of(&[r])));
-    let resting = if visemes_speak {
-        arkit_regions.union(SPEECH_REGIONS)
-    } else {
-        arkit_regions
-    };
+    let mut resting: Vec<(RegionSet, String)> = arkit_regions
+        .iter()
+        .map(|r| {
+            (
+                RegionSet::of(&[r]),
+                format!(
+                    "the face's ARKit targets drive its {}",
+                    r.name().replace('_', " ")
+                ),
+            )
+        })
+        .collect();
+    if visemes_speak {
+        resting.push((SPEECH_REGIONS, "the face's visemes carry speech".to_owned()));
+    }
+    let rest_regions = resting
+        .iter()
+        .fold(RegionSet::EMPTY, |set, (r, _)| set.union(*r));
     let moving = moving_matches(face, &map, |_| true);
     let free = moving_matches(
         face,
         &map,
-        |input| matches!(input, Input::Channel(c, _) if !resting.contains(c.region())),
+        |input| matches!(input, Input::Channel(c, _) if !rest_regions.contains(c.region())),
     );
-    let (used, reason) = if moving == 0 {
-        (false, "no target of the face matches that moves".to_owned())
+    let reason = if moving == 0 {
+        "no target of the face matches that moves".to_owned()
     } else {
         let mut reason = format!("the face has {moving} VRoid expression shapes that move");
-        let by_arkit: Vec<&str> = arkit_regions.iter().map(Region::name).collect();
+        let by_arkit: Vec<String> = arkit_regions
+            .iter()
+            .map(|r| r.name().replace('_', " "))
+            .collect();
         if !by_arkit.is_empty() {
             reason.push_str(&format!(
                 "; its ARKit targets drive its {}",
@@ -610,12 +664,13 @@ fn vroid_use(face: &Face, arkit: &RigMap, arkit_resting: RegionSet, visemes_spea
         if free == 0 {
             reason.push_str("; so none is driven");
         }
-        (free > 0, reason)
+        reason
     };
     MapUse {
         map,
-        used,
+        used: moving > 0,
         reason,
+        unused_reason: "its VRoid shapes move nothing".to_owned(),
         resting,
     }
 }

@@ -110,7 +110,7 @@ fn meshes_sharing_names_each_follow_the_jaw() {
     );
     let warnings = binding.warnings().join("\n");
     assert!(
-        warnings.contains("props: 1 targets match no rig map and stay at rest: hatTilt"),
+        warnings.contains("props: 1 target matches no rig map and stays at rest: hatTilt"),
         "{warnings}"
     );
     assert!(
@@ -358,11 +358,11 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
     assert_eq!((w[15], w[16], w[17]), (0.0, 0.0, 0.6));
     assert!(matches!(
         &binding.meshes()[0].targets[16].status,
-        TargetStatus::NotChosen { map } if map == "arkit52"
+        TargetStatus::NotChosen { map, .. } if map == "arkit52"
     ));
     assert!(
         binding.warnings().iter().any(|w| w
-            .contains("2 ARKit lip targets stay at rest because the face's visemes carry speech")),
+            .contains("2 ARKit targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves): jawOpen, mouthFunnel")),
         "{:?}",
         binding.warnings()
     );
@@ -463,8 +463,10 @@ fn arkit_shapes_that_move_keep_their_regions_on_a_vroid_face() {
     assert_eq!((w[2], w[6]), (0.0, 0.0), "{w:?}");
     assert!((w[4] - 0.4).abs() < 1e-6, "{w:?}");
     let status = |i: usize| &binding.meshes()[0].targets[i].status;
-    assert!(matches!(status(2), TargetStatus::NotChosen { map } if map == "vroid"));
-    assert!(matches!(status(6), TargetStatus::NotChosen { map } if map == "vroid"));
+    assert!(matches!(status(2), TargetStatus::NotChosen { map, reason }
+        if map == "vroid" && reason == "the face's ARKit targets drive its eyelids"));
+    assert!(matches!(status(6), TargetStatus::NotChosen { map, reason }
+        if map == "vroid" && reason == "the face's ARKit targets drive its jaw"));
     let vroid = binding.maps().iter().find(|m| m.name == "vroid").unwrap();
     assert!(
         vroid
@@ -476,7 +478,7 @@ fn arkit_shapes_that_move_keep_their_regions_on_a_vroid_face() {
         binding
             .warnings()
             .iter()
-            .any(|w| w.contains("3 VRoid shapes stay at rest")),
+            .any(|w| w.contains("Face: 1 VRoid shape stays at rest because the face's ARKit targets drive its jaw: Fcl_MTH_A")),
         "{:?}",
         binding.warnings()
     );
@@ -497,4 +499,31 @@ fn visemes_carry_speech_on_a_vroid_face_that_has_them() {
     // no speech shape, follows the corner.
     assert_eq!((w[10], w[15]), (1.0, 0.0), "{w:?}");
     assert!((w[16] - 0.27).abs() < 1e-6, "{w:?}");
+    assert!(matches!(&binding.meshes()[0].targets[15].status,
+        TargetStatus::NotChosen { map, reason } if map == "vroid" && reason == "the face's visemes carry speech"));
+}
+
+#[test]
+fn a_target_only_subtractions_would_move_rests_and_says_so() {
+    let map = RigMap::from_ron(
+        "mine.ron",
+        "(version: 1, name: \"mine\", entries: [
+            (target: \"frown\", channel: LowerRaiseMouthCornerLeft, side: positive, gain: -1.0),
+            (target: \"smile\", channel: LowerRaiseMouthCornerLeft, side: positive, gain: 1.0),
+        ])",
+    )
+    .unwrap();
+    let face = face(vec![SyntheticMesh::new("blob", &["frown", "smile"])]);
+    let binding = RigBinding::with_maps(&face, &[map]).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 50.0;
+    assert_eq!(weights(&binding, &frame), [0.0, 0.5]);
+    assert!(matches!(&binding.meshes()[0].targets[0].status,
+        TargetStatus::NotChosen { map, reason } if map == "mine" && reason == "only subtractions in mine would move it"));
+    assert!(
+        binding.warnings().iter().any(|w| w
+            == "blob: 1 target of mine stays at rest because only subtractions in mine would move it: frown"),
+        "{:?}",
+        binding.warnings()
+    );
 }
