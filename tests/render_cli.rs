@@ -306,3 +306,18 @@ fn a_web_face_with_a_basis_texture_renders_textured_upright_and_talking() {
     assert_ne!(mouth(0), mouth(60), "the mouth moves under the voice");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// Eyes that bones turn (`mien_rig::eye_bones`) turn as far at full scale as the
+/// built-in gaze model says the channels' full scale is.
+#[test]
+fn eye_bones_turn_by_the_gaze_models_full_scale() {
+    let model = mien_timeline::GazeModel::builtin();
+    assert_eq!(
+        model.yaw_full_scale_deg as f32,
+        mien_rig::eye_bones::YAW_FULL_SCALE_DEG
+    );
+    assert_eq!(
+        model.pitch_full_scale_deg as f32,
+        mien_rig::eye_bones::PITCH_FULL_SCALE_DEG
+    );
+}

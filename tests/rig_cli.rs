@@ -287,3 +287,34 @@ fn a_vroid_face_needs_no_map_and_bakes() {
     assert!(out.status.success(), "{}", stderr(&out));
     assert!(out_dir.join("animation.glb").is_file());
 }
+
+#[test]
+fn eye_bones_are_reported_with_their_side() {
+    let mut face = SyntheticFace::new(vec![
+        SyntheticMesh::new("EyeRight", &[]),
+        SyntheticMesh::new("head", &["jawOpen"]),
+    ]);
+    face.skinned = true;
+    let mut json: serde_json::Value = serde_json::from_slice(&face.to_gltf()).unwrap();
+    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
+    json["nodes"][joint]["name"] = serde_json::json!("mixamorig:RightEye");
+    let path = write("bone_eyed.gltf", &serde_json::to_vec(&json).unwrap());
+    let out = mien(&["rig", "inspect", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("eye bone   mixamorig:RightEye turns the right eye with its gaze channels"),
+        "{text}"
+    );
+    assert!(
+        stderr(&out).contains("the gaze channels turn the eye bones mixamorig:RightEye in renders"),
+        "{}",
+        stderr(&out)
+    );
+    let out = mien(&["rig", "inspect", &path, "--format", "json"]);
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        report["eye_bones"],
+        serde_json::json!([{"side": "right", "bone": "mixamorig:RightEye"}])
+    );
+}

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_files::FileAccess;
+use mien_rig::eye_bones::EyeSide;
 use mien_rig::{Face, Input, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
@@ -136,6 +137,16 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
             t,
             "  {:<10} {:<9} {:>3} targets matched  {}",
             m.name, used, m.matched, m.reason
+        );
+    }
+    for (side, name) in binding.eye_bones() {
+        let side = match side {
+            EyeSide::Left => "left",
+            EyeSide::Right => "right",
+        };
+        let _ = writeln!(
+            t,
+            "  eye bone   {name} turns the {side} eye with its gaze channels (in renders; a bake leaves it at rest)"
         );
     }
     for mesh in binding.meshes() {
@@ -319,6 +330,10 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
         "skins": face.skin_count(),
         "animations": face.animation_count(),
         "maps": maps,
+        "eye_bones": binding.eye_bones().iter().map(|(side, name)| json!({
+            "side": match side { EyeSide::Left => "left", EyeSide::Right => "right" },
+            "bone": name,
+        })).collect::<Vec<_>>(),
         "meshes": meshes,
         "weight_count": binding.weight_count(),
         "unmapped_channels": binding.unmapped_channels().iter().map(|c| c.name()).collect::<Vec<_>>(),

@@ -113,6 +113,9 @@ pub(crate) struct Primitive {
     pub material: Material,
     /// Where its weights come from.
     pub weights: WeightSource,
+    /// Where its eyes' turns are (see [`eye_turn`](crate::eye_turn)): the first of
+    /// the targets added for them, and where their weights start in the buffer.
+    pub gaze: Option<(usize, usize)>,
 }
 
 impl Primitive {
@@ -123,6 +126,11 @@ impl Primitive {
 
     /// The weight of target `t` for the binding weight buffer `weights`.
     pub fn weight(&self, weights: &[f32], t: usize) -> f32 {
+        if let Some((first, base)) = self.gaze
+            && t >= first
+        {
+            return weights.get(base + t - first).copied().unwrap_or(0.0);
+        }
         match &self.weights {
             WeightSource::Binding { offset, .. } => weights.get(offset + t).copied().unwrap_or(0.0),
             WeightSource::Fixed(fixed) => fixed.get(t).copied().unwrap_or(0.0),
@@ -209,6 +217,8 @@ impl Geometry {
         let mut texture_of: Vec<(usize, bool, Option<usize>)> = Vec::new();
         let mut warnings = Vec::new();
         let mut primitives = Vec::new();
+        let mut eye_weights = Vec::new();
+        let bone_sides: Vec<usize> = binding.eye_bones().iter().map(|(s, _)| s.index()).collect();
         for instance in &model.instances {
             let bound = binding.meshes().iter().find(|m| m.mesh == instance.mesh);
             let weights = match bound.and_then(|b| b.offset) {
@@ -278,12 +288,30 @@ impl Geometry {
                     normal_map,
                 };
                 primitives.push(place(p, &instance.world, slot, material, &weights));
+                // Only the eyes whose bones the binding turns.
+                eye_weights.push(model.eye_weights(instance, p).map(|ws| {
+                    ws.into_iter()
+                        .map(|w| {
+                            std::array::from_fn(
+                                |k| if bone_sides.contains(&k) { w[k] } else { 0.0 },
+                            )
+                        })
+                        .collect::<Vec<[f32; 2]>>()
+                }));
             }
         }
         if primitives.is_empty() {
             return Err(RenderError::NothingToDraw);
         }
-        orientation::make_upright(&mut primitives, binding, &model.nodes);
+        let frame = orientation::make_upright(&mut primitives, binding, &model.nodes);
+        let pivots = crate::eye_turn::pivots(face, binding)
+            .map(|p| p.map(|p| frame.map(|row| math::dot(row, p))));
+        crate::eye_turn::add_turns(
+            &mut primitives,
+            &eye_weights,
+            pivots,
+            binding.weight_count(),
+        );
         let mut face_bounds = Bounds::EMPTY;
         let mut scene_bounds = Bounds::EMPTY;
         for p in &primitives {
@@ -470,6 +498,7 @@ fn place(
         target_moves,
         material,
         weights: weights.clone(),
+        gaze: None,
     }
 }
 

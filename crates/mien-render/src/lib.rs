@@ -32,6 +32,7 @@ mod backend;
 mod camera;
 mod contact_sheet;
 mod error;
+mod eye_turn;
 mod geometry;
 mod image;
 mod label;

@@ -111,6 +111,7 @@ mod tests {
             target_moves: vec![true, false, true],
             material: Material::default(),
             weights: WeightSource::Binding { offset: 1, mesh: 0 },
+            gaze: None,
         }
     }
 

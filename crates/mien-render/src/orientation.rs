@@ -166,15 +166,16 @@ pub(crate) fn find_frame(
 }
 
 /// Turns `primitives` upright (see the module docs): positions, normals and
-/// deltas rotated so that the face's up is +Y and it looks along +Z.
+/// deltas rotated so that the face's up is +Y and it looks along +Z; returns the
+/// rotation (rows), to turn other points of the scene with them.
 pub(crate) fn make_upright(
     primitives: &mut [Primitive],
     binding: &RigBinding,
     nodes: &[SceneNode],
-) {
+) -> [Vec3; 3] {
     let frame = find_frame(primitives, binding, nodes);
     if frame == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
-        return;
+        return frame;
     }
     let turn = |v: Vec3| {
         [
@@ -194,6 +195,7 @@ pub(crate) fn make_upright(
             *v = turn(*v);
         }
     }
+    frame
 }
 
 /// Whether a node's name is a skeleton's head bone (`Head`, `mixamorig:Head`,

@@ -266,6 +266,11 @@ impl Renderer {
                 expected: e.expected,
                 given: e.given,
             })?;
+        // Eyes their bones turn follow the gaze channels through the weights
+        // after the binding's.
+        if !scene.binding.eye_bones().is_empty() {
+            weights.extend(crate::eye_turn::slots(frame));
+        }
         self.draw(Some((scene, &weights)), view)
     }
 

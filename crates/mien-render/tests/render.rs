@@ -659,3 +659,73 @@ fn normal_maps_bend_the_light_and_a_flat_one_changes_nothing() {
         "a ridged normal map changes only {ridged_changes} pixels"
     );
 }
+
+/// A face whose one eye is a triangle skinned to a bone named as Ready Player Me
+/// names the left eye's, beside a head triangle with a jaw.
+fn bone_eyed_face() -> (Face, RigBinding, FaceScene) {
+    let mut synthetic = SyntheticFace::new(vec![
+        SyntheticMesh::new("EyeLeft", &[]),
+        SyntheticMesh::new("head", &["jawOpen"]),
+    ]);
+    synthetic.skinned = true;
+    let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
+    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
+    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
+    let face = Face::from_slice(&serde_json::to_vec(&json).unwrap()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
+    (face, binding, scene)
+}
+
+#[test]
+fn eyes_their_bones_turn_follow_the_gaze_channels() {
+    let (_, binding, scene) = bone_eyed_face();
+    assert_eq!(binding.eye_bones().len(), 1, "{:?}", binding.eye_bones());
+    assert!(
+        binding
+            .warnings()
+            .iter()
+            .any(|w| w.contains("the gaze channels turn the eye bones LeftEye in renders")),
+        "{:?}",
+        binding.warnings()
+    );
+    let view = View::square(Style::Realistic, 128);
+    let rest = RENDERER
+        .render_frame(&scene, &Frame::NEUTRAL, &view)
+        .unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::YawEyeballLeft] = 100.0;
+    let turned = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+    assert!(
+        differing(&rest, &turned).len() > 50,
+        "the left eye turns with its yaw"
+    );
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::PitchEyeballLeft] = -60.0;
+    let lowered = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+    assert!(!differing(&rest, &lowered).is_empty(), "and with its pitch");
+    // The face has no right eye bone: the right eye's channels move nothing.
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::YawEyeballRight] = 100.0;
+    let right = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+    assert!(differing(&rest, &right).is_empty());
+    // A weight buffer alone (no frame) leaves the eye at rest.
+    let weights = vec![0.0; binding.weight_count()];
+    let plain = RENDERER.render(&scene, &weights, &view).unwrap();
+    assert!(differing(&rest, &plain).is_empty());
+}
+
+#[test]
+fn eyes_with_gaze_shapes_are_not_turned_by_their_bones() {
+    let mut synthetic = SyntheticFace::new(vec![
+        SyntheticMesh::new("EyeLeft", &["eyeLookOutLeft", "eyeLookInLeft"]),
+        SyntheticMesh::new("head", &["jawOpen"]),
+    ]);
+    synthetic.skinned = true;
+    let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
+    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
+    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
+    let face = Face::from_slice(&serde_json::to_vec(&json).unwrap()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(binding.eye_bones().is_empty(), "{:?}", binding.eye_bones());
+}

@@ -24,6 +24,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use mien_core::{Channel, Frame, Region, RegionSet, Viseme};
 
+use crate::eye_bones::EyeSide;
 use crate::rig_map::{Input, RigMap};
 use crate::target_name::key;
 use crate::{BindError, Face, WeightBufferError};
@@ -154,6 +155,7 @@ pub struct RigBinding {
     terms: Vec<Term>,
     weight_count: usize,
     mesh_signature: Vec<usize>,
+    eye_bones: Vec<(EyeSide, String)>,
 }
 
 impl RigBinding {
@@ -378,12 +380,27 @@ impl RigBinding {
                 targets: shown,
             });
         }
+        // An eye whose gaze channels drive no target is turned by its bone, where
+        // the skeleton has one.
+        let reads = |c: Channel| {
+            terms
+                .iter()
+                .any(|t| matches!(t.input, Input::Channel(x, _) if x == c))
+        };
+        let eye_bones = face
+            .model()
+            .eyes
+            .iter()
+            .filter(|e| !e.side.channels().into_iter().any(reads))
+            .map(|e| (e.side, e.name.clone()))
+            .collect();
         Ok(RigBinding {
             maps: choices,
             meshes,
             terms,
             weight_count,
             mesh_signature: face.meshes().iter().map(|m| m.target_count).collect(),
+            eye_bones,
         })
     }
 
@@ -400,6 +417,12 @@ impl RigBinding {
     /// The meshes that have at least one driven target, in weight-buffer order.
     pub fn driven_meshes(&self) -> impl Iterator<Item = (&BoundMesh, usize)> {
         self.meshes.iter().filter_map(|m| m.offset.map(|o| (m, o)))
+    }
+
+    /// The eyes that their skeleton's bones turn (their gaze channels drive no
+    /// target), with the bones' names: a renderer turns them by the gaze channels.
+    pub fn eye_bones(&self) -> &[(EyeSide, String)] {
+        &self.eye_bones
     }
 
     /// The length of the per-frame weight buffer: every target of every driven mesh.
@@ -554,7 +577,23 @@ impl RigBinding {
                 ));
             }
         }
-        let channels = self.unmapped_channels();
+        let bone_channels: Vec<Channel> = self
+            .eye_bones
+            .iter()
+            .flat_map(|(side, _)| side.channels())
+            .collect();
+        if !self.eye_bones.is_empty() {
+            let names: Vec<&str> = self.eye_bones.iter().map(|(_, n)| n.as_str()).collect();
+            out.push(format!(
+                "the gaze channels turn the eye bones {} in renders; a bake leaves them at rest",
+                names.join(" and ")
+            ));
+        }
+        let channels: Vec<Channel> = self
+            .unmapped_channels()
+            .into_iter()
+            .filter(|c| !bone_channels.contains(c))
+            .collect();
         if !channels.is_empty() && self.reads_channels() {
             let names: Vec<&str> = channels.iter().map(|c| c.name()).collect();
             out.push(format!(
@@ -562,7 +601,7 @@ impl RigBinding {
                 names.len(),
                 names.join(", ")
             ));
-        } else if !self.reads_channels() {
+        } else if !self.reads_channels() && self.eye_bones.is_empty() {
             out.push(
                 "no channel drives this face: only the speech layer's visemes move it".to_owned(),
             );

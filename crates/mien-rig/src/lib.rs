@@ -34,6 +34,7 @@ mod error;
 mod export_a2f;
 mod export_anim;
 mod export_live_link;
+pub mod eye_bones;
 mod face;
 pub mod material;
 mod meshopt_view;

@@ -2,7 +2,7 @@
 //! primitives with their attributes and morph deltas decoded (plain, sparse,
 //! quantized or meshopt-compressed alike), the nodes that show them with their
 //! world transforms, the named nodes of the scene (a skeleton's head bone
-//! among them) and the materials.
+//! among them), the eye bones and the materials.
 
 use std::borrow::Cow;
 
@@ -10,6 +10,7 @@ use gltf::mesh::Mode;
 use serde_json::Value;
 
 use crate::accessor::{self, ViewBytes};
+use crate::eye_bones::{EyeBone, EyeSide, eye_side};
 use crate::material::{self, Material};
 use crate::meshopt_view;
 
@@ -56,6 +57,17 @@ pub struct Primitive {
     pub targets: Vec<TargetDeltas>,
     /// The material's index, or `None` for glTF's default material.
     pub material: Option<usize>,
+    /// `JOINTS_0` and `WEIGHTS_0`, where the file has them.
+    pub skin: Option<SkinWeights>,
+}
+
+/// Per vertex, the four skin slots it follows and their weights.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SkinWeights {
+    /// The slots, into the skin's joint list.
+    pub joints: Vec<[u16; 4]>,
+    /// Their weights.
+    pub weights: Vec<[f32; 4]>,
 }
 
 /// One node that shows a mesh, with its transform from the scene root.
@@ -69,6 +81,8 @@ pub struct Instance {
     pub world: Matrix,
     /// The morph weights the node (or its mesh) sets by default.
     pub weights: Vec<f32>,
+    /// The nodes of its skin's joints, slot by slot (empty when it is not skinned).
+    pub joints: Vec<usize>,
 }
 
 /// A named node of the scene with its world matrix (bones included).
@@ -94,6 +108,8 @@ pub struct Model {
     pub nodes: Vec<SceneNode>,
     /// Every material of the file, in file order.
     pub materials: Vec<Material>,
+    /// The skeleton's eye bones, at most one a side (see [`crate::eye_bones`]).
+    pub eyes: Vec<EyeBone>,
 }
 
 impl Model {
@@ -104,6 +120,52 @@ impl Model {
             .and_then(|m| self.materials.get(m))
             .cloned()
             .unwrap_or_default()
+    }
+
+    /// The eye bone of `side`, if the face has one.
+    pub fn eye(&self, side: EyeSide) -> Option<&EyeBone> {
+        self.eyes.iter().find(|e| e.side == side)
+    }
+
+    /// Per vertex of `primitive` as `instance` shows it, the skin weight that follows
+    /// each eye bone, `[left, right]`; `None` where no vertex follows one.
+    pub fn eye_weights(&self, instance: &Instance, primitive: &Primitive) -> Option<Vec<[f32; 2]>> {
+        let skin = primitive.skin.as_ref()?;
+        if self.eyes.is_empty() || instance.joints.is_empty() {
+            return None;
+        }
+        // Per slot of the skin: which eye it turns, if any.
+        let slot_eye: Vec<Option<usize>> = instance
+            .joints
+            .iter()
+            .map(|node| {
+                self.eyes
+                    .iter()
+                    .find(|e| e.nodes.contains(node))
+                    .map(|e| e.side.index())
+            })
+            .collect();
+        let weights: Vec<[f32; 2]> = skin
+            .joints
+            .iter()
+            .zip(&skin.weights)
+            .map(|(js, ws)| {
+                let mut out = [0.0f32; 2];
+                for (j, w) in js.iter().zip(ws) {
+                    if let Some(Some(eye)) = slot_eye.get(usize::from(*j))
+                        && w.is_finite()
+                        && *w > 0.0
+                    {
+                        out[*eye] += w;
+                    }
+                }
+                out.map(|w| w.min(1.0))
+            })
+            .collect();
+        weights
+            .iter()
+            .any(|w| w[0] > 0.0 || w[1] > 0.0)
+            .then_some(weights)
     }
 }
 
@@ -181,7 +243,64 @@ pub(crate) fn read(
         visit(&node, &IDENTITY, 0, &mut model, &mut worlds)?;
     }
     place_skinned(gltf, views, &worlds, &mut model)?;
+    model.eyes = find_eyes(gltf, &worlds);
     Ok(model)
+}
+
+/// The skeleton's eye bones: among the joints of every skin, those whose names say
+/// they turn an eye, the one nearest the scene's root on each side.
+fn find_eyes(
+    gltf: &gltf::Document,
+    worlds: &std::collections::HashMap<usize, Matrix>,
+) -> Vec<EyeBone> {
+    let mut depth = std::collections::HashMap::new();
+    fn walk(node: &gltf::Node, d: usize, depth: &mut std::collections::HashMap<usize, usize>) {
+        if d > MAX_NODE_DEPTH || depth.contains_key(&node.index()) {
+            return;
+        }
+        depth.insert(node.index(), d);
+        for child in node.children() {
+            walk(&child, d + 1, depth);
+        }
+    }
+    // From the roots: the nodes no other names as a child.
+    let children: std::collections::HashSet<usize> = gltf
+        .nodes()
+        .flat_map(|n| n.children().map(|c| c.index()).collect::<Vec<_>>())
+        .collect();
+    for node in gltf.nodes().filter(|n| !children.contains(&n.index())) {
+        walk(&node, 0, &mut depth);
+    }
+    let mut eyes: Vec<EyeBone> = Vec::new();
+    for side in EyeSide::BOTH {
+        let best = gltf
+            .skins()
+            .flat_map(|s| s.joints().collect::<Vec<_>>())
+            .filter(|j| j.name().and_then(eye_side) == Some(side))
+            .filter_map(|j| Some((*depth.get(&j.index())?, j)))
+            .min_by_key(|(d, j)| (*d, j.index()));
+        let Some((_, joint)) = best else { continue };
+        let Some(world) = worlds.get(&joint.index()) else {
+            continue;
+        };
+        let mut nodes = Vec::new();
+        let mut stack = vec![joint.clone()];
+        while let Some(n) = stack.pop() {
+            if nodes.contains(&n.index()) || nodes.len() > 4096 {
+                continue;
+            }
+            nodes.push(n.index());
+            stack.extend(n.children());
+        }
+        eyes.push(EyeBone {
+            side,
+            node: joint.index(),
+            name: joint.name().unwrap_or_default().to_owned(),
+            pivot: [world[3][0], world[3][1], world[3][2]],
+            nodes,
+        });
+    }
+    eyes
 }
 
 /// Places every skinned instance by its skeleton, as glTF asks: a skinned mesh node's
@@ -206,6 +325,7 @@ fn place_skinned(
         };
         let what = |e: String| format!("skin {} of node {}: {e}", skin.index(), node.index());
         let joints: Vec<gltf::Node> = skin.joints().collect();
+        instance.joints = joints.iter().map(gltf::Node::index).collect();
         let Some(slot) = dominant_joint(&mesh, views).map_err(what)? else {
             continue;
         };
@@ -303,6 +423,7 @@ fn visit(
                 .or_else(|| mesh.weights())
                 .map(<[f32]>::to_vec)
                 .unwrap_or_default(),
+            joints: Vec::new(),
         });
     }
     for child in node.children() {
@@ -363,6 +484,27 @@ fn read_primitive(
     let colours = attribute(gltf::Semantic::Colors(0))?
         .map(|a| accessor::read_vectors::<4>(&a, views, 1.0))
         .transpose()?;
+    let skin = match (
+        attribute(gltf::Semantic::Joints(0))?,
+        attribute(gltf::Semantic::Weights(0))?,
+    ) {
+        (Some(j), Some(w)) => Some(SkinWeights {
+            joints: accessor::read_vectors::<4>(&j, views, 0.0)?
+                .into_iter()
+                .map(|js| {
+                    js.map(|j| {
+                        if j.is_finite() && j >= 0.0 {
+                            j.min(65535.0) as u16
+                        } else {
+                            0
+                        }
+                    })
+                })
+                .collect(),
+            weights: accessor::read_vectors::<4>(&w, views, 0.0)?,
+        }),
+        _ => None,
+    };
     let raw: Vec<u32> = match primitive.indices() {
         Some(a) => accessor::read_indices(&a, views)?,
         None => (0..n as u32).collect(),
@@ -398,6 +540,7 @@ fn read_primitive(
         indices,
         targets,
         material: primitive.material().index(),
+        skin,
     }))
 }
 
@@ -470,6 +613,33 @@ mod tests {
             json["nodes"][0]["translation"] = serde_json::json!([5.0, 0.0, 0.0]);
         });
         assert_eq!(at(&model), [5.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn eye_bones_are_found_by_name_and_their_vertices_by_skin_weight() {
+        use crate::eye_bones::EyeSide;
+        // The joint is named as Ready Player Me names the left eye's bone.
+        let model = skinned(|json| {
+            json["nodes"][1]["name"] = serde_json::json!("LeftEye");
+            json["nodes"][1]["translation"] = serde_json::json!([0.5, 1.5, 0.25]);
+        });
+        let eye = model.eye(EyeSide::Left).expect("the left eye bone");
+        assert_eq!(
+            (eye.name.as_str(), eye.pivot),
+            ("LeftEye", [0.5, 1.5, 0.25])
+        );
+        assert!(model.eye(EyeSide::Right).is_none());
+        let weights = model
+            .eye_weights(&model.instances[0], &model.meshes[0][0])
+            .expect("every vertex follows the eye");
+        assert_eq!(weights, vec![[1.0, 0.0]; 3]);
+        // A joint with another name turns no eye.
+        let model = skinned(|_| {});
+        assert!(model.eyes.is_empty());
+        assert_eq!(
+            model.eye_weights(&model.instances[0], &model.meshes[0][0]),
+            None
+        );
     }
 
     #[test]
