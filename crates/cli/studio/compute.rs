@@ -175,6 +175,8 @@ impl Work {
         face.binding
             .weights(&sampled.frame, &mut weights)
             .map_err(|e| e.to_string())?;
+        // Eyes the face's bones turn: their weights follow the binding's.
+        weights.extend(mien_render::gaze_weights(&face.binding, &sampled.frame));
         let targets = rule_targets(&timeline.rules);
         let tracks = character
             .tracks

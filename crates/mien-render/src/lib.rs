@@ -54,7 +54,7 @@ pub use image::Image;
 pub use looks::{Looks, StyleLook};
 pub use math::Bounds;
 pub use pipelines::MorphPath;
-pub use plain_glb::plain_glb;
+pub use plain_glb::{gaze_weights, plain_glb};
 pub use renderer::{MorphChoice, RenderOptions, Renderer};
 pub use scene::{FaceScene, PixelRect};
 pub use style::{ParseStyleError, Style, View};

@@ -17,11 +17,24 @@ use crate::camera::{Camera, Orbit};
 use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::image::Image;
 
+/// The weights that follow the binding's for a face whose eyes its bones turn (see
+/// `extras.mien.gaze` in [`plain_glb`]): each eye's turn toward the character's left,
+/// right, up and down in `frame`; none for a face without such eyes.
+pub fn gaze_weights(binding: &RigBinding, frame: &mien_core::Frame) -> Vec<f32> {
+    if binding.eye_bones().is_empty() {
+        Vec::new()
+    } else {
+        crate::eye_turn::slots(frame).to_vec()
+    }
+}
+
 /// `face` bound by `binding` as a plain `.glb` (see the module's documentation).
 ///
 /// Each mesh's `extras.mien` is `{"offset": K, "count": N}` when its weights are the
 /// binding's weight buffer from `K` on (targets past `N` rest at 0), else
-/// `{"fixed": true}` (its `weights` hold them). Each material's `extras.mien` holds its
+/// `{"fixed": true}` (its `weights` hold them); a mesh with eyes its bones turn also
+/// has `"gaze": {"first": F, "base": B}`: its targets from `F` on are the eyes' turns,
+/// weighed by the weights from `B` on (after the binding's; see [`gaze_weights`]). Each material's `extras.mien` holds its
 /// identity in the source (`id`: the drawing style inks where it changes) and its
 /// highlight (`shine`: shininess and strength, as the renderer shades it).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
@@ -156,17 +169,23 @@ fn mesh(out: &mut BufferWriter, primitive: &Primitive, material: usize, names: &
         "material": material,
         "mode": 4,
     });
-    let (weights, source) = match &primitive.weights {
+    // The source's own targets come first; the eyes' turns, if any, after them.
+    let own = primitive.gaze.map_or(targets.len(), |(first, _)| first);
+    let (weights, mut source) = match &primitive.weights {
         WeightSource::Binding { offset, .. } => (
             vec![0.0; targets.len()],
-            json!({ "offset": offset, "count": targets.len() }),
+            json!({ "offset": offset, "count": own }),
         ),
         WeightSource::Fixed(fixed) => {
             let mut weights = fixed.clone();
+            weights.resize(own, 0.0);
             weights.resize(targets.len(), 0.0);
             (weights, json!({ "fixed": true }))
         }
     };
+    if let Some((first, base)) = primitive.gaze {
+        source["gaze"] = json!({ "first": first, "base": base });
+    }
     let mut mesh = json!({ "extras": { "mien": source } });
     if !names.is_empty() && names.len() == targets.len() {
         mesh["extras"]["targetNames"] = json!(names);
@@ -247,5 +266,39 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn eyes_their_bones_turn_keep_their_weights_after_the_bindings() {
+        use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+        let mut synthetic = SyntheticFace::new(vec![
+            SyntheticMesh::new("EyeLeft", &[]),
+            SyntheticMesh::new("head", &["jawOpen"]),
+        ]);
+        synthetic.skinned = true;
+        let mut doc: Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
+        let joint = doc["skins"][0]["joints"][0].as_u64().unwrap() as usize;
+        doc["nodes"][joint]["name"] = json!("LeftEye");
+        let face = Face::from_slice(&serde_json::to_vec(&doc).unwrap()).unwrap();
+        let binding = RigBinding::automatic(&face).unwrap();
+        let glb = plain_glb(&face, &binding).unwrap();
+        let length = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+        let document: Value = serde_json::from_slice(&glb[20..20 + length]).unwrap();
+        // The eye's mesh: no targets of its own, then the eyes' four turns each.
+        let eye = &document["meshes"][0];
+        assert_eq!(
+            eye["extras"]["mien"],
+            json!({"fixed": true, "gaze": {"first": 0, "base": binding.weight_count()}})
+        );
+        assert_eq!(eye["primitives"][0]["targets"].as_array().unwrap().len(), 8);
+        // The head's slice of the weights is its own target alone.
+        let head = &document["meshes"][1];
+        assert_eq!(head["extras"]["mien"], json!({"offset": 0, "count": 1}));
+        let mut frame = mien_core::Frame::NEUTRAL;
+        frame[mien_core::Channel::YawEyeballLeft] = -40.0;
+        assert_eq!(
+            gaze_weights(&binding, &frame),
+            [0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+        );
     }
 }

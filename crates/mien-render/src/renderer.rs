@@ -268,9 +268,7 @@ impl Renderer {
             })?;
         // Eyes their bones turn follow the gaze channels through the weights
         // after the binding's.
-        if !scene.binding.eye_bones().is_empty() {
-            weights.extend(crate::eye_turn::slots(frame));
-        }
+        weights.extend(crate::plain_glb::gaze_weights(&scene.binding, frame));
         self.draw(Some((scene, &weights)), view)
     }
 

@@ -453,10 +453,17 @@ function frame(gltf) {
   shared.eye.value.copy(camera.position);
 }
 
+// A mesh's weights: the binding's slice of `weights` (or its own, fixed), and where
+// the face's bones turn its eyes, the eyes' turns from `slot.gaze.base` on.
 function applyWeights(weights) {
-  for (const { slot, morph } of faceMeshes) {
-    if (!morph || !morph.moves.length || slot.fixed) continue;
-    blend(morph, (k) => (k < slot.count ? weights[slot.offset + k] : 0));
+  for (const { slot, morph, rest } of faceMeshes) {
+    if (!morph || !morph.moves.length || (slot.fixed && !slot.gaze)) continue;
+    const gaze = slot.gaze;
+    blend(morph, (k) => {
+      if (gaze && k >= gaze.first) return weights[gaze.base + k - gaze.first] || 0;
+      if (slot.fixed) return rest[k] || 0;
+      return k < slot.count ? weights[slot.offset + k] : 0;
+    });
   }
 }
 
