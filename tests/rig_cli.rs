@@ -307,7 +307,8 @@ fn eye_bones_are_reported_with_their_side() {
         "{text}"
     );
     assert!(
-        stderr(&out).contains("the gaze channels turn the eye bones mixamorig:RightEye in renders"),
+        stderr(&out)
+            .contains("the gaze channels turn the eye bones mixamorig:RightEye (in renders"),
         "{}",
         stderr(&out)
     );
@@ -317,4 +318,35 @@ fn eye_bones_are_reported_with_their_side() {
         report["eye_bones"],
         serde_json::json!([{"side": "right", "bone": "mixamorig:RightEye"}])
     );
+    // A bake turns the bone: a rotation channel on its node, in a valid file.
+    let out_dir = support::scratch("bone_eyed_bake").join("out");
+    let out = mien(&[
+        "bake",
+        "timelines/gaze.ron",
+        "--character",
+        "Ana",
+        "--face",
+        &path,
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let baked = out_dir.join("animation.glb");
+    let gltf = gltf::Gltf::from_slice(&std::fs::read(&baked).unwrap()).unwrap();
+    let animation = gltf.animations().next().unwrap();
+    assert!(
+        animation.channels().any(
+            |c| c.target().property() == gltf::animation::Property::Rotation
+                && c.target().node().index() == joint
+        ),
+        "the eye bone's rotation is animated"
+    );
+    if let Some(errors) = support::validator_errors(&baked) {
+        assert_eq!(
+            errors,
+            0,
+            "the Khronos validator finds errors in {}",
+            baked.display()
+        );
+    }
 }

@@ -91,12 +91,13 @@ pub fn write_outputs(
     );
     out.claim(&glb_path)?;
     out.claim(&csv_path)?;
-    let glb = mien_rig::bake(
+    let glb = mien_rig::bake_with_eyes(
         &face.face,
         &face.binding,
         frames,
         timeline.fps,
         &character.name,
+        &face.eye_turns,
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
     out.write(&glb_path, &glb)?;

@@ -420,12 +420,13 @@ fn write_trial(
             let character = &timeline.characters[index];
             let face = face_arg::load_for(character, None, &[], access)?;
             let frames = crate::bake::frames(&timeline, index);
-            let glb = mien_rig::bake(
+            let glb = mien_rig::bake_with_eyes(
                 &face.face,
                 &face.binding,
                 &frames,
                 timeline.fps,
                 &character.name,
+                &face.eye_turns,
             )
             .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
             out.write("animation.glb", &glb)?;

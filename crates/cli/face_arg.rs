@@ -42,6 +42,8 @@ pub struct BoundFace {
     pub face: Face,
     /// Its binding.
     pub binding: RigBinding,
+    /// How a bake turns its eye bones (none where no bone turns an eye).
+    pub eye_turns: Vec<mien_rig::eye_bones::EyeTurn>,
 }
 
 /// Loads `explicit`, else `from_timeline`, else the shipped head, and binds it to the
@@ -57,10 +59,13 @@ pub fn load(
         .map_or(FaceSource::Shipped, |p| FaceSource::File(p.to_path_buf()));
     let face = load_face(&source, access)?;
     let binding = bind(&face, &source, maps, access)?;
+    // Where the face cannot be laid out, its rendering says why; a bake then turns no eye.
+    let eye_turns = mien_render::eye_turns(&face, &binding).unwrap_or_default();
     Ok(BoundFace {
         source,
         face,
         binding,
+        eye_turns,
     })
 }
 

@@ -313,9 +313,16 @@ impl Shared {
                         }
                     };
                     let name = &line.characters[0].name;
-                    mien_rig::bake(face, &bound.binding, &frames, fps, name)
-                        .map(|glb| bytes = glb)
-                        .map_err(|e| format!("{}: {e}", bound.source.label()))
+                    mien_rig::bake_with_eyes(
+                        face,
+                        &bound.binding,
+                        &frames,
+                        fps,
+                        name,
+                        &bound.eye_turns,
+                    )
+                    .map(|glb| bytes = glb)
+                    .map_err(|e| format!("{}: {e}", bound.source.label()))
                 }
             };
             written?;

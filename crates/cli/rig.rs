@@ -146,7 +146,7 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
         };
         let _ = writeln!(
             t,
-            "  eye bone   {name} turns the {side} eye with its gaze channels (in renders and the studio; a bake leaves it at rest)"
+            "  eye bone   {name} turns the {side} eye with its gaze channels (in renders, bakes and the studio)"
         );
     }
     for mesh in binding.meshes() {

@@ -14,7 +14,7 @@
 //! far as a ball of its width would and the iris stays in the eye.
 
 use mien_core::Frame;
-use mien_rig::eye_bones::{EyeSide, PITCH_FULL_SCALE_DEG, YAW_FULL_SCALE_DEG};
+use mien_rig::eye_bones::{EyeSide, EyeTurn, PITCH_FULL_SCALE_DEG, YAW_FULL_SCALE_DEG};
 use mien_rig::{EyeRotations, RigBinding};
 
 use crate::geometry::Primitive;
@@ -70,18 +70,19 @@ fn apply(m: &[Vec3; 3], v: Vec3) -> Vec3 {
 
 /// Adds the eye turns to every primitive with eye weights: `pivots` are the
 /// bones' points in the upright frame (by side), `slot_base` where the gaze
-/// weights start in the weight buffer.
+/// weights start in the weight buffer; returns each eye's share of the full scale.
 pub(crate) fn add_turns(
     primitives: &mut [Primitive],
     eye_weights: &[Option<Vec<[f32; 2]>>],
     pivots: [Option<Vec3>; 2],
     slot_base: usize,
-) {
-    let turns = EyeSide::BOTH.map(|side| {
-        turns(pivots[side.index()].map_or(1.0, |c| {
+) -> [f32; 2] {
+    let scales = EyeSide::BOTH.map(|side| {
+        pivots[side.index()].map_or(1.0, |c| {
             ball_scale(primitives, eye_weights, side.index(), c)
-        }))
+        })
     });
+    let turns = scales.map(turns);
     for (p, weights) in primitives.iter_mut().zip(eye_weights) {
         let Some(weights) = weights else { continue };
         let first = p.position_deltas.len();
@@ -111,6 +112,37 @@ pub(crate) fn add_turns(
         }
         p.gaze = Some((first, slot_base));
     }
+    scales
+}
+
+/// How a bake turns `binding`'s bone-turned eyes of `face`: about the face's own up
+/// and left (as the renderer finds them to turn it upright), by the full scale the
+/// renderer turns each (see the module docs).
+pub fn eye_turns(
+    face: &mien_rig::Face,
+    binding: &RigBinding,
+) -> Result<Vec<EyeTurn>, crate::RenderError> {
+    if binding.eye_bones().is_empty() {
+        return Ok(Vec::new());
+    }
+    let geometry = crate::geometry::Geometry::from_face(face, binding)?;
+    let [left, up, _] = geometry.upright;
+    Ok(binding
+        .eye_bones()
+        .iter()
+        .filter_map(|(side, _)| {
+            let bone = face.model().eye(*side)?;
+            let scale = geometry.eye_scales[side.index()];
+            Some(EyeTurn {
+                side: *side,
+                node: bone.node,
+                up,
+                left,
+                yaw_full_deg: YAW_FULL_SCALE_DEG * scale,
+                pitch_full_deg: PITCH_FULL_SCALE_DEG * scale,
+            })
+        })
+        .collect())
 }
 
 /// The share of the full scale an eye turns (see the module docs): half its

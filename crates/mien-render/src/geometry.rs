@@ -171,6 +171,11 @@ pub(crate) struct Geometry {
     pub scene_bounds: Bounds,
     /// What loading could not show as the file asks (textures it cannot decode).
     pub warnings: Vec<String>,
+    /// The rotation (rows: the character's left, up and forward, in the file's
+    /// space) that turned the face upright.
+    pub upright: [Vec3; 3],
+    /// Each eye's share of the full turn, for eyes that bones turn (left, right).
+    pub eye_scales: [f32; 2],
 }
 
 impl Geometry {
@@ -306,7 +311,7 @@ impl Geometry {
         let frame = orientation::make_upright(&mut primitives, binding, &model.nodes);
         let pivots = crate::eye_turn::pivots(face, binding)
             .map(|p| p.map(|p| frame.map(|row| math::dot(row, p))));
-        crate::eye_turn::add_turns(
+        let eye_scales = crate::eye_turn::add_turns(
             &mut primitives,
             &eye_weights,
             pivots,
@@ -333,6 +338,8 @@ impl Geometry {
             face_bounds,
             scene_bounds,
             warnings,
+            upright: frame,
+            eye_scales,
         })
     }
 }

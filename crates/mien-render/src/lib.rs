@@ -50,6 +50,7 @@ pub use backend::{AdapterSummary, BACKEND_ENV, Backend};
 pub use camera::{Orbit, ParseOrbitError};
 pub use contact_sheet::contact_sheet;
 pub use error::RenderError;
+pub use eye_turn::eye_turns;
 pub use image::Image;
 pub use looks::{Looks, StyleLook};
 pub use math::Bounds;

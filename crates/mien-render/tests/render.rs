@@ -685,7 +685,7 @@ fn eyes_their_bones_turn_follow_the_gaze_channels() {
         binding
             .warnings()
             .iter()
-            .any(|w| w.contains("the gaze channels turn the eye bones LeftEye in renders")),
+            .any(|w| w.contains("the gaze channels turn the eye bones LeftEye (in renders")),
         "{:?}",
         binding.warnings()
     );

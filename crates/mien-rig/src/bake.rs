@@ -5,12 +5,14 @@
 //! source's buffers merged into the BIN chunk (a `.glb`'s own BIN chunk stays at
 //! offset 0, byte for byte), then a time accessor (with `min` and `max`) and one
 //! weights accessor per driven mesh, and an animation whose `LINEAR` samplers
-//! drive the `weights` of every node that shows a driven mesh.
+//! drive the `weights` of every node that shows a driven mesh, and, with
+//! [`bake_with_eyes`], the `rotation` of the eye bones the gaze channels turn.
 
 use mien_core::Frame;
 use serde_json::{Map, Value, json};
 
-use crate::{BakeError, Face, RigBinding, container};
+use crate::eye_bones::{EyeTurn, matrix_rotation, quat_conj, quat_mul};
+use crate::{BakeError, EyeRotations, Face, RigBinding, container};
 
 /// The glTF component type of `f32` values.
 const FLOAT: u32 = 5126;
@@ -23,6 +25,20 @@ pub fn bake(
     frames: &[Frame],
     fps: f64,
     name: &str,
+) -> Result<Vec<u8>, BakeError> {
+    bake_with_eyes(face, binding, frames, fps, name, &[])
+}
+
+/// [`bake`], and `eyes`' bones turned by the frames' gaze channels: each a
+/// `rotation` channel of its node, its rest rotation followed by the turn about
+/// the face's axes (a viewer's skinning then turns the eye's vertices).
+pub fn bake_with_eyes(
+    face: &Face,
+    binding: &RigBinding,
+    frames: &[Frame],
+    fps: f64,
+    name: &str,
+    eyes: &[EyeTurn],
 ) -> Result<Vec<u8>, BakeError> {
     if !(fps.is_finite() && fps > 0.0) {
         return Err(BakeError::FrameRate(fps));
@@ -59,6 +75,18 @@ pub fn bake(
             "type": "SCALAR",
         }));
     }
+    let turned: Vec<(usize, Vec<f32>)> = eyes
+        .iter()
+        .filter_map(|eye| Some((eye.node, eye_rotations(face, eye, frames)?)))
+        .collect();
+    for (_, rotations) in &turned {
+        views.push(append_floats(&mut bin, rotations));
+        accessors.push(json!({
+            "componentType": FLOAT,
+            "count": rotations.len() / 4,
+            "type": "VEC4",
+        }));
+    }
     if u32::try_from(bin.len()).is_err() {
         return Err(BakeError::TooLarge);
     }
@@ -89,6 +117,17 @@ pub fn bake(
             channels.push(json!({"sampler": i, "target": {"node": node, "path": "weights"}}));
         }
     }
+    for (k, (node, _)) in turned.iter().enumerate() {
+        samplers.push(json!({
+            "input": accessor_base,
+            "output": accessor_base + 1 + weights.len() + k,
+            "interpolation": "LINEAR",
+        }));
+        channels.push(json!({
+            "sampler": samplers.len() - 1,
+            "target": {"node": node, "path": "rotation"},
+        }));
+    }
     let animation = json!({"name": name, "samplers": samplers, "channels": channels});
     push_all(&mut document, "animations", vec![animation]);
     set_buffer_length(&mut document, bin.len());
@@ -99,6 +138,59 @@ pub fn bake(
         return Err(BakeError::TooLarge);
     }
     Ok(glb)
+}
+
+/// The bone's local rotation at every frame (`[x, y, z, w]` each): its rest rotation,
+/// then the frame's turn about the face's axes in the world; `None` where the face
+/// has no such node.
+fn eye_rotations(face: &Face, eye: &EyeTurn, frames: &[Frame]) -> Option<Vec<f32>> {
+    let world = face
+        .model()
+        .nodes
+        .iter()
+        .find(|n| n.index == eye.node)?
+        .world;
+    let node = face.document.get("nodes")?.as_array()?.get(eye.node)?;
+    let local = match (node.get("rotation"), node.get("matrix")) {
+        (Some(r), _) => {
+            let r: Vec<f32> = r
+                .as_array()?
+                .iter()
+                .filter_map(|v| v.as_f64())
+                .map(|v| v as f32)
+                .collect();
+            [*r.first()?, *r.get(1)?, *r.get(2)?, *r.get(3)?]
+        }
+        (None, Some(m)) => {
+            let m: Vec<f32> = m
+                .as_array()?
+                .iter()
+                .filter_map(|v| v.as_f64())
+                .map(|v| v as f32)
+                .collect();
+            if m.len() != 16 {
+                return None;
+            }
+            matrix_rotation(&std::array::from_fn(|c| {
+                std::array::from_fn(|r| m[c * 4 + r])
+            }))
+        }
+        (None, None) => [0.0, 0.0, 0.0, 1.0],
+    };
+    let world = matrix_rotation(&world);
+    // world' = turn × world, so local' = local × world⁻¹ × turn × world.
+    let to_local =
+        |turn: [f32; 4]| quat_mul(local, quat_mul(quat_conj(world), quat_mul(turn, world)));
+    let mut out = Vec::with_capacity(frames.len() * 4);
+    for frame in frames {
+        let eyes = EyeRotations::of(frame);
+        let [yaw, pitch, _] = match eye.side {
+            crate::eye_bones::EyeSide::Left => eyes.left,
+            crate::eye_bones::EyeSide::Right => eyes.right,
+        };
+        out.extend(to_local(eye.world_rotation(yaw, pitch)));
+    }
+    Some(out)
 }
 
 /// The time of each frame at single precision, `i / fps`, strictly increasing.

@@ -585,7 +585,7 @@ impl RigBinding {
         if !self.eye_bones.is_empty() {
             let names: Vec<&str> = self.eye_bones.iter().map(|(_, n)| n.as_str()).collect();
             out.push(format!(
-                "the gaze channels turn the eye bones {} in renders and the studio; a bake leaves them at rest",
+                "the gaze channels turn the eye bones {} (in renders, bakes and the studio)",
                 names.join(" and ")
             ));
         }

@@ -57,6 +57,112 @@ pub struct EyeBone {
     pub nodes: Vec<usize>,
 }
 
+/// How a bake turns one eye bone: about the face's up and left axes (world space, unit
+/// length) by as much as the gaze channels say, at most `yaw_full_deg` and
+/// `pitch_full_deg` (the renderer's turn for this eye: see `mien_render::eye_turns`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EyeTurn {
+    /// Which eye.
+    pub side: EyeSide,
+    /// The bone's node.
+    pub node: usize,
+    /// The face's up, the axis of yaw (+ turns the eye toward the character's left).
+    pub up: [f32; 3],
+    /// The character's left, the axis of pitch (+ turns the eye up).
+    pub left: [f32; 3],
+    /// Degrees of yaw at ±100 %.
+    pub yaw_full_deg: f32,
+    /// Degrees of pitch at ±100 %.
+    pub pitch_full_deg: f32,
+}
+
+impl EyeTurn {
+    /// The world-space turn (a unit quaternion `[x, y, z, w]`) for yaw and pitch
+    /// fractions of the full scale (−1..1): the yaw about up after the pitch about left.
+    pub fn world_rotation(&self, yaw: f32, pitch: f32) -> [f32; 4] {
+        let yaw = axis_angle(self.up, (yaw * self.yaw_full_deg).to_radians());
+        // Pitch up turns forward toward up: about the left axis by minus the angle.
+        let pitch = axis_angle(self.left, -(pitch * self.pitch_full_deg).to_radians());
+        quat_mul(yaw, pitch)
+    }
+}
+
+/// The unit quaternion turning by `angle` radians about the unit `axis`.
+fn axis_angle(axis: [f32; 3], angle: f32) -> [f32; 4] {
+    let (s, c) = (angle / 2.0).sin_cos();
+    [axis[0] * s, axis[1] * s, axis[2] * s, c]
+}
+
+/// The product `a × b` of quaternions `[x, y, z, w]` (b's turn first).
+pub fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ]
+}
+
+/// The inverse of a unit quaternion.
+pub fn quat_conj(q: [f32; 4]) -> [f32; 4] {
+    [-q[0], -q[1], -q[2], q[3]]
+}
+
+/// The rotation of a column-major matrix (its columns normalised, so a uniform or
+/// per-axis scale drops out) as a unit quaternion `[x, y, z, w]`.
+pub fn matrix_rotation(m: &[[f32; 4]; 4]) -> [f32; 4] {
+    let col = |c: usize| {
+        let v = [m[c][0], m[c][1], m[c][2]];
+        let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if len > 0.0 { v.map(|x| x / len) } else { v }
+    };
+    let (x, y, z) = (col(0), col(1), col(2));
+    // r[row][col]
+    let r = [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]];
+    let trace = r[0][0] + r[1][1] + r[2][2];
+    let q = if trace > 0.0 {
+        let s = (trace + 1.0).sqrt() * 2.0;
+        [
+            (r[2][1] - r[1][2]) / s,
+            (r[0][2] - r[2][0]) / s,
+            (r[1][0] - r[0][1]) / s,
+            s / 4.0,
+        ]
+    } else if r[0][0] > r[1][1] && r[0][0] > r[2][2] {
+        let s = (1.0 + r[0][0] - r[1][1] - r[2][2]).sqrt() * 2.0;
+        [
+            s / 4.0,
+            (r[0][1] + r[1][0]) / s,
+            (r[0][2] + r[2][0]) / s,
+            (r[2][1] - r[1][2]) / s,
+        ]
+    } else if r[1][1] > r[2][2] {
+        let s = (1.0 + r[1][1] - r[0][0] - r[2][2]).sqrt() * 2.0;
+        [
+            (r[0][1] + r[1][0]) / s,
+            s / 4.0,
+            (r[1][2] + r[2][1]) / s,
+            (r[0][2] - r[2][0]) / s,
+        ]
+    } else {
+        let s = (1.0 + r[2][2] - r[0][0] - r[1][1]).sqrt() * 2.0;
+        [
+            (r[0][2] + r[2][0]) / s,
+            (r[1][2] + r[2][1]) / s,
+            s / 4.0,
+            (r[1][0] - r[0][1]) / s,
+        ]
+    };
+    let len = q.iter().map(|v| v * v).sum::<f32>().sqrt();
+    if len > 0.0 {
+        q.map(|v| v / len)
+    } else {
+        [0.0, 0.0, 0.0, 1.0]
+    }
+}
+
 /// The eye a joint named `name` turns, if its name says it is an eye bone: a word
 /// `eye` or `eyeball` (`LeftEye`, `FaceEye`, `eye.L`), a side (`Left`, `L`, `_l_`),
 /// and none of the words of the parts around an eye (lids, lashes, brows) or of a
@@ -142,6 +248,45 @@ mod tests {
         ] {
             assert_eq!(eye_side(name), Some(side), "{name}");
         }
+    }
+
+    #[test]
+    fn a_turn_of_the_eye_turns_forward_toward_the_left_and_up() {
+        // A face looking along +Z with +Y up: its left is +X.
+        let turn = EyeTurn {
+            side: EyeSide::Left,
+            node: 0,
+            up: [0.0, 1.0, 0.0],
+            left: [1.0, 0.0, 0.0],
+            yaw_full_deg: 30.0,
+            pitch_full_deg: 25.0,
+        };
+        let rotate = |q: [f32; 4], v: [f32; 3]| {
+            let p = quat_mul(quat_mul(q, [v[0], v[1], v[2], 0.0]), quat_conj(q));
+            [p[0], p[1], p[2]]
+        };
+        let f = rotate(turn.world_rotation(1.0, 0.0), [0.0, 0.0, 1.0]);
+        assert!(
+            (f[0] - 0.5).abs() < 1e-6 && (f[2] - 0.866_025).abs() < 1e-5,
+            "{f:?}"
+        );
+        let f = rotate(turn.world_rotation(0.0, 1.0), [0.0, 0.0, 1.0]);
+        assert!((f[1] - 25f32.to_radians().sin()).abs() < 1e-6, "{f:?}");
+        // A matrix's rotation, its scale dropped: 90° about +Y, scaled by 2.
+        let m = [
+            [0.0, 0.0, -2.0, 0.0],
+            [0.0, 2.0, 0.0, 0.0],
+            [2.0, 0.0, 0.0, 0.0],
+            [1.0, 2.0, 3.0, 1.0],
+        ];
+        let q = matrix_rotation(&m);
+        let s = std::f32::consts::FRAC_1_SQRT_2;
+        assert!(
+            q.iter()
+                .zip([0.0, s, 0.0, s])
+                .all(|(a, b)| (a - b).abs() < 1e-6),
+            "{q:?}"
+        );
     }
 
     #[test]

@@ -46,7 +46,7 @@ pub mod synthetic;
 pub mod target_name;
 
 pub use arkit_weights::{ARKIT_SHAPES, ArkitWeights, EyeRotations};
-pub use bake::bake;
+pub use bake::{bake, bake_with_eyes};
 pub use binding::{BoundMesh, BoundTarget, Drive, MapChoice, RigBinding, TargetStatus};
 pub use buffer_writer::BufferWriter;
 pub use container::write_glb;

@@ -237,3 +237,73 @@ fn json_chunk(glb: &[u8]) -> Vec<u8> {
     let length = u32::from_le_bytes([glb[12], glb[13], glb[14], glb[15]]) as usize;
     glb[20..20 + length].to_vec()
 }
+
+/// Reads the VEC4 float accessor `index` of a re-loaded file.
+fn quaternions(gltf: &gltf::Gltf, index: usize) -> Vec<[f32; 4]> {
+    let accessor = gltf.accessors().nth(index).unwrap();
+    let view = accessor.view().unwrap();
+    let blob = gltf.blob.as_ref().unwrap();
+    let start = view.offset() + accessor.offset();
+    blob[start..start + 16 * accessor.count()]
+        .chunks(16)
+        .map(|c| {
+            std::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap()))
+        })
+        .collect()
+}
+
+#[test]
+fn eye_bones_bake_as_rotations_turned_about_the_faces_axes() {
+    use mien_rig::eye_bones::{EyeSide, EyeTurn};
+    let mut synthetic = SyntheticFace::new(vec![
+        SyntheticMesh::new("EyeLeft", &[]),
+        SyntheticMesh::new("head", &["jawOpen"]),
+    ]);
+    synthetic.skinned = true;
+    let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
+    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
+    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
+    // The bone's rest: a quarter turn about +Z, so that its own axes are not the face's.
+    let s = std::f32::consts::FRAC_1_SQRT_2;
+    json["nodes"][joint]["rotation"] = serde_json::json!([0.0, 0.0, s, s]);
+    let face = Face::from_slice(&serde_json::to_vec(&json).unwrap()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let turn = EyeTurn {
+        side: EyeSide::Left,
+        node: joint,
+        up: [0.0, 1.0, 0.0],
+        left: [1.0, 0.0, 0.0],
+        yaw_full_deg: 30.0,
+        pitch_full_deg: 25.0,
+    };
+    let mut looking = Frame::NEUTRAL;
+    looking[Channel::YawEyeballLeft] = 100.0;
+    let frames = [Frame::NEUTRAL, looking];
+    let glb = mien_rig::bake_with_eyes(&face, &binding, &frames, 30.0, "look", &[turn]).unwrap();
+    let gltf = gltf::Gltf::from_slice(&glb).expect("valid glTF");
+    let animation = gltf.animations().next().unwrap();
+    let channel = animation
+        .channels()
+        .find(|c| c.target().property() == gltf::animation::Property::Rotation)
+        .expect("a rotation channel");
+    assert_eq!(channel.target().node().index(), joint);
+    let q = quaternions(&gltf, channel.sampler().output().index());
+    // At rest the bone keeps its own rotation; turned, its world rotation is the
+    // face's yaw (30° about +Y) after its rest: local' = yaw × rest here (no parent).
+    let close = |a: [f32; 4], b: [f32; 4]| a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5);
+    assert!(close(q[0], [0.0, 0.0, s, s]), "{:?}", q[0]);
+    let (sy, cy) = (15f32.to_radians().sin(), 15f32.to_radians().cos());
+    let yaw = [0.0, sy, 0.0, cy];
+    let expected = mien_rig::eye_bones::quat_mul(yaw, [0.0, 0.0, s, s]);
+    assert!(close(q[1], expected), "{:?} vs {expected:?}", q[1]);
+    // A plain bake leaves the bones alone.
+    let plain = bake(&face, &binding, &frames, 30.0, "look").unwrap();
+    let gltf = gltf::Gltf::from_slice(&plain).unwrap();
+    assert!(
+        gltf.animations()
+            .next()
+            .unwrap()
+            .channels()
+            .all(|c| c.target().property() != gltf::animation::Property::Rotation)
+    );
+}
