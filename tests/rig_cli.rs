@@ -290,15 +290,9 @@ fn a_vroid_face_needs_no_map_and_bakes() {
 
 #[test]
 fn eye_bones_are_reported_with_their_side() {
-    let mut face = SyntheticFace::new(vec![
-        SyntheticMesh::new("EyeRight", &[]),
-        SyntheticMesh::new("head", &["jawOpen"]),
-    ]);
-    face.skinned = true;
-    let mut json: serde_json::Value = serde_json::from_slice(&face.to_gltf()).unwrap();
-    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
-    json["nodes"][joint]["name"] = serde_json::json!("mixamorig:RightEye");
-    let path = write("bone_eyed.gltf", &serde_json::to_vec(&json).unwrap());
+    let face = SyntheticFace::bone_eyed("EyeRight", "mixamorig:RightEye");
+    let joint = face.joint_node().unwrap();
+    let path = write("bone_eyed.gltf", &face.to_gltf());
     let out = mien(&["rig", "inspect", &path]);
     assert!(out.status.success(), "{}", stderr(&out));
     let text = stdout(&out);

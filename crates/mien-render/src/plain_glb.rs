@@ -270,16 +270,9 @@ mod tests {
 
     #[test]
     fn eyes_their_bones_turn_keep_their_weights_after_the_bindings() {
-        use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
-        let mut synthetic = SyntheticFace::new(vec![
-            SyntheticMesh::new("EyeLeft", &[]),
-            SyntheticMesh::new("head", &["jawOpen"]),
-        ]);
-        synthetic.skinned = true;
-        let mut doc: Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
-        let joint = doc["skins"][0]["joints"][0].as_u64().unwrap() as usize;
-        doc["nodes"][joint]["name"] = json!("LeftEye");
-        let face = Face::from_slice(&serde_json::to_vec(&doc).unwrap()).unwrap();
+        use mien_rig::synthetic::SyntheticFace;
+        let synthetic = SyntheticFace::bone_eyed("EyeLeft", "LeftEye");
+        let face = Face::from_slice(&synthetic.to_glb()).unwrap();
         let binding = RigBinding::automatic(&face).unwrap();
         let glb = plain_glb(&face, &binding).unwrap();
         let length = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;

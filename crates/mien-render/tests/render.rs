@@ -663,15 +663,7 @@ fn normal_maps_bend_the_light_and_a_flat_one_changes_nothing() {
 /// A face whose one eye is a triangle skinned to a bone named as Ready Player Me
 /// names the left eye's, beside a head triangle with a jaw.
 fn bone_eyed_face() -> (Face, RigBinding, FaceScene) {
-    let mut synthetic = SyntheticFace::new(vec![
-        SyntheticMesh::new("EyeLeft", &[]),
-        SyntheticMesh::new("head", &["jawOpen"]),
-    ]);
-    synthetic.skinned = true;
-    let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
-    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
-    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
-    let face = Face::from_slice(&serde_json::to_vec(&json).unwrap()).unwrap();
+    let face = Face::from_slice(&SyntheticFace::bone_eyed("EyeLeft", "LeftEye").to_glb()).unwrap();
     let binding = RigBinding::automatic(&face).unwrap();
     let scene = RENDERER.load(&face, &binding).unwrap();
     (face, binding, scene)
@@ -717,15 +709,9 @@ fn eyes_their_bones_turn_follow_the_gaze_channels() {
 
 #[test]
 fn eyes_with_gaze_shapes_are_not_turned_by_their_bones() {
-    let mut synthetic = SyntheticFace::new(vec![
-        SyntheticMesh::new("EyeLeft", &["eyeLookOutLeft", "eyeLookInLeft"]),
-        SyntheticMesh::new("head", &["jawOpen"]),
-    ]);
-    synthetic.skinned = true;
-    let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
-    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
-    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
-    let face = Face::from_slice(&serde_json::to_vec(&json).unwrap()).unwrap();
+    let mut synthetic = SyntheticFace::bone_eyed("EyeLeft", "LeftEye");
+    synthetic.meshes[0] = SyntheticMesh::new("EyeLeft", &["eyeLookOutLeft", "eyeLookInLeft"]);
+    let face = Face::from_slice(&synthetic.to_glb()).unwrap();
     let binding = RigBinding::automatic(&face).unwrap();
     assert!(binding.eye_bones().is_empty(), "{:?}", binding.eye_bones());
 }

@@ -56,6 +56,8 @@ pub struct SyntheticFace {
     pub required_extensions: Vec<String>,
     /// Whether the first mesh is skinned to one joint (to check skins survive).
     pub skinned: bool,
+    /// The joint's name, where it is not `jaw_joint` (`LeftEye`: an eye bone).
+    pub joint_name: Option<String>,
     /// An image the file refers to by this URI (a texture file beside it).
     pub image_uri: Option<String>,
 }
@@ -67,6 +69,25 @@ impl SyntheticFace {
             meshes,
             ..SyntheticFace::default()
         }
+    }
+
+    /// A face whose first mesh, `eye`, is skinned to a joint called `bone` (say
+    /// `LeftEye`), beside a `head` mesh with a jaw.
+    pub fn bone_eyed(eye: &str, bone: &str) -> SyntheticFace {
+        SyntheticFace {
+            skinned: true,
+            joint_name: Some(bone.to_owned()),
+            ..SyntheticFace::new(vec![
+                SyntheticMesh::new(eye, &[]),
+                SyntheticMesh::new("head", &["jawOpen"]),
+            ])
+        }
+    }
+
+    /// The index of the skin's joint node, when the face is skinned: after the
+    /// meshes' nodes.
+    pub fn joint_node(&self) -> Option<usize> {
+        (self.skinned && !self.meshes.is_empty()).then_some(self.meshes.len())
     }
 
     /// The face as a `.glb`.
@@ -155,7 +176,7 @@ impl SyntheticFace {
                 &identity,
                 json!({"componentType": 5126, "count": 1, "type": "MAT4"}),
             );
-            nodes.push(json!({"name": "jaw_joint"}));
+            nodes.push(json!({"name": self.joint_name.as_deref().unwrap_or("jaw_joint")}));
             roots.push(nodes.len() - 1);
             document["skins"] =
                 json!([{"joints": [nodes.len() - 1], "inverseBindMatrices": matrices}]);

@@ -255,14 +255,9 @@ fn quaternions(gltf: &gltf::Gltf, index: usize) -> Vec<[f32; 4]> {
 #[test]
 fn eye_bones_bake_as_rotations_turned_about_the_faces_axes() {
     use mien_rig::eye_bones::{EyeSide, EyeTurn};
-    let mut synthetic = SyntheticFace::new(vec![
-        SyntheticMesh::new("EyeLeft", &[]),
-        SyntheticMesh::new("head", &["jawOpen"]),
-    ]);
-    synthetic.skinned = true;
+    let synthetic = SyntheticFace::bone_eyed("EyeLeft", "LeftEye");
+    let joint = synthetic.joint_node().unwrap();
     let mut json: serde_json::Value = serde_json::from_slice(&synthetic.to_gltf()).unwrap();
-    let joint = json["skins"][0]["joints"][0].as_u64().unwrap() as usize;
-    json["nodes"][joint]["name"] = serde_json::json!("LeftEye");
     // The bone's rest: a quarter turn about +Z, so that its own axes are not the face's.
     let s = std::f32::consts::FRAC_1_SQRT_2;
     json["nodes"][joint]["rotation"] = serde_json::json!([0.0, 0.0, s, s]);
