@@ -21,7 +21,8 @@ viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the 
 (or one --character) they lie at the folder's root; with several, each character's are in a subfolder named after \
 it (`Ana/animation.glb`, `Ana/channels.csv`), since each may have its own face. The face is --face, else the \
 character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with \
-ARKit-52, Oculus-viseme or VRoid (Fcl_...) target names need no configuration; any other face needs a rig map (--map, or the \
+ARKit-52, Oculus-viseme or VRoid (Fcl_...) target names need no configuration (eyes that the skeleton's eye bones \
+turn are baked as those bones' rotations); any other face needs a rig map (--map, or the \
 character's `map` in the timeline).",
     after_help = "Examples:\n  mien bake timelines/greeting.ron --face my_character.glb --out out/greeting\n  \
 mien bake timelines/cutscene.ron                  # Ana/ and Ben/\n  \
