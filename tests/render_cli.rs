@@ -312,12 +312,7 @@ fn a_web_face_with_a_basis_texture_renders_textured_upright_and_talking() {
 #[test]
 fn eye_bones_turn_by_the_gaze_models_full_scale() {
     let model = mien_timeline::GazeModel::builtin();
-    assert_eq!(
-        model.yaw_full_scale_deg as f32,
-        mien_rig::eye_bones::YAW_FULL_SCALE_DEG
-    );
-    assert_eq!(
-        model.pitch_full_scale_deg as f32,
-        mien_rig::eye_bones::PITCH_FULL_SCALE_DEG
-    );
+    let scale = mien_rig::eye_bones::full_scale();
+    assert_eq!(model.yaw_full_scale_deg as f32, scale.yaw_deg);
+    assert_eq!(model.pitch_full_scale_deg as f32, scale.pitch_deg);
 }

@@ -98,7 +98,7 @@ pub fn write_outputs(
         frames,
         timeline.fps,
         &character.name,
-        &face.eye_turns,
+        face.eye_turns(),
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
     out.write(&glb_path, &glb)?;

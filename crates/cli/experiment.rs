@@ -426,7 +426,7 @@ fn write_trial(
                 &frames,
                 timeline.fps,
                 &character.name,
-                &face.eye_turns,
+                face.eye_turns(),
             )
             .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
             out.write("animation.glb", &glb)?;

@@ -42,8 +42,18 @@ pub struct BoundFace {
     pub face: Face,
     /// Its binding.
     pub binding: RigBinding,
-    /// How a bake turns its eye bones (none where no bone turns an eye).
-    pub eye_turns: Vec<mien_rig::eye_bones::EyeTurn>,
+    /// How a bake turns its eye bones, found the first time a bake asks.
+    eye_turns: std::sync::OnceLock<Vec<mien_rig::eye_bones::EyeTurn>>,
+}
+
+impl BoundFace {
+    /// How a bake turns the face's eye bones (none where no bone turns an eye): laid
+    /// out once, on the first bake, as the renderer lays the face out. Where the face
+    /// cannot be laid out, its rendering says why; a bake then turns no eye.
+    pub fn eye_turns(&self) -> &[mien_rig::eye_bones::EyeTurn] {
+        self.eye_turns
+            .get_or_init(|| mien_render::eye_turns(&self.face, &self.binding).unwrap_or_default())
+    }
 }
 
 /// Loads `explicit`, else `from_timeline`, else the shipped head, and binds it to the
@@ -59,13 +69,11 @@ pub fn load(
         .map_or(FaceSource::Shipped, |p| FaceSource::File(p.to_path_buf()));
     let face = load_face(&source, access)?;
     let binding = bind(&face, &source, maps, access)?;
-    // Where the face cannot be laid out, its rendering says why; a bake then turns no eye.
-    let eye_turns = mien_render::eye_turns(&face, &binding).unwrap_or_default();
     Ok(BoundFace {
         source,
         face,
         binding,
-        eye_turns,
+        eye_turns: std::sync::OnceLock::new(),
     })
 }
 

@@ -319,7 +319,7 @@ impl Shared {
                         &frames,
                         fps,
                         name,
-                        &bound.eye_turns,
+                        bound.eye_turns(),
                     )
                     .map(|glb| bytes = glb)
                     .map_err(|e| format!("{}: {e}", bound.source.label()))

@@ -6,7 +6,6 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_files::FileAccess;
-use mien_rig::eye_bones::EyeSide;
 use mien_rig::{Face, Input, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
@@ -140,10 +139,7 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
         );
     }
     for (side, name) in binding.eye_bones() {
-        let side = match side {
-            EyeSide::Left => "left",
-            EyeSide::Right => "right",
-        };
+        let side = side.name();
         let _ = writeln!(
             t,
             "  eye bone   {name} turns the {side} eye with its gaze channels (in renders, bakes and the studio)"
@@ -331,7 +327,7 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
         "animations": face.animation_count(),
         "maps": maps,
         "eye_bones": binding.eye_bones().iter().map(|(side, name)| json!({
-            "side": match side { EyeSide::Left => "left", EyeSide::Right => "right" },
+            "side": side.name(),
             "bone": name,
         })).collect::<Vec<_>>(),
         "meshes": meshes,

@@ -176,7 +176,11 @@ impl Work {
             .weights(&sampled.frame, &mut weights)
             .map_err(|e| e.to_string())?;
         // Eyes the face's bones turn: their weights follow the binding's.
-        weights.extend(mien_render::gaze_weights(&face.binding, &sampled.frame));
+        weights.extend(
+            mien_render::gaze_weights(&face.binding, &sampled.frame)
+                .into_iter()
+                .flatten(),
+        );
         let targets = rule_targets(&timeline.rules);
         let tracks = character
             .tracks

@@ -138,6 +138,22 @@ impl RegionSet {
     }
 }
 
+impl FromIterator<Region> for RegionSet {
+    /// The set of the regions given.
+    fn from_iter<I: IntoIterator<Item = Region>>(regions: I) -> RegionSet {
+        regions
+            .into_iter()
+            .fold(RegionSet::EMPTY, |set, r| set.union(RegionSet::of(&[r])))
+    }
+}
+
+impl FromIterator<RegionSet> for RegionSet {
+    /// The union of the sets given.
+    fn from_iter<I: IntoIterator<Item = RegionSet>>(sets: I) -> RegionSet {
+        sets.into_iter().fold(RegionSet::EMPTY, RegionSet::union)
+    }
+}
+
 /// A name that is neither a region nor a region group.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("unknown region `{}` (expected one of: {names})", crate::quote_token(.0), names = RegionSet::NAMES.join(", "))]

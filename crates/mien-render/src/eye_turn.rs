@@ -14,7 +14,7 @@
 //! far as a ball of its width would and the iris stays in the eye.
 
 use mien_core::Frame;
-use mien_rig::eye_bones::{EyeSide, EyeTurn, PITCH_FULL_SCALE_DEG, YAW_FULL_SCALE_DEG};
+use mien_rig::eye_bones::{EyeSide, EyeTurn, full_scale, quat_rotate};
 use mien_rig::{EyeRotations, RigBinding};
 
 use crate::geometry::Primitive;
@@ -24,8 +24,15 @@ use crate::math::{self, Vec3};
 /// its turn toward the character's left, right, up and down.
 pub(crate) const SLOTS: usize = 8;
 
+/// The weights that follow the binding's for a face whose eyes its bones turn (see
+/// `extras.mien.gaze` in [`plain_glb`](crate::plain_glb)): each eye's turn toward the
+/// character's left, right, up and down in `frame`; none for a face without such eyes.
+pub fn gaze_weights(binding: &RigBinding, frame: &Frame) -> Option<[f32; SLOTS]> {
+    (!binding.eye_bones().is_empty()).then(|| slots(frame))
+}
+
 /// The gaze weights of `frame`, in [`SLOTS`] order.
-pub(crate) fn slots(frame: &Frame) -> [f32; SLOTS] {
+fn slots(frame: &Frame) -> [f32; SLOTS] {
     let eyes = EyeRotations::of(frame);
     let mut out = [0.0; SLOTS];
     for (k, [yaw, pitch, _]) in [eyes.left, eyes.right].into_iter().enumerate() {
@@ -39,33 +46,28 @@ pub(crate) fn slots(frame: &Frame) -> [f32; SLOTS] {
     out
 }
 
-/// The four turns of one eye at `scale` of the full scale, in [`SLOTS`] order: a
-/// rotation matrix (rows) in the upright frame (+X the character's left, +Y up,
-/// +Z forward).
-fn turns(scale: f32) -> [[Vec3; 3]; 4] {
-    let yaw = YAW_FULL_SCALE_DEG.to_radians() * scale;
-    let pitch = PITCH_FULL_SCALE_DEG.to_radians() * scale;
-    // About +Y: forward toward +X (the character's left) for a positive angle.
-    let about_y = |a: f32| {
-        [
-            [a.cos(), 0.0, a.sin()],
-            [0.0, 1.0, 0.0],
-            [-a.sin(), 0.0, a.cos()],
-        ]
-    };
-    // About +X by −a: forward toward +Y (up) for a positive a.
-    let up = |a: f32| {
-        [
-            [1.0, 0.0, 0.0],
-            [0.0, a.cos(), a.sin()],
-            [0.0, -a.sin(), a.cos()],
-        ]
-    };
-    [about_y(yaw), about_y(-yaw), up(pitch), up(-pitch)]
+/// The eye's turn in the upright frame (+X the character's left, +Y up, +Z
+/// forward) at `scale` of the gaze model's full scale.
+fn upright_turn(side: EyeSide, scale: f32) -> EyeTurn {
+    let full = full_scale();
+    EyeTurn {
+        side,
+        up: [0.0, 1.0, 0.0],
+        left: [1.0, 0.0, 0.0],
+        yaw_full_deg: full.yaw_deg * scale,
+        pitch_full_deg: full.pitch_deg * scale,
+    }
 }
 
-fn apply(m: &[Vec3; 3], v: Vec3) -> Vec3 {
-    [math::dot(m[0], v), math::dot(m[1], v), math::dot(m[2], v)]
+/// The four full turns of `turn`, in [`SLOTS`] order: toward the character's left,
+/// right, up and down.
+fn turns(turn: &EyeTurn) -> [[f32; 4]; 4] {
+    [
+        turn.world_rotation(1.0, 0.0),
+        turn.world_rotation(-1.0, 0.0),
+        turn.world_rotation(0.0, 1.0),
+        turn.world_rotation(0.0, -1.0),
+    ]
 }
 
 /// Adds the eye turns to every primitive with eye weights: `pivots` are the
@@ -82,27 +84,38 @@ pub(crate) fn add_turns(
             ball_scale(primitives, eye_weights, side.index(), c)
         })
     });
-    let turns = scales.map(turns);
+    let turns = EyeSide::BOTH.map(|side| turns(&upright_turn(side, scales[side.index()])));
+    // Only the eyes whose bones turn them (those with a pivot) count.
+    let turned = |w: &[f32; 2]| {
+        EyeSide::BOTH
+            .iter()
+            .any(|s| pivots[s.index()].is_some() && w[s.index()] > 0.0)
+    };
     for (p, weights) in primitives.iter_mut().zip(eye_weights) {
-        let Some(weights) = weights else { continue };
+        let Some(weights) = weights.as_ref().filter(|ws| ws.iter().any(turned)) else {
+            continue;
+        };
         let first = p.position_deltas.len();
         for side in EyeSide::BOTH {
             for turn in &turns[side.index()] {
-                let (mut dp, mut dn) = (Vec::with_capacity(weights.len()), Vec::new());
-                dn.reserve(weights.len());
+                let (mut dp, mut dn) = (
+                    Vec::with_capacity(weights.len()),
+                    Vec::with_capacity(weights.len()),
+                );
                 for ((pos, n), w) in p.positions.iter().zip(&p.normals).zip(weights) {
                     let w = w[side.index()];
-                    match pivots[side.index()] {
+                    let (d, e) = match pivots[side.index()] {
                         Some(c) if w > 0.0 => {
-                            let turned = math::add(apply(turn, math::sub(*pos, c)), c);
-                            dp.push(math::scale(math::sub(turned, *pos), w));
-                            dn.push(math::scale(math::sub(apply(turn, *n), *n), w));
+                            let turned = math::add(quat_rotate(*turn, math::sub(*pos, c)), c);
+                            (
+                                math::sub(turned, *pos),
+                                math::sub(quat_rotate(*turn, *n), *n),
+                            )
                         }
-                        _ => {
-                            dp.push([0.0; 3]);
-                            dn.push([0.0; 3]);
-                        }
-                    }
+                        _ => ([0.0; 3], [0.0; 3]),
+                    };
+                    dp.push(math::scale(d, w));
+                    dn.push(math::scale(e, w));
                 }
                 p.target_moves
                     .push(dp.iter().chain(&dn).any(|d| *d != [0.0; 3]));
@@ -126,21 +139,15 @@ pub fn eye_turns(
         return Ok(Vec::new());
     }
     let geometry = crate::geometry::Geometry::from_face(face, binding)?;
+    // The upright frame's axes, back in the file's space: the frame's rows.
     let [left, up, _] = geometry.upright;
     Ok(binding
         .eye_bones()
         .iter()
-        .filter_map(|(side, _)| {
-            let bone = face.model().eye(*side)?;
-            let scale = geometry.eye_scales[side.index()];
-            Some(EyeTurn {
-                side: *side,
-                node: bone.node,
-                up,
-                left,
-                yaw_full_deg: YAW_FULL_SCALE_DEG * scale,
-                pitch_full_deg: PITCH_FULL_SCALE_DEG * scale,
-            })
+        .map(|(side, _)| EyeTurn {
+            up,
+            left,
+            ..upright_turn(*side, geometry.eye_scales[side.index()])
         })
         .collect())
 }
@@ -188,13 +195,13 @@ mod tests {
 
     #[test]
     fn the_turns_move_forward_toward_the_left_right_up_and_down() {
-        let [left, right, up, down] = turns(1.0);
+        let [left, right, up, down] = turns(&upright_turn(EyeSide::Left, 1.0));
         let f = [0.0, 0.0, 1.0];
         let (l, r, u, d) = (
-            apply(&left, f),
-            apply(&right, f),
-            apply(&up, f),
-            apply(&down, f),
+            quat_rotate(left, f),
+            quat_rotate(right, f),
+            quat_rotate(up, f),
+            quat_rotate(down, f),
         );
         assert!(l[0] > 0.49 && l[0] < 0.51 && l[2] > 0.86, "{l:?}");
         assert!(r[0] < -0.49, "{r:?}");

@@ -223,7 +223,6 @@ impl Geometry {
         let mut warnings = Vec::new();
         let mut primitives = Vec::new();
         let mut eye_weights = Vec::new();
-        let bone_sides: Vec<usize> = binding.eye_bones().iter().map(|(s, _)| s.index()).collect();
         for instance in &model.instances {
             let bound = binding.meshes().iter().find(|m| m.mesh == instance.mesh);
             let weights = match bound.and_then(|b| b.offset) {
@@ -293,16 +292,7 @@ impl Geometry {
                     normal_map,
                 };
                 primitives.push(place(p, &instance.world, slot, material, &weights));
-                // Only the eyes whose bones the binding turns.
-                eye_weights.push(model.eye_weights(instance, p).map(|ws| {
-                    ws.into_iter()
-                        .map(|w| {
-                            std::array::from_fn(
-                                |k| if bone_sides.contains(&k) { w[k] } else { 0.0 },
-                            )
-                        })
-                        .collect::<Vec<[f32; 2]>>()
-                }));
+                eye_weights.push(model.eye_weights(instance, p));
             }
         }
         if primitives.is_empty() {

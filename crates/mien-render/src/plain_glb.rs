@@ -17,24 +17,13 @@ use crate::camera::{Camera, Orbit};
 use crate::geometry::{Blend, Geometry, Primitive, WeightSource};
 use crate::image::Image;
 
-/// The weights that follow the binding's for a face whose eyes its bones turn (see
-/// `extras.mien.gaze` in [`plain_glb`]): each eye's turn toward the character's left,
-/// right, up and down in `frame`; none for a face without such eyes.
-pub fn gaze_weights(binding: &RigBinding, frame: &mien_core::Frame) -> Vec<f32> {
-    if binding.eye_bones().is_empty() {
-        Vec::new()
-    } else {
-        crate::eye_turn::slots(frame).to_vec()
-    }
-}
-
 /// `face` bound by `binding` as a plain `.glb` (see the module's documentation).
 ///
 /// Each mesh's `extras.mien` is `{"offset": K, "count": N}` when its weights are the
 /// binding's weight buffer from `K` on (targets past `N` rest at 0), else
 /// `{"fixed": true}` (its `weights` hold them); a mesh with eyes its bones turn also
 /// has `"gaze": {"first": F, "base": B}`: its targets from `F` on are the eyes' turns,
-/// weighed by the weights from `B` on (after the binding's; see [`gaze_weights`]). Each material's `extras.mien` holds its
+/// weighed by the weights from `B` on (after the binding's; see [`gaze_weights`](crate::gaze_weights)). Each material's `extras.mien` holds its
 /// identity in the source (`id`: the drawing style inks where it changes) and its
 /// highlight (`shine`: shininess and strength, as the renderer shades it).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
@@ -290,8 +279,8 @@ mod tests {
         let mut frame = mien_core::Frame::NEUTRAL;
         frame[mien_core::Channel::YawEyeballLeft] = -40.0;
         assert_eq!(
-            gaze_weights(&binding, &frame),
-            [0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+            crate::gaze_weights(&binding, &frame),
+            Some([0.0, 0.4, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
         );
     }
 }

@@ -268,7 +268,11 @@ impl Renderer {
             })?;
         // Eyes their bones turn follow the gaze channels through the weights
         // after the binding's.
-        weights.extend(crate::plain_glb::gaze_weights(&scene.binding, frame));
+        weights.extend(
+            crate::gaze_weights(&scene.binding, frame)
+                .into_iter()
+                .flatten(),
+        );
         self.draw(Some((scene, &weights)), view)
     }
 

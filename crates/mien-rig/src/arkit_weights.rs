@@ -39,6 +39,14 @@ pub struct EyeRotations {
 }
 
 impl EyeRotations {
+    /// The yaw, pitch and roll of the eye on `side`.
+    pub fn of_side(&self, side: crate::eye_bones::EyeSide) -> [f32; 3] {
+        match side {
+            crate::eye_bones::EyeSide::Left => self.left,
+            crate::eye_bones::EyeSide::Right => self.right,
+        }
+    }
+
     /// The eyes of `frame`: yaw is the gaze channel's turn toward the character's left
     /// and pitch its turn up, each as a fraction of its full 100 %; mien has no eye roll.
     pub fn of(frame: &Frame) -> EyeRotations {

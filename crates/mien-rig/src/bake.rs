@@ -11,7 +11,7 @@
 use mien_core::Frame;
 use serde_json::{Map, Value, json};
 
-use crate::eye_bones::{EyeTurn, matrix_rotation, quat_conj, quat_mul};
+use crate::eye_bones::{EyeBone, EyeTurn};
 use crate::{BakeError, EyeRotations, Face, RigBinding, container};
 
 /// The glTF component type of `f32` values.
@@ -77,7 +77,10 @@ pub fn bake_with_eyes(
     }
     let turned: Vec<(usize, Vec<f32>)> = eyes
         .iter()
-        .filter_map(|eye| Some((eye.node, eye_rotations(face, eye, frames)?)))
+        .filter_map(|turn| {
+            let bone = face.model().eye(turn.side)?;
+            Some((bone.node, eye_rotations(bone, turn, frames)))
+        })
         .collect();
     for (_, rotations) in &turned {
         views.push(append_floats(&mut bin, rotations));
@@ -140,57 +143,15 @@ pub fn bake_with_eyes(
     Ok(glb)
 }
 
-/// The bone's local rotation at every frame (`[x, y, z, w]` each): its rest rotation,
-/// then the frame's turn about the face's axes in the world; `None` where the face
-/// has no such node.
-fn eye_rotations(face: &Face, eye: &EyeTurn, frames: &[Frame]) -> Option<Vec<f32>> {
-    let world = face
-        .model()
-        .nodes
-        .iter()
-        .find(|n| n.index == eye.node)?
-        .world;
-    let node = face.document.get("nodes")?.as_array()?.get(eye.node)?;
-    let local = match (node.get("rotation"), node.get("matrix")) {
-        (Some(r), _) => {
-            let r: Vec<f32> = r
-                .as_array()?
-                .iter()
-                .filter_map(|v| v.as_f64())
-                .map(|v| v as f32)
-                .collect();
-            [*r.first()?, *r.get(1)?, *r.get(2)?, *r.get(3)?]
-        }
-        (None, Some(m)) => {
-            let m: Vec<f32> = m
-                .as_array()?
-                .iter()
-                .filter_map(|v| v.as_f64())
-                .map(|v| v as f32)
-                .collect();
-            if m.len() != 16 {
-                return None;
-            }
-            matrix_rotation(&std::array::from_fn(|c| {
-                std::array::from_fn(|r| m[c * 4 + r])
-            }))
-        }
-        (None, None) => [0.0, 0.0, 0.0, 1.0],
-    };
-    let world = matrix_rotation(&world);
-    // world' = turn × world, so local' = local × world⁻¹ × turn × world.
-    let to_local =
-        |turn: [f32; 4]| quat_mul(local, quat_mul(quat_conj(world), quat_mul(turn, world)));
+/// `bone`'s rotation relative to its parent at every frame (`[x, y, z, w]` each):
+/// its rest rotation, then the frame's `turn` in the world.
+fn eye_rotations(bone: &EyeBone, turn: &EyeTurn, frames: &[Frame]) -> Vec<f32> {
     let mut out = Vec::with_capacity(frames.len() * 4);
     for frame in frames {
-        let eyes = EyeRotations::of(frame);
-        let [yaw, pitch, _] = match eye.side {
-            crate::eye_bones::EyeSide::Left => eyes.left,
-            crate::eye_bones::EyeSide::Right => eyes.right,
-        };
-        out.extend(to_local(eye.world_rotation(yaw, pitch)));
+        let [yaw, pitch, _] = EyeRotations::of(frame).of_side(turn.side);
+        out.extend(bone.turned(turn.world_rotation(yaw, pitch)));
     }
-    Some(out)
+    out
 }
 
 /// The time of each frame at single precision, `i / fps`, strictly increasing.

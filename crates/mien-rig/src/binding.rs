@@ -127,6 +127,11 @@ impl MapUse {
         }
     }
 
+    /// Every region whose entries rest.
+    fn resting_regions(&self) -> RegionSet {
+        self.resting.iter().map(|(regions, _)| *regions).collect()
+    }
+
     /// Why an entry reading `input` rests, if it does.
     fn rests(&self, input: Input) -> Option<&str> {
         let Input::Channel(channel, _) = input else {
@@ -206,20 +211,18 @@ impl RigBinding {
         } else {
             Vec::new()
         };
-        let arkit_resting = resting
-            .iter()
-            .fold(RegionSet::EMPTY, |set, (r, _)| set.union(*r));
-        let vroid = vroid_use(face, &arkit, arkit_resting, use_visemes && visemes > 0);
+        let arkit = MapUse {
+            map: arkit,
+            used: true,
+            reason: arkit_reason,
+            unused_reason: String::new(),
+            resting,
+        };
+        let vroid = vroid_use(face, &arkit, use_visemes && visemes > 0);
         RigBinding::bind(
             face,
             vec![
-                MapUse {
-                    map: arkit,
-                    used: true,
-                    reason: arkit_reason,
-                    unused_reason: String::new(),
-                    resting,
-                },
+                arkit,
                 MapUse {
                     map: oculus,
                     used: use_visemes,
@@ -557,22 +560,21 @@ impl RigBinding {
                 }
             }
             for (map, reason, names) in resting {
-                let one = names.len() == 1;
-                let noun = match (map, one) {
-                    ("oculus15", true) => "viseme target".to_owned(),
-                    ("oculus15", false) => "viseme targets".to_owned(),
-                    ("arkit52", true) => "ARKit target".to_owned(),
-                    ("arkit52", false) => "ARKit targets".to_owned(),
-                    ("vroid", true) => "VRoid shape".to_owned(),
-                    ("vroid", false) => "VRoid shapes".to_owned(),
-                    (other, true) => format!("target of {other}"),
-                    (other, false) => format!("targets of {other}"),
+                let (one, many) = match map {
+                    "oculus15" => ("viseme target".to_owned(), "viseme targets".to_owned()),
+                    "arkit52" => ("ARKit target".to_owned(), "ARKit targets".to_owned()),
+                    "vroid" => ("VRoid shape".to_owned(), "VRoid shapes".to_owned()),
+                    other => (format!("target of {other}"), format!("targets of {other}")),
+                };
+                let (noun, verb) = if names.len() == 1 {
+                    (one, "stays")
+                } else {
+                    (many, "stay")
                 };
                 out.push(format!(
-                    "{}: {} {noun} {} at rest because {reason}: {}",
+                    "{}: {} {noun} {verb} at rest because {reason}: {}",
                     mesh.label,
                     names.len(),
-                    if one { "stays" } else { "stay" },
                     names.join(", ")
                 ));
             }
@@ -649,52 +651,56 @@ fn matches_of(face: &Face, map: &RigMap) -> usize {
         .count()
 }
 
-/// How the VRoid map drives `face`: where its shapes move, in the regions where
-/// none of the ARKit map's targets (as `arkit_resting` leaves them) moves, and in the
-/// jaw and lips only where `visemes_speak` is false.
-fn vroid_use(face: &Face, arkit: &RigMap, arkit_resting: RegionSet, visemes_speak: bool) -> MapUse {
-    let map = RigMap::vroid();
+/// How the VRoid map drives `face`: where its shapes move, in the regions where none
+/// of `arkit`'s targets (those it does not rest) moves, and in the jaw and lips only
+/// where `visemes_speak` is false.
+fn vroid_use(face: &Face, arkit: &MapUse, visemes_speak: bool) -> MapUse {
     let in_region = |region: Region| move |input: Input| matches!(input, Input::Channel(c, _) if c.region() == region);
-    let arkit_regions = Region::ALL
+    let arkit_rests = arkit.resting_regions();
+    let by_arkit: Vec<Region> = Region::ALL
         .into_iter()
-        .filter(|r| !arkit_resting.contains(*r) && moving_matches(face, arkit, in_region(*r)) > 0)
-        .fold(RegionSet::EMPTY, |set, r| set.union(RegionSet::of(&[r])));
-    let mut resting: Vec<(RegionSet, String)> = arkit_regions
+        .filter(|r| {
+            !arkit_rests.contains(*r) && moving_matches(face, &arkit.map, in_region(*r)) > 0
+        })
+        .collect();
+    // Region names as prose: `mouth_corners` as "mouth corners".
+    let prose = |r: &Region| r.name().replace('_', " ");
+    let mut resting: Vec<(RegionSet, String)> = by_arkit
         .iter()
         .map(|r| {
             (
-                RegionSet::of(&[r]),
-                format!(
-                    "the face's ARKit targets drive its {}",
-                    r.name().replace('_', " ")
-                ),
+                RegionSet::of(&[*r]),
+                format!("the face's ARKit targets drive its {}", prose(r)),
             )
         })
         .collect();
     if visemes_speak {
         resting.push((SPEECH_REGIONS, "the face's visemes carry speech".to_owned()));
     }
-    let rest_regions = resting
-        .iter()
-        .fold(RegionSet::EMPTY, |set, (r, _)| set.union(*r));
-    let moving = moving_matches(face, &map, |_| true);
+    let mut vroid = MapUse {
+        map: RigMap::vroid(),
+        used: false,
+        reason: String::new(),
+        unused_reason: "its VRoid shapes move nothing".to_owned(),
+        resting,
+    };
+    let rests = vroid.resting_regions();
+    let moving = moving_matches(face, &vroid.map, |_| true);
     let free = moving_matches(
         face,
-        &map,
-        |input| matches!(input, Input::Channel(c, _) if !rest_regions.contains(c.region())),
+        &vroid.map,
+        |input| matches!(input, Input::Channel(c, _) if !rests.contains(c.region())),
     );
-    let reason = if moving == 0 {
+    vroid.used = moving > 0;
+    vroid.reason = if moving == 0 {
         "no target of the face matches that moves".to_owned()
     } else {
         let mut reason = format!("the face has {moving} VRoid expression shapes that move");
-        let by_arkit: Vec<String> = arkit_regions
-            .iter()
-            .map(|r| r.name().replace('_', " "))
-            .collect();
         if !by_arkit.is_empty() {
+            let names: Vec<String> = by_arkit.iter().map(prose).collect();
             reason.push_str(&format!(
                 "; its ARKit targets drive its {}",
-                by_arkit.join(", ")
+                names.join(", ")
             ));
         }
         if visemes_speak {
@@ -705,13 +711,7 @@ fn vroid_use(face: &Face, arkit: &RigMap, arkit_resting: RegionSet, visemes_spea
         }
         reason
     };
-    MapUse {
-        map,
-        used: moving > 0,
-        reason,
-        unused_reason: "its VRoid shapes move nothing".to_owned(),
-        resting,
-    }
+    vroid
 }
 
 /// How many of the face's targets that move `map` drives from an input that

@@ -3,13 +3,33 @@
 //! `eye.L`), found by name among a file's skin joints, and how far a gaze channel
 //! turns them.
 
-use mien_core::Channel;
+use std::sync::LazyLock;
 
-/// Degrees an eye bone turns at ±100 % of a yaw channel: the built-in gaze model's
-/// full scale (`yaw_full_scale_deg` in `assets/gaze.ron`; a test holds them equal).
-pub const YAW_FULL_SCALE_DEG: f32 = 30.0;
-/// Degrees an eye bone turns at ±100 % of a pitch channel (`pitch_full_scale_deg`).
-pub const PITCH_FULL_SCALE_DEG: f32 = 25.0;
+use mien_core::{Channel, ron_text};
+use serde::Deserialize;
+
+/// How far the gaze channels turn an eye at ±100 %: the built-in gaze model's full
+/// scale, read from `assets/gaze.ron` (its `yaw_full_scale_deg` and
+/// `pitch_full_scale_deg`), so that a bone turns an eye as far as the gaze model means.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+pub struct FullScale {
+    /// Degrees of yaw at ±100 %.
+    #[serde(rename = "yaw_full_scale_deg")]
+    pub yaw_deg: f32,
+    /// Degrees of pitch at ±100 %.
+    #[serde(rename = "pitch_full_scale_deg")]
+    pub pitch_deg: f32,
+}
+
+/// The built-in gaze model's full scale (see [`FullScale`]).
+pub fn full_scale() -> FullScale {
+    static SCALE: LazyLock<FullScale> = LazyLock::new(|| {
+        // The embedded file is checked by the gaze model's tests; reading it cannot fail.
+        ron_text::parse("assets/gaze.ron", include_str!("../../../assets/gaze.ron"))
+            .expect("the built-in gaze model names its full scale")
+    });
+    *SCALE
+}
 
 /// Which eye: the character's own left or right.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -40,6 +60,14 @@ impl EyeSide {
             EyeSide::Right => 1,
         }
     }
+
+    /// `left` or `right`.
+    pub fn name(self) -> &'static str {
+        match self {
+            EyeSide::Left => "left",
+            EyeSide::Right => "right",
+        }
+    }
 }
 
 /// One eye bone of a face.
@@ -53,19 +81,35 @@ pub struct EyeBone {
     pub name: String,
     /// The joint's world position: the point the eye turns about.
     pub pivot: [f32; 3],
+    /// The joint's own rotation, relative to its parent (a unit quaternion `[x, y, z, w]`).
+    pub rest_rotation: [f32; 4],
+    /// The joint's rotation in the world.
+    pub world_rotation: [f32; 4],
     /// The joint and every node below it, whose skin weight turns with it.
     pub nodes: Vec<usize>,
 }
 
-/// How a bake turns one eye bone: about the face's up and left axes (world space, unit
-/// length) by as much as the gaze channels say, at most `yaw_full_deg` and
-/// `pitch_full_deg` (the renderer's turn for this eye: see `mien_render::eye_turns`).
+impl EyeBone {
+    /// The joint's rotation relative to its parent once the eye is turned by `turn`
+    /// (a world-space rotation about the joint's own point): `world' = turn × world`,
+    /// so `rest' = rest × world⁻¹ × turn × world`.
+    pub fn turned(&self, turn: [f32; 4]) -> [f32; 4] {
+        let world = self.world_rotation;
+        quat_mul(
+            self.rest_rotation,
+            quat_mul(quat_conj(world), quat_mul(turn, world)),
+        )
+    }
+}
+
+/// How one eye turns: about the face's up and left axes (unit length) by as much as
+/// the gaze channels say, at most `yaw_full_deg` and `pitch_full_deg`. The renderer
+/// turns an eye so in its upright frame; a bake, in the file's space (see
+/// `mien_render::eye_turns`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EyeTurn {
     /// Which eye.
     pub side: EyeSide,
-    /// The bone's node.
-    pub node: usize,
     /// The face's up, the axis of yaw (+ turns the eye toward the character's left).
     pub up: [f32; 3],
     /// The character's left, the axis of pitch (+ turns the eye up).
@@ -110,57 +154,10 @@ pub fn quat_conj(q: [f32; 4]) -> [f32; 4] {
     [-q[0], -q[1], -q[2], q[3]]
 }
 
-/// The rotation of a column-major matrix (its columns normalised, so a uniform or
-/// per-axis scale drops out) as a unit quaternion `[x, y, z, w]`.
-pub fn matrix_rotation(m: &[[f32; 4]; 4]) -> [f32; 4] {
-    let col = |c: usize| {
-        let v = [m[c][0], m[c][1], m[c][2]];
-        let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if len > 0.0 { v.map(|x| x / len) } else { v }
-    };
-    let (x, y, z) = (col(0), col(1), col(2));
-    // r[row][col]
-    let r = [[x[0], y[0], z[0]], [x[1], y[1], z[1]], [x[2], y[2], z[2]]];
-    let trace = r[0][0] + r[1][1] + r[2][2];
-    let q = if trace > 0.0 {
-        let s = (trace + 1.0).sqrt() * 2.0;
-        [
-            (r[2][1] - r[1][2]) / s,
-            (r[0][2] - r[2][0]) / s,
-            (r[1][0] - r[0][1]) / s,
-            s / 4.0,
-        ]
-    } else if r[0][0] > r[1][1] && r[0][0] > r[2][2] {
-        let s = (1.0 + r[0][0] - r[1][1] - r[2][2]).sqrt() * 2.0;
-        [
-            s / 4.0,
-            (r[0][1] + r[1][0]) / s,
-            (r[0][2] + r[2][0]) / s,
-            (r[2][1] - r[1][2]) / s,
-        ]
-    } else if r[1][1] > r[2][2] {
-        let s = (1.0 + r[1][1] - r[0][0] - r[2][2]).sqrt() * 2.0;
-        [
-            (r[0][1] + r[1][0]) / s,
-            s / 4.0,
-            (r[1][2] + r[2][1]) / s,
-            (r[0][2] - r[2][0]) / s,
-        ]
-    } else {
-        let s = (1.0 + r[2][2] - r[0][0] - r[1][1]).sqrt() * 2.0;
-        [
-            (r[0][2] + r[2][0]) / s,
-            (r[1][2] + r[2][1]) / s,
-            s / 4.0,
-            (r[1][0] - r[0][1]) / s,
-        ]
-    };
-    let len = q.iter().map(|v| v * v).sum::<f32>().sqrt();
-    if len > 0.0 {
-        q.map(|v| v / len)
-    } else {
-        [0.0, 0.0, 0.0, 1.0]
-    }
+/// `v` turned by the unit quaternion `q`.
+pub fn quat_rotate(q: [f32; 4], v: [f32; 3]) -> [f32; 3] {
+    let p = quat_mul(quat_mul(q, [v[0], v[1], v[2], 0.0]), quat_conj(q));
+    [p[0], p[1], p[2]]
 }
 
 /// The eye a joint named `name` turns, if its name says it is an eye bone: a word
@@ -255,16 +252,12 @@ mod tests {
         // A face looking along +Z with +Y up: its left is +X.
         let turn = EyeTurn {
             side: EyeSide::Left,
-            node: 0,
             up: [0.0, 1.0, 0.0],
             left: [1.0, 0.0, 0.0],
             yaw_full_deg: 30.0,
             pitch_full_deg: 25.0,
         };
-        let rotate = |q: [f32; 4], v: [f32; 3]| {
-            let p = quat_mul(quat_mul(q, [v[0], v[1], v[2], 0.0]), quat_conj(q));
-            [p[0], p[1], p[2]]
-        };
+        let rotate = quat_rotate;
         let f = rotate(turn.world_rotation(1.0, 0.0), [0.0, 0.0, 1.0]);
         assert!(
             (f[0] - 0.5).abs() < 1e-6 && (f[2] - 0.866_025).abs() < 1e-5,
@@ -272,21 +265,6 @@ mod tests {
         );
         let f = rotate(turn.world_rotation(0.0, 1.0), [0.0, 0.0, 1.0]);
         assert!((f[1] - 25f32.to_radians().sin()).abs() < 1e-6, "{f:?}");
-        // A matrix's rotation, its scale dropped: 90° about +Y, scaled by 2.
-        let m = [
-            [0.0, 0.0, -2.0, 0.0],
-            [0.0, 2.0, 0.0, 0.0],
-            [2.0, 0.0, 0.0, 0.0],
-            [1.0, 2.0, 3.0, 1.0],
-        ];
-        let q = matrix_rotation(&m);
-        let s = std::f32::consts::FRAC_1_SQRT_2;
-        assert!(
-            q.iter()
-                .zip([0.0, s, 0.0, s])
-                .all(|(a, b)| (a - b).abs() < 1e-6),
-            "{q:?}"
-        );
     }
 
     #[test]

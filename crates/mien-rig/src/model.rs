@@ -20,6 +20,9 @@ const MAX_NODE_DEPTH: usize = 64;
 /// A 4×4 matrix, column-major as glTF stores it.
 pub type Matrix = [[f32; 4]; 4];
 
+/// Every node of the scene by index: its world matrix and its depth below the root.
+type Worlds = std::collections::HashMap<usize, (Matrix, usize)>;
+
 /// The identity matrix.
 const IDENTITY: Matrix = [
     [1.0, 0.0, 0.0, 0.0],
@@ -238,7 +241,7 @@ pub(crate) fn read(
         Some(scene) => scene.nodes().collect(),
         None => gltf.nodes().collect(),
     };
-    let mut worlds = std::collections::HashMap::new();
+    let mut worlds = Worlds::new();
     for node in roots {
         visit(&node, &IDENTITY, 0, &mut model, &mut worlds)?;
     }
@@ -249,54 +252,36 @@ pub(crate) fn read(
 
 /// The skeleton's eye bones: among the joints of every skin, those whose names say
 /// they turn an eye, the one nearest the scene's root on each side.
-fn find_eyes(
-    gltf: &gltf::Document,
-    worlds: &std::collections::HashMap<usize, Matrix>,
-) -> Vec<EyeBone> {
-    let mut depth = std::collections::HashMap::new();
-    fn walk(node: &gltf::Node, d: usize, depth: &mut std::collections::HashMap<usize, usize>) {
-        if d > MAX_NODE_DEPTH || depth.contains_key(&node.index()) {
-            return;
-        }
-        depth.insert(node.index(), d);
-        for child in node.children() {
-            walk(&child, d + 1, depth);
-        }
-    }
-    // From the roots: the nodes no other names as a child.
-    let children: std::collections::HashSet<usize> = gltf
-        .nodes()
-        .flat_map(|n| n.children().map(|c| c.index()).collect::<Vec<_>>())
-        .collect();
-    for node in gltf.nodes().filter(|n| !children.contains(&n.index())) {
-        walk(&node, 0, &mut depth);
-    }
+fn find_eyes(gltf: &gltf::Document, worlds: &Worlds) -> Vec<EyeBone> {
     let mut eyes: Vec<EyeBone> = Vec::new();
     for side in EyeSide::BOTH {
         let best = gltf
             .skins()
             .flat_map(|s| s.joints().collect::<Vec<_>>())
             .filter(|j| j.name().and_then(eye_side) == Some(side))
-            .filter_map(|j| Some((*depth.get(&j.index())?, j)))
-            .min_by_key(|(d, j)| (*d, j.index()));
-        let Some((_, joint)) = best else { continue };
-        let Some(world) = worlds.get(&joint.index()) else {
+            .filter_map(|j| Some((*worlds.get(&j.index())?, j)))
+            .min_by_key(|((_, depth), j)| (*depth, j.index()));
+        let Some(((world, _), joint)) = best else {
             continue;
         };
+        // The joint and the nodes below it (a cycle is refused when the scene is read).
         let mut nodes = Vec::new();
         let mut stack = vec![joint.clone()];
         while let Some(n) = stack.pop() {
-            if nodes.contains(&n.index()) || nodes.len() > 4096 {
-                continue;
+            if !nodes.contains(&n.index()) {
+                nodes.push(n.index());
+                stack.extend(n.children());
             }
-            nodes.push(n.index());
-            stack.extend(n.children());
         }
+        // glTF's own decomposition of the rest and world transforms, scale dropped.
+        let rotation = |t: gltf::scene::Transform| t.decomposed().1;
         eyes.push(EyeBone {
             side,
             node: joint.index(),
             name: joint.name().unwrap_or_default().to_owned(),
             pivot: [world[3][0], world[3][1], world[3][2]],
+            rest_rotation: rotation(joint.transform()),
+            world_rotation: rotation(gltf::scene::Transform::Matrix { matrix: world }),
             nodes,
         });
     }
@@ -312,7 +297,7 @@ fn find_eyes(
 fn place_skinned(
     gltf: &gltf::Document,
     views: &ViewBytes<'_>,
-    worlds: &std::collections::HashMap<usize, Matrix>,
+    worlds: &Worlds,
     model: &mut Model,
 ) -> Result<(), String> {
     for instance in &mut model.instances {
@@ -326,7 +311,11 @@ fn place_skinned(
         let what = |e: String| format!("skin {} of node {}: {e}", skin.index(), node.index());
         let joints: Vec<gltf::Node> = skin.joints().collect();
         instance.joints = joints.iter().map(gltf::Node::index).collect();
-        let Some(slot) = dominant_joint(&mesh, views).map_err(what)? else {
+        let primitives = model
+            .meshes
+            .get(mesh.index())
+            .map_or(&[][..], Vec::as_slice);
+        let Some(slot) = dominant_joint(primitives) else {
             continue;
         };
         let joint = joints.get(slot).ok_or_else(|| {
@@ -335,7 +324,7 @@ fn place_skinned(
                 joints.len()
             ))
         })?;
-        let Some(joint_world) = worlds.get(&joint.index()) else {
+        let Some((joint_world, _)) = worlds.get(&joint.index()) else {
             // A joint outside the scene: no placement known.
             continue;
         };
@@ -358,22 +347,15 @@ fn place_skinned(
     Ok(())
 }
 
-/// The skin slot that carries the most weight over `mesh`'s vertices, if any does.
-fn dominant_joint(mesh: &gltf::Mesh<'_>, views: &ViewBytes<'_>) -> Result<Option<usize>, String> {
+/// The skin slot that carries the most weight over the vertices of `primitives`
+/// (a mesh's, with their `JOINTS_0` and `WEIGHTS_0` as read), if any does.
+fn dominant_joint(primitives: &[Primitive]) -> Option<usize> {
     let mut totals: Vec<f64> = Vec::new();
-    for primitive in mesh.primitives() {
-        let (Some(joints), Some(weights)) = (
-            primitive.get(&gltf::Semantic::Joints(0)),
-            primitive.get(&gltf::Semantic::Weights(0)),
-        ) else {
-            continue;
-        };
-        let joints = accessor::read_vectors::<4>(&joints, views, 0.0)?;
-        let weights = accessor::read_vectors::<4>(&weights, views, 0.0)?;
-        for (js, ws) in joints.iter().zip(&weights) {
+    for skin in primitives.iter().filter_map(|p| p.skin.as_ref()) {
+        for (js, ws) in skin.joints.iter().zip(&skin.weights) {
             for (j, w) in js.iter().zip(ws) {
-                if *w > 0.0 && j.is_finite() && *j >= 0.0 {
-                    let slot = *j as usize;
+                if *w > 0.0 {
+                    let slot = usize::from(*j);
                     if totals.len() <= slot {
                         totals.resize(slot + 1, 0.0);
                     }
@@ -382,22 +364,22 @@ fn dominant_joint(mesh: &gltf::Mesh<'_>, views: &ViewBytes<'_>) -> Result<Option
             }
         }
     }
-    Ok(totals
+    totals
         .iter()
         .enumerate()
         .filter(|(_, t)| **t > 0.0)
         .max_by(|a, b| a.1.total_cmp(b.1).then(b.0.cmp(&a.0)))
-        .map(|(slot, _)| slot))
+        .map(|(slot, _)| slot)
 }
 
 /// Records `node` and its children under the parent transform `parent` (and every
-/// node's world matrix in `worlds`).
+/// node's world matrix and depth in `worlds`).
 fn visit(
     node: &gltf::Node,
     parent: &Matrix,
     depth: usize,
     model: &mut Model,
-    worlds: &mut std::collections::HashMap<usize, Matrix>,
+    worlds: &mut Worlds,
 ) -> Result<(), String> {
     if depth > MAX_NODE_DEPTH {
         return Err(format!(
@@ -405,7 +387,7 @@ fn visit(
         ));
     }
     let world = multiply(parent, &node.transform().matrix());
-    worlds.insert(node.index(), world);
+    worlds.insert(node.index(), (world, depth));
     if let Some(name) = node.name() {
         model.nodes.push(SceneNode {
             index: node.index(),
@@ -633,6 +615,25 @@ mod tests {
             .eye_weights(&model.instances[0], &model.meshes[0][0])
             .expect("every vertex follows the eye");
         assert_eq!(weights, vec![[1.0, 0.0]; 3]);
+        // A bone given as a matrix: its rotation is the matrix's, its scale dropped
+        // (a quarter turn about +Y, scaled by 2).
+        let model = skinned(|json| {
+            json["nodes"][1]["name"] = serde_json::json!("LeftEye");
+            json["nodes"][1]["matrix"] = serde_json::json!([
+                0.0, 0.0, -2.0, 0.0, 0.0, 2.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 1.0
+            ]);
+        });
+        let eye = model.eye(EyeSide::Left).unwrap();
+        let s = std::f32::consts::FRAC_1_SQRT_2;
+        for q in [eye.world_rotation, eye.rest_rotation] {
+            assert!(
+                q.iter()
+                    .zip([0.0, s, 0.0, s])
+                    .all(|(a, b)| (a - b).abs() < 1e-6),
+                "{q:?}"
+            );
+        }
+        assert_eq!(eye.pivot, [1.0, 2.0, 3.0]);
         // A joint with another name turns no eye.
         let model = skinned(|_| {});
         assert!(model.eyes.is_empty());

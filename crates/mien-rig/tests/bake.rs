@@ -30,13 +30,15 @@ fn frames() -> Vec<Frame> {
         .collect()
 }
 
-/// Reads the float accessor `index` of a re-loaded file.
+/// Reads the float accessor `index` of a re-loaded file, every component of every
+/// element in turn.
 fn floats(gltf: &gltf::Gltf, index: usize) -> Vec<f32> {
     let accessor = gltf.accessors().nth(index).unwrap();
     let view = accessor.view().unwrap();
     let blob = gltf.blob.as_ref().unwrap();
     let start = view.offset() + accessor.offset();
-    blob[start..start + 4 * accessor.count()]
+    let values = accessor.count() * accessor.dimensions().multiplicity();
+    blob[start..start + 4 * values]
         .chunks(4)
         .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
         .collect()
@@ -240,15 +242,9 @@ fn json_chunk(glb: &[u8]) -> Vec<u8> {
 
 /// Reads the VEC4 float accessor `index` of a re-loaded file.
 fn quaternions(gltf: &gltf::Gltf, index: usize) -> Vec<[f32; 4]> {
-    let accessor = gltf.accessors().nth(index).unwrap();
-    let view = accessor.view().unwrap();
-    let blob = gltf.blob.as_ref().unwrap();
-    let start = view.offset() + accessor.offset();
-    blob[start..start + 16 * accessor.count()]
-        .chunks(16)
-        .map(|c| {
-            std::array::from_fn(|k| f32::from_le_bytes(c[4 * k..4 * k + 4].try_into().unwrap()))
-        })
+    floats(gltf, index)
+        .chunks_exact(4)
+        .map(|q| [q[0], q[1], q[2], q[3]])
         .collect()
 }
 
@@ -265,7 +261,6 @@ fn eye_bones_bake_as_rotations_turned_about_the_faces_axes() {
     let binding = RigBinding::automatic(&face).unwrap();
     let turn = EyeTurn {
         side: EyeSide::Left,
-        node: joint,
         up: [0.0, 1.0, 0.0],
         left: [1.0, 0.0, 0.0],
         yaw_full_deg: 30.0,
