@@ -381,6 +381,17 @@ impl RigBinding {
                     .collect::<Vec<_>>()
                     .join(", "),
                 targets: shown,
+                resting: meshes
+                    .iter()
+                    .flat_map(|m| &m.targets)
+                    .filter_map(|t| match &t.status {
+                        TargetStatus::NotChosen { reason, .. } => {
+                            Some(format!("{}: {reason}", t.name))
+                        }
+                        _ => None,
+                    })
+                    .take(8)
+                    .collect(),
             });
         }
         // An eye whose gaze channels drive no target is turned by its bone, where

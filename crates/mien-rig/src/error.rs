@@ -42,15 +42,37 @@ pub enum LoadError {
 
 /// Binding a face to rig maps found nothing to drive.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
-#[error(
-    "no morph target of the face matches the rig map{plural} {maps} (its targets: {targets}); pass a rig map written for this face with --map",
-    plural = if maps.contains(',') { "s" } else { "" }
-)]
+#[error("{}", bind_message(self))]
 pub struct BindError {
     /// The maps that were tried, comma-separated.
     pub maps: String,
     /// Some of the face's target names, for the message.
     pub targets: String,
+    /// The targets the maps match but that rest, each with why (`Fcl_MTH_A: only
+    /// subtractions in mine would move it`); empty where the maps match none.
+    pub resting: Vec<String>,
+}
+
+/// What [`BindError`] says: that the maps match nothing, or that all they match rests.
+fn bind_message(e: &BindError) -> String {
+    let plural = if e.maps.contains(',') { "s" } else { "" };
+    let what = if e.resting.is_empty() {
+        format!(
+            "no morph target of the face matches the rig map{plural} {}",
+            e.maps
+        )
+    } else {
+        format!(
+            "every morph target the rig map{plural} {} match{} stays at rest ({})",
+            e.maps,
+            if plural.is_empty() { "es" } else { "" },
+            e.resting.join("; ")
+        )
+    };
+    format!(
+        "{what} (its targets: {}); pass a rig map written for this face with --map",
+        e.targets
+    )
 }
 
 /// A frame buffer of the wrong size for a binding.

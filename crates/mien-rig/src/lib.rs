@@ -57,4 +57,6 @@ pub use export_live_link::{
     LIVE_LINK_ROTATIONS, LIVE_LINK_SHAPES, live_link_header, timecode, write_live_link_csv,
 };
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
-pub use rig_map::{ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side};
+pub use rig_map::{
+    ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side, VROID_RON,
+};

@@ -527,3 +527,24 @@ fn a_target_only_subtractions_would_move_rests_and_says_so() {
         binding.warnings()
     );
 }
+
+#[test]
+fn a_map_whose_every_match_rests_says_why_in_its_error() {
+    let map = RigMap::from_ron(
+        "mine.ron",
+        "(version: 1, name: \"mine\", entries: [
+            (target: \"frown\", channel: LowerRaiseMouthCornerLeft, side: positive, gain: -1.0),
+        ])",
+    )
+    .unwrap();
+    let face = face(vec![SyntheticMesh::new("blob", &["frown"])]);
+    let error = RigBinding::with_maps(&face, &[map])
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.starts_with(
+            "every morph target the rig map mine matches stays at rest (frown: only subtractions in mine would move it)"
+        ),
+        "{error}"
+    );
+}
