@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_files::FileAccess;
-use mien_rig::{Face, Input, RigBinding, TargetStatus};
+use mien_rig::{ExpressionStatus, Face, Input, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -99,7 +99,8 @@ fn drive_text(input: Input, gain: f64) -> String {
     format!("{input} ×{gain}")
 }
 
-/// For every input that drives something: the `mesh/target` it drives, in channel order.
+/// For every input that drives something: the `mesh/target` (or `VRM/preset`) it
+/// drives, in channel order.
 fn inputs(binding: &RigBinding) -> BTreeMap<Input, Vec<(String, String, f64)>> {
     let mut out: BTreeMap<Input, Vec<(String, String, f64)>> = BTreeMap::new();
     for mesh in binding.meshes() {
@@ -112,6 +113,17 @@ fn inputs(binding: &RigBinding) -> BTreeMap<Input, Vec<(String, String, f64)>> {
                         d.gain,
                     ));
                 }
+            }
+        }
+    }
+    for bound in binding.expressions() {
+        if let ExpressionStatus::Driven(drives) = &bound.status {
+            for d in drives {
+                out.entry(d.input).or_default().push((
+                    "VRM".to_owned(),
+                    bound.preset.name().to_owned(),
+                    d.gain,
+                ));
             }
         }
     }
@@ -208,6 +220,11 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
                 TargetStatus::NotChosen { map, reason } => {
                     format!("(at rest: {map} matches it, but {reason})")
                 }
+                TargetStatus::Expressions(list) => list
+                    .iter()
+                    .map(|(preset, weight)| format!("VRM {} ×{weight}", preset.name()))
+                    .collect::<Vec<_>>()
+                    .join(" + "),
                 TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
             };
             let name = if target.name.is_empty() {
@@ -220,6 +237,38 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
                 "  {:>3}  {name:<width$}  {delta:>9}  {what}",
                 target.index
             );
+        }
+    }
+    if let Some(vrm) = face.vrm() {
+        let _ = writeln!(
+            t,
+            "\nVRM {} preset expressions (preset: inputs -> mesh/target ×bind weight):",
+            vrm.version
+        );
+        for bound in binding.expressions() {
+            let binds: Vec<String> = bound
+                .binds
+                .iter()
+                .map(|b| {
+                    let mesh = &face.meshes()[b.mesh];
+                    let name = mesh.target_names.get(b.target).cloned().unwrap_or_default();
+                    format!("{}/{name} ×{}", mesh.label(), b.weight)
+                })
+                .collect();
+            let how = match &bound.status {
+                ExpressionStatus::Driven(drives) => drives
+                    .iter()
+                    .map(|d| drive_text(d.input, d.gain))
+                    .collect::<Vec<_>>()
+                    .join(" + "),
+                ExpressionStatus::Rests(reason) => format!("(at rest: {reason})"),
+            };
+            let binds = if binds.is_empty() {
+                "no morph target".to_owned()
+            } else {
+                binds.join(", ")
+            };
+            let _ = writeln!(t, "  {:<11} {how} -> {binds}", bound.preset.name());
         }
     }
     let _ = writeln!(t, "\ninputs (channel side or viseme -> mesh/target ×gain):");
@@ -302,11 +351,19 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
                         ),
                         TargetStatus::WithoutChannel { map } => ("without_channel", json!(map)),
                         TargetStatus::NotChosen { map, .. } => ("not_chosen", json!(map)),
+                        TargetStatus::Expressions(list) => (
+                            "expressions",
+                            json!(list.iter().map(|(preset, weight)| json!({
+                                "preset": preset.name(),
+                                "weight": weight,
+                            })).collect::<Vec<_>>()),
+                        ),
                         TargetStatus::Unmapped => ("unmapped", Value::Null),
                     };
                     let mut v = json!({"index": t.index, "name": t.name, "status": status});
                     match status {
                         "driven" => v["drives"] = extra,
+                        "expressions" => v["expressions"] = extra,
                         "unmapped" => {}
                         _ => v["map"] = extra,
                     }
@@ -331,6 +388,35 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
             "bone": name,
         })).collect::<Vec<_>>(),
         "meshes": meshes,
+        "vrm": face.vrm().map(|vrm| json!({
+            "version": vrm.version,
+            "expressions": binding.expressions().iter().map(|bound| {
+                let mut v = json!({
+                    "preset": bound.preset.name(),
+                    "binds": bound.binds.iter().map(|b| json!({
+                        "mesh": b.mesh,
+                        "target": b.target,
+                        "weight": b.weight,
+                    })).collect::<Vec<_>>(),
+                });
+                match &bound.status {
+                    ExpressionStatus::Driven(drives) => {
+                        v["status"] = json!("driven");
+                        v["drives"] = json!(drives.iter().map(|d| {
+                            let mut x = input_json(d.input);
+                            x["gain"] = json!(d.gain);
+                            x["map"] = json!(d.map);
+                            x
+                        }).collect::<Vec<_>>());
+                    }
+                    ExpressionStatus::Rests(reason) => {
+                        v["status"] = json!("at_rest");
+                        v["reason"] = json!(reason);
+                    }
+                }
+                v
+            }).collect::<Vec<_>>(),
+        })),
         "weight_count": binding.weight_count(),
         "unmapped_channels": binding.unmapped_channels().iter().map(|c| c.name()).collect::<Vec<_>>(),
         "unmapped_visemes": binding.unmapped_visemes().iter().map(|v| v.name()).collect::<Vec<_>>(),

@@ -27,6 +27,8 @@ use mien_core::{Channel, Frame, Region, RegionSet, Viseme};
 use crate::eye_bones::EyeSide;
 use crate::rig_map::{Input, RigMap};
 use crate::target_name::key;
+use crate::vrm::VrmPreset;
+use crate::vrm_binding::{self, BoundExpression, ExpressionStatus, ExpressionStep};
 use crate::{BindError, Face, WeightBufferError};
 
 /// The regions whose ARKit targets can form speech: with any of them, a face is
@@ -61,6 +63,8 @@ pub enum TargetStatus {
         /// Why it rests, to follow "at rest because": "the face's visemes carry speech".
         reason: String,
     },
+    /// Moved by the face's own VRM preset expressions, each with its bind's weight.
+    Expressions(Vec<(VrmPreset, f32)>),
     /// Matched by no map; stays at rest.
     Unmapped,
 }
@@ -158,6 +162,8 @@ pub struct RigBinding {
     maps: Vec<MapChoice>,
     meshes: Vec<BoundMesh>,
     terms: Vec<Term>,
+    expressions: Vec<BoundExpression>,
+    expression_steps: Vec<ExpressionStep>,
     weight_count: usize,
     mesh_signature: Vec<usize>,
     eye_bones: Vec<(EyeSide, String)>,
@@ -219,8 +225,23 @@ impl RigBinding {
             resting,
         };
         let vroid = vroid_use(face, &arkit, use_visemes && visemes > 0);
+        let vrm = MapUse {
+            map: RigMap::vrm(),
+            used: face.vrm().is_some(),
+            reason: match face.vrm() {
+                Some(v) => format!(
+                    "the face is a VRM {} avatar with {} preset expressions, driven where no shape named for another map moves their regions",
+                    v.version,
+                    v.expressions.len()
+                ),
+                None => "the face declares no VRM expressions".to_owned(),
+            },
+            unused_reason: "the face declares no VRM expressions".to_owned(),
+            resting: Vec::new(),
+        };
         RigBinding::bind(
             face,
+            false,
             vec![
                 arkit,
                 MapUse {
@@ -231,6 +252,7 @@ impl RigBinding {
                     resting: Vec::new(),
                 },
                 vroid,
+                vrm,
             ],
         )
     }
@@ -238,18 +260,18 @@ impl RigBinding {
     /// Binds `face` to `maps`, all of them used.
     pub fn with_maps(face: &Face, maps: &[RigMap]) -> Result<RigBinding, BindError> {
         let maps = maps.iter().cloned().map(MapUse::given).collect();
-        RigBinding::bind(face, maps)
+        RigBinding::bind(face, true, maps)
     }
 
-    /// Resolves every target of every mesh against the maps; unused maps, and a
-    /// used map's entries read from a channel of its resting regions, only label
-    /// the targets they would have driven.
-    fn bind(face: &Face, maps: Vec<MapUse>) -> Result<RigBinding, BindError> {
+    /// Resolves every target of every mesh, and every VRM preset expression of the
+    /// face, against the maps; unused maps, and a used map's entries read from a
+    /// channel of its resting regions, only label the targets they would have
+    /// driven. Maps `given` by the user drive presets whatever else drives their
+    /// regions; chosen ones only where nothing else does.
+    fn bind(face: &Face, given: bool, maps: Vec<MapUse>) -> Result<RigBinding, BindError> {
         let indexed: Vec<MapIndex> = maps.iter().map(|m| MapIndex::new(&m.map)).collect();
         let mut matched = vec![0usize; maps.len()];
-        let mut meshes = Vec::new();
-        let mut terms = Vec::new();
-        let mut weight_count = 0;
+        let mut pending = Vec::new();
         for mesh in face.meshes().iter().filter(|m| m.target_count > 0) {
             let mut targets = Vec::new();
             for index in 0..mesh.target_count {
@@ -315,9 +337,109 @@ impl RigBinding {
                     status,
                 });
             }
-            let driven = targets
-                .iter()
-                .any(|t| matches!(t.status, TargetStatus::Driven(_)));
+            pending.push((mesh, targets));
+        }
+        // The regions that targets driven by name move, and the map of each.
+        let mut taken: Vec<(Region, String)> = Vec::new();
+        for drive in pending.iter().flat_map(|(_, targets)| {
+            targets.iter().flat_map(|t| match &t.status {
+                TargetStatus::Driven(drives) => drives.as_slice(),
+                _ => &[],
+            })
+        }) {
+            let regions = match drive.input {
+                Input::Channel(c, _) => vec![c.region()],
+                Input::Viseme(_) => vec![Region::Jaw, Region::Lips],
+            };
+            for region in regions {
+                if !taken.iter().any(|(r, _)| *r == region) {
+                    taken.push((region, drive.map.clone()));
+                }
+            }
+        }
+        let preset_drives = |preset: VrmPreset| -> Vec<Drive> {
+            let name = format!("vrm:{}", preset.name());
+            let mut drives = Vec::new();
+            for (map_use, idx) in maps.iter().zip(&indexed) {
+                let map = &map_use.map;
+                let entries = idx.entries.get(&key(&name, &map.prefixes));
+                drives.extend(
+                    entries
+                        .map_or(&[][..], Vec::as_slice)
+                        .iter()
+                        .filter(|&&e| map_use.used && map_use.rests(map.entries[e].input).is_none())
+                        .map(|&e| Drive {
+                            map: map.name.clone(),
+                            input: map.entries[e].input,
+                            gain: map.entries[e].gain,
+                        }),
+                );
+            }
+            // Subtractions alone never move a preset.
+            if drives.iter().all(|d| d.gain <= 0.0) {
+                drives.clear();
+            }
+            drives
+        };
+        let target_driven = |mesh: usize, index: usize| {
+            pending.iter().any(|(m, targets)| {
+                m.index == mesh
+                    && targets
+                        .get(index)
+                        .is_some_and(|t| matches!(t.status, TargetStatus::Driven(_)))
+            })
+        };
+        let expressions = vrm_binding::resolve(
+            face,
+            &vrm_binding::Context {
+                drives: &preset_drives,
+                given,
+                taken,
+                target_driven: &target_driven,
+            },
+        );
+        if let Some(vrm) = face.vrm() {
+            for (m, (map_use, idx)) in maps.iter().zip(&indexed).enumerate() {
+                matched[m] += vrm
+                    .expressions
+                    .iter()
+                    .filter(|e| {
+                        let name = format!("vrm:{}", e.preset.name());
+                        idx.entries.contains_key(&key(&name, &map_use.map.prefixes))
+                    })
+                    .count();
+            }
+        }
+        // The targets the driven presets move.
+        for bound in &expressions {
+            if !matches!(bound.status, ExpressionStatus::Driven(_)) {
+                continue;
+            }
+            for b in &bound.binds {
+                let Some(target) = pending
+                    .iter_mut()
+                    .find(|(m, _)| m.index == b.mesh)
+                    .and_then(|(_, targets)| targets.get_mut(b.target))
+                else {
+                    continue;
+                };
+                match &mut target.status {
+                    TargetStatus::Expressions(list) => list.push((bound.preset, b.weight)),
+                    TargetStatus::Driven(_) => {}
+                    other => *other = TargetStatus::Expressions(vec![(bound.preset, b.weight)]),
+                }
+            }
+        }
+        let mut meshes = Vec::new();
+        let mut terms = Vec::new();
+        let mut weight_count = 0;
+        for (mesh, targets) in pending {
+            let driven = targets.iter().any(|t| {
+                matches!(
+                    t.status,
+                    TargetStatus::Driven(_) | TargetStatus::Expressions(_)
+                )
+            });
             let offset = driven.then_some(weight_count);
             if let Some(offset) = offset {
                 for target in &targets {
@@ -344,6 +466,20 @@ impl RigBinding {
                 targets,
             });
         }
+        let slot = |mesh: usize, target: usize| {
+            meshes
+                .iter()
+                .find(|m| m.mesh == mesh)
+                .and_then(|m| m.offset)
+                .map_or(0, |o| o + target)
+        };
+        let expression_steps: Vec<ExpressionStep> = face.vrm().map_or_else(Vec::new, |vrm| {
+            expressions
+                .iter()
+                .zip(&vrm.expressions)
+                .filter_map(|(bound, expression)| vrm_binding::step(bound, expression, slot))
+                .collect()
+        });
         let choices: Vec<MapChoice> = maps
             .iter()
             .zip(&matched)
@@ -361,7 +497,7 @@ impl RigBinding {
                 },
             )
             .collect();
-        if terms.is_empty() {
+        if terms.is_empty() && expression_steps.is_empty() {
             let names: Vec<&str> = meshes
                 .iter()
                 .flat_map(|m| m.targets.iter().map(|t| t.name.as_str()))
@@ -399,7 +535,9 @@ impl RigBinding {
         let reads = |c: Channel| {
             terms
                 .iter()
-                .any(|t| matches!(t.input, Input::Channel(x, _) if x == c))
+                .map(|t| t.input)
+                .chain(vrm_binding::inputs(&expression_steps))
+                .any(|i| matches!(i, Input::Channel(x, _) if x == c))
         };
         let eye_bones = face
             .model()
@@ -412,6 +550,8 @@ impl RigBinding {
             maps: choices,
             meshes,
             terms,
+            expressions,
+            expression_steps,
             weight_count,
             mesh_signature: face.meshes().iter().map(|m| m.target_count).collect(),
             eye_bones,
@@ -475,20 +615,30 @@ impl RigBinding {
             }
             weights[weight] = sum.clamp(0.0, 1.0) as f32;
         }
+        vrm_binding::apply(&self.expression_steps, frame, weights);
         Ok(())
+    }
+
+    /// Every input a target or a preset expression reads.
+    fn inputs(&self) -> impl Iterator<Item = Input> + '_ {
+        self.terms
+            .iter()
+            .map(|t| t.input)
+            .chain(vrm_binding::inputs(&self.expression_steps))
+    }
+
+    /// The face's VRM preset expressions, driven or not (none for a face that is no VRM avatar).
+    pub fn expressions(&self) -> &[BoundExpression] {
+        &self.expressions
     }
 
     /// The channels that drive no target of this face, on either side.
     pub fn unmapped_channels(&self) -> Vec<Channel> {
         let used: BTreeSet<Channel> = self
-            .terms
-            .iter()
-            .filter_map(|t| {
-                if let Input::Channel(c, _) = t.input {
-                    Some(c)
-                } else {
-                    None
-                }
+            .inputs()
+            .filter_map(|i| match i {
+                Input::Channel(c, _) => Some(c),
+                Input::Viseme(_) => None,
             })
             .collect();
         Channel::ALL
@@ -500,14 +650,10 @@ impl RigBinding {
     /// The visemes that drive no target of this face.
     pub fn unmapped_visemes(&self) -> Vec<Viseme> {
         let used: BTreeSet<Viseme> = self
-            .terms
-            .iter()
-            .filter_map(|t| {
-                if let Input::Viseme(v) = t.input {
-                    Some(v)
-                } else {
-                    None
-                }
+            .inputs()
+            .filter_map(|i| match i {
+                Input::Viseme(v) => Some(v),
+                Input::Channel(..) => None,
             })
             .collect();
         Viseme::ALL
@@ -518,16 +664,12 @@ impl RigBinding {
 
     /// Whether any target is driven by a channel (rather than only by visemes).
     pub fn reads_channels(&self) -> bool {
-        self.terms
-            .iter()
-            .any(|t| matches!(t.input, Input::Channel(..)))
+        self.inputs().any(|i| matches!(i, Input::Channel(..)))
     }
 
     /// Whether any target is driven by a viseme.
     pub fn reads_visemes(&self) -> bool {
-        self.terms
-            .iter()
-            .any(|t| matches!(t.input, Input::Viseme(_)))
+        self.inputs().any(|i| matches!(i, Input::Viseme(_)))
     }
 
     /// What a person should know: targets no map matches, shipped viseme targets

@@ -13,6 +13,7 @@ use crate::accessor::{self, ViewBytes};
 use crate::container;
 use crate::model::{self, Model};
 use crate::picture::{self, Picture};
+use crate::vrm::{self, Vrm};
 
 /// The glTF extensions a face may require and mien still reads: meshopt
 /// compression and quantization it decodes; the others change nothing of how
@@ -146,6 +147,7 @@ pub struct Face {
     meshes: Vec<FaceMesh>,
     nodes: Vec<FaceNode>,
     model: Model,
+    vrm: Option<Vrm>,
     skin_count: usize,
     animation_count: usize,
     warnings: Vec<String>,
@@ -239,7 +241,14 @@ impl Face {
         let external_images = resolve_images(&gltf, &mut resolve, &mut warnings);
         let views = model::view_bytes(&gltf, &document, &buffers).map_err(LoadError::Invalid)?;
         let meshes = read_meshes(&gltf, &views, &mut warnings)?;
-        let model = model::read(&gltf, &document, &views).map_err(LoadError::Invalid)?;
+        let shape = vrm::FileShape {
+            node_meshes: gltf.nodes().map(|n| n.mesh().map(|m| m.index())).collect(),
+            target_counts: meshes.iter().map(|m| m.target_count).collect(),
+        };
+        let vrm = vrm::read(&document, &shape, &mut warnings);
+        let declared_eyes = vrm.as_ref().map_or(&[][..], |v| v.eyes.as_slice());
+        let model =
+            model::read(&gltf, &document, &views, declared_eyes).map_err(LoadError::Invalid)?;
         drop(views);
         if meshes.iter().all(|m| m.target_count == 0) {
             return Err(LoadError::NoMorphTargets);
@@ -268,6 +277,7 @@ impl Face {
             meshes,
             nodes,
             model,
+            vrm,
             skin_count: gltf.skins().len(),
             animation_count: gltf.animations().len(),
             warnings,
@@ -293,6 +303,11 @@ impl Face {
     /// transforms, materials.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// What the file declares as a VRM avatar (its expressions and eye bones), if it is one.
+    pub fn vrm(&self) -> Option<&Vrm> {
+        self.vrm.as_ref()
     }
 
     /// Decodes image `index` of the file (embedded, in a data URI or in a file

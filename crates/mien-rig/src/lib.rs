@@ -44,6 +44,8 @@ pub mod rewrite;
 mod rig_map;
 pub mod synthetic;
 pub mod target_name;
+pub mod vrm;
+mod vrm_binding;
 
 pub use arkit_weights::{ARKIT_SHAPES, ArkitWeights, EyeRotations};
 pub use bake::{bake, bake_with_eyes};
@@ -58,5 +60,6 @@ pub use export_live_link::{
 };
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
 pub use rig_map::{
-    ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side, VROID_RON,
+    ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side, VRM_RON, VROID_RON,
 };
+pub use vrm_binding::{BoundExpression, ExpressionStatus};

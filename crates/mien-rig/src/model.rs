@@ -214,11 +214,13 @@ pub(crate) fn view_bytes<'a>(
     Ok(ViewBytes { views })
 }
 
-/// Reads the drawable contents of `gltf` (its buffer views' bytes in `views`).
+/// Reads the drawable contents of `gltf` (its buffer views' bytes in `views`); the
+/// eye bones the file declares, if any, are `declared_eyes`.
 pub(crate) fn read(
     gltf: &gltf::Document,
     document: &serde_json::Map<String, Value>,
     views: &ViewBytes<'_>,
+    declared_eyes: &[(EyeSide, usize)],
 ) -> Result<Model, String> {
     let mut meshes = Vec::new();
     for mesh in gltf.meshes() {
@@ -246,21 +248,33 @@ pub(crate) fn read(
         visit(&node, &IDENTITY, 0, &mut model, &mut worlds)?;
     }
     place_skinned(gltf, views, &worlds, &mut model)?;
-    model.eyes = find_eyes(gltf, &worlds);
+    model.eyes = find_eyes(gltf, &worlds, declared_eyes);
     Ok(model)
 }
 
-/// The skeleton's eye bones: among the joints of every skin, those whose names say
-/// they turn an eye, the one nearest the scene's root on each side.
-fn find_eyes(gltf: &gltf::Document, worlds: &Worlds) -> Vec<EyeBone> {
+/// The skeleton's eye bones: on each side, the joint the file declares (a VRM
+/// humanoid's `leftEye`, in `declared`) where it is one of a skin's joints, else
+/// among the joints of every skin those whose names say they turn an eye, the one
+/// nearest the scene's root.
+fn find_eyes(
+    gltf: &gltf::Document,
+    worlds: &Worlds,
+    declared: &[(EyeSide, usize)],
+) -> Vec<EyeBone> {
     let mut eyes: Vec<EyeBone> = Vec::new();
     for side in EyeSide::BOTH {
-        let best = gltf
-            .skins()
-            .flat_map(|s| s.joints().collect::<Vec<_>>())
-            .filter(|j| j.name().and_then(eye_side) == Some(side))
-            .filter_map(|j| Some((*worlds.get(&j.index())?, j)))
-            .min_by_key(|((_, depth), j)| (*depth, j.index()));
+        let joints = || gltf.skins().flat_map(|s| s.joints().collect::<Vec<_>>());
+        let declared_joint = declared
+            .iter()
+            .find(|(s, _)| *s == side)
+            .and_then(|(_, node)| joints().find(|j| j.index() == *node))
+            .and_then(|j| Some((*worlds.get(&j.index())?, j)));
+        let best = declared_joint.or_else(|| {
+            joints()
+                .filter(|j| j.name().and_then(eye_side) == Some(side))
+                .filter_map(|j| Some((*worlds.get(&j.index())?, j)))
+                .min_by_key(|((_, depth), j)| (*depth, j.index()))
+        });
         let Some(((world, _), joint)) = best else {
             continue;
         };

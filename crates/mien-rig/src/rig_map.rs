@@ -2,8 +2,9 @@
 //! viseme, drives and with what gain.
 //!
 //! The shipped maps are `assets/rigs/arkit52.ron` (the ARKit 52 blend shapes),
-//! `assets/rigs/oculus15.ron` (the 15 Oculus visemes) and `assets/rigs/vroid.ron`
-//! (VRoid Studio's `Fcl_` expression shapes); their comments document the format. A user's map in the same format replaces them.
+//! `assets/rigs/oculus15.ron` (the 15 Oculus visemes), `assets/rigs/vroid.ron`
+//! (VRoid Studio's `Fcl_` expression shapes) and `assets/rigs/vrm.ron` (the preset
+//! expressions a VRM avatar declares, as `vrm:happy`); their comments document the format. A user's map in the same format replaces them.
 
 use std::collections::BTreeSet;
 use std::fmt;
@@ -18,6 +19,8 @@ pub const ARKIT52_RON: &str = include_str!("../../../assets/rigs/arkit52.ron");
 pub const OCULUS15_RON: &str = include_str!("../../../assets/rigs/oculus15.ron");
 /// The text of the shipped VRoid map.
 pub const VROID_RON: &str = include_str!("../../../assets/rigs/vroid.ron");
+/// The shipped VRM map's text (`assets/rigs/vrm.ron`): the presets a VRM avatar declares.
+pub const VRM_RON: &str = include_str!("../../../assets/rigs/vrm.ron");
 /// The version of the rig-map format this build reads.
 pub const RIG_MAP_VERSION: u32 = 1;
 
@@ -119,6 +122,12 @@ impl RigMap {
         // The embedded file is checked by the tests; reading it cannot fail.
         RigMap::from_ron("assets/rigs/vroid.ron", VROID_RON)
             .expect("the embedded VRoid map is valid")
+    }
+
+    /// The shipped map for the preset expressions a VRM avatar declares (`vrm:happy`, …).
+    pub fn vrm() -> RigMap {
+        // The embedded file is checked by the tests; reading it cannot fail.
+        RigMap::from_ron("assets/rigs/vrm.ron", VRM_RON).expect("the embedded VRM map is valid")
     }
 
     /// Reads and validates a rig map from RON `text`; `source_name` names it in errors.
@@ -441,6 +450,21 @@ mod tests {
                 "Fcl_MTH_A"
             ])
         );
+    }
+
+    #[test]
+    fn the_vrm_map_accounts_for_every_vrm_preset() {
+        let vrm = RigMap::vrm();
+        assert_eq!(vrm.name, "vrm");
+        let driven: BTreeSet<&str> = vrm.entries.iter().map(|e| e.target.as_str()).collect();
+        let known: BTreeSet<&str> = vrm.without_channel.iter().map(String::as_str).collect();
+        assert!(driven.is_disjoint(&known));
+        let all: BTreeSet<String> = crate::vrm::VrmPreset::ALL
+            .iter()
+            .map(|p| format!("vrm:{}", p.name()))
+            .collect();
+        let listed: BTreeSet<String> = driven.union(&known).map(|s| (*s).to_owned()).collect();
+        assert_eq!(listed, all);
     }
 
     fn error(text: &str) -> LocatedError {

@@ -60,6 +60,9 @@ pub struct SyntheticFace {
     pub joint_name: Option<String>,
     /// An image the file refers to by this URI (a texture file beside it).
     pub image_uri: Option<String>,
+    /// The document's root `extensions` object, if any (a VRM avatar's `VRMC_vrm`);
+    /// meshes are numbered in order, and each mesh's node has the mesh's index.
+    pub extensions: Option<Value>,
 }
 
 impl SyntheticFace {
@@ -197,6 +200,9 @@ impl SyntheticFace {
         document["accessors"] = Value::Array(accessors);
         if let Some(uri) = &self.image_uri {
             document["images"] = json!([{"uri": uri}]);
+        }
+        if let Some(extensions) = &self.extensions {
+            document["extensions"] = extensions.clone();
         }
         if !self.required_extensions.is_empty() {
             document["extensionsUsed"] = json!(self.required_extensions);

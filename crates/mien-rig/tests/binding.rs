@@ -220,7 +220,7 @@ fn a_face_with_eye_targets_and_viseme_mouth_uses_both_maps() {
         binding
             .maps()
             .iter()
-            .filter(|m| m.name != "vroid")
+            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used)
     );
     let mut frame = Frame::NEUTRAL;
@@ -316,7 +316,7 @@ fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
         binding
             .maps()
             .iter()
-            .filter(|m| m.name != "vroid")
+            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used),
         "{:?}",
         binding.maps()
@@ -341,7 +341,7 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
         binding
             .maps()
             .iter()
-            .filter(|m| m.name != "vroid")
+            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used),
         "{:?}",
         binding.maps()

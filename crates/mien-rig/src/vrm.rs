@@ -1,0 +1,657 @@
+//! VRM avatars' own declarations: the expressions (VRM 1.0's `VRMC_vrm.expressions`,
+//! VRM 0.x's `VRM.blendShapeMaster`), the humanoid eye bones and the look-at ranges,
+//! read from a glTF document's root extensions.
+//!
+//! A VRM file says which of its morph targets make each preset expression (`happy`,
+//! `aa`, `blinkLeft`, `lookUp`, …) and by how much, whatever the targets are called:
+//! mien drives those presets ([`crate::RigBinding::automatic`]) where no shape it knows
+//! by name moves the same region. VRM 0.x presets are read under their 1.0 names
+//! (`joy` as `happy`, `a` as `aa`, `blink_l` as `blinkLeft`, `sorrow` as `sad`, `fun` as
+//! `relaxed`) and their 0..100 weights as 0..1. Material colour and texture-transform
+//! binds and custom expressions are not driven; a bind that names no morph target of
+//! the file is skipped with a warning.
+
+use mien_core::{Region, RegionSet};
+use serde_json::Value;
+
+use crate::eye_bones::EyeSide;
+
+/// A preset expression of the VRM specification.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum VrmPreset {
+    /// Joy (`joy` in VRM 0.x).
+    Happy,
+    /// Anger.
+    Angry,
+    /// Sadness (`sorrow` in VRM 0.x).
+    Sad,
+    /// A calm, content look (`fun` in VRM 0.x).
+    Relaxed,
+    /// Surprise (1.0 only).
+    Surprised,
+    /// The open vowel (`a`).
+    Aa,
+    /// The close front vowel (`i`).
+    Ih,
+    /// The close rounded vowel (`u`).
+    Ou,
+    /// The mid front vowel (`e`).
+    Ee,
+    /// The mid rounded vowel (`o`).
+    Oh,
+    /// Both eyes closed.
+    Blink,
+    /// The character's left eye closed (`blink_l`).
+    BlinkLeft,
+    /// The character's right eye closed (`blink_r`).
+    BlinkRight,
+    /// The eyes turned up.
+    LookUp,
+    /// The eyes turned down.
+    LookDown,
+    /// The eyes turned toward the character's left.
+    LookLeft,
+    /// The eyes turned toward the character's right.
+    LookRight,
+    /// The rest face.
+    Neutral,
+}
+
+/// The procedural groups whose expressions other expressions may override.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VrmGroup {
+    /// The five vowels.
+    Mouth,
+    /// The three blinks.
+    Blink,
+    /// The four looks.
+    LookAt,
+}
+
+impl VrmGroup {
+    /// The three groups, in the order of [`VrmExpression::overrides`].
+    pub const ALL: [VrmGroup; 3] = [VrmGroup::Mouth, VrmGroup::Blink, VrmGroup::LookAt];
+}
+
+impl VrmPreset {
+    /// Every preset, in the specification's order.
+    pub const ALL: [VrmPreset; 18] = [
+        VrmPreset::Happy,
+        VrmPreset::Angry,
+        VrmPreset::Sad,
+        VrmPreset::Relaxed,
+        VrmPreset::Surprised,
+        VrmPreset::Aa,
+        VrmPreset::Ih,
+        VrmPreset::Ou,
+        VrmPreset::Ee,
+        VrmPreset::Oh,
+        VrmPreset::Blink,
+        VrmPreset::BlinkLeft,
+        VrmPreset::BlinkRight,
+        VrmPreset::LookUp,
+        VrmPreset::LookDown,
+        VrmPreset::LookLeft,
+        VrmPreset::LookRight,
+        VrmPreset::Neutral,
+    ];
+
+    /// The preset's VRM 1.0 name (`blinkLeft`).
+    pub const fn name(self) -> &'static str {
+        match self {
+            VrmPreset::Happy => "happy",
+            VrmPreset::Angry => "angry",
+            VrmPreset::Sad => "sad",
+            VrmPreset::Relaxed => "relaxed",
+            VrmPreset::Surprised => "surprised",
+            VrmPreset::Aa => "aa",
+            VrmPreset::Ih => "ih",
+            VrmPreset::Ou => "ou",
+            VrmPreset::Ee => "ee",
+            VrmPreset::Oh => "oh",
+            VrmPreset::Blink => "blink",
+            VrmPreset::BlinkLeft => "blinkLeft",
+            VrmPreset::BlinkRight => "blinkRight",
+            VrmPreset::LookUp => "lookUp",
+            VrmPreset::LookDown => "lookDown",
+            VrmPreset::LookLeft => "lookLeft",
+            VrmPreset::LookRight => "lookRight",
+            VrmPreset::Neutral => "neutral",
+        }
+    }
+
+    /// Its position in [`VrmPreset::ALL`].
+    pub fn index(self) -> usize {
+        VrmPreset::ALL
+            .iter()
+            .position(|p| *p == self)
+            .unwrap_or_default()
+    }
+
+    /// The preset a VRM 1.0 name means.
+    pub fn from_name(name: &str) -> Option<VrmPreset> {
+        VrmPreset::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// The preset a VRM 0.x `presetName` means (case-insensitive, as UniVRM reads it).
+    pub fn from_vrm0_name(name: &str) -> Option<VrmPreset> {
+        let preset = match name.to_ascii_lowercase().as_str() {
+            "joy" => VrmPreset::Happy,
+            "angry" => VrmPreset::Angry,
+            "sorrow" => VrmPreset::Sad,
+            "fun" => VrmPreset::Relaxed,
+            "a" => VrmPreset::Aa,
+            "i" => VrmPreset::Ih,
+            "u" => VrmPreset::Ou,
+            "e" => VrmPreset::Ee,
+            "o" => VrmPreset::Oh,
+            "blink" => VrmPreset::Blink,
+            "blink_l" => VrmPreset::BlinkLeft,
+            "blink_r" => VrmPreset::BlinkRight,
+            "lookup" => VrmPreset::LookUp,
+            "lookdown" => VrmPreset::LookDown,
+            "lookleft" => VrmPreset::LookLeft,
+            "lookright" => VrmPreset::LookRight,
+            "neutral" => VrmPreset::Neutral,
+            _ => return None,
+        };
+        Some(preset)
+    }
+
+    /// The procedural group the preset belongs to, if any.
+    pub fn group(self) -> Option<VrmGroup> {
+        match self {
+            VrmPreset::Aa | VrmPreset::Ih | VrmPreset::Ou | VrmPreset::Ee | VrmPreset::Oh => {
+                Some(VrmGroup::Mouth)
+            }
+            VrmPreset::Blink | VrmPreset::BlinkLeft | VrmPreset::BlinkRight => {
+                Some(VrmGroup::Blink)
+            }
+            VrmPreset::LookUp
+            | VrmPreset::LookDown
+            | VrmPreset::LookLeft
+            | VrmPreset::LookRight => Some(VrmGroup::LookAt),
+            _ => None,
+        }
+    }
+
+    /// The regions of the face the preset moves: an emotion moves the whole face
+    /// but the eyeballs (a VRM emotion is a whole-face preset), a vowel the jaw
+    /// and lips, a blink the lids, a look the eyeballs.
+    pub fn regions(self) -> RegionSet {
+        match self.group() {
+            Some(VrmGroup::Mouth) => RegionSet::of(&[Region::Jaw, Region::Lips]),
+            Some(VrmGroup::Blink) => RegionSet::of(&[Region::Eyelids]),
+            Some(VrmGroup::LookAt) => RegionSet::of(&[Region::Gaze]),
+            None => Region::ALL
+                .into_iter()
+                .filter(|r| *r != Region::Gaze)
+                .collect(),
+        }
+    }
+}
+
+/// How an expression overrides a procedural group (VRM 1.0; 0.x has none).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum VrmOverride {
+    /// The group is left alone.
+    #[default]
+    None,
+    /// While the expression shows at all, the group is suppressed.
+    Block,
+    /// The group is weakened by the expression's weight.
+    Blend,
+}
+
+/// One morph target an expression moves, and by how much (0..1) at full weight.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MorphBind {
+    /// The mesh's index in the file.
+    pub mesh: usize,
+    /// The target's index in the mesh.
+    pub target: usize,
+    /// Its weight at the expression's full weight.
+    pub weight: f32,
+}
+
+/// One preset expression as the file declares it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VrmExpression {
+    /// Which preset.
+    pub preset: VrmPreset,
+    /// The morph targets it moves.
+    pub binds: Vec<MorphBind>,
+    /// Whether it shows only fully or not at all (over 0.5 is 1).
+    pub binary: bool,
+    /// How it overrides the mouth, blink and look-at groups, in [`VrmGroup::ALL`]'s order.
+    pub overrides: [VrmOverride; 3],
+}
+
+impl VrmExpression {
+    /// How it overrides `group`.
+    pub fn overrides(&self, group: VrmGroup) -> VrmOverride {
+        self.overrides[VrmGroup::ALL
+            .iter()
+            .position(|g| *g == group)
+            .unwrap_or_default()]
+    }
+}
+
+/// How far a look turns for how far the eyes look: at `input_max_deg` degrees of
+/// gaze and beyond, the look expression's weight is `output_scale`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VrmRange {
+    /// The gaze angle of the full look, in degrees.
+    pub input_max_deg: f32,
+    /// The look expression's weight there.
+    pub output_scale: f32,
+}
+
+impl VrmRange {
+    /// The specification's default: 90° of gaze for the whole look.
+    const DEFAULT: VrmRange = VrmRange {
+        input_max_deg: 90.0,
+        output_scale: 1.0,
+    };
+
+    /// The weight per degree of gaze (an input range of 0 counts as 0.001°, as the
+    /// specification recommends).
+    pub fn per_degree(self) -> f32 {
+        self.output_scale / self.input_max_deg.max(0.001)
+    }
+}
+
+/// The look-at ranges of a face whose looks are expressions.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VrmLookRanges {
+    /// Left and right (`rangeMapHorizontalOuter`).
+    pub horizontal: VrmRange,
+    /// Down.
+    pub down: VrmRange,
+    /// Up.
+    pub up: VrmRange,
+}
+
+/// What a VRM file declares about its face.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vrm {
+    /// `0.x` or `1.0`.
+    pub version: &'static str,
+    /// Its preset expressions, one per preset, in [`VrmPreset::ALL`]'s order.
+    pub expressions: Vec<VrmExpression>,
+    /// The humanoid `leftEye` and `rightEye` bones' nodes, where it names them.
+    pub eyes: Vec<(EyeSide, usize)>,
+    /// The look-at ranges, where the looks are expressions.
+    pub look_ranges: Option<VrmLookRanges>,
+}
+
+impl Vrm {
+    /// The expression of `preset`, if the file has it.
+    pub fn expression(&self, preset: VrmPreset) -> Option<&VrmExpression> {
+        self.expressions.iter().find(|e| e.preset == preset)
+    }
+}
+
+/// What `read` needs of the rest of the file: each node's mesh, and each mesh's
+/// number of morph targets.
+pub struct FileShape {
+    /// The mesh each node shows, by node index.
+    pub node_meshes: Vec<Option<usize>>,
+    /// The morph-target count of each mesh, by mesh index.
+    pub target_counts: Vec<usize>,
+}
+
+/// Reads the VRM declarations of `document` (1.0's `VRMC_vrm` first, else 0.x's
+/// `VRM`), or `None` for a file that is no VRM; what cannot be used is skipped,
+/// each with a warning in `warnings`.
+pub fn read(
+    document: &serde_json::Map<String, Value>,
+    shape: &FileShape,
+    warnings: &mut Vec<String>,
+) -> Option<Vrm> {
+    let extensions = document.get("extensions")?;
+    if let Some(vrm1) = extensions.get("VRMC_vrm") {
+        return Some(read_vrm1(vrm1, shape, warnings));
+    }
+    extensions
+        .get("VRM")
+        .map(|vrm0| read_vrm0(vrm0, shape, warnings))
+}
+
+/// VRM 1.0: `expressions.preset.<name>.morphTargetBinds[{node, index, weight}]`,
+/// `humanoid.humanBones.leftEye.node`, `lookAt.type` and its range maps.
+fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm {
+    let mut expressions = Vec::new();
+    if let Some(Value::Object(presets)) = vrm.pointer("/expressions/preset") {
+        for preset in VrmPreset::ALL {
+            let Some(expression) = presets.get(preset.name()) else {
+                continue;
+            };
+            let at = format!("VRMC_vrm.expressions.preset.{}", preset.name());
+            let mut binds = Vec::new();
+            for (i, bind) in list(expression.get("morphTargetBinds")).iter().enumerate() {
+                let here = format!("{at}.morphTargetBinds[{i}]");
+                let node = index(bind.get("node"));
+                let mesh = node.and_then(|n| shape.node_meshes.get(n).copied().flatten());
+                let Some(mesh) = mesh else {
+                    warnings.push(format!(
+                        "{here}: node {} shows no mesh; the bind is skipped",
+                        show(bind.get("node"))
+                    ));
+                    continue;
+                };
+                if let Some(b) = morph_bind(bind, mesh, 1.0, shape, &here, warnings) {
+                    binds.push(b);
+                }
+            }
+            let overrides = ["overrideMouth", "overrideBlink", "overrideLookAt"].map(|key| {
+                match expression.get(key).and_then(Value::as_str) {
+                    Some("block") => VrmOverride::Block,
+                    Some("blend") => VrmOverride::Blend,
+                    _ => VrmOverride::None,
+                }
+            });
+            expressions.push(VrmExpression {
+                preset,
+                binds,
+                binary: expression.get("isBinary").and_then(Value::as_bool) == Some(true),
+                overrides,
+            });
+        }
+    }
+    let eyes = EyeSide::BOTH
+        .into_iter()
+        .filter_map(|side| {
+            let bone = format!("/humanoid/humanBones/{}Eye/node", side.name());
+            index(vrm.pointer(&bone)).map(|n| (side, n))
+        })
+        .collect();
+    let look = vrm.get("lookAt");
+    let look_ranges = (look.and_then(|l| l.get("type")).and_then(Value::as_str)
+        == Some("expression"))
+    .then(|| {
+        let range = |key: &str| {
+            look.and_then(|l| l.get(key))
+                .map_or(VrmRange::DEFAULT, |r| VrmRange {
+                    input_max_deg: number(r.get("inputMaxValue"))
+                        .unwrap_or(VrmRange::DEFAULT.input_max_deg),
+                    output_scale: number(r.get("outputScale"))
+                        .unwrap_or(VrmRange::DEFAULT.output_scale),
+                })
+        };
+        VrmLookRanges {
+            horizontal: range("rangeMapHorizontalOuter"),
+            down: range("rangeMapVerticalDown"),
+            up: range("rangeMapVerticalUp"),
+        }
+    });
+    Vrm {
+        version: "1.0",
+        expressions,
+        eyes,
+        look_ranges,
+    }
+}
+
+/// VRM 0.x: `blendShapeMaster.blendShapeGroups[{presetName, binds[{mesh, index,
+/// weight 0..100}], isBinary}]`, `humanoid.humanBones[{bone, node}]`,
+/// `firstPerson.lookAtTypeName` and its curves' ranges.
+fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm {
+    let mut expressions: Vec<VrmExpression> = Vec::new();
+    let groups = list(vrm.pointer("/blendShapeMaster/blendShapeGroups"));
+    for (g, group) in groups.iter().enumerate() {
+        let name = group
+            .get("presetName")
+            .and_then(Value::as_str)
+            .unwrap_or("");
+        let Some(preset) = VrmPreset::from_vrm0_name(name) else {
+            continue;
+        };
+        if expressions.iter().any(|e| e.preset == preset) {
+            warnings.push(format!(
+                "VRM.blendShapeMaster.blendShapeGroups[{g}]: a second `{name}`; the first is used"
+            ));
+            continue;
+        }
+        let mut binds = Vec::new();
+        for (i, bind) in list(group.get("binds")).iter().enumerate() {
+            let here = format!("VRM.blendShapeMaster.blendShapeGroups[{g}].binds[{i}]");
+            let Some(mesh) = index(bind.get("mesh")).filter(|m| *m < shape.target_counts.len())
+            else {
+                warnings.push(format!(
+                    "{here}: mesh {} is not in the file; the bind is skipped",
+                    show(bind.get("mesh"))
+                ));
+                continue;
+            };
+            if let Some(b) = morph_bind(bind, mesh, 0.01, shape, &here, warnings) {
+                binds.push(b);
+            }
+        }
+        expressions.push(VrmExpression {
+            preset,
+            binds,
+            binary: group.get("isBinary").and_then(Value::as_bool) == Some(true),
+            overrides: [VrmOverride::None; 3],
+        });
+    }
+    expressions.sort_by_key(|e| e.preset);
+    let bones = list(vrm.pointer("/humanoid/humanBones"));
+    let eyes = EyeSide::BOTH
+        .into_iter()
+        .filter_map(|side| {
+            let name = format!("{}Eye", side.name());
+            bones
+                .iter()
+                .find(|b| b.get("bone").and_then(Value::as_str) == Some(name.as_str()))
+                .and_then(|b| index(b.get("node")))
+                .map(|n| (side, n))
+        })
+        .collect();
+    let first_person = vrm.get("firstPerson");
+    let look_ranges = (first_person
+        .and_then(|f| f.get("lookAtTypeName"))
+        .and_then(Value::as_str)
+        == Some("BlendShape"))
+    .then(|| {
+        // A 0.x curve maps `xRange` degrees to `yRange` (the weight, 0..1, for blend shapes).
+        let range = |key: &str| {
+            first_person
+                .and_then(|f| f.get(key))
+                .map_or(VrmRange::DEFAULT, |r| VrmRange {
+                    input_max_deg: number(r.get("xRange"))
+                        .unwrap_or(VrmRange::DEFAULT.input_max_deg),
+                    output_scale: number(r.get("yRange")).unwrap_or(VrmRange::DEFAULT.output_scale),
+                })
+        };
+        VrmLookRanges {
+            horizontal: range("lookAtHorizontalOuter"),
+            down: range("lookAtVerticalDown"),
+            up: range("lookAtVerticalUp"),
+        }
+    });
+    Vrm {
+        version: "0.x",
+        expressions,
+        eyes,
+        look_ranges,
+    }
+}
+
+/// One bind of `mesh`: its `index` (the morph target) and `weight` times `scale`,
+/// clamped to 0..1; `None`, with a warning, where the target is not in the mesh.
+fn morph_bind(
+    bind: &Value,
+    mesh: usize,
+    scale: f32,
+    shape: &FileShape,
+    here: &str,
+    warnings: &mut Vec<String>,
+) -> Option<MorphBind> {
+    let count = shape.target_counts.get(mesh).copied().unwrap_or(0);
+    let Some(target) = index(bind.get("index")).filter(|t| *t < count) else {
+        warnings.push(format!(
+            "{here}: mesh {mesh} has {count} morph targets, not a target {}; the bind is skipped",
+            show(bind.get("index"))
+        ));
+        return None;
+    };
+    let weight = number(bind.get("weight")).map_or(1.0, |w| (w * scale).clamp(0.0, 1.0));
+    Some(MorphBind {
+        mesh,
+        target,
+        weight,
+    })
+}
+
+/// The array at `value`, or nothing.
+fn list(value: Option<&Value>) -> &[Value] {
+    value.and_then(Value::as_array).map_or(&[], Vec::as_slice)
+}
+
+/// A non-negative whole number.
+fn index(value: Option<&Value>) -> Option<usize> {
+    value
+        .and_then(Value::as_u64)
+        .and_then(|n| usize::try_from(n).ok())
+}
+
+/// A finite number.
+fn number(value: Option<&Value>) -> Option<f32> {
+    value
+        .and_then(Value::as_f64)
+        .filter(|x| x.is_finite())
+        .map(|x| x as f32)
+}
+
+/// A JSON value as a message shows it.
+fn show(value: Option<&Value>) -> String {
+    value.map_or_else(|| "(none)".to_owned(), Value::to_string)
+}
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+
+    use super::*;
+
+    fn shape() -> FileShape {
+        FileShape {
+            node_meshes: vec![None, Some(0), Some(1)],
+            target_counts: vec![4, 2],
+        }
+    }
+
+    fn doc(value: Value) -> serde_json::Map<String, Value> {
+        let Value::Object(map) = value else {
+            unreachable!("an object")
+        };
+        map
+    }
+
+    #[test]
+    fn reads_vrm1_presets_bones_and_ranges() {
+        let document = doc(json!({"extensions": {"VRMC_vrm": {
+            "specVersion": "1.0",
+            "humanoid": {"humanBones": {"leftEye": {"node": 5}, "rightEye": {"node": 6}, "head": {"node": 4}}},
+            "lookAt": {"type": "expression", "rangeMapHorizontalOuter": {"inputMaxValue": 45, "outputScale": 0.5}},
+            "expressions": {
+                "preset": {
+                    "happy": {"morphTargetBinds": [{"node": 1, "index": 2, "weight": 0.8}], "overrideMouth": "blend"},
+                    "aa": {"morphTargetBinds": [{"node": 2, "index": 1, "weight": 1.0}], "isBinary": true},
+                    "lookLeft": {"morphTargetBinds": [{"node": 0, "index": 0, "weight": 1.0}, {"node": 1, "index": 9, "weight": 1}]}
+                },
+                "custom": {"wink": {"morphTargetBinds": [{"node": 1, "index": 3, "weight": 1.0}]}}
+            }
+        }}}));
+        let mut warnings = Vec::new();
+        let vrm = read(&document, &shape(), &mut warnings).expect("a VRM");
+        assert_eq!(vrm.version, "1.0");
+        assert_eq!(vrm.eyes, [(EyeSide::Left, 5), (EyeSide::Right, 6)]);
+        let presets: Vec<VrmPreset> = vrm.expressions.iter().map(|e| e.preset).collect();
+        assert_eq!(
+            presets,
+            [VrmPreset::Happy, VrmPreset::Aa, VrmPreset::LookLeft]
+        );
+        let happy = vrm.expression(VrmPreset::Happy).expect("happy");
+        assert_eq!(
+            happy.binds,
+            [MorphBind {
+                mesh: 0,
+                target: 2,
+                weight: 0.8
+            }]
+        );
+        assert_eq!(happy.overrides(VrmGroup::Mouth), VrmOverride::Blend);
+        assert_eq!(happy.overrides(VrmGroup::Blink), VrmOverride::None);
+        assert!(vrm.expression(VrmPreset::Aa).expect("aa").binary);
+        // Both of lookLeft's binds are unusable: node 0 shows no mesh, target 9 is not in mesh 0.
+        assert!(
+            vrm.expression(VrmPreset::LookLeft)
+                .expect("lookLeft")
+                .binds
+                .is_empty()
+        );
+        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert!(warnings[0].contains("lookLeft.morphTargetBinds[0]: node 0 shows no mesh"));
+        assert!(warnings[1].contains("mesh 0 has 4 morph targets, not a target 9"));
+        let ranges = vrm.look_ranges.expect("expression looks");
+        assert_eq!(ranges.horizontal.per_degree(), 0.5 / 45.0);
+        assert_eq!(ranges.up, VrmRange::DEFAULT);
+    }
+
+    #[test]
+    fn reads_vrm0_groups_under_their_1_0_names() {
+        let document = doc(json!({"extensions": {"VRM": {
+            "humanoid": {"humanBones": [{"bone": "rightEye", "node": 8}, {"bone": "leftEye", "node": 7}]},
+            "firstPerson": {"lookAtTypeName": "Bone"},
+            "blendShapeMaster": {"blendShapeGroups": [
+                {"name": "Joy", "presetName": "joy", "binds": [{"mesh": 0, "index": 1, "weight": 100}]},
+                {"name": "A", "presetName": "a", "binds": [{"mesh": 1, "index": 0, "weight": 50}]},
+                {"name": "Blink_L", "presetName": "blink_l", "binds": [{"mesh": 3, "index": 0, "weight": 100}]},
+                {"name": "Smirk", "presetName": "unknown", "binds": [{"mesh": 0, "index": 0, "weight": 100}]},
+                {"name": "Joy2", "presetName": "joy", "binds": []}
+            ]}
+        }}}));
+        let mut warnings = Vec::new();
+        let vrm = read(&document, &shape(), &mut warnings).expect("a VRM");
+        assert_eq!(vrm.version, "0.x");
+        assert_eq!(vrm.eyes, [(EyeSide::Left, 7), (EyeSide::Right, 8)]);
+        assert_eq!(vrm.look_ranges, None);
+        let presets: Vec<VrmPreset> = vrm.expressions.iter().map(|e| e.preset).collect();
+        assert_eq!(
+            presets,
+            [VrmPreset::Happy, VrmPreset::Aa, VrmPreset::BlinkLeft]
+        );
+        assert_eq!(
+            vrm.expression(VrmPreset::Aa).expect("aa").binds[0].weight,
+            0.5
+        );
+        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert!(warnings[0].contains("binds[0]: mesh 3 is not in the file"));
+        assert!(warnings[1].contains("a second `joy`"));
+    }
+
+    #[test]
+    fn a_file_without_vrm_has_none() {
+        let mut warnings = Vec::new();
+        assert_eq!(
+            read(&doc(json!({"asset": {}})), &shape(), &mut warnings),
+            None
+        );
+        assert!(warnings.is_empty());
+    }
+
+    #[test]
+    fn presets_know_their_groups_and_regions() {
+        for preset in VrmPreset::ALL {
+            assert_eq!(VrmPreset::from_name(preset.name()), Some(preset));
+            assert_eq!(VrmPreset::ALL[preset.index()], preset);
+        }
+        assert_eq!(VrmPreset::from_vrm0_name("Sorrow"), Some(VrmPreset::Sad));
+        assert_eq!(VrmPreset::Oh.group(), Some(VrmGroup::Mouth));
+        assert!(VrmPreset::Happy.regions().contains(Region::Brows));
+        assert!(!VrmPreset::Happy.regions().contains(Region::Gaze));
+        assert!(VrmPreset::LookUp.regions().contains(Region::Gaze));
+    }
+}
