@@ -344,3 +344,78 @@ fn eye_bones_are_reported_with_their_side() {
         );
     }
 }
+
+#[test]
+fn a_vrm_avatar_is_driven_by_its_declared_presets_and_bakes() {
+    // Targets named by an artist (no shipped map knows them), which the file's
+    // VRM 1.0 declaration makes its presets.
+    let mut face = SyntheticFace::new(vec![SyntheticMesh::new(
+        "Body",
+        &["Egao", "KuchiA", "MabatakiL", "MabatakiR"],
+    )]);
+    let bind = |index: usize| serde_json::json!({"morphTargetBinds": [{"node": 0, "index": index, "weight": 1.0}]});
+    face.extensions = Some(serde_json::json!({"VRMC_vrm": {
+        "specVersion": "1.0",
+        "expressions": {"preset": {
+            "happy": bind(0), "aa": bind(1), "blinkLeft": bind(2), "blinkRight": bind(3),
+            "relaxed": bind(0),
+        }},
+    }}));
+    let path = write("avatar.vrm", &face.to_glb());
+    let out = mien(&["rig", "inspect", &path]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    assert!(
+        text.contains("vrm        used")
+            && text.contains("the face is a VRM 1.0 avatar with 5 preset expressions"),
+        "{text}"
+    );
+    assert!(
+        text.lines()
+            .any(|l| l.starts_with("    0  Egao") && l.ends_with("VRM happy ×1"))
+            && text.contains("  happy       LowerRaiseMouthCornerLeft+ ×0.5"),
+        "{text}"
+    );
+    assert!(
+        text.contains(
+            "  relaxed     (at rest: vrm knows it, mien has no channel for it) -> Body/Egao ×1"
+        ),
+        "{text}"
+    );
+    assert!(!stderr(&out).contains("Egao"), "{}", stderr(&out));
+    let out = mien(&["rig", "inspect", &path, "--format", "json"]);
+    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(report["vrm"]["version"], "1.0");
+    assert_eq!(report["vrm"]["expressions"][0]["preset"], "happy");
+    assert_eq!(report["vrm"]["expressions"][0]["status"], "driven");
+    assert_eq!(
+        report["meshes"][0]["targets"][1]["expressions"],
+        serde_json::json!([{"preset": "aa", "weight": 1.0}])
+    );
+    let out_dir = support::scratch("vrm_bake").join("out");
+    let out = mien(&[
+        "bake",
+        "timelines/six-emotions.ron",
+        "--face",
+        &path,
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let baked = out_dir.join("animation.glb");
+    let gltf = gltf::Gltf::from_slice(&std::fs::read(&baked).unwrap()).unwrap();
+    let animation = gltf.animations().next().unwrap();
+    assert!(
+        animation
+            .channels()
+            .any(|c| c.target().property() == gltf::animation::Property::MorphTargetWeights)
+    );
+    if let Some(errors) = support::validator_errors(&baked) {
+        assert_eq!(
+            errors,
+            0,
+            "the Khronos validator finds errors in {}",
+            baked.display()
+        );
+    }
+}

@@ -17,8 +17,11 @@
 //! move, in each region where no ARKit target moves (a model with both, such as a
 //! "Perfect Sync" VRoid face, has ARKit shapes made for tracking: they drive), and
 //! its jaw and lips only where no viseme targets carry speech; so no region is moved
-//! by two shapes of the same kind. A user's maps ([`RigBinding::with_maps`]) are all
-//! used as given.
+//! by two shapes of the same kind. A VRM avatar's declared preset expressions
+//! (`vrm:happy`, `vrm:aa`, …: the VRM map) drive the targets the file binds to them,
+//! each preset only where none of its targets is driven by name and, with the
+//! shipped maps, no target driven by name moves its regions (see `vrm_binding`). A
+//! user's maps ([`RigBinding::with_maps`]) are all used as given.
 
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -381,6 +384,18 @@ impl RigBinding {
             }
             drives
         };
+        let undriven = |preset: VrmPreset| {
+            let name = format!("vrm:{}", preset.name());
+            maps.iter()
+                .zip(&indexed)
+                .find(|(m, idx)| {
+                    m.used && idx.without_channel.contains(&key(&name, &m.map.prefixes))
+                })
+                .map_or_else(
+                    || "no rig map drives it".to_owned(),
+                    |(m, _)| format!("{} knows it, mien has no channel for it", m.map.name),
+                )
+        };
         let target_driven = |mesh: usize, index: usize| {
             pending.iter().any(|(m, targets)| {
                 m.index == mesh
@@ -393,6 +408,7 @@ impl RigBinding {
             face,
             &vrm_binding::Context {
                 drives: &preset_drives,
+                undriven: &undriven,
                 given,
                 taken,
                 target_driven: &target_driven,

@@ -60,8 +60,9 @@ pub struct SyntheticFace {
     pub joint_name: Option<String>,
     /// An image the file refers to by this URI (a texture file beside it).
     pub image_uri: Option<String>,
-    /// The document's root `extensions` object, if any (a VRM avatar's `VRMC_vrm`);
-    /// meshes are numbered in order, and each mesh's node has the mesh's index.
+    /// The document's root `extensions` object, if any (a VRM avatar's `VRMC_vrm`),
+    /// each listed in `extensionsUsed`; meshes are numbered in order, and each mesh's
+    /// node has the mesh's index.
     pub extensions: Option<Value>,
 }
 
@@ -201,11 +202,17 @@ impl SyntheticFace {
         if let Some(uri) = &self.image_uri {
             document["images"] = json!([{"uri": uri}]);
         }
+        let mut used = self.required_extensions.clone();
         if let Some(extensions) = &self.extensions {
             document["extensions"] = extensions.clone();
+            if let Value::Object(map) = extensions {
+                used.extend(map.keys().cloned());
+            }
+        }
+        if !used.is_empty() {
+            document["extensionsUsed"] = json!(used);
         }
         if !self.required_extensions.is_empty() {
-            document["extensionsUsed"] = json!(self.required_extensions);
             document["extensionsRequired"] = json!(self.required_extensions);
         }
         (document, bin)

@@ -46,6 +46,8 @@ pub(crate) struct ExpressionStep {
 pub(crate) struct Context<'a> {
     /// The entries of each used map that name `vrm:<preset>`, by preset.
     pub(crate) drives: &'a dyn Fn(VrmPreset) -> Vec<Drive>,
+    /// Why a preset no entry drives rests.
+    pub(crate) undriven: &'a dyn Fn(VrmPreset) -> String,
     /// Whether the maps were given by the user (used as given) or chosen for the face.
     pub(crate) given: bool,
     /// The regions whose targets the other maps drive (with the map that drives each).
@@ -71,7 +73,7 @@ pub(crate) fn resolve(face: &Face, context: &Context<'_>) -> Vec<BoundExpression
             let preset = expression.preset;
             let drives = (context.drives)(preset);
             let status = if drives.is_empty() {
-                ExpressionStatus::Rests("no rig map drives it".to_owned())
+                ExpressionStatus::Rests((context.undriven)(preset))
             } else if !expression.binds.iter().any(moves) {
                 ExpressionStatus::Rests("the morph targets it binds move nothing".to_owned())
             } else if let Some(b) = expression

@@ -101,7 +101,7 @@ fn a_vrm_avatar_is_driven_through_its_declared_presets() {
     );
     assert_eq!(
         status(VrmPreset::Relaxed),
-        ExpressionStatus::Rests("no rig map drives it".to_owned())
+        ExpressionStatus::Rests("vrm knows it, mien has no channel for it".to_owned())
     );
     assert_eq!(
         binding.meshes()[0].targets[0].status,
