@@ -14,12 +14,19 @@ fn glb() -> Vec<u8> {
     spec.to_glb()
 }
 
-/// Loads, binds and bakes whatever loads; only errors may come back.
+/// Loads, binds and bakes whatever loads (at rest, and with every channel and viseme
+/// moved); only errors may come back.
 fn exercise(bytes: &[u8]) {
     if let Ok(face) = Face::from_slice(bytes)
         && let Ok(binding) = RigBinding::automatic(&face)
     {
-        let _ = bake(&face, &binding, &[Frame::NEUTRAL; 2], 60.0, "fuzz");
+        let mut busy = Frame::NEUTRAL;
+        busy.channels
+            .iter_mut()
+            .enumerate()
+            .for_each(|(i, c)| *c = if i % 2 == 0 { 70.0 } else { -70.0 });
+        busy.visemes.iter_mut().for_each(|v| *v = 0.5);
+        let _ = bake(&face, &binding, &[Frame::NEUTRAL, busy], 60.0, "fuzz");
     }
 }
 
@@ -48,6 +55,43 @@ proptest! {
         // Digits land on indices, counts, offsets and lengths as often as anywhere.
         let mut json = SyntheticFace::new(vec![SyntheticMesh::new("head", &["jawOpen", "eyeBlink_L"])]).to_gltf();
         let digits: Vec<usize> = json.iter().enumerate().filter(|(_, b)| b.is_ascii_digit()).map(|(i, _)| i).collect();
+        for (at, digit) in flips {
+            json[digits[at % digits.len()]] = digit;
+        }
+        exercise(&json);
+    }
+
+    #[test]
+    fn mutated_vrm_declarations_never_panic(
+        flips in proptest::collection::vec((any::<usize>(), b'0'..=b'9'), 1..6),
+        vrm0 in any::<bool>(),
+    ) {
+        // Digits in a VRM declaration land on nodes, meshes, target indices and weights.
+        let mut face = SyntheticFace::bone_eyed("eye", "Bone_1");
+        face.meshes[1] = SyntheticMesh::new("head", &["Ah", "Smile", "Close_L"]);
+        let bind = |index: usize| serde_json::json!({"morphTargetBinds": [{"node": 1, "index": index, "weight": 0.75}]});
+        face.extensions = Some(if vrm0 {
+            serde_json::json!({"VRM": {
+                "humanoid": {"humanBones": [{"bone": "leftEye", "node": 2}]},
+                "firstPerson": {"lookAtTypeName": "BlendShape", "lookAtHorizontalOuter": {"xRange": 90, "yRange": 1}},
+                "blendShapeMaster": {"blendShapeGroups": [
+                    {"presetName": "a", "binds": [{"mesh": 1, "index": 0, "weight": 100}], "isBinary": true},
+                    {"presetName": "joy", "binds": [{"mesh": 1, "index": 1, "weight": 60}]},
+                    {"presetName": "lookleft", "binds": [{"mesh": 1, "index": 2, "weight": 100}]},
+                ]},
+            }})
+        } else {
+            serde_json::json!({"VRMC_vrm": {
+                "humanoid": {"humanBones": {"leftEye": {"node": 2}}},
+                "lookAt": {"type": "expression", "rangeMapHorizontalOuter": {"inputMaxValue": 0, "outputScale": 1}},
+                "expressions": {"preset": {
+                    "aa": bind(0), "happy": bind(1), "blinkLeft": bind(2), "lookLeft": bind(2),
+                }},
+            }})
+        });
+        let mut json = face.to_gltf();
+        let start = json.windows(4).position(|w| w == b"\"VRM").unwrap_or(0);
+        let digits: Vec<usize> = json.iter().enumerate().skip(start).filter(|(_, b)| b.is_ascii_digit()).map(|(i, _)| i).collect();
         for (at, digit) in flips {
             json[digits[at % digits.len()]] = digit;
         }
