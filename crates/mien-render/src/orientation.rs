@@ -3,8 +3,8 @@
 //! file was exported with.
 //!
 //! Up comes from the morph targets' regions where the binding drives both
-//! upper-face targets (brows, eyelids) and mouth targets (jaw, lips, corners):
-//! the eyes are above the mouth. Else from a skeleton's head bone (its own +Y);
+//! upper-face targets (brows, eyelids, or a VRM avatar's blinks) and mouth targets
+//! (jaw, lips, corners, or its vowels): the eyes are above the mouth. Else from a skeleton's head bone (its own +Y);
 //! else the scene's +Y after node transforms. The character's left comes from
 //! sided targets (`…Left` against `…Right`); where there are none, forward is
 //! where the moving part of the face looks (the mean normal of the vertices the
@@ -14,6 +14,7 @@
 
 use mien_core::Region;
 use mien_rig::model::SceneNode;
+use mien_rig::vrm::{VrmGroup, VrmPreset};
 use mien_rig::{Input, RigBinding, TargetStatus};
 
 use crate::geometry::{Primitive, WeightSource};
@@ -49,8 +50,27 @@ impl Centroid {
     }
 }
 
-/// The part and side (+1 left, −1 right, 0 neither) a driven target moves.
+/// The part and side (+1 left, −1 right, 0 neither) a driven target moves: by
+/// the channels that drive it, or by the VRM presets that move it (a vowel the
+/// mouth, a blink or look the eyes; an emotion, a whole-face preset, nothing).
 fn classify(status: &TargetStatus) -> (Option<Part>, i32) {
+    if let TargetStatus::Expressions(presets) = status {
+        let mut part = None;
+        let mut side = 0;
+        for (preset, _) in presets {
+            part = part.or(match preset.group() {
+                Some(VrmGroup::Mouth) => Some(Part::Mouth),
+                Some(VrmGroup::Blink | VrmGroup::LookAt) => Some(Part::Upper),
+                None => None,
+            });
+            match preset {
+                VrmPreset::BlinkLeft => side = 1,
+                VrmPreset::BlinkRight => side = -1,
+                _ => {}
+            }
+        }
+        return (part, side);
+    }
     let TargetStatus::Driven(drives) = status else {
         return (None, 0);
     };

@@ -499,6 +499,35 @@ fn a_minus_z_up_head_without_node_rotation_renders_upright() {
     );
 }
 
+#[test]
+fn a_vrm_head_with_its_own_target_names_renders_upright_through_its_presets() {
+    // The head declared a VRM 1.0 avatar, every target renamed (no shipped map
+    // knows `Shape_0_17`), turned −Z up: its presets drive it and find its up.
+    let (face, scene) = rewritten(&mien_rig::rewrite::Rewrite {
+        vrm: true,
+        minus_z_up: true,
+        ..Default::default()
+    });
+    assert!(
+        face.meshes()[0]
+            .target_names
+            .iter()
+            .all(|n| n.starts_with("Shape_"))
+    );
+    let view = View::square(Style::Realistic, SIZE);
+    // The jaw at 50 % is `aa` 0.8 (assets/rigs/vrm.ron's gain 1.6), the open jaw's
+    // jawOpen 0.8 on the ARKit head at 80 %.
+    let mut half_open = Frame::NEUTRAL;
+    half_open[Channel::OpenCloseJaw] = -50.0;
+    let vrm = RENDERER.render_frame(&scene, &half_open, &view).unwrap();
+    let arkit = render(&jaw_open(), Style::Realistic);
+    let changed = differing(&vrm, &arkit).len();
+    assert!(
+        changed * 200 < (SIZE * SIZE) as usize,
+        "{changed} pixels differ from the ARKit head with the same jaw"
+    );
+}
+
 /// A texture whose left half (the character's right) is red and right half blue.
 fn halves_png() -> Vec<u8> {
     let mut image = Image::from_rgba(64, 64, vec![0; 64 * 64 * 4]).unwrap();

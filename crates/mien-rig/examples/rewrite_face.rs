@@ -1,6 +1,6 @@
 //! Writes a face again in the encodings web-delivered faces use, to look at or
 //! to try mien on: `cargo run -p mien-rig --example rewrite_face -- IN.glb OUT.glb
-//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--texture FILE.png|FILE.ktx2|FILE.webp]`.
+//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--vrm] [--texture FILE.png|FILE.ktx2|FILE.webp]`.
 
 use mien_rig::Face;
 use mien_rig::rewrite::{Rewrite, rewrite};
@@ -20,6 +20,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--meshopt" => options.meshopt = true,
             "--sparse" => options.sparse = true,
             "--minus-z-up" => options.minus_z_up = true,
+            "--vrm" => options.vrm = true,
             "--texture" => {
                 options.texture = Some(std::fs::read(
                     args.next().ok_or("--texture needs a PNG, KTX2 or WebP")?,

@@ -1,8 +1,11 @@
 //! A loaded face written again as glTF in the encodings web-delivered faces
 //! use — quantized attributes (`KHR_mesh_quantization`), meshopt-compressed
 //! buffer views (`EXT_meshopt_compression`, encoded with the `meshopt` crate),
-//! sparse morph targets — turned to another up axis, or textured: real faces
-//! for testing every path of the reader and the renderer.
+//! sparse morph targets — turned to another up axis, textured, or declared a VRM
+//! avatar with its own target names: real faces for testing every path of the
+//! reader and the renderer.
+
+use std::collections::BTreeMap;
 
 use serde_json::{Value, json};
 
@@ -10,6 +13,7 @@ use crate::Face;
 use crate::buffer_writer::{ARRAY_BUFFER, BufferWriter, ELEMENT_ARRAY_BUFFER};
 use crate::container;
 use crate::material::{AlphaMode, GLTF_LINEAR, GLTF_LINEAR_MIPMAP_LINEAR};
+use crate::target_name::key;
 
 /// How [`rewrite`] writes the face.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -35,7 +39,42 @@ pub struct Rewrite {
     /// A PNG for the first material's normal map, mapped like `texture`
     /// (which it needs).
     pub normal_png: Option<Vec<u8>>,
+    /// Declare the face a VRM 1.0 avatar whose targets have names no shipped map
+    /// knows: every target renamed `Shape_<mesh>_<index>`, and the VRM presets bound
+    /// to the targets whose ARKit names mean them ([`VRM_FROM_ARKIT`]).
+    pub vrm: bool,
 }
+
+/// The VRM presets a rewritten face declares with [`Rewrite::vrm`], each bound to
+/// the targets of these ARKit names (at weight 1, on every mesh that has them).
+pub const VRM_FROM_ARKIT: &[(&str, &[&str])] = &[
+    (
+        "happy",
+        &[
+            "mouthSmileLeft",
+            "mouthSmileRight",
+            "cheekSquintLeft",
+            "cheekSquintRight",
+        ],
+    ),
+    ("sad", &["browInnerUp", "mouthFrownLeft", "mouthFrownRight"]),
+    ("angry", &["browDownLeft", "browDownRight"]),
+    (
+        "surprised",
+        &[
+            "browOuterUpLeft",
+            "browOuterUpRight",
+            "eyeWideLeft",
+            "eyeWideRight",
+        ],
+    ),
+    ("aa", &["jawOpen"]),
+    ("oh", &["mouthFunnel"]),
+    ("ou", &["mouthPucker"]),
+    ("ih", &["mouthStretchLeft", "mouthStretchRight"]),
+    ("blinkLeft", &["eyeBlinkLeft"]),
+    ("blinkRight", &["eyeBlinkRight"]),
+];
 
 /// The BIN chunk being written and the JSON lists that describe it: mien's buffer
 /// writer, with views meshopt-compressed where asked.
@@ -221,6 +260,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     };
     let mut meshes = Vec::new();
     let mut nodes = Vec::new();
+    let mut vrm_binds: BTreeMap<&str, Vec<Value>> = BTreeMap::new();
     for instance in &model.instances {
         let Some(source) = model.meshes.get(instance.mesh) else {
             continue;
@@ -429,7 +469,24 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         {
             mesh["name"] = json!(name);
         }
-        if !names.is_empty() {
+        if options.vrm {
+            let node = nodes.len();
+            for (preset, arkit) in VRM_FROM_ARKIT {
+                let keys: Vec<String> = arkit.iter().map(|n| key(n, &[])).collect();
+                for (index, name) in names.iter().enumerate() {
+                    if keys.contains(&key(name, &[])) {
+                        vrm_binds
+                            .entry(*preset)
+                            .or_default()
+                            .push(json!({"node": node, "index": index, "weight": 1.0}));
+                    }
+                }
+            }
+            let renamed: Vec<String> = (0..names.len())
+                .map(|i| format!("Shape_{}_{i}", meshes.len()))
+                .collect();
+            mesh["extras"] = json!({"targetNames": renamed});
+        } else if !names.is_empty() {
             mesh["extras"] = json!({"targetNames": names});
         }
         meshes.push(mesh);
@@ -526,8 +583,28 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     if let Some((_, name)) = extension {
         extensions.push(name);
     }
+    let mut used = extensions.clone();
+    if options.vrm {
+        let presets: serde_json::Map<String, Value> = vrm_binds
+            .into_iter()
+            .map(|(preset, binds)| (preset.to_owned(), json!({"morphTargetBinds": binds})))
+            .collect();
+        document["extensions"] = json!({"VRMC_vrm": {
+            "specVersion": "1.0",
+            "meta": {
+                "name": "mien rewrite",
+                "authors": ["mien"],
+                "licenseUrl": "https://vrm.dev/licenses/1.0/",
+            },
+            "humanoid": {"humanBones": {}},
+            "expressions": {"preset": presets},
+        }});
+        used.push("VRMC_vrm");
+    }
+    if !used.is_empty() {
+        document["extensionsUsed"] = json!(used);
+    }
     if !extensions.is_empty() {
-        document["extensionsUsed"] = json!(extensions);
         document["extensionsRequired"] = json!(extensions);
     }
     let BufferWriter {
