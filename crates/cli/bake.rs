@@ -40,7 +40,7 @@ pub struct BakeArgs {
     #[arg(long, value_name = "NAME|FILE")]
     rules: Option<PathBuf>,
 
-    /// The face (glTF .glb or .gltf), for every character baked.
+    /// The face (glTF .glb or .gltf, or a VRM avatar .vrm), for every character baked.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,
 

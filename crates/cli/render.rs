@@ -59,7 +59,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "NAME")]
     character: Vec<String>,
 
-    /// The face (glTF .glb or .gltf), for every character rendered.
+    /// The face (glTF .glb or .gltf, or a VRM avatar .vrm), for every character rendered.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,
 

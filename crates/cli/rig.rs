@@ -32,7 +32,7 @@ enum RigCommand {
 #[command(
     about = "Show a face's meshes, morph targets and nodes, and which channels drive which targets",
     long_about = "Show a face's meshes, morph targets and nodes, and which channels drive which targets.\n\n\
-The face is a .glb or a .gltf (buffers in data URIs or files beside it). Without --map, mien picks its shipped \
+The face is a .glb, a .gltf (buffers in data URIs or files beside it) or a VRM avatar (.vrm). Without --map, mien picks its shipped \
 maps: assets/rigs/arkit52.ron for ARKit 52 blend shapes (eyeBlinkLeft, eyeBlink_L, any case) and, when the face \
 has no ARKit jaw or lip targets that move (or its jawOpen moves nothing while its viseme targets move), \
 assets/rigs/oculus15.ron for the 15 Oculus visemes (viseme_aa, aa, I/O/U), which then carry speech; and \

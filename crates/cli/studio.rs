@@ -47,7 +47,7 @@ pub struct StudioArgs {
     #[arg(long, value_name = "NAME")]
     character: Option<String>,
 
-    /// The face (glTF .glb or .gltf, read as `mien render` reads it); default: the
+    /// The face (glTF .glb or .gltf, or a VRM avatar .vrm, read as `mien render` reads it); default: the
     /// character's, else the shipped head.
     #[arg(long, value_name = "FILE")]
     face: Option<PathBuf>,

@@ -55,8 +55,9 @@ fn check_through(map: &RigMap, mix: &str, high: &[&str], min: f64, low: &[&str])
     for shape in high {
         // `shape:min` sets its own minimum.
         let (shape, min) = shape
-            .split_once(':')
-            .map_or((*shape, min), |(s, m)| (s, m.parse().unwrap()));
+            .rsplit_once(':')
+            .and_then(|(s, m)| Some((s, m.parse().ok()?)))
+            .unwrap_or((*shape, min));
         let value = shape
             .split('|')
             .map(|s| *w.get(s).unwrap_or_else(|| panic!("no shape {s}")))
@@ -407,5 +408,57 @@ fn each_emotion_chooses_its_own_vroid_looks() {
             "Fcl_BRW_Angry",
             "Fcl_MTH_Large",
         ],
+    );
+}
+
+/// A VRM avatar's presets, one emotion at a time: each emotion shows its own preset
+/// nearly whole and keeps the other emotions' away (fear, which VRM has no preset
+/// for, shows as surprise with some sadness; disgust as anger).
+#[test]
+fn each_emotion_chooses_its_own_vrm_preset() {
+    let vrm = RigMap::vrm();
+    let check =
+        |mix: &str, high: &[&str], min: f64, low: &[&str]| check_through(&vrm, mix, high, min, low);
+    check(
+        "joy=100",
+        // Its parted lips (the jaw 10 % open) give `aa` 0.16.
+        &["vrm:happy"],
+        0.95,
+        &["vrm:sad", "vrm:angry", "vrm:surprised"],
+    );
+    check(
+        "sadness=100",
+        &["vrm:sad"],
+        0.95,
+        &["vrm:happy", "vrm:angry", "vrm:surprised", "vrm:aa"],
+    );
+    check(
+        "fear=100",
+        &[
+            "vrm:surprised:0.4",
+            "vrm:sad:0.25",
+            "vrm:ih:0.4",
+            "vrm:aa:0.4",
+        ],
+        0.0,
+        &["vrm:happy", "vrm:angry"],
+    );
+    check(
+        "anger=100",
+        &["vrm:angry"],
+        0.9,
+        &["vrm:happy", "vrm:sad", "vrm:surprised"],
+    );
+    check(
+        "disgust=100",
+        &["vrm:angry"],
+        0.85,
+        &["vrm:happy", "vrm:surprised", "vrm:aa"],
+    );
+    check(
+        "surprise=100",
+        &["vrm:surprised", "vrm:aa:0.8"],
+        0.95,
+        &["vrm:happy", "vrm:sad", "vrm:angry"],
     );
 }
