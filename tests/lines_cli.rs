@@ -137,7 +137,7 @@ fn mixed_real_lines_every_format_a_summary_and_exit_2() {
             "--out",
             out.to_str().unwrap(),
             "--formats",
-            "arkit-csv,a2f-json,glb,glb-anim,channels",
+            "arkit-csv,a2f-json,glb,glb-anim,channels,vrma",
             "--jobs",
             "2",
         ])
@@ -170,7 +170,7 @@ fn mixed_real_lines_every_format_a_summary_and_exit_2() {
         assert_eq!(row[0], "ok", "{id}: {row:?}");
         let frames: usize = row[2].parse().unwrap();
         let files: Vec<&str> = row[3].split(';').collect();
-        assert_eq!(files.len(), 5, "{row:?}");
+        assert_eq!(files.len(), 6, "{row:?}");
         for file in files {
             let (name, hash) = file.split_once('=').unwrap();
             let bytes = std::fs::read(out.join(id).join(name)).unwrap();
@@ -222,9 +222,20 @@ fn mixed_real_lines_every_format_a_summary_and_exit_2() {
         assert!(
             std::fs::metadata(&small).unwrap().len() * 10 < std::fs::metadata(&full).unwrap().len()
         );
+        // VRM Animation: the presets' nodes, one weight per frame, the mouth moving.
+        let vrma = out.join(id).join("animation.vrma");
+        let gltf = gltf::Gltf::from_slice(&std::fs::read(&vrma).unwrap()).unwrap();
+        let aa = gltf.nodes().find(|n| n.name() == Some("aa")).unwrap().index();
+        let animation = gltf.animations().next().unwrap();
+        let channel = animation
+            .channels()
+            .find(|c| c.target().node().index() == aa)
+            .unwrap();
+        assert_eq!(channel.sampler().input().count(), frames);
         if id == "en_greeting" {
             validator_errors(&full);
             validator_errors(&small);
+            validator_errors(&vrma);
         }
     }
     // A rerun skips the complete lines, writes the same summary, and fails the same way.

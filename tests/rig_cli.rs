@@ -410,12 +410,22 @@ fn a_vrm_avatar_is_driven_by_its_declared_presets_and_bakes() {
             .channels()
             .any(|c| c.target().property() == gltf::animation::Property::MorphTargetWeights)
     );
-    if let Some(errors) = support::validator_errors(&baked) {
-        assert_eq!(
-            errors,
-            0,
-            "the Khronos validator finds errors in {}",
-            baked.display()
-        );
+    // The presets' own animation, for VRM runtimes.
+    let vrma = out_dir.join("animation.vrma");
+    let gltf = gltf::Gltf::from_slice(&std::fs::read(&vrma).unwrap()).unwrap();
+    let names: Vec<&str> = gltf.nodes().filter_map(|n| n.name()).collect();
+    assert!(
+        names.contains(&"happy") && names.contains(&"aa") && names.contains(&"lookAt"),
+        "{names:?}"
+    );
+    for file in [&baked, &vrma] {
+        if let Some(errors) = support::validator_errors(file) {
+            assert_eq!(
+                errors,
+                0,
+                "the Khronos validator finds errors in {}",
+                file.display()
+            );
+        }
     }
 }

@@ -22,8 +22,10 @@ viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the 
 it (`Ana/animation.glb`, `Ana/channels.csv`), since each may have its own face. The face is --face, else the \
 character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with \
 ARKit-52, Oculus-viseme or VRoid (Fcl_...) target names need no configuration (eyes that the skeleton's eye bones \
-turn are baked as those bones' rotations); any other face needs a rig map (--map, or the \
-character's `map` in the timeline).",
+turn are baked as those bones' rotations), nor do VRM avatars (.vrm), driven through the preset expressions they \
+declare; any other face needs a rig map (--map, or the character's `map` in the timeline). A VRM avatar also gets \
+animation.vrma (VRM Animation: its presets' weights and the gaze), which VRM runtimes such as three-vrm and UniVRM \
+play on any avatar; they set preset-bound targets themselves, overriding animation.glb's weights of them.",
     after_help = "Examples:\n  mien bake timelines/greeting.ron --face my_character.glb --out out/greeting\n  \
 mien bake timelines/cutscene.ron                  # Ana/ and Ben/\n  \
 mien bake timelines/cutscene.ron --character Ana  # Ana's files at the root\n  \
@@ -75,8 +77,9 @@ pub fn frames(timeline: &Timeline, index: usize) -> Vec<Frame> {
         .collect()
 }
 
-/// Writes `animation.glb` (the face with `frames` baked onto it) and `channels.csv` of
-/// character `index` into `out`, under `prefix` (`""` or `"Ana/"`).
+/// Writes `animation.glb` (the face with `frames` baked onto it), for a VRM avatar
+/// `animation.vrma` (its presets' weights and gaze), and `channels.csv` of character
+/// `index` into `out`, under `prefix` (`""` or `"Ana/"`).
 pub fn write_outputs(
     out: &mut OutputFolder,
     prefix: &str,
@@ -102,6 +105,15 @@ pub fn write_outputs(
     )
     .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
     out.write(&glb_path, &glb)?;
+    // A VRM runtime sets the preset-bound targets from its presets at every frame,
+    // overriding the baked weights: a VRM avatar also gets the presets' own animation.
+    if face.face.vrm().is_some() {
+        let vrma_path = format!("{prefix}animation.vrma");
+        out.claim(&vrma_path)?;
+        let vrma = mien_rig::write_vrma(frames, timeline.fps, &character.name)
+            .map_err(|e| CliError::input(format!("{}: {e}", face.source.label())))?;
+        out.write(&vrma_path, &vrma)?;
+    }
     out.write_with(&csv_path, |w| {
         play::write_csv(w, timeline, index, timeline.fps)
     })

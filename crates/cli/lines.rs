@@ -29,7 +29,8 @@ paths are relative to the CSV. Each line is the template spoken with that voice 
 `at_word` resolve against the line), written to DIR/<id>/ in each of --formats: arkit-csv (weights.csv, Live Link \
 Face's CSV layout), a2f-json (weights.json, Audio2Face's blend-shape export), glb (animation.glb, as `mien bake` \
 writes it), glb-anim (animation_only.glb: the animation on the face's node and mesh names, one triangle of geometry \
-per mesh) and channels (channels.csv, as `mien play` writes it).\n\n\
+per mesh), channels (channels.csv, as `mien play` writes it) and vrma (animation.vrma: VRM Animation, the VRM \
+presets' weights and the gaze, which three-vrm and UniVRM play on any VRM avatar).\n\n\
 DIR/lines.csv lists every line: id, status (ok or failed), duration_s, frames, files (name=sha256;…) and the error. \
 A line that fails (a missing recording, cues that do not fit it) fails alone; the exit code is then 2. Each line \
 lands whole or not at all, and a rerun skips lines already complete for the same inputs. --shard K/N (or Slurm's \

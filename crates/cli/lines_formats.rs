@@ -16,16 +16,19 @@ pub enum LineFormat {
     GlbAnim,
     /// `channels.csv`: every frame's channels, as `mien play` writes them.
     Channels,
+    /// `animation.vrma`: VRM Animation, the VRM presets' weights and the gaze, for any VRM avatar.
+    Vrma,
 }
 
 impl LineFormat {
     /// Every format, in the order of its files in a line's summary.
-    pub const ALL: [LineFormat; 5] = [
+    pub const ALL: [LineFormat; 6] = [
         LineFormat::ArkitCsv,
         LineFormat::A2fJson,
         LineFormat::Glb,
         LineFormat::GlbAnim,
         LineFormat::Channels,
+        LineFormat::Vrma,
     ];
 
     /// The name `--formats` takes.
@@ -36,6 +39,7 @@ impl LineFormat {
             LineFormat::Glb => "glb",
             LineFormat::GlbAnim => "glb-anim",
             LineFormat::Channels => "channels",
+            LineFormat::Vrma => "vrma",
         }
     }
 
@@ -47,6 +51,7 @@ impl LineFormat {
             LineFormat::Glb => "animation.glb",
             LineFormat::GlbAnim => "animation_only.glb",
             LineFormat::Channels => "channels.csv",
+            LineFormat::Vrma => "animation.vrma",
         }
     }
 

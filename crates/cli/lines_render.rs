@@ -300,6 +300,9 @@ impl Shared {
                 LineFormat::Channels => {
                     play::write_csv(&mut bytes, &line, 0, fps).map_err(|e| e.to_string())
                 }
+                LineFormat::Vrma => mien_rig::write_vrma(&frames, fps, &line.characters[0].name)
+                    .map(|vrma| bytes = vrma)
+                    .map_err(|e| e.to_string()),
                 LineFormat::Glb | LineFormat::GlbAnim => {
                     let entry = inputs.face.as_ref().ok_or("no face was loaded")?;
                     let bound = entry.bound.as_ref().map_err(Clone::clone)?;

@@ -155,7 +155,7 @@ fn eye_rotations(bone: &EyeBone, turn: &EyeTurn, frames: &[Frame]) -> Vec<f32> {
 }
 
 /// The time of each frame at single precision, `i / fps`, strictly increasing.
-fn frame_times(count: usize, fps: f64) -> Result<Vec<f32>, BakeError> {
+pub(crate) fn frame_times(count: usize, fps: f64) -> Result<Vec<f32>, BakeError> {
     let times: Vec<f32> = (0..count).map(|i| (i as f64 / fps) as f32).collect();
     if let Some(i) = times
         .windows(2)

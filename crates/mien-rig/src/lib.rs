@@ -34,6 +34,7 @@ mod error;
 mod export_a2f;
 mod export_anim;
 mod export_live_link;
+mod export_vrma;
 pub mod eye_bones;
 mod face;
 pub mod material;
@@ -58,6 +59,7 @@ pub use export_anim::animation_only;
 pub use export_live_link::{
     LIVE_LINK_ROTATIONS, LIVE_LINK_SHAPES, live_link_header, timecode, write_live_link_csv,
 };
+pub use export_vrma::write_vrma;
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
 pub use rig_map::{
     ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RigMap, Side, VRM_RON, VROID_RON,
