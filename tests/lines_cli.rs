@@ -225,7 +225,11 @@ fn mixed_real_lines_every_format_a_summary_and_exit_2() {
         // VRM Animation: the presets' nodes, one weight per frame, the mouth moving.
         let vrma = out.join(id).join("animation.vrma");
         let gltf = gltf::Gltf::from_slice(&std::fs::read(&vrma).unwrap()).unwrap();
-        let aa = gltf.nodes().find(|n| n.name() == Some("aa")).unwrap().index();
+        let aa = gltf
+            .nodes()
+            .find(|n| n.name() == Some("aa"))
+            .unwrap()
+            .index();
         let animation = gltf.animations().next().unwrap();
         let channel = animation
             .channels()

@@ -429,3 +429,50 @@ fn a_vrm_avatar_is_driven_by_its_declared_presets_and_bakes() {
         }
     }
 }
+
+#[test]
+fn a_vrm_avatars_bake_plays_in_three_vrm() {
+    // The shipped head as a VRM 1.0 avatar with its own target names and a humanoid.
+    let head = mien_rig::Face::open(&support::root().join("assets/faces/head.glb")).unwrap();
+    let avatar = mien_rig::rewrite::rewrite(
+        &head,
+        &mien_rig::rewrite::Rewrite {
+            vrm: true,
+            ..Default::default()
+        },
+    );
+    let path = write("head.vrm", &avatar);
+    let out_dir = support::scratch("vrm_three").join("out");
+    let out = mien(&[
+        "bake",
+        "timelines/greeting.ron",
+        "--face",
+        &path,
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let vrma = out_dir.join("animation.vrma");
+    if let Some(errors) = support::validator_errors(&vrma) {
+        assert_eq!(errors, 0);
+    }
+    let Some(report) = support::three_vrm_play(&vrma, std::path::Path::new(&path)) else {
+        return;
+    };
+    // three-vrm reads every preset and the gaze, finds them on the avatar, and the
+    // greeting's smile and speech move its morph targets.
+    let presets: Vec<&str> = report["presets"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|p| p.as_str())
+        .collect();
+    assert!(
+        presets.contains(&"happy") && presets.contains(&"aa"),
+        "{report}"
+    );
+    assert_eq!(report["look_at"], true, "{report}");
+    assert!(report["peaks"]["happy"].as_f64().unwrap() > 0.5, "{report}");
+    assert!(report["peaks"]["aa"].as_f64().unwrap() > 0.5, "{report}");
+    assert!(report["influence"].as_f64().unwrap() > 0.5, "{report}");
+}

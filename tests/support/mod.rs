@@ -84,3 +84,42 @@ pub fn validator_errors(file: &Path) -> Option<u64> {
     assert_eq!(v["errors"], 0, "{}: {v}", file.display());
     v["errors"].as_u64()
 }
+
+/// What three-vrm makes of `vrma` played on `vrm` (`tests/support/three_vrm.mjs`'s
+/// report), or `None` where three-vrm is not installed in `target/three-vrm` (or
+/// `MIEN_THREE_VRM_DIR`), with a note.
+pub fn three_vrm_play(vrma: &Path, vrm: &Path) -> Option<serde_json::Value> {
+    let dir = std::env::var_os("MIEN_THREE_VRM_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| root().join("target/three-vrm"));
+    let installed = ["three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation"]
+        .iter()
+        .all(|p| {
+            dir.join("node_modules")
+                .join(p)
+                .join("package.json")
+                .is_file()
+        });
+    if !installed {
+        eprintln!(
+            "note: skipping the three-vrm check: three, @pixiv/three-vrm and @pixiv/three-vrm-animation are not installed in {}",
+            dir.display()
+        );
+        return None;
+    }
+    let out = Command::new("node")
+        .arg(root().join("tests/support/three_vrm.mjs"))
+        .arg(vrma)
+        .arg(vrm)
+        .env("MIEN_THREE_VRM_DIR", &dir)
+        .output()
+        .expect("node runs");
+    assert!(
+        out.status.success(),
+        "three-vrm fails on {} and {}: {}",
+        vrma.display(),
+        vrm.display(),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    Some(serde_json::from_slice(&out.stdout).expect("three_vrm.mjs prints JSON"))
+}

@@ -11,8 +11,9 @@
 //! asks. A `lookAt` node's rotation is the gaze: the two eyes' gaze channels averaged,
 //! at the gaze model's full scale, as yaw about +Y (toward the character's left) and
 //! pitch about +X (down), in the specification's extrinsic Z-X-Y order. Frame `i` is
-//! at `i / fps`, sampled `LINEAR`. The avatar's binary presets and overrides are the
-//! runtime's to apply.
+//! at `i / fps`, sampled `LINEAR`. A `hips` node, the humanoid's root at a standing
+//! figure's height, is not animated: mien moves no body. The avatar's binary presets
+//! and overrides are the runtime's to apply.
 
 use mien_core::{Channel, Frame};
 use serde_json::{Value, json};
@@ -115,6 +116,10 @@ pub fn write_vrma(frames: &[Frame], fps: f64, name: &str) -> Result<Vec<u8>, Bak
     channels.push(json!({"sampler": samplers.len(), "target": {"node": look, "path": "rotation"}}));
     samplers.push(json!({"input": time, "output": output, "interpolation": "LINEAR"}));
     nodes.push(json!({"name": "lookAt"}));
+    // The humanoid's root at a standing figure's hips, unanimated: runtimes take a
+    // file without one, or with hips at the floor, for one that breaks the VRM T-pose.
+    let hips = nodes.len();
+    nodes.push(json!({"name": "hips", "translation": [0.0, 0.95, 0.0]}));
     let BufferWriter {
         bin,
         views,
@@ -125,6 +130,7 @@ pub fn write_vrma(frames: &[Frame], fps: f64, name: &str) -> Result<Vec<u8>, Bak
         "extensionsUsed": ["VRMC_vrm_animation"],
         "extensions": {"VRMC_vrm_animation": {
             "specVersion": "1.0",
+            "humanoid": {"humanBones": {"hips": {"node": hips}}},
             "expressions": {"preset": declared},
             // The head-to-eyes offset of an adult head, for runtimes that retarget the gaze.
             "lookAt": {"node": look, "offsetFromHeadBone": [0.0, 0.06, 0.0]},

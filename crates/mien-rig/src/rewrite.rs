@@ -40,8 +40,9 @@ pub struct Rewrite {
     /// (which it needs).
     pub normal_png: Option<Vec<u8>>,
     /// Declare the face a VRM 1.0 avatar whose targets have names no shipped map
-    /// knows: every target renamed `Shape_<mesh>_<index>`, and the VRM presets bound
-    /// to the targets whose ARKit names mean them ([`VRM_FROM_ARKIT`]).
+    /// knows: every target renamed `Shape_<mesh>_<index>`, the VRM presets bound to
+    /// the targets whose ARKit names mean them ([`VRM_FROM_ARKIT`]), and the bones
+    /// VRM requires of a humanoid as a skeleton the face is not skinned to.
     pub vrm: bool,
 }
 
@@ -589,6 +590,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             .into_iter()
             .map(|(preset, binds)| (preset.to_owned(), json!({"morphTargetBinds": binds})))
             .collect();
+        let bones = humanoid_skeleton(&mut document);
         document["extensions"] = json!({"VRMC_vrm": {
             "specVersion": "1.0",
             "meta": {
@@ -596,7 +598,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 "authors": ["mien"],
                 "licenseUrl": "https://vrm.dev/licenses/1.0/",
             },
-            "humanoid": {"humanBones": {}},
+            "humanoid": {"humanBones": bones},
             "expressions": {"preset": presets},
         }});
         used.push("VRMC_vrm");
@@ -630,6 +632,60 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
     document["bufferViews"] = json!(views);
     document["accessors"] = json!(accessors);
     container::write_glb(document.to_string().as_bytes(), &bin)
+}
+
+/// The bones VRM 1.0 requires of every humanoid, each with its parent (`None` for
+/// the root) and its offset from it in metres (a standing figure about 1.6 m tall).
+const HUMANOID_BONES: [(&str, Option<&str>, [f32; 3]); 15] = [
+    ("hips", None, [0.0, 0.95, 0.0]),
+    ("spine", Some("hips"), [0.0, 0.1, 0.0]),
+    ("head", Some("spine"), [0.0, 0.45, 0.0]),
+    ("leftUpperArm", Some("spine"), [0.18, 0.35, 0.0]),
+    ("leftLowerArm", Some("leftUpperArm"), [0.28, 0.0, 0.0]),
+    ("leftHand", Some("leftLowerArm"), [0.25, 0.0, 0.0]),
+    ("rightUpperArm", Some("spine"), [-0.18, 0.35, 0.0]),
+    ("rightLowerArm", Some("rightUpperArm"), [-0.28, 0.0, 0.0]),
+    ("rightHand", Some("rightLowerArm"), [-0.25, 0.0, 0.0]),
+    ("leftUpperLeg", Some("hips"), [0.09, -0.05, 0.0]),
+    ("leftLowerLeg", Some("leftUpperLeg"), [0.0, -0.42, 0.0]),
+    ("leftFoot", Some("leftLowerLeg"), [0.0, -0.42, 0.0]),
+    ("rightUpperLeg", Some("hips"), [-0.09, -0.05, 0.0]),
+    ("rightLowerLeg", Some("rightUpperLeg"), [0.0, -0.42, 0.0]),
+    ("rightFoot", Some("rightLowerLeg"), [0.0, -0.42, 0.0]),
+];
+
+/// Adds the bones VRM 1.0 requires to `document` (nodes named after them, in a
+/// tree of their own under the scene, moving nothing: the face is not skinned to
+/// them) and returns the humanoid's `humanBones`; the character's left is +X.
+fn humanoid_skeleton(document: &mut Value) -> Value {
+    let first = document["nodes"].as_array().map_or(0, Vec::len);
+    let index = |name: &str| {
+        first
+            + HUMANOID_BONES
+                .iter()
+                .position(|(n, _, _)| *n == name)
+                .unwrap_or(0)
+    };
+    let mut bones = serde_json::Map::new();
+    for (name, _, offset) in HUMANOID_BONES {
+        let children: Vec<usize> = HUMANOID_BONES
+            .iter()
+            .filter(|(_, parent, _)| *parent == Some(name))
+            .map(|(child, _, _)| index(child))
+            .collect();
+        let mut node = json!({"name": name, "translation": offset});
+        if !children.is_empty() {
+            node["children"] = json!(children);
+        }
+        if let Some(nodes) = document["nodes"].as_array_mut() {
+            nodes.push(node);
+        }
+        bones.insert(name.to_owned(), json!({"node": index(name)}));
+    }
+    if let Some(roots) = document["scenes"][0]["nodes"].as_array_mut() {
+        roots.push(json!(first));
+    }
+    Value::Object(bones)
 }
 
 fn unit(v: [f32; 3]) -> [f32; 3] {
