@@ -18,6 +18,22 @@ fn write(name: &str, bytes: &[u8]) -> String {
     path.display().to_string()
 }
 
+/// Bakes `timeline` onto the face at `face` into a new scratch folder named after
+/// `scratch`; returns the output folder.
+fn bake_onto(timeline: &str, face: &str, scratch: &str) -> PathBuf {
+    let out_dir = support::scratch(scratch).join("out");
+    let out = mien(&[
+        "bake",
+        timeline,
+        "--face",
+        face,
+        "--out",
+        &out_dir.display().to_string(),
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    out_dir
+}
+
 fn character() -> SyntheticFace {
     let mut face = SyntheticFace::new(vec![
         SyntheticMesh::new(
@@ -392,16 +408,7 @@ fn a_vrm_avatar_is_driven_by_its_declared_presets_and_bakes() {
         report["meshes"][0]["targets"][1]["expressions"],
         serde_json::json!([{"preset": "aa", "weight": 1.0}])
     );
-    let out_dir = support::scratch("vrm_bake").join("out");
-    let out = mien(&[
-        "bake",
-        "timelines/six-emotions.ron",
-        "--face",
-        &path,
-        "--out",
-        &out_dir.display().to_string(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out_dir = bake_onto("timelines/six-emotions.ron", &path, "vrm_bake");
     let baked = out_dir.join("animation.glb");
     let gltf = gltf::Gltf::from_slice(&std::fs::read(&baked).unwrap()).unwrap();
     let animation = gltf.animations().next().unwrap();
@@ -442,16 +449,7 @@ fn a_vrm_avatars_bake_plays_in_three_vrm() {
         },
     );
     let path = write("head.vrm", &avatar);
-    let out_dir = support::scratch("vrm_three").join("out");
-    let out = mien(&[
-        "bake",
-        "timelines/greeting.ron",
-        "--face",
-        &path,
-        "--out",
-        &out_dir.display().to_string(),
-    ]);
-    assert!(out.status.success(), "{}", stderr(&out));
+    let out_dir = bake_onto("timelines/greeting.ron", &path, "vrm_three");
     let vrma = out_dir.join("animation.vrma");
     if let Some(errors) = support::validator_errors(&vrma) {
         assert_eq!(errors, 0);

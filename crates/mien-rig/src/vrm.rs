@@ -71,6 +71,15 @@ pub enum VrmGroup {
 impl VrmGroup {
     /// The three groups, in the order of [`VrmExpression::overrides`].
     pub const ALL: [VrmGroup; 3] = [VrmGroup::Mouth, VrmGroup::Blink, VrmGroup::LookAt];
+
+    /// Its position in [`VrmGroup::ALL`].
+    pub const fn index(self) -> usize {
+        match self {
+            VrmGroup::Mouth => 0,
+            VrmGroup::Blink => 1,
+            VrmGroup::LookAt => 2,
+        }
+    }
 }
 
 impl VrmPreset {
@@ -229,11 +238,8 @@ pub struct VrmExpression {
 
 impl VrmExpression {
     /// How it overrides `group`.
-    pub fn overrides(&self, group: VrmGroup) -> VrmOverride {
-        self.overrides[VrmGroup::ALL
-            .iter()
-            .position(|g| *g == group)
-            .unwrap_or_default()]
+    pub fn override_of(&self, group: VrmGroup) -> VrmOverride {
+        self.overrides[group.index()]
     }
 }
 
@@ -582,8 +588,8 @@ mod tests {
                 weight: 0.8
             }]
         );
-        assert_eq!(happy.overrides(VrmGroup::Mouth), VrmOverride::Blend);
-        assert_eq!(happy.overrides(VrmGroup::Blink), VrmOverride::None);
+        assert_eq!(happy.override_of(VrmGroup::Mouth), VrmOverride::Blend);
+        assert_eq!(happy.override_of(VrmGroup::Blink), VrmOverride::None);
         assert!(vrm.expression(VrmPreset::Aa).expect("aa").binary);
         // Both of lookLeft's binds are unusable: node 0 shows no mesh, target 9 is not in mesh 0.
         assert!(

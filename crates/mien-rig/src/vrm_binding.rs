@@ -198,29 +198,25 @@ pub(crate) fn apply(steps: &[ExpressionStep], frame: &Frame, weights: &mut [f32]
         };
     }
     let mut multipliers = [1.0f64; 3];
-    for (g, group) in VrmGroup::ALL.into_iter().enumerate() {
+    for group in VrmGroup::ALL {
         let amount: f64 = steps
             .iter()
             .filter(|s| s.preset.group() != Some(group))
             .map(|s| {
                 let value = values[s.preset.index()];
-                match s.overrides[g] {
+                match s.overrides[group.index()] {
                     VrmOverride::None => 0.0,
                     VrmOverride::Block => f64::from(u8::from(value > 0.0)),
                     VrmOverride::Blend => value,
                 }
             })
             .sum();
-        multipliers[g] = (1.0 - amount).clamp(0.0, 1.0);
+        multipliers[group.index()] = (1.0 - amount).clamp(0.0, 1.0);
     }
     for step in steps {
         let mut applied = values[step.preset.index()];
         if let Some(group) = step.preset.group() {
-            let g = VrmGroup::ALL
-                .iter()
-                .position(|x| *x == group)
-                .unwrap_or_default();
-            applied *= multipliers[g];
+            applied *= multipliers[group.index()];
         }
         if step.binary && applied < 1.0 {
             applied = 0.0;

@@ -15,6 +15,16 @@ fn weights(binding: &RigBinding, frame: &Frame) -> Vec<f32> {
     out
 }
 
+/// What the binding does with the face's `preset`.
+fn status_of(binding: &RigBinding, preset: VrmPreset) -> ExpressionStatus {
+    binding
+        .expressions()
+        .iter()
+        .find(|e| e.preset == preset)
+        .map(|e| e.status.clone())
+        .expect("the face declares the preset")
+}
+
 fn close(a: &[f32], b: &[f32]) -> bool {
     a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-5)
 }
@@ -87,14 +97,7 @@ fn a_vrm_avatar_is_driven_through_its_declared_presets() {
         close(&w, &[0.4, 0.8, 1.0, 0.0, 0.0, 30.0 / 45.0, 0.0]),
         "{w:?}"
     );
-    let status = |p: VrmPreset| {
-        binding
-            .expressions()
-            .iter()
-            .find(|e| e.preset == p)
-            .map(|e| e.status.clone())
-            .unwrap()
-    };
+    let status = |p: VrmPreset| status_of(&binding, p);
     assert_eq!(
         status(VrmPreset::Blink),
         ExpressionStatus::Rests("blinkLeft and blinkRight close the eyes one by one".to_owned())
@@ -180,14 +183,7 @@ fn vrm0_presets_bones_and_shapes_named_for_other_maps() {
     let binding = RigBinding::automatic(&face).unwrap();
     assert_eq!(binding.eye_bones().len(), 1);
     assert_eq!(binding.eye_bones()[0].1, "Bone_07");
-    let status = |p: VrmPreset| {
-        binding
-            .expressions()
-            .iter()
-            .find(|e| e.preset == p)
-            .map(|e| e.status.clone())
-            .unwrap()
-    };
+    let status = |p: VrmPreset| status_of(&binding, p);
     // The ARKit jaw drives the jaw: the whole-face joy and the vowels rest; the
     // vowel bound to the ARKit target itself says so.
     assert_eq!(
