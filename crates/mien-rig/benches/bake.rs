@@ -1,10 +1,13 @@
 //! Baking a 60-second timeline at 60 fps onto an ARKit-52 face of three meshes
-//! (head with all 52 shapes, teeth and eyes sharing some), and the per-frame step alone.
+//! (head with all 52 shapes, teeth and eyes sharing some), and the per-frame step alone;
+//! the per-frame step of a VRM avatar driven through its presets, and the same
+//! minute as VRM Animation (`.vrma`).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use mien_core::{Channel, Frame, Viseme};
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
-use mien_rig::{Face, RigBinding, RigMap, bake};
+use mien_rig::{Face, RigBinding, RigMap, bake, write_vrma};
+use serde_json::json;
 
 /// A face with every ARKit name on the head, and the jaw and gaze on two more meshes.
 fn face() -> Face {
@@ -26,6 +29,35 @@ fn face() -> Face {
         ),
     ];
     Face::from_slice(&SyntheticFace::new(meshes).to_glb()).expect("the synthetic face loads")
+}
+
+/// A VRM 1.0 avatar whose 17 presets (every one but `neutral`) each bind two of its
+/// 34 targets, with names no shipped map knows, and whose looks are expressions.
+fn vrm_face() -> Face {
+    let names: Vec<String> = (0..34).map(|i| format!("Shape{i}")).collect();
+    let names: Vec<&str> = names.iter().map(String::as_str).collect();
+    let presets: serde_json::Map<String, serde_json::Value> = mien_rig::vrm::VrmPreset::ALL
+        .iter()
+        .filter(|p| **p != mien_rig::vrm::VrmPreset::Neutral)
+        .enumerate()
+        .map(|(i, p)| {
+            let binds = json!([{"node": 0, "index": 2 * i, "weight": 1.0},
+                               {"node": 0, "index": 2 * i + 1, "weight": 0.5}]);
+            (
+                p.name().to_owned(),
+                json!({"morphTargetBinds": binds, "overrideMouth": "blend"}),
+            )
+        })
+        .collect();
+    let face = SyntheticFace {
+        extensions: Some(json!({"VRMC_vrm": {
+            "specVersion": "1.0",
+            "lookAt": {"type": "expression"},
+            "expressions": {"preset": presets},
+        }})),
+        ..SyntheticFace::new(vec![SyntheticMesh::new("body", &names)])
+    };
+    Face::from_slice(&face.to_glb()).expect("the synthetic VRM avatar loads")
 }
 
 /// 60 s at 60 fps of every channel and viseme moving.
@@ -68,6 +100,19 @@ fn bench(c: &mut Criterion) {
                 .weights(std::hint::black_box(&frames[1234]), &mut weights)
                 .expect("fits")
         })
+    });
+    let vrm = vrm_face();
+    let vrm_binding = RigBinding::automatic(&vrm).expect("the avatar binds");
+    let mut weights = vec![0.0f32; vrm_binding.weight_count()];
+    c.bench_function("weights of one frame (VRM avatar, 17 presets)", |b| {
+        b.iter(|| {
+            vrm_binding
+                .weights(std::hint::black_box(&frames[1234]), &mut weights)
+                .expect("fits")
+        })
+    });
+    c.bench_function("vrma 60 s at 60 fps", |b| {
+        b.iter(|| write_vrma(std::hint::black_box(&frames), 60.0, "bench").expect("writes"))
     });
 }
 
