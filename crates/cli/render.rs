@@ -32,8 +32,8 @@ const CONTACT_COLUMNS: u32 = 4;
     long_about = "Render a timeline's characters frame by frame, side by side (each with its own face and \
 framing), headless on the GPU (or Mesa's llvmpipe).\n\n\
 The output folder (default out/<timeline stem>/) gets frames/000000.png …, contact.png (evenly spaced frames with \
-their times, to look at), animation.glb and channels.csv (as `mien bake` writes them: per character in a \
-subfolder when there are several), and preview.mp4 with every voice when ffmpeg is on the PATH. The face is \
+their times, to look at), animation.glb and channels.csv (as `mien bake` writes them, with animation.vrma for a \
+VRM avatar: per character in a subfolder when there are several), and preview.mp4 with every voice when ffmpeg is on the PATH. The face is \
 --face, else the character's `face` in the timeline, else the shipped head; --map, else the character's `map`, \
 else the shipped rig maps drive it. Each face is turned upright and toward the camera whatever axes its file \
 uses (from its targets: the eyes above the mouth; else a head bone; else node transforms) and framed on the head; \
