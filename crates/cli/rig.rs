@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use mien_files::FileAccess;
+use mien_rig::vrm::{VrmGroup, VrmOverride};
 use mien_rig::{ExpressionStatus, Face, Input, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
@@ -271,7 +272,29 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
             } else {
                 binds.join(", ")
             };
-            let _ = writeln!(t, "  {:<11} {how} -> {binds}", bound.preset.name());
+            let mut traits = Vec::new();
+            if let Some(declared) = vrm.expression(bound.preset) {
+                if declared.binary {
+                    traits.push("binary".to_owned());
+                }
+                for (group, what) in [
+                    (VrmGroup::Mouth, "mouth"),
+                    (VrmGroup::Blink, "blink"),
+                    (VrmGroup::LookAt, "look-at"),
+                ] {
+                    match declared.override_of(group) {
+                        VrmOverride::None => {}
+                        VrmOverride::Block => traits.push(format!("blocks the {what}")),
+                        VrmOverride::Blend => traits.push(format!("blends the {what}")),
+                    }
+                }
+            }
+            let traits = if traits.is_empty() {
+                String::new()
+            } else {
+                format!(" [{}]", traits.join(", "))
+            };
+            let _ = writeln!(t, "  {:<11} {how} -> {binds}{traits}", bound.preset.name());
         }
     }
     let _ = writeln!(t, "\ninputs (channel side or viseme -> mesh/target ×gain):");

@@ -748,6 +748,7 @@ impl RigBinding {
                 ));
             }
         }
+        out.extend(vrm_binding::override_warnings(&self.expression_steps));
         let bone_channels: Vec<Channel> = self
             .eye_bones
             .iter()

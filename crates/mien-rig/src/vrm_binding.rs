@@ -232,6 +232,55 @@ pub(crate) fn apply(steps: &[ExpressionStep], frame: &Frame, weights: &mut [f32]
     }
 }
 
+/// What a person should know of the driven presets' overrides: for each group that
+/// has driven presets (the vowels, the blinks, the looks), the other driven presets
+/// that stop it (`block`) or weaken it (`blend`) while they show.
+pub(crate) fn override_warnings(steps: &[ExpressionStep]) -> Vec<String> {
+    let mut out = Vec::new();
+    for group in VrmGroup::ALL {
+        if !steps.iter().any(|s| s.preset.group() == Some(group)) {
+            continue;
+        }
+        let (what, key) = match group {
+            VrmGroup::Mouth => ("vowels", "overrideMouth"),
+            VrmGroup::Blink => ("blinks", "overrideBlink"),
+            VrmGroup::LookAt => ("looks", "overrideLookAt"),
+        };
+        let by = |kind: VrmOverride| -> Vec<&str> {
+            steps
+                .iter()
+                .filter(|s| s.preset.group() != Some(group) && s.overrides[group.index()] == kind)
+                .map(|s| s.preset.name())
+                .collect()
+        };
+        let (block, blend) = (by(VrmOverride::Block), by(VrmOverride::Blend));
+        let one = |names: &[&str], single: &'static str, plural: &'static str| {
+            if names.len() == 1 { single } else { plural }
+        };
+        let mut segments = Vec::new();
+        if !block.is_empty() {
+            segments.push(format!(
+                "{} {} the {what} while {} (`{key}: block`)",
+                block.join(", "),
+                one(&block, "stops", "stop"),
+                one(&block, "it shows", "they show"),
+            ));
+        }
+        if !blend.is_empty() {
+            segments.push(format!(
+                "{} {} the {what} by {} weight (`{key}: blend`)",
+                blend.join(", "),
+                one(&blend, "weakens", "weaken"),
+                one(&blend, "its", "their"),
+            ));
+        }
+        if !segments.is_empty() {
+            out.push(format!("the avatar's VRM {}", segments.join("; ")));
+        }
+    }
+    out
+}
+
 /// Every input the preset steps read.
 pub(crate) fn inputs(steps: &[ExpressionStep]) -> impl Iterator<Item = Input> + '_ {
     steps.iter().flat_map(|s| s.terms.iter().map(|(i, _)| *i))

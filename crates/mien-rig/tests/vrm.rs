@@ -132,6 +132,14 @@ fn overrides_and_binary_presets_follow_vrm_1_0() {
     // A smile that blocks the vowels stops them while it shows at all.
     let face = vrm1(preset(1.0, json!({"overrideMouth": "block"})), aa.clone());
     let binding = RigBinding::automatic(&face).unwrap();
+    assert!(
+        binding.warnings().contains(
+            &"the avatar's VRM happy stops the vowels while it shows (`overrideMouth: block`)"
+                .to_owned()
+        ),
+        "{:?}",
+        binding.warnings()
+    );
     let w = weights(&binding, &talking_smile());
     assert_eq!((w[0], w[1]), (0.5, 0.0), "{w:?}");
     let mut jaw_only = Frame::NEUTRAL;
@@ -140,7 +148,16 @@ fn overrides_and_binary_presets_follow_vrm_1_0() {
 
     // One that blends weakens them by its weight: 0.8 × (1 − 0.5).
     let face = vrm1(preset(1.0, json!({"overrideMouth": "blend"})), aa.clone());
-    let w = weights(&RigBinding::automatic(&face).unwrap(), &talking_smile());
+    let binding = RigBinding::automatic(&face).unwrap();
+    assert!(
+        binding.warnings().contains(
+            &"the avatar's VRM happy weakens the vowels by its weight (`overrideMouth: blend`)"
+                .to_owned()
+        ),
+        "{:?}",
+        binding.warnings()
+    );
+    let w = weights(&binding, &talking_smile());
     assert!(close(&w[..2], &[0.5, 0.4]), "{w:?}");
 
     // A binary vowel: 0.8 shows as 1, and weakened at all, not at all; 0.4 as 0.
