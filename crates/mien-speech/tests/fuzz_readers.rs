@@ -88,6 +88,24 @@ fn deep_nesting_is_a_clean_error_in_every_reader() {
 }
 
 #[test]
+fn quoted_words_of_the_file_are_not_mien_s_own() {
+    // A mutation once made the token `LowerRawerRaiseBottomLip`: the message quotes
+    // it, and quoting the file names no Rust type; mien's own words still must not.
+    check_error(
+        "targets.ron",
+        "targets.ron:22:92: unknown channel `LowerRawerRaiseBotto…`",
+    )
+    .unwrap();
+    assert!(
+        check_error(
+            "t.ron",
+            "t.ron:1:2: invalid type: map, expected struct RawMap"
+        )
+        .is_err()
+    );
+}
+
+#[test]
 fn wrong_shapes_name_no_rust_types() {
     for text in WRONG_SHAPES {
         let e = VisemeMaps::builtin()

@@ -158,10 +158,13 @@ pub fn check_error(file: &str, printed: &str) -> Result<(), TestCaseError> {
         message.starts_with(' ') && message.trim().len() > 1,
         "no message: {printed}"
     );
+    // What the file itself says is quoted in backticks (`LowerRawerRaiseBotto…`, a
+    // token the mutation made): only mien's own words must name no Rust type.
+    let own: String = message.split('`').step_by(2).collect::<Vec<_>>().join("``");
     for internal in [
         "Raw", "struct ", "enum ", "f64", "u32", "u64", "usize", "ron::", "serde",
     ] {
-        prop_assert!(!message.contains(internal), "`{internal}` in: {printed}");
+        prop_assert!(!own.contains(internal), "`{internal}` in: {printed}");
     }
     Ok(())
 }
