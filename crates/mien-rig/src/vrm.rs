@@ -391,12 +391,51 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
             up: range("rangeMapVerticalUp"),
         }
     });
+    // The licence: modification defaults to prohibited, redistribution to not allowed.
+    let meta = vrm.get("meta");
+    let modification = meta
+        .and_then(|m| m.get("modification"))
+        .and_then(Value::as_str)
+        .unwrap_or("prohibited");
+    let redistribution = meta
+        .and_then(|m| m.get("allowRedistribution"))
+        .and_then(Value::as_bool)
+        .unwrap_or(false);
+    let url = meta
+        .and_then(|m| m.get("licenseUrl"))
+        .and_then(Value::as_str);
+    let mut limits = Vec::new();
+    if modification == "prohibited" {
+        limits.push("modification prohibited".to_owned());
+    } else if modification == "allowModification" {
+        limits.push("modified copies not to be redistributed".to_owned());
+    }
+    if !redistribution {
+        limits.push("redistribution not allowed".to_owned());
+    }
+    licence_warning(&limits, url, warnings);
     Vrm {
         version: "1.0",
         expressions,
         eyes,
         look_ranges,
     }
+}
+
+/// The warning for an avatar whose licence `limits` what may be done with copies of
+/// it (a bake's `animation.glb` is one), naming the licence's `url`.
+fn licence_warning(limits: &[String], url: Option<&str>, warnings: &mut Vec<String>) {
+    if limits.is_empty() {
+        return;
+    }
+    let url = url.filter(|u| !u.is_empty()).map_or_else(String::new, |u| {
+        format!(", {}", mien_core::escape_control(u))
+    });
+    warnings.push(format!(
+        "the VRM licence says {}{url}: the animation.glb a bake writes is a modified copy of \
+         the avatar, so share it only as the licence allows (animation.vrma holds nothing of the avatar)",
+        limits.join(" and ")
+    ));
 }
 
 /// VRM 0.x: `blendShapeMaster.blendShapeGroups[{presetName, binds[{mesh, index,
@@ -476,6 +515,17 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
             up: range("lookAtVerticalUp"),
         }
     });
+    let meta = vrm.get("meta");
+    let licence = meta
+        .and_then(|m| m.get("licenseName"))
+        .and_then(Value::as_str)
+        .unwrap_or("");
+    if licence == "Redistribution_Prohibited" {
+        let url = meta
+            .and_then(|m| m.get("otherLicenseUrl"))
+            .and_then(Value::as_str);
+        licence_warning(&["redistribution prohibited".to_owned()], url, warnings);
+    }
     Vrm {
         version: "0.x",
         expressions,
@@ -598,9 +648,13 @@ mod tests {
                 .binds
                 .is_empty()
         );
-        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert_eq!(warnings.len(), 3, "{warnings:?}");
         assert!(warnings[0].contains("lookLeft.morphTargetBinds[0]: node 0 shows no mesh"));
         assert!(warnings[1].contains("mesh 0 has 4 morph targets, not a target 9"));
+        // No `meta`: VRM 1.0's defaults, modification prohibited and no redistribution.
+        assert!(warnings[2].starts_with(
+            "the VRM licence says modification prohibited and redistribution not allowed: the animation.glb"
+        ));
         let ranges = vrm.look_ranges.expect("expression looks");
         assert_eq!(ranges.horizontal.per_degree(), 0.5 / 45.0);
         assert_eq!(ranges.up, VrmRange::DEFAULT);
@@ -636,6 +690,41 @@ mod tests {
         assert_eq!(warnings.len(), 2, "{warnings:?}");
         assert!(warnings[0].contains("binds[0]: mesh 3 is not in the file"));
         assert!(warnings[1].contains("a second `joy`"));
+    }
+
+    #[test]
+    fn a_licence_that_limits_copies_is_named() {
+        let vrm1 = |meta: Value| doc(json!({"extensions": {"VRMC_vrm": {"meta": meta}}}));
+        let mut warnings = Vec::new();
+        read(
+            &vrm1(
+                json!({"modification": "allowModificationRedistribution", "allowRedistribution": true}),
+            ),
+            &shape(),
+            &mut warnings,
+        );
+        assert!(warnings.is_empty(), "{warnings:?}");
+        read(
+            &vrm1(
+                json!({"modification": "allowModification", "allowRedistribution": true,
+                         "licenseUrl": "https://example.org/l"}),
+            ),
+            &shape(),
+            &mut warnings,
+        );
+        assert_eq!(warnings.len(), 1);
+        assert!(
+            warnings[0].starts_with(
+                "the VRM licence says modified copies not to be redistributed, https://example.org/l:"
+            ),
+            "{warnings:?}"
+        );
+        let vrm0 = doc(
+            json!({"extensions": {"VRM": {"meta": {"licenseName": "Redistribution_Prohibited"}}}}),
+        );
+        warnings.clear();
+        read(&vrm0, &shape(), &mut warnings);
+        assert!(warnings[0].starts_with("the VRM licence says redistribution prohibited:"));
     }
 
     #[test]
