@@ -31,7 +31,7 @@ use crate::eye_bones::EyeSide;
 use crate::rig_map::{Input, RigMap};
 use crate::target_name::key;
 use crate::vrm::VrmPreset;
-use crate::vrm_binding::{self, BoundExpression, ExpressionStatus, ExpressionStep};
+use crate::vrm_binding::{self, BoundExpression, ExpressionStep};
 use crate::{BindError, Face, WeightBufferError};
 
 /// The regions whose ARKit targets can form speech: with any of them, a face is
@@ -342,24 +342,7 @@ impl RigBinding {
             }
             pending.push((mesh, targets));
         }
-        // The regions that targets driven by name move, and the map of each.
-        let mut taken: Vec<(Region, String)> = Vec::new();
-        for drive in pending.iter().flat_map(|(_, targets)| {
-            targets.iter().flat_map(|t| match &t.status {
-                TargetStatus::Driven(drives) => drives.as_slice(),
-                _ => &[],
-            })
-        }) {
-            let regions = match drive.input {
-                Input::Channel(c, _) => vec![c.region()],
-                Input::Viseme(_) => vec![Region::Jaw, Region::Lips],
-            };
-            for region in regions {
-                if !taken.iter().any(|(r, _)| *r == region) {
-                    taken.push((region, drive.map.clone()));
-                }
-            }
-        }
+        let taken = vrm_binding::taken_regions(pending.iter().flat_map(|(_, targets)| targets));
         let preset_drives = |preset: VrmPreset| -> Vec<Drive> {
             let name = format!("vrm:{}", preset.name());
             let mut drives = Vec::new();
@@ -426,26 +409,10 @@ impl RigBinding {
                     .count();
             }
         }
-        // The targets the driven presets move.
-        for bound in &expressions {
-            if !matches!(bound.status, ExpressionStatus::Driven(_)) {
-                continue;
-            }
-            for b in &bound.binds {
-                let Some(target) = pending
-                    .iter_mut()
-                    .find(|(m, _)| m.index == b.mesh)
-                    .and_then(|(_, targets)| targets.get_mut(b.target))
-                else {
-                    continue;
-                };
-                match &mut target.status {
-                    TargetStatus::Expressions(list) => list.push((bound.preset, b.weight)),
-                    TargetStatus::Driven(_) => {}
-                    other => *other = TargetStatus::Expressions(vec![(bound.preset, b.weight)]),
-                }
-            }
-        }
+        vrm_binding::mark_targets(
+            &expressions,
+            pending.iter_mut().map(|(m, targets)| (m.index, targets)),
+        );
         let mut meshes = Vec::new();
         let mut terms = Vec::new();
         let mut weight_count = 0;

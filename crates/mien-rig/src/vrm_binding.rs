@@ -6,7 +6,7 @@
 use mien_core::{Frame, Region};
 
 use crate::Face;
-use crate::binding::Drive;
+use crate::binding::{BoundTarget, Drive, TargetStatus};
 use crate::eye_bones;
 use crate::rig_map::Input;
 use crate::vrm::{MorphBind, VrmExpression, VrmGroup, VrmOverride, VrmPreset};
@@ -130,6 +130,57 @@ pub(crate) fn resolve(face: &Face, context: &Context<'_>) -> Vec<BoundExpression
         }
     }
     bound
+}
+
+/// The regions that `targets` driven by name move, each with the map that drives it
+/// first (a viseme moves the jaw and lips).
+pub(crate) fn taken_regions<'a>(
+    targets: impl Iterator<Item = &'a BoundTarget>,
+) -> Vec<(Region, String)> {
+    let mut taken: Vec<(Region, String)> = Vec::new();
+    for drive in targets.flat_map(|t| match &t.status {
+        TargetStatus::Driven(drives) => drives.as_slice(),
+        _ => &[],
+    }) {
+        let regions = match drive.input {
+            Input::Channel(c, _) => vec![c.region()],
+            Input::Viseme(_) => vec![Region::Jaw, Region::Lips],
+        };
+        for region in regions {
+            if !taken.iter().any(|(r, _)| *r == region) {
+                taken.push((region, drive.map.clone()));
+            }
+        }
+    }
+    taken
+}
+
+/// Marks the targets the driven presets of `bound` move, in `meshes` (each mesh's
+/// index and targets): moved by those presets, with each bind's weight.
+pub(crate) fn mark_targets<'a>(
+    bound: &[BoundExpression],
+    meshes: impl Iterator<Item = (usize, &'a mut Vec<BoundTarget>)>,
+) {
+    let mut meshes: Vec<(usize, &mut Vec<BoundTarget>)> = meshes.collect();
+    for expression in bound {
+        if !matches!(expression.status, ExpressionStatus::Driven(_)) {
+            continue;
+        }
+        for b in &expression.binds {
+            let Some(target) = meshes
+                .iter_mut()
+                .find(|(m, _)| *m == b.mesh)
+                .and_then(|(_, targets)| targets.get_mut(b.target))
+            else {
+                continue;
+            };
+            match &mut target.status {
+                TargetStatus::Expressions(list) => list.push((expression.preset, b.weight)),
+                TargetStatus::Driven(_) => {}
+                other => *other = TargetStatus::Expressions(vec![(expression.preset, b.weight)]),
+            }
+        }
+    }
 }
 
 /// A look's drives scaled by the file's range map: a gaze channel at 100 % is the
