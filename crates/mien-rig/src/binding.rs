@@ -677,10 +677,13 @@ impl RigBinding {
                     "{}: {} {} at rest: {}",
                     mesh.label,
                     unmapped.len(),
-                    if unmapped.len() == 1 {
-                        "target matches no rig map and stays"
-                    } else {
-                        "targets match no rig map and stay"
+                    match (unmapped.len() == 1, self.expressions.is_empty()) {
+                        (true, true) => "target matches no rig map and stays",
+                        (false, true) => "targets match no rig map and stay",
+                        (true, false) =>
+                            "target matches no rig map, no VRM preset moves it, and it stays",
+                        (false, false) =>
+                            "targets match no rig map, no VRM preset moves them, and they stay",
                     },
                     unmapped.join(", ")
                 ));
