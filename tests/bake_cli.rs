@@ -198,7 +198,7 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
     assert!(one.join("animation.glb").is_file() && !one.join("Ben").exists());
 
     // A face with its own target names: refused without a map, driven with one.
-    let face = SyntheticFace::new(vec![SyntheticMesh::new("head", &["MouthOpen", "SmileL"])]);
+    let face = SyntheticFace::new(vec![SyntheticMesh::new("head", &["OpenMouth", "SmileL"])]);
     let face_path = dir.join("own.glb");
     std::fs::write(&face_path, face.to_glb()).unwrap();
     let map_path = dir.join("own_map.ron");
@@ -209,7 +209,7 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
     name: "own",
     prefixes: [],
     entries: [
-        (target: "MouthOpen", channel: OpenCloseJaw, side: negative, gain: 1.0),
+        (target: "OpenMouth", channel: OpenCloseJaw, side: negative, gain: 1.0),
         (target: "SmileL", channel: LowerRaiseMouthCornerLeft, side: positive, gain: 1.0),
     ],
 )"#,

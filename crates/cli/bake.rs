@@ -21,7 +21,7 @@ viewer, engine or Blender) and channels.csv (as `mien play` writes it) into the 
 (or one --character) they lie at the folder's root; with several, each character's are in a subfolder named after \
 it (`Ana/animation.glb`, `Ana/channels.csv`), since each may have its own face. The face is --face, else the \
 character's `face` in the timeline, else the shipped head (assets/faces/head.glb, built into mien). Faces with \
-ARKit-52, Oculus-viseme or VRoid (Fcl_...) target names need no configuration (eyes that the skeleton's eye bones \
+ARKit-52, Oculus-viseme, VRoid (Fcl_...) or Ready Player Me (mouthSmile, eyesClosed, ...) target names need no configuration (eyes that the skeleton's eye bones \
 turn are baked as those bones' rotations), nor do VRM avatars (.vrm), driven through the preset expressions they \
 declare; any other face needs a rig map (--map, or the character's `map` in the timeline). A VRM avatar also gets \
 animation.vrma (VRM Animation: its presets' weights and the gaze), which VRM runtimes such as three-vrm and UniVRM \

@@ -38,7 +38,8 @@ maps: assets/rigs/arkit52.ron for ARKit 52 blend shapes (eyeBlinkLeft, eyeBlink_
 has no ARKit jaw or lip targets that move (or its jawOpen moves nothing while its viseme targets move), \
 assets/rigs/oculus15.ron for the 15 Oculus visemes (viseme_aa, aa, I/O/U), which then carry speech; and \
 assets/rigs/vroid.ron for VRoid Studio's expression shapes (Fcl_BRW_Angry, Fcl_EYE_Joy_L, Fcl_MTH_A, ...) in the \
-regions where no ARKit target moves, their jaw and lips only where no visemes carry speech; and for a VRM avatar \
+regions where no ARKit target moves, their jaw and lips only where no visemes carry speech; assets/rigs/rpm.ron \
+for Ready Player Me's own shapes (mouthSmile, eyesClosed, mouthOpen), by the same rule; and for a VRM avatar \
 (a .vrm, VRM 1.0 or 0.x), assets/rigs/vrm.ron for the preset expressions the file declares (happy, aa, blinkLeft, \
 lookUp, ...: the targets they bind may have any names) in the regions no target named for another map moves. The \
 \"rig maps\" lines say which were used and why; a VRM avatar's presets are listed with what drives each, or why it \

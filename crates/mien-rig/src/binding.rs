@@ -17,7 +17,9 @@
 //! move, in each region where no ARKit target moves (a model with both, such as a
 //! "Perfect Sync" VRoid face, has ARKit shapes made for tracking: they drive), and
 //! its jaw and lips only where no viseme targets carry speech; so no region is moved
-//! by two shapes of the same kind. A VRM avatar's declared preset expressions
+//! by two shapes of the same kind. The Ready Player Me map (its avatars' own
+//! `mouthSmile`, `eyesClosed` and `mouthOpen`) drives a face by the same rule. A VRM
+//! avatar's declared preset expressions
 //! (`vrm:happy`, `vrm:aa`, …: the VRM map) drive the targets the file binds to them,
 //! each preset only where none of its targets is driven by name and, with the
 //! shipped maps, no target driven by name moves its regions (see `vrm_binding`). A
@@ -227,7 +229,21 @@ impl RigBinding {
             unused_reason: String::new(),
             resting,
         };
-        let vroid = vroid_use(face, &arkit, use_visemes && visemes > 0);
+        let visemes_speak = use_visemes && visemes > 0;
+        let vroid = region_map_use(
+            face,
+            RigMap::vroid(),
+            "VRoid expression shapes",
+            &arkit,
+            visemes_speak,
+        );
+        let rpm = region_map_use(
+            face,
+            RigMap::rpm(),
+            "Ready Player Me shapes",
+            &arkit,
+            visemes_speak,
+        );
         let vrm = MapUse {
             map: RigMap::vrm(),
             used: face.vrm().is_some(),
@@ -255,6 +271,7 @@ impl RigBinding {
                     resting: Vec::new(),
                 },
                 vroid,
+                rpm,
                 vrm,
             ],
         )
@@ -703,6 +720,10 @@ impl RigBinding {
                     "oculus15" => ("viseme target".to_owned(), "viseme targets".to_owned()),
                     "arkit52" => ("ARKit target".to_owned(), "ARKit targets".to_owned()),
                     "vroid" => ("VRoid shape".to_owned(), "VRoid shapes".to_owned()),
+                    "rpm" => (
+                        "Ready Player Me shape".to_owned(),
+                        "Ready Player Me shapes".to_owned(),
+                    ),
                     other => (format!("target of {other}"), format!("targets of {other}")),
                 };
                 let (noun, verb) = if names.len() == 1 {
@@ -791,10 +812,17 @@ fn matches_of(face: &Face, map: &RigMap) -> usize {
         .count()
 }
 
-/// How the VRoid map drives `face`: where its shapes move, in the regions where none
-/// of `arkit`'s targets (those it does not rest) moves, and in the jaw and lips only
-/// where `visemes_speak` is false.
-fn vroid_use(face: &Face, arkit: &MapUse, visemes_speak: bool) -> MapUse {
+/// How a map of region looks (the VRoid map, `noun` "VRoid expression shapes"; the
+/// Ready Player Me map, "Ready Player Me shapes") drives `face`: where its shapes
+/// move, in the regions where none of `arkit`'s targets (those it does not rest)
+/// moves, and in the jaw and lips only where `visemes_speak` is false.
+fn region_map_use(
+    face: &Face,
+    map: RigMap,
+    noun: &str,
+    arkit: &MapUse,
+    visemes_speak: bool,
+) -> MapUse {
     let in_region = |region: Region| move |input: Input| matches!(input, Input::Channel(c, _) if c.region() == region);
     let arkit_rests = arkit.resting_regions();
     let by_arkit: Vec<Region> = Region::ALL
@@ -817,25 +845,25 @@ fn vroid_use(face: &Face, arkit: &MapUse, visemes_speak: bool) -> MapUse {
     if visemes_speak {
         resting.push((SPEECH_REGIONS, "the face's visemes carry speech".to_owned()));
     }
-    let mut vroid = MapUse {
-        map: RigMap::vroid(),
+    let mut region_map = MapUse {
+        map,
         used: false,
         reason: String::new(),
-        unused_reason: "its VRoid shapes move nothing".to_owned(),
+        unused_reason: format!("its {noun} move nothing"),
         resting,
     };
-    let rests = vroid.resting_regions();
-    let moving = moving_matches(face, &vroid.map, |_| true);
+    let rests = region_map.resting_regions();
+    let moving = moving_matches(face, &region_map.map, |_| true);
     let free = moving_matches(
         face,
-        &vroid.map,
+        &region_map.map,
         |input| matches!(input, Input::Channel(c, _) if !rests.contains(c.region())),
     );
-    vroid.used = moving > 0;
-    vroid.reason = if moving == 0 {
+    region_map.used = moving > 0;
+    region_map.reason = if moving == 0 {
         "no target of the face matches that moves".to_owned()
     } else {
-        let mut reason = format!("the face has {moving} VRoid expression shapes that move");
+        let mut reason = format!("the face has {moving} {noun} that move");
         if !by_arkit.is_empty() {
             let names: Vec<String> = by_arkit.iter().map(prose).collect();
             reason.push_str(&format!(
@@ -851,7 +879,7 @@ fn vroid_use(face: &Face, arkit: &MapUse, visemes_speak: bool) -> MapUse {
         }
         reason
     };
-    vroid
+    region_map
 }
 
 /// How many of the face's targets that move `map` drives from an input that

@@ -3,7 +3,8 @@
 //!
 //! The shipped maps are `assets/rigs/arkit52.ron` (the ARKit 52 blend shapes),
 //! `assets/rigs/oculus15.ron` (the 15 Oculus visemes), `assets/rigs/vroid.ron`
-//! (VRoid Studio's `Fcl_` expression shapes) and `assets/rigs/vrm.ron` (the preset
+//! (VRoid Studio's `Fcl_` expression shapes), `assets/rigs/rpm.ron` (Ready Player Me's
+//! own `mouthSmile`, `eyesClosed`, `mouthOpen`) and `assets/rigs/vrm.ron` (the preset
 //! expressions a VRM avatar declares, as `vrm:happy`); their comments document the format. A user's map in the same format replaces them.
 
 use std::collections::BTreeSet;
@@ -19,6 +20,8 @@ pub const ARKIT52_RON: &str = include_str!("../../../assets/rigs/arkit52.ron");
 pub const OCULUS15_RON: &str = include_str!("../../../assets/rigs/oculus15.ron");
 /// The text of the shipped VRoid map.
 pub const VROID_RON: &str = include_str!("../../../assets/rigs/vroid.ron");
+/// The shipped Ready Player Me map's text (`assets/rigs/rpm.ron`): its avatars' own shapes.
+pub const RPM_RON: &str = include_str!("../../../assets/rigs/rpm.ron");
 /// The shipped VRM map's text (`assets/rigs/vrm.ron`): the presets a VRM avatar declares.
 pub const VRM_RON: &str = include_str!("../../../assets/rigs/vrm.ron");
 /// The version of the rig-map format this build reads.
@@ -122,6 +125,13 @@ impl RigMap {
         // The embedded file is checked by the tests; reading it cannot fail.
         RigMap::from_ron("assets/rigs/vroid.ron", VROID_RON)
             .expect("the embedded VRoid map is valid")
+    }
+
+    /// The shipped map for Ready Player Me avatars' own shapes (`mouthSmile`, `eyesClosed`, `mouthOpen`).
+    pub fn rpm() -> RigMap {
+        // The embedded file is checked by the tests; reading it cannot fail.
+        RigMap::from_ron("assets/rigs/rpm.ron", RPM_RON)
+            .expect("the embedded Ready Player Me map is valid")
     }
 
     /// The shipped map for the preset expressions a VRM avatar declares (`vrm:happy`, …).

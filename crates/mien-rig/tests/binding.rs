@@ -220,7 +220,7 @@ fn a_face_with_eye_targets_and_viseme_mouth_uses_both_maps() {
         binding
             .maps()
             .iter()
-            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
+            .filter(|m| !["vroid", "rpm", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used)
     );
     let mut frame = Frame::NEUTRAL;
@@ -316,7 +316,7 @@ fn corner_shapes_alone_leave_speech_to_the_viseme_targets() {
         binding
             .maps()
             .iter()
-            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
+            .filter(|m| !["vroid", "rpm", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used),
         "{:?}",
         binding.maps()
@@ -341,7 +341,7 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
         binding
             .maps()
             .iter()
-            .filter(|m| !["vroid", "vrm"].contains(&m.name.as_str()))
+            .filter(|m| !["vroid", "rpm", "vrm"].contains(&m.name.as_str()))
             .all(|m| m.used),
         "{:?}",
         binding.maps()
@@ -547,4 +547,80 @@ fn a_map_whose_every_match_rests_says_why_in_its_error() {
         ),
         "{error}"
     );
+}
+
+/// Ready Player Me's own shapes, in the order its avatars carry them.
+const RPM_DEFAULT: [&str; 5] = [
+    "mouthOpen",
+    "mouthSmile",
+    "eyesClosed",
+    "eyesLookUp",
+    "eyesLookDown",
+];
+
+#[test]
+fn a_ready_player_me_avatar_smiles_and_blinks_beside_its_visemes() {
+    let mut names: Vec<&str> = OCULUS.to_vec();
+    names.extend(RPM_DEFAULT);
+    let face = face(vec![SyntheticMesh::new("Wolf3D_Head", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let rpm = binding.maps().iter().find(|m| m.name == "rpm").unwrap();
+    assert!(rpm.used, "{rpm:?}");
+    let mut frame = Frame::NEUTRAL;
+    frame.visemes[Viseme::Aa.index()] = 0.6;
+    frame[Channel::OpenCloseJaw] = -45.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 40.0;
+    frame[Channel::LowerRaiseMouthCornerRight] = 40.0;
+    frame[Channel::CloseEyelidTopLeft] = 100.0;
+    frame[Channel::CloseEyelidTopRight] = 100.0;
+    let w = weights(&binding, &frame);
+    // The visemes speak (aa 0.6); mouthOpen rests, the smile 0.76, the blink whole.
+    assert!(
+        close(
+            &w[10..],
+            &[0.6, 0.0, 0.0, 0.0, 0.0, 0.0, 0.76, 1.0, 0.0, 0.0]
+        ),
+        "{w:?}"
+    );
+    let status = |i: usize| &binding.meshes()[0].targets[i].status;
+    assert!(matches!(status(15), TargetStatus::NotChosen { map, reason }
+        if map == "rpm" && reason == "the face's visemes carry speech"));
+    assert!(matches!(status(18), TargetStatus::WithoutChannel { map } if map == "rpm"));
+}
+
+#[test]
+fn a_ready_player_me_avatar_without_visemes_speaks_through_its_open_mouth() {
+    // Its own five shapes alone: before the map, no map matched and it could not be driven.
+    let face = face(vec![SyntheticMesh::new("Wolf3D_Head", &RPM_DEFAULT)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -45.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = -30.0;
+    assert!(
+        close(&weights(&binding, &frame), &[0.45, 0.0, 0.0, 0.0, 0.0]),
+        "{:?}",
+        weights(&binding, &frame)
+    );
+}
+
+#[test]
+fn arkit_shapes_keep_their_regions_on_a_ready_player_me_avatar() {
+    // An avatar downloaded with ARKit shapes and its own: ARKit's smile and blink drive.
+    let mut names: Vec<&str> = RPM_DEFAULT.to_vec();
+    names.extend([
+        "jawOpen",
+        "mouthSmileLeft",
+        "mouthSmileRight",
+        "eyeBlinkLeft",
+        "eyeBlinkRight",
+    ]);
+    let face = face(vec![SyntheticMesh::new("Wolf3D_Head", &names)]);
+    let binding = RigBinding::automatic(&face).unwrap();
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -45.0;
+    frame[Channel::LowerRaiseMouthCornerLeft] = 40.0;
+    frame[Channel::CloseEyelidTopLeft] = 100.0;
+    let w = weights(&binding, &frame);
+    assert_eq!(&w[..3], &[0.0, 0.0, 0.0], "{w:?}");
+    assert!(w[5] > 0.4 && w[6] > 0.7 && w[8] == 1.0, "{w:?}");
 }

@@ -462,3 +462,22 @@ fn each_emotion_chooses_its_own_vrm_preset() {
         &["vrm:happy", "vrm:sad", "vrm:angry"],
     );
 }
+
+/// A Ready Player Me avatar's own shapes: joy smiles, the other emotions do not, and
+/// no emotion closes the eyes as a blink does.
+#[test]
+fn only_joy_smiles_on_a_ready_player_me_avatar() {
+    let rpm = RigMap::rpm();
+    check_through(&rpm, "joy=100", &["mouthSmile"], 0.95, &["eyesClosed"]);
+    for mix in [
+        "sadness=100",
+        "fear=100",
+        "anger=100",
+        "disgust=100",
+        "surprise=100",
+    ] {
+        check_through(&rpm, mix, &[], 0.0, &["mouthSmile"]);
+        let (w, _) = weights_through(&rpm, mix);
+        assert!(w["eyesClosed"] < 0.25, "{mix}: {}", show(mix, &w));
+    }
+}
