@@ -36,7 +36,7 @@ enum RigCommand {
 The face is a .glb, a .gltf (buffers in data URIs or files beside it) or a VRM avatar (.vrm). Without --map, mien picks its shipped \
 maps: assets/rigs/arkit52.ron for ARKit 52 blend shapes (eyeBlinkLeft, eyeBlink_L, any case) and, when the face \
 has no ARKit jaw or lip targets that move (or its jawOpen moves nothing while its viseme targets move), \
-assets/rigs/oculus15.ron for the 15 Oculus visemes (viseme_aa, aa, I/O/U), which then carry speech; and \
+assets/rigs/oculus15.ron for the 15 Oculus visemes (viseme_aa, aa, I/O/U), which then carry speech; \
 assets/rigs/vroid.ron for VRoid Studio's expression shapes (Fcl_BRW_Angry, Fcl_EYE_Joy_L, Fcl_MTH_A, ...) in the \
 regions where no ARKit target moves, their jaw and lips only where no visemes carry speech; assets/rigs/rpm.ron \
 for Ready Player Me's own shapes (mouthSmile, eyesClosed, mouthOpen), by the same rule; and for a VRM avatar \
