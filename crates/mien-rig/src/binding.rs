@@ -414,16 +414,19 @@ impl RigBinding {
                 target_driven: &target_driven,
             },
         );
+        // A map matches the targets that the presets it names bind.
         if let Some(vrm) = face.vrm() {
             for (m, (map_use, idx)) in maps.iter().zip(&indexed).enumerate() {
-                matched[m] += vrm
+                let targets: BTreeSet<(usize, usize)> = vrm
                     .expressions
                     .iter()
                     .filter(|e| {
                         let name = format!("vrm:{}", e.preset.name());
                         idx.entries.contains_key(&key(&name, &map_use.map.prefixes))
                     })
-                    .count();
+                    .flat_map(|e| e.binds.iter().map(|b| (b.mesh, b.target)))
+                    .collect();
+                matched[m] += targets.len();
             }
         }
         vrm_binding::mark_targets(
