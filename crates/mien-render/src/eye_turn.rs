@@ -11,7 +11,9 @@
 //! is a ball about its bone; an eye whose front lies farther from its bone than
 //! half its width (a stylised eye, a flat iris over a shallow white, turned about
 //! a point deep in the head) turns by as much less, so that its front travels as
-//! far as a ball of its width would and the iris stays in the eye.
+//! far as a ball of its width would and the iris stays in the eye. A VRM avatar
+//! that declares how far its eye bones turn (its look-at range maps) turns them as
+//! it declares instead.
 
 use mien_core::Frame;
 use mien_rig::eye_bones::{EyeSide, EyeTurn, full_scale, quat_rotate};
@@ -47,15 +49,14 @@ fn slots(frame: &Frame) -> [f32; SLOTS] {
 }
 
 /// The eye's turn in the upright frame (+X the character's left, +Y up, +Z
-/// forward) at `scale` of the gaze model's full scale.
-fn upright_turn(side: EyeSide, scale: f32) -> EyeTurn {
-    let full = full_scale();
+/// forward) by `[yaw, pitch]` degrees at full scale.
+fn upright_turn(side: EyeSide, [yaw, pitch]: [f32; 2]) -> EyeTurn {
     EyeTurn {
         side,
         up: [0.0, 1.0, 0.0],
         left: [1.0, 0.0, 0.0],
-        yaw_full_deg: full.yaw_deg * scale,
-        pitch_full_deg: full.pitch_deg * scale,
+        yaw_full_deg: yaw,
+        pitch_full_deg: pitch,
     }
 }
 
@@ -72,19 +73,26 @@ fn turns(turn: &EyeTurn) -> [[f32; 4]; 4] {
 
 /// Adds the eye turns to every primitive with eye weights: `pivots` are the
 /// bones' points in the upright frame (by side), `slot_base` where the gaze
-/// weights start in the weight buffer; returns each eye's share of the full scale.
+/// weights start in the weight buffer, `declared` the full turn (yaw, pitch in
+/// degrees) the file declares for its eye bones, if it does (a VRM avatar's look-at
+/// ranges); returns each eye's full turn.
 pub(crate) fn add_turns(
     primitives: &mut [Primitive],
     eye_weights: &[Option<Vec<[f32; 2]>>],
     pivots: [Option<Vec3>; 2],
     slot_base: usize,
-) -> [f32; 2] {
-    let scales = EyeSide::BOTH.map(|side| {
-        pivots[side.index()].map_or(1.0, |c| {
-            ball_scale(primitives, eye_weights, side.index(), c)
+    declared: Option<[f32; 2]>,
+) -> [[f32; 2]; 2] {
+    let full = full_scale();
+    let degrees = EyeSide::BOTH.map(|side| {
+        declared.unwrap_or_else(|| {
+            let scale = pivots[side.index()].map_or(1.0, |c| {
+                ball_scale(primitives, eye_weights, side.index(), c)
+            });
+            [full.yaw_deg * scale, full.pitch_deg * scale]
         })
     });
-    let turns = EyeSide::BOTH.map(|side| turns(&upright_turn(side, scales[side.index()])));
+    let turns = EyeSide::BOTH.map(|side| turns(&upright_turn(side, degrees[side.index()])));
     // Only the eyes whose bones turn them (those with a pivot) count.
     let turned = |w: &[f32; 2]| {
         EyeSide::BOTH
@@ -125,7 +133,7 @@ pub(crate) fn add_turns(
         }
         p.gaze = Some((first, slot_base));
     }
-    scales
+    degrees
 }
 
 /// How a bake turns `binding`'s bone-turned eyes of `face`: about the face's own up
@@ -147,7 +155,7 @@ pub fn eye_turns(
         .map(|(side, _)| EyeTurn {
             up,
             left,
-            ..upright_turn(*side, geometry.eye_scales[side.index()])
+            ..upright_turn(*side, geometry.eye_degrees[side.index()])
         })
         .collect())
 }
@@ -195,7 +203,9 @@ mod tests {
 
     #[test]
     fn the_turns_move_forward_toward_the_left_right_up_and_down() {
-        let [left, right, up, down] = turns(&upright_turn(EyeSide::Left, 1.0));
+        let full = full_scale();
+        let [left, right, up, down] =
+            turns(&upright_turn(EyeSide::Left, [full.yaw_deg, full.pitch_deg]));
         let f = [0.0, 0.0, 1.0];
         let (l, r, u, d) = (
             quat_rotate(left, f),

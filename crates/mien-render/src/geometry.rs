@@ -174,8 +174,8 @@ pub(crate) struct Geometry {
     /// The rotation (rows: the character's left, up and forward, in the file's
     /// space) that turned the face upright.
     pub upright: [Vec3; 3],
-    /// Each eye's share of the full turn, for eyes that bones turn (left, right).
-    pub eye_scales: [f32; 2],
+    /// Each eye's full turn (yaw, pitch in degrees), for eyes that bones turn (left, right).
+    pub eye_degrees: [[f32; 2]; 2],
 }
 
 impl Geometry {
@@ -301,11 +301,16 @@ impl Geometry {
         let frame = orientation::make_upright(&mut primitives, binding, &model.nodes);
         let pivots = crate::eye_turn::pivots(face, binding)
             .map(|p| p.map(|p| frame.map(|row| math::dot(row, p))));
-        let eye_scales = crate::eye_turn::add_turns(
+        let declared = face
+            .vrm()
+            .and_then(|v| v.bone_ranges)
+            .map(|r| r.full_turn(mien_rig::eye_bones::full_scale()));
+        let eye_degrees = crate::eye_turn::add_turns(
             &mut primitives,
             &eye_weights,
             pivots,
             binding.weight_count(),
+            declared,
         );
         let mut face_bounds = Bounds::EMPTY;
         let mut scene_bounds = Bounds::EMPTY;
@@ -329,7 +334,7 @@ impl Geometry {
             scene_bounds,
             warnings,
             upright: frame,
-            eye_scales,
+            eye_degrees,
         })
     }
 }

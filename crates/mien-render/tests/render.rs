@@ -744,3 +744,34 @@ fn eyes_with_gaze_shapes_are_not_turned_by_their_bones() {
     let binding = RigBinding::automatic(&face).unwrap();
     assert!(binding.eye_bones().is_empty(), "{:?}", binding.eye_bones());
 }
+
+#[test]
+fn a_vrm_avatars_eye_bones_turn_as_its_look_at_declares() {
+    // A VRM avatar whose look-at ranges say 10° of bone at 90° of gaze (UniVRM's
+    // default) turns its eye 10 × 30 / 90 of yaw and 10 × 25 / 90 of pitch at the
+    // gaze model's full scale, not by the stylised-eye rule.
+    let mut face = SyntheticFace::bone_eyed("EyeLeft", "Bone_7");
+    let plain = Face::from_slice(&face.to_glb()).unwrap();
+    let joint = face.joint_node().unwrap();
+    let range = serde_json::json!({"inputMaxValue": 90.0, "outputScale": 10.0});
+    face.extensions = Some(serde_json::json!({"VRMC_vrm": {
+        "humanoid": {"humanBones": {"leftEye": {"node": joint}}},
+        "lookAt": {"type": "bone", "rangeMapHorizontalInner": range, "rangeMapHorizontalOuter": range,
+                   "rangeMapVerticalDown": range, "rangeMapVerticalUp": range},
+    }}));
+    let declared = Face::from_slice(&face.to_glb()).unwrap();
+    let turn = |f: &Face| {
+        let binding = RigBinding::automatic(f).unwrap();
+        let turns = mien_render::eye_turns(f, &binding).unwrap();
+        assert_eq!(turns.len(), 1, "one eye bone");
+        (turns[0].yaw_full_deg, turns[0].pitch_full_deg)
+    };
+    // The synthetic bone isn't named as an eye bone: only the humanoid finds it.
+    let binding = RigBinding::automatic(&plain).unwrap();
+    assert!(binding.eye_bones().is_empty());
+    let (yaw, pitch) = turn(&declared);
+    assert!(
+        (yaw - 10.0 / 3.0).abs() < 1e-4 && (pitch - 250.0 / 90.0).abs() < 1e-4,
+        "{yaw} {pitch}"
+    );
+}

@@ -278,6 +278,33 @@ pub struct VrmLookRanges {
     pub up: VrmRange,
 }
 
+/// The look-at ranges of a face whose eye bones turn its eyes: at `input_max_deg`
+/// degrees of gaze and beyond, the bone turns `output_scale` degrees.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VrmBoneRanges {
+    /// Each eye turned toward the nose.
+    pub inner: VrmRange,
+    /// Each eye turned away from the nose.
+    pub outer: VrmRange,
+    /// Down.
+    pub down: VrmRange,
+    /// Up.
+    pub up: VrmRange,
+}
+
+impl VrmBoneRanges {
+    /// How far the bones turn (yaw, pitch, in degrees) at the gaze model's `full`
+    /// scale: the file's ranges there, inner and outer averaged, and up and down (mien
+    /// turns an eye as far each way).
+    pub fn full_turn(&self, full: crate::eye_bones::FullScale) -> [f32; 2] {
+        let at = |r: VrmRange, deg: f32| r.per_degree() * deg.min(r.input_max_deg.max(0.001));
+        [
+            (at(self.inner, full.yaw_deg) + at(self.outer, full.yaw_deg)) / 2.0,
+            (at(self.up, full.pitch_deg) + at(self.down, full.pitch_deg)) / 2.0,
+        ]
+    }
+}
+
 /// What a VRM file declares about its face.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vrm {
@@ -289,6 +316,8 @@ pub struct Vrm {
     pub eyes: Vec<(EyeSide, usize)>,
     /// The look-at ranges, where the looks are expressions.
     pub look_ranges: Option<VrmLookRanges>,
+    /// The look-at ranges, where the eye bones turn the eyes and the file gives all four.
+    pub bone_ranges: Option<VrmBoneRanges>,
 }
 
 impl Vrm {
@@ -373,6 +402,23 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         })
         .collect();
     let look = vrm.get("lookAt");
+    let bone_ranges = (look.and_then(|l| l.get("type")).and_then(Value::as_str) == Some("bone"))
+        .then(|| {
+            let range = |key: &str| {
+                let r = look?.get(key)?;
+                Some(VrmRange {
+                    input_max_deg: number(r.get("inputMaxValue"))?,
+                    output_scale: number(r.get("outputScale"))?,
+                })
+            };
+            Some(VrmBoneRanges {
+                inner: range("rangeMapHorizontalInner")?,
+                outer: range("rangeMapHorizontalOuter")?,
+                down: range("rangeMapVerticalDown")?,
+                up: range("rangeMapVerticalUp")?,
+            })
+        })
+        .flatten();
     let look_ranges = (look.and_then(|l| l.get("type")).and_then(Value::as_str)
         == Some("expression"))
     .then(|| {
@@ -419,6 +465,7 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         expressions,
         eyes,
         look_ranges,
+        bone_ranges,
     }
 }
 
@@ -494,6 +541,27 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         })
         .collect();
     let first_person = vrm.get("firstPerson");
+    let bone_ranges = (first_person
+        .and_then(|f| f.get("lookAtTypeName"))
+        .and_then(Value::as_str)
+        == Some("Bone"))
+    .then(|| {
+        // A 0.x curve maps `xRange` degrees of gaze to `yRange` degrees of bone.
+        let range = |key: &str| {
+            let r = first_person?.get(key)?;
+            Some(VrmRange {
+                input_max_deg: number(r.get("xRange"))?,
+                output_scale: number(r.get("yRange"))?,
+            })
+        };
+        Some(VrmBoneRanges {
+            inner: range("lookAtHorizontalInner")?,
+            outer: range("lookAtHorizontalOuter")?,
+            down: range("lookAtVerticalDown")?,
+            up: range("lookAtVerticalUp")?,
+        })
+    })
+    .flatten();
     let look_ranges = (first_person
         .and_then(|f| f.get("lookAtTypeName"))
         .and_then(Value::as_str)
@@ -531,6 +599,7 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         expressions,
         eyes,
         look_ranges,
+        bone_ranges,
     }
 }
 
@@ -678,6 +747,7 @@ mod tests {
         assert_eq!(vrm.version, "0.x");
         assert_eq!(vrm.eyes, [(EyeSide::Left, 7), (EyeSide::Right, 8)]);
         assert_eq!(vrm.look_ranges, None);
+        assert_eq!(vrm.bone_ranges, None, "a bone look-at without its ranges");
         let presets: Vec<VrmPreset> = vrm.expressions.iter().map(|e| e.preset).collect();
         assert_eq!(
             presets,
@@ -690,6 +760,28 @@ mod tests {
         assert_eq!(warnings.len(), 2, "{warnings:?}");
         assert!(warnings[0].contains("binds[0]: mesh 3 is not in the file"));
         assert!(warnings[1].contains("a second `joy`"));
+    }
+
+    #[test]
+    fn bone_look_at_ranges_give_the_full_turn() {
+        let range = |x: f64, y: f64| json!({"xRange": x, "yRange": y});
+        let document = doc(json!({"extensions": {"VRM": {"firstPerson": {
+            "lookAtTypeName": "Bone",
+            "lookAtHorizontalInner": range(90.0, 8.0),
+            "lookAtHorizontalOuter": range(90.0, 12.0),
+            "lookAtVerticalDown": range(60.0, 10.0),
+            "lookAtVerticalUp": range(10.0, 5.0),
+        }}}}));
+        let vrm = read(&document, &shape(), &mut Vec::new()).unwrap();
+        let full = crate::eye_bones::FullScale {
+            yaw_deg: 30.0,
+            pitch_deg: 25.0,
+        };
+        // Yaw: (8 + 12) / 2 × 30 / 90; pitch: (10 × 25 / 60 + 5, the up range's
+        // 10° reached) / 2.
+        let [yaw, pitch] = vrm.bone_ranges.unwrap().full_turn(full);
+        assert!((yaw - 10.0 / 3.0).abs() < 1e-5, "{yaw}");
+        assert!((pitch - (250.0 / 60.0 + 5.0) / 2.0).abs() < 1e-5, "{pitch}");
     }
 
     #[test]
