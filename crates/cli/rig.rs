@@ -278,15 +278,12 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
                 if declared.binary {
                     traits.push("binary".to_owned());
                 }
-                for (group, what) in [
-                    (VrmGroup::Mouth, "mouth"),
-                    (VrmGroup::Blink, "blink"),
-                    (VrmGroup::LookAt, "look-at"),
-                ] {
+                for group in VrmGroup::ALL {
+                    let key = group.override_key();
                     match declared.override_of(group) {
                         VrmOverride::None => {}
-                        VrmOverride::Block => traits.push(format!("blocks the {what}")),
-                        VrmOverride::Blend => traits.push(format!("blends the {what}")),
+                        VrmOverride::Block => traits.push(format!("{key}: block")),
+                        VrmOverride::Blend => traits.push(format!("{key}: blend")),
                     }
                 }
             }

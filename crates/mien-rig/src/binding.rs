@@ -361,7 +361,7 @@ impl RigBinding {
         }
         let taken = vrm_binding::taken_regions(pending.iter().flat_map(|(_, targets)| targets));
         let preset_drives = |preset: VrmPreset| -> Vec<Drive> {
-            let name = format!("vrm:{}", preset.name());
+            let name = preset.map_target();
             let mut drives = Vec::new();
             for (map_use, idx) in maps.iter().zip(&indexed) {
                 let map = &map_use.map;
@@ -385,7 +385,7 @@ impl RigBinding {
             drives
         };
         let undriven = |preset: VrmPreset| {
-            let name = format!("vrm:{}", preset.name());
+            let name = preset.map_target();
             maps.iter()
                 .zip(&indexed)
                 .find(|(m, idx)| {
@@ -421,7 +421,7 @@ impl RigBinding {
                     .expressions
                     .iter()
                     .filter(|e| {
-                        let name = format!("vrm:{}", e.preset.name());
+                        let name = e.preset.map_target();
                         idx.entries.contains_key(&key(&name, &map_use.map.prefixes))
                     })
                     .flat_map(|e| e.binds.iter().map(|b| (b.mesh, b.target)))

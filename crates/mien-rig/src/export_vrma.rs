@@ -15,9 +15,10 @@
 //! figure's height, is not animated: mien moves no body. The avatar's binary presets
 //! and overrides are the runtime's to apply.
 
-use mien_core::{Channel, Frame};
+use mien_core::Frame;
 use serde_json::{Value, json};
 
+use crate::arkit_weights::EyeRotations;
 use crate::bake::frame_times;
 use crate::buffer_writer::BufferWriter;
 use crate::container;
@@ -33,7 +34,7 @@ fn presets(map: &RigMap) -> Vec<(VrmPreset, Vec<(Input, f64)>)> {
         .into_iter()
         .filter(|p| p.group() != Some(VrmGroup::LookAt) && *p != VrmPreset::Blink)
         .map(|preset| {
-            let wanted = key(&format!("vrm:{}", preset.name()), &map.prefixes);
+            let wanted = key(&preset.map_target(), &map.prefixes);
             let terms: Vec<(Input, f64)> = map
                 .entries
                 .iter()
@@ -48,18 +49,11 @@ fn presets(map: &RigMap) -> Vec<(VrmPreset, Vec<(Input, f64)>)> {
 
 /// The gaze of `frame` as the `lookAt` node's rotation `[x, y, z, w]`.
 fn look_rotation(frame: &Frame) -> [f32; 4] {
-    let mean = |a: Channel, b: Channel| {
-        let v = (frame.channels[a.index()] + frame.channels[b.index()]) / 200.0;
-        if v.is_finite() {
-            v.clamp(-1.0, 1.0) as f32
-        } else {
-            0.0
-        }
-    };
+    let eyes = EyeRotations::of(frame);
     let full = eye_bones::full_scale();
-    let yaw = mean(Channel::YawEyeballLeft, Channel::YawEyeballRight) * full.yaw_deg;
+    let yaw = (eyes.left[0] + eyes.right[0]) / 2.0 * full.yaw_deg;
     // mien's pitch is + up; the specification's + down.
-    let pitch = -mean(Channel::PitchEyeballLeft, Channel::PitchEyeballRight) * full.pitch_deg;
+    let pitch = -(eyes.left[1] + eyes.right[1]) / 2.0 * full.pitch_deg;
     let half = |deg: f32| deg.to_radians() / 2.0;
     let about_y = [0.0, half(yaw).sin(), 0.0, half(yaw).cos()];
     let about_x = [half(pitch).sin(), 0.0, 0.0, half(pitch).cos()];
@@ -149,6 +143,7 @@ pub fn write_vrma(frames: &[Frame], fps: f64, name: &str) -> Result<Vec<u8>, Bak
 #[cfg(test)]
 mod tests {
     use super::*;
+    use mien_core::Channel;
 
     /// The floats of accessor `index` of a `.vrma` this module wrote.
     fn floats(glb: &[u8], index: usize) -> Vec<f32> {

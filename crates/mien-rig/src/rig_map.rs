@@ -471,7 +471,7 @@ mod tests {
         assert!(driven.is_disjoint(&known));
         let all: BTreeSet<String> = crate::vrm::VrmPreset::ALL
             .iter()
-            .map(|p| format!("vrm:{}", p.name()))
+            .map(|p| p.map_target())
             .collect();
         let listed: BTreeSet<String> = driven.union(&known).map(|s| (*s).to_owned()).collect();
         assert_eq!(listed, all);

@@ -72,6 +72,24 @@ impl VrmGroup {
     /// The three groups, in the order of [`VrmExpression::overrides`].
     pub const ALL: [VrmGroup; 3] = [VrmGroup::Mouth, VrmGroup::Blink, VrmGroup::LookAt];
 
+    /// The field of an expression that says how it overrides the group (`overrideMouth`).
+    pub const fn override_key(self) -> &'static str {
+        match self {
+            VrmGroup::Mouth => "overrideMouth",
+            VrmGroup::Blink => "overrideBlink",
+            VrmGroup::LookAt => "overrideLookAt",
+        }
+    }
+
+    /// What the group moves, in prose (`vowels`).
+    pub const fn noun(self) -> &'static str {
+        match self {
+            VrmGroup::Mouth => "vowels",
+            VrmGroup::Blink => "blinks",
+            VrmGroup::LookAt => "looks",
+        }
+    }
+
     /// Its position in [`VrmGroup::ALL`].
     pub const fn index(self) -> usize {
         match self {
@@ -127,6 +145,11 @@ impl VrmPreset {
             VrmPreset::LookRight => "lookRight",
             VrmPreset::Neutral => "neutral",
         }
+    }
+
+    /// The name rig maps give the preset as a target (`vrm:happy`).
+    pub fn map_target(self) -> String {
+        format!("vrm:{}", self.name())
     }
 
     /// Its position in [`VrmPreset::ALL`].
@@ -379,8 +402,8 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
                     binds.push(b);
                 }
             }
-            let overrides = ["overrideMouth", "overrideBlink", "overrideLookAt"].map(|key| {
-                match expression.get(key).and_then(Value::as_str) {
+            let overrides = VrmGroup::ALL.map(|group| {
+                match expression.get(group.override_key()).and_then(Value::as_str) {
                     Some("block") => VrmOverride::Block,
                     Some("blend") => VrmOverride::Blend,
                     _ => VrmOverride::None,
@@ -402,41 +425,19 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         })
         .collect();
     let look = vrm.get("lookAt");
-    let bone_ranges = (look.and_then(|l| l.get("type")).and_then(Value::as_str) == Some("bone"))
-        .then(|| {
-            let range = |key: &str| {
-                let r = look?.get(key)?;
-                Some(VrmRange {
-                    input_max_deg: number(r.get("inputMaxValue"))?,
-                    output_scale: number(r.get("outputScale"))?,
-                })
-            };
-            Some(VrmBoneRanges {
-                inner: range("rangeMapHorizontalInner")?,
-                outer: range("rangeMapHorizontalOuter")?,
-                down: range("rangeMapVerticalDown")?,
-                up: range("rangeMapVerticalUp")?,
-            })
-        })
-        .flatten();
-    let look_ranges = (look.and_then(|l| l.get("type")).and_then(Value::as_str)
-        == Some("expression"))
-    .then(|| {
-        let range = |key: &str| {
-            look.and_then(|l| l.get(key))
-                .map_or(VrmRange::DEFAULT, |r| VrmRange {
-                    input_max_deg: number(r.get("inputMaxValue"))
-                        .unwrap_or(VrmRange::DEFAULT.input_max_deg),
-                    output_scale: number(r.get("outputScale"))
-                        .unwrap_or(VrmRange::DEFAULT.output_scale),
-                })
-        };
-        VrmLookRanges {
-            horizontal: range("rangeMapHorizontalOuter"),
-            down: range("rangeMapVerticalDown"),
-            up: range("rangeMapVerticalUp"),
-        }
-    });
+    let kind = match look.and_then(|l| l.get("type")).and_then(Value::as_str) {
+        Some("bone") => Some(LookKind::Bone),
+        Some("expression") => Some(LookKind::Expression),
+        _ => None,
+    };
+    let maps = [
+        "rangeMapHorizontalInner",
+        "rangeMapHorizontalOuter",
+        "rangeMapVerticalDown",
+        "rangeMapVerticalUp",
+    ]
+    .map(|key| range_map(look, key, "inputMaxValue", "outputScale"));
+    let (look_ranges, bone_ranges) = look_at(kind, maps);
     // The licence: modification defaults to prohibited, redistribution to not allowed.
     let meta = vrm.get("meta");
     let modification = meta
@@ -466,6 +467,55 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         eyes,
         look_ranges,
         bone_ranges,
+    }
+}
+
+/// What a look-at turns: the eye bones, or the look expressions.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum LookKind {
+    Bone,
+    Expression,
+}
+
+/// The range map `key` of `look`, read from its `input` and `output` fields (both
+/// needed), if the file gives it.
+fn range_map(look: Option<&Value>, key: &str, input: &str, output: &str) -> Option<VrmRange> {
+    let map = look?.get(key)?;
+    Some(VrmRange {
+        input_max_deg: number(map.get(input))?,
+        output_scale: number(map.get(output))?,
+    })
+}
+
+/// The look-at ranges of a look of `kind` from its four maps (inner, outer, down,
+/// up): expression looks take the specification's default for a map the file does
+/// not give (and use the outer map for both sides); bone looks need all four.
+fn look_at(
+    kind: Option<LookKind>,
+    [inner, outer, down, up]: [Option<VrmRange>; 4],
+) -> (Option<VrmLookRanges>, Option<VrmBoneRanges>) {
+    match kind {
+        Some(LookKind::Expression) => {
+            let or_default = |r: Option<VrmRange>| r.unwrap_or(VrmRange::DEFAULT);
+            let ranges = VrmLookRanges {
+                horizontal: or_default(outer),
+                down: or_default(down),
+                up: or_default(up),
+            };
+            (Some(ranges), None)
+        }
+        Some(LookKind::Bone) => {
+            let ranges = (|| {
+                Some(VrmBoneRanges {
+                    inner: inner?,
+                    outer: outer?,
+                    down: down?,
+                    up: up?,
+                })
+            })();
+            (None, ranges)
+        }
+        None => (None, None),
     }
 }
 
@@ -540,49 +590,25 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
                 .map(|n| (side, n))
         })
         .collect();
+    // A 0.x curve maps `xRange` degrees of gaze to `yRange`: degrees of bone, or a
+    // blend shape's weight.
     let first_person = vrm.get("firstPerson");
-    let bone_ranges = (first_person
+    let kind = match first_person
         .and_then(|f| f.get("lookAtTypeName"))
         .and_then(Value::as_str)
-        == Some("Bone"))
-    .then(|| {
-        // A 0.x curve maps `xRange` degrees of gaze to `yRange` degrees of bone.
-        let range = |key: &str| {
-            let r = first_person?.get(key)?;
-            Some(VrmRange {
-                input_max_deg: number(r.get("xRange"))?,
-                output_scale: number(r.get("yRange"))?,
-            })
-        };
-        Some(VrmBoneRanges {
-            inner: range("lookAtHorizontalInner")?,
-            outer: range("lookAtHorizontalOuter")?,
-            down: range("lookAtVerticalDown")?,
-            up: range("lookAtVerticalUp")?,
-        })
-    })
-    .flatten();
-    let look_ranges = (first_person
-        .and_then(|f| f.get("lookAtTypeName"))
-        .and_then(Value::as_str)
-        == Some("BlendShape"))
-    .then(|| {
-        // A 0.x curve maps `xRange` degrees to `yRange` (the weight, 0..1, for blend shapes).
-        let range = |key: &str| {
-            first_person
-                .and_then(|f| f.get(key))
-                .map_or(VrmRange::DEFAULT, |r| VrmRange {
-                    input_max_deg: number(r.get("xRange"))
-                        .unwrap_or(VrmRange::DEFAULT.input_max_deg),
-                    output_scale: number(r.get("yRange")).unwrap_or(VrmRange::DEFAULT.output_scale),
-                })
-        };
-        VrmLookRanges {
-            horizontal: range("lookAtHorizontalOuter"),
-            down: range("lookAtVerticalDown"),
-            up: range("lookAtVerticalUp"),
-        }
-    });
+    {
+        Some("Bone") => Some(LookKind::Bone),
+        Some("BlendShape") => Some(LookKind::Expression),
+        _ => None,
+    };
+    let maps = [
+        "lookAtHorizontalInner",
+        "lookAtHorizontalOuter",
+        "lookAtVerticalDown",
+        "lookAtVerticalUp",
+    ]
+    .map(|key| range_map(first_person, key, "xRange", "yRange"));
+    let (look_ranges, bone_ranges) = look_at(kind, maps);
     let meta = vrm.get("meta");
     let licence = meta
         .and_then(|m| m.get("licenseName"))

@@ -292,11 +292,7 @@ pub(crate) fn override_warnings(steps: &[ExpressionStep]) -> Vec<String> {
         if !steps.iter().any(|s| s.preset.group() == Some(group)) {
             continue;
         }
-        let (what, key) = match group {
-            VrmGroup::Mouth => ("vowels", "overrideMouth"),
-            VrmGroup::Blink => ("blinks", "overrideBlink"),
-            VrmGroup::LookAt => ("looks", "overrideLookAt"),
-        };
+        let (what, key) = (group.noun(), group.override_key());
         let by = |kind: VrmOverride| -> Vec<&str> {
             steps
                 .iter()
