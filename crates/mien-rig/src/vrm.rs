@@ -437,7 +437,11 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         "rangeMapVerticalUp",
     ]
     .map(|key| range_map(look, key, "inputMaxValue", "outputScale"));
-    let (look_ranges, bone_ranges) = look_at(kind, maps);
+    let given = look
+        .and_then(Value::as_object)
+        .is_some_and(|l| l.keys().any(|k| k.starts_with("rangeMap")));
+    let (look_ranges, bone_ranges) =
+        look_at(kind, maps, given.then_some("VRMC_vrm.lookAt"), warnings);
     // The licence: modification defaults to prohibited, redistribution to not allowed.
     let meta = vrm.get("meta");
     let modification = meta
@@ -489,10 +493,14 @@ fn range_map(look: Option<&Value>, key: &str, input: &str, output: &str) -> Opti
 
 /// The look-at ranges of a look of `kind` from its four maps (inner, outer, down,
 /// up): expression looks take the specification's default for a map the file does
-/// not give (and use the outer map for both sides); bone looks need all four.
+/// not give (and use the outer map for both sides); bone looks need all four, and
+/// where the file gives some but not all (at `given`, a warning there says so) the
+/// eyes turn by mien's own rule.
 fn look_at(
     kind: Option<LookKind>,
     [inner, outer, down, up]: [Option<VrmRange>; 4],
+    given: Option<&str>,
+    warnings: &mut Vec<String>,
 ) -> (Option<VrmLookRanges>, Option<VrmBoneRanges>) {
     match kind {
         Some(LookKind::Expression) => {
@@ -513,6 +521,12 @@ fn look_at(
                     up: up?,
                 })
             })();
+            if let (None, Some(at)) = (ranges, given) {
+                warnings.push(format!(
+                    "{at}: the eye bones' range maps are incomplete (each needs its input and output angle); \
+                     the eyes turn by the gaze model's full scale and mien's stylised-eye rule"
+                ));
+            }
             (None, ranges)
         }
         None => (None, None),
@@ -608,7 +622,12 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         "lookAtVerticalUp",
     ]
     .map(|key| range_map(first_person, key, "xRange", "yRange"));
-    let (look_ranges, bone_ranges) = look_at(kind, maps);
+    let given = first_person.and_then(Value::as_object).is_some_and(|f| {
+        f.keys()
+            .any(|k| k.starts_with("lookAtHorizontal") || k.starts_with("lookAtVertical"))
+    });
+    let (look_ranges, bone_ranges) =
+        look_at(kind, maps, given.then_some("VRM.firstPerson"), warnings);
     let meta = vrm.get("meta");
     let licence = meta
         .and_then(|m| m.get("licenseName"))
@@ -806,6 +825,16 @@ mod tests {
         // Yaw: (8 + 12) / 2 × 30 / 90; pitch: (10 × 25 / 60 + 5, the up range's
         // 10° reached) / 2.
         let [yaw, pitch] = vrm.bone_ranges.unwrap().full_turn(full);
+        // One map without its output angle: no ranges, and a warning says so.
+        let incomplete = doc(json!({"extensions": {"VRMC_vrm": {"lookAt": {
+            "type": "bone", "rangeMapHorizontalInner": {"inputMaxValue": 90},
+        }}}}));
+        let mut warnings = Vec::new();
+        let vrm1 = read(&incomplete, &shape(), &mut warnings).unwrap();
+        assert_eq!(vrm1.bone_ranges, None);
+        assert!(
+            warnings[0].starts_with("VRMC_vrm.lookAt: the eye bones' range maps are incomplete")
+        );
         assert!((yaw - 10.0 / 3.0).abs() < 1e-5, "{yaw}");
         assert!((pitch - (250.0 / 60.0 + 5.0) / 2.0).abs() < 1e-5, "{pitch}");
     }
