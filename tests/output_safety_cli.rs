@@ -360,7 +360,7 @@ fn the_binary_works_without_its_source_tree() {
     let binary = dir.join("mien");
     std::fs::copy(env!("CARGO_BIN_EXE_mien"), &binary).unwrap();
     let timeline = short_timeline(&dir, 0.5);
-    assert!(!dir.join("assets").exists() && dir != root());
+    assert!(!dir.join("assets").exists() && *dir != *root());
     for args in [
         vec!["check", "short.ron"],
         vec!["bake", "short.ron"],

@@ -19,9 +19,10 @@ fn write(name: &str, bytes: &[u8]) -> String {
 }
 
 /// Bakes `timeline` onto the face at `face` into a new scratch folder named after
-/// `scratch`; returns the output folder.
-fn bake_onto(timeline: &str, face: &str, scratch: &str) -> PathBuf {
-    let out_dir = support::scratch(scratch).join("out");
+/// `scratch`; returns the scratch folder, whose `out` holds the bake.
+fn bake_onto(timeline: &str, face: &str, scratch: &str) -> support::Scratch {
+    let dir = support::scratch(scratch);
+    let out_dir = dir.join("out");
     let out = mien(&[
         "bake",
         timeline,
@@ -31,7 +32,7 @@ fn bake_onto(timeline: &str, face: &str, scratch: &str) -> PathBuf {
         &out_dir.display().to_string(),
     ]);
     assert!(out.status.success(), "{}", stderr(&out));
-    out_dir
+    dir
 }
 
 fn character() -> SyntheticFace {
@@ -329,7 +330,8 @@ fn eye_bones_are_reported_with_their_side() {
         serde_json::json!([{"side": "right", "bone": "mixamorig:RightEye"}])
     );
     // A bake turns the bone: a rotation channel on its node, in a valid file.
-    let out_dir = support::scratch("bone_eyed_bake").join("out");
+    let dir = support::scratch("bone_eyed_bake");
+    let out_dir = dir.join("out");
     let out = mien(&[
         "bake",
         "timelines/gaze.ron",
@@ -408,7 +410,8 @@ fn a_vrm_avatar_is_driven_by_its_declared_presets_and_bakes() {
         report["meshes"][0]["targets"][1]["expressions"],
         serde_json::json!([{"preset": "aa", "weight": 1.0}])
     );
-    let out_dir = bake_onto("timelines/six-emotions.ron", &path, "vrm_bake");
+    let dir = bake_onto("timelines/six-emotions.ron", &path, "vrm_bake");
+    let out_dir = dir.join("out");
     let baked = out_dir.join("animation.glb");
     let gltf = gltf::Gltf::from_slice(&std::fs::read(&baked).unwrap()).unwrap();
     let animation = gltf.animations().next().unwrap();
@@ -449,7 +452,8 @@ fn a_vrm_avatars_bake_plays_in_three_vrm() {
         },
     );
     let path = write("head.vrm", &avatar);
-    let out_dir = bake_onto("timelines/greeting.ron", &path, "vrm_three");
+    let dir = bake_onto("timelines/greeting.ron", &path, "vrm_three");
+    let out_dir = dir.join("out");
     let vrma = out_dir.join("animation.vrma");
     if let Some(errors) = support::validator_errors(&vrma) {
         assert_eq!(errors, 0);

@@ -767,10 +767,19 @@ impl RigBinding {
                 names.len(),
                 names.join(", ")
             ));
-        } else if !self.reads_channels() && self.eye_bones.is_empty() {
-            out.push(
-                "no channel drives this face: only the speech layer's visemes move it".to_owned(),
-            );
+        } else if !self.reads_channels() {
+            // Emotions live in the channels: a face that reads none of them (an avatar
+            // downloaded with visemes alone) speaks but never shows the emotion asked for.
+            out.push(format!(
+                "no channel drives this face: only the speech layer's visemes move it{}, so \
+                 no emotion shows on it (it has no target for the brows, lids, cheeks or \
+                 mouth corners; a face with ARKit, VRoid or VRM expression shapes shows them)",
+                if self.eye_bones.is_empty() {
+                    ""
+                } else {
+                    " (and the gaze its eye bones)"
+                }
+            ));
         }
         out
     }

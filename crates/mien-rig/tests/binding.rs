@@ -162,6 +162,41 @@ fn a_viseme_only_face_follows_the_speech_layer() {
 }
 
 #[test]
+fn a_viseme_only_avatar_with_eye_bones_is_told_its_emotions_will_not_show() {
+    // A Ready Player Me download with visemes alone: the gaze turns its eye bones, but
+    // nothing shows the brows, lids or mouth corners of an emotion.
+    let synthetic = SyntheticFace {
+        skinned: true,
+        joint_name: Some("LeftEye".to_owned()),
+        ..SyntheticFace::new(vec![
+            SyntheticMesh::new("EyeLeft", &[]),
+            SyntheticMesh::new("Wolf3D_Head", &OCULUS),
+        ])
+    };
+    let avatar = Face::from_slice(&synthetic.to_glb()).unwrap();
+    let binding = RigBinding::automatic(&avatar).unwrap();
+    assert!(!binding.eye_bones().is_empty());
+    let warnings = binding.warnings();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.contains("only the speech layer's visemes move it")
+                && w.contains("and the gaze its eye bones")
+                && w.contains("no emotion shows on it")),
+        "{warnings:?}"
+    );
+    // A face with expression targets hears nothing of it.
+    let arkit = face(vec![SyntheticMesh::new("head", &MOUTH)]);
+    assert!(
+        !RigBinding::automatic(&arkit)
+            .unwrap()
+            .warnings()
+            .iter()
+            .any(|w| w.contains("no emotion shows")),
+    );
+}
+
+#[test]
 fn visemes_in_any_case_without_prefix() {
     let face = face(vec![SyntheticMesh::new(
         "avatar",

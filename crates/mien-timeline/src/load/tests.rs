@@ -694,4 +694,5 @@ fn gaze_tracks_load_and_their_faults_are_placed() {
     assert_eq!(gaze.model().glance_max_deg, 8.0);
     let e = Timeline::from_text("t.ron", &text("bad.ron"), &dir, Path::new("t.ron")).unwrap_err();
     assert!(e.problems[0].to_string().contains("cycle_jitter"), "{e:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }
