@@ -37,8 +37,9 @@ pub(crate) struct Material {
     pub blend: Blend,
     /// Whether both faces are drawn.
     pub double_sided: bool,
-    /// The material's identity (its index in the file plus one; 0 for the
-    /// default material): the drawing style inks where it changes.
+    /// The material's identity (its index in the file plus one; one past the
+    /// file's materials for the default material, since 0 is the background's):
+    /// the drawing style inks where it changes.
     pub id: u32,
     /// The base colour texture's index in the face's list of textures the
     /// renderer uploads ([`Geometry::textures`]), if any.
@@ -54,7 +55,7 @@ impl Default for Material {
             roughness: 0.6,
             blend: Blend::Opaque,
             double_sided: false,
-            id: 0,
+            id: 1,
             texture: None,
             normal_map: None,
         }
@@ -145,6 +146,29 @@ impl Primitive {
         }
         b
     }
+
+    /// The box its vertices can reach under any frame: each rest position widened on
+    /// every axis by its deltas' sizes there, at full weight (driven weights and eye
+    /// turns lie in 0..1) or at the file's own weight (for a mesh no map drives).
+    pub fn reach(&self) -> Bounds {
+        let scale = |t: usize| match &self.weights {
+            WeightSource::Fixed(fixed) => fixed.get(t).map_or(1.0, |w| w.abs().max(1.0)),
+            WeightSource::Binding { .. } => 1.0,
+        };
+        let mut b = Bounds::EMPTY;
+        for (v, p) in self.positions.iter().enumerate() {
+            let mut spread = [0.0f32; 3];
+            for (t, deltas) in self.position_deltas.iter().enumerate() {
+                let (d, w) = (deltas[v], scale(t));
+                for k in 0..3 {
+                    spread[k] += d[k].abs() * w;
+                }
+            }
+            b.grow(std::array::from_fn(|k| p[k] - spread[k]));
+            b.grow(std::array::from_fn(|k| p[k] + spread[k]));
+        }
+        b
+    }
 }
 
 /// A base colour texture to upload: the face's image, decoded, and how to sample it.
@@ -169,6 +193,8 @@ pub(crate) struct Geometry {
     pub face_bounds: Bounds,
     /// The bounds of everything.
     pub scene_bounds: Bounds,
+    /// The box everything can reach under any frame ([`Primitive::reach`]).
+    pub reach_bounds: Bounds,
     /// What loading could not show as the file asks (textures it cannot decode).
     pub warnings: Vec<String>,
     /// The rotation (rows: the character's left, up and forward, in the file's
@@ -287,7 +313,12 @@ impl Geometry {
                         AlphaMode::Blend => Blend::Transparent,
                     },
                     double_sided: gltf_material.double_sided,
-                    id: p.material.map_or(0, |i| i as u32 + 1),
+                    // The default material (none named) is a surface too: 0 would
+                    // read as background, and a face without materials would show
+                    // no folds or depth jumps in the drawing style.
+                    id: p
+                        .material
+                        .map_or(model.materials.len() as u32 + 1, |i| i as u32 + 1),
                     texture,
                     normal_map,
                 };
@@ -314,9 +345,11 @@ impl Geometry {
         );
         let mut face_bounds = Bounds::EMPTY;
         let mut scene_bounds = Bounds::EMPTY;
+        let mut reach_bounds = Bounds::EMPTY;
         for p in &primitives {
             let b = p.bounds();
             scene_bounds.union(&b);
+            reach_bounds.union(&p.reach());
             if matches!(p.weights, WeightSource::Binding { .. }) {
                 face_bounds.union(&b);
             }
@@ -332,6 +365,7 @@ impl Geometry {
             textures,
             face_bounds,
             scene_bounds,
+            reach_bounds,
             warnings,
             upright: frame,
             eye_degrees,

@@ -194,12 +194,18 @@ impl Pipelines {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         })];
-        let targets = |blend, writes_edges| {
+        let targets = |blend: Option<wgpu::BlendState>, writes_edges| {
             [
                 Some(wgpu::ColorTargetState {
                     format: COLOUR_FORMAT,
                     blend,
-                    write_mask: wgpu::ColorWrites::ALL,
+                    // With edges, the colour's alpha is the pixel's share of
+                    // background (the surfaces write 0): a blended surface keeps it.
+                    write_mask: if edges && blend.is_some() {
+                        wgpu::ColorWrites::COLOR
+                    } else {
+                        wgpu::ColorWrites::ALL
+                    },
                 }),
                 Some(wgpu::ColorTargetState {
                     format: EDGE_FORMAT,
@@ -303,10 +309,11 @@ impl Pipelines {
                 true,
                 true,
             ),
+            // Its alpha blends; it writes no edges (whatever lies under it keeps them).
             blended: make(
                 "blended",
                 "vs_surface",
-                surface,
+                "fs_surface",
                 None,
                 Some(wgpu::BlendState::ALPHA_BLENDING),
                 false,
@@ -347,8 +354,9 @@ pub(crate) struct EdgePass {
     pub rows: wgpu::RenderPipeline,
 }
 
-/// The rows pass's target: one channel, 1 where a row's reach is all surface.
-pub(crate) const ROWS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::R8Unorm;
+/// The rows pass's target: 1 where a row's reach is all surface (r), 1 where a
+/// two-sided surface is within the outline's width (g).
+pub(crate) const ROWS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg8Unorm;
 
 impl EdgePass {
     /// Builds the edge pass.

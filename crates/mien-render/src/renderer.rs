@@ -479,17 +479,32 @@ impl Renderer {
         }
         let inked = content.is_some() && view.style == Style::Drawing;
         if inked {
-            queue.write_buffer(&self.edge_params, 0, &edge_params(view));
-            // Lines are found only where the scene can be (and a line's reach
-            // round it); elsewhere the image is the colour as drawn, copied.
+            // Two-sided surfaces' silhouettes are searched for only where there are
+            // any (the search widens the edge pass to the outline's width).
+            let cards = content.is_some_and(|(scene, _)| {
+                scene
+                    .primitives
+                    .iter()
+                    .any(|p| p.geometry.material.double_sided && p.geometry.material.is_opaque())
+            });
+            let card_width = if cards {
+                crate::style::outline_width(view)
+            } else {
+                0.0
+            };
+            let params = edge_params(view, card_width);
+            queue.write_buffer(&self.edge_params, 0, &params);
+            // Lines are found only where the scene can be under any frame (and a
+            // line's reach round it); elsewhere the image is the background as
+            // drawn, copied (its alpha untouched: no surface lies there).
             let scissor = content
                 .zip(camera.as_ref())
                 .and_then(|((scene, _), camera)| {
                     camera.pixel_box(
-                        &scene.scene_bounds,
+                        &scene.reach_bounds,
                         view.width,
                         view.height,
-                        edge_reach(view) as u32 + 2,
+                        edge_reach(view).max((card_width + 0.5).ceil()) as u32 + 2,
                     )
                 });
             let whole = (0, 0, view.width, view.height);
@@ -509,12 +524,18 @@ impl Renderer {
                 _ => wgpu::LoadOp::Clear(wgpu::Color::BLACK),
             };
             // Outside the box every pixel is background: cleared to 0, the rows there
-            // read as near the silhouette, as they are.
+            // read as near the silhouette, as they are, and as far from any
+            // two-sided surface as the search reaches (1).
             fullscreen_pass(
                 &mut encoder,
                 "edge rows",
                 &targets.rows_view,
-                wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                wgpu::LoadOp::Clear(wgpu::Color {
+                    r: 0.0,
+                    g: 1.0,
+                    b: 0.0,
+                    a: 0.0,
+                }),
                 scissor,
                 &self.edge_pass.rows,
                 &targets.rows_group,
@@ -730,9 +751,11 @@ impl Renderer {
     }
 }
 
-/// The edge pass's uniform for `view`: the ink, the line's reach in pixels and
-/// the thresholds of a depth jump (relative) and a fold (normal change).
-fn edge_params(view: &View) -> [u8; EDGE_PARAMS_SIZE as usize] {
+/// The edge pass's uniform for `view`: the ink, the line's reach in pixels, the
+/// thresholds of a depth jump (relative) and a fold (normal change), and the
+/// width of the line it draws round two-sided surfaces (`card_width`: the outline's
+/// where the scene has any, else 0, which spares the search for them).
+fn edge_params(view: &View, card_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
     let values = [
         0.018f32,
         0.012,
@@ -741,7 +764,7 @@ fn edge_params(view: &View) -> [u8; EDGE_PARAMS_SIZE as usize] {
         edge_reach(view),
         0.025,
         0.55,
-        0.0,
+        card_width,
     ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
     for (chunk, v) in out.chunks_exact_mut(4).zip(values) {

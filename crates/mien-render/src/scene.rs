@@ -38,6 +38,8 @@ pub struct FaceScene {
     pub(crate) path: MorphPath,
     pub(crate) face_bounds: Bounds,
     pub(crate) scene_bounds: Bounds,
+    /// The box the scene can reach under any frame (the drawing's edge pass runs there).
+    pub(crate) reach_bounds: Bounds,
     pub(crate) expression_bounds: Bounds,
     pub(crate) portrait_bounds: Bounds,
     pub(crate) warnings: Vec<String>,
@@ -142,7 +144,13 @@ impl FaceScene {
                 p.material.base_colour[2],
                 p.material.base_colour[3],
                 p.material.roughness,
-                p.material.id as f32,
+                // Negative for a two-sided material: the drawing's edge pass inks
+                // its silhouette itself (the outline pass cannot).
+                if p.material.double_sided {
+                    -(p.material.id as f32)
+                } else {
+                    p.material.id as f32
+                },
                 match p.material.blend {
                     Blend::Opaque => -1.0,
                     Blend::Transparent => -2.0,
@@ -243,6 +251,7 @@ impl FaceScene {
             path,
             face_bounds: geometry.face_bounds,
             scene_bounds: geometry.scene_bounds,
+            reach_bounds: geometry.reach_bounds,
             expression_bounds,
             portrait_bounds,
             warnings: geometry.warnings,

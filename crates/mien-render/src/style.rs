@@ -87,7 +87,7 @@ impl View {
 }
 
 /// The drawing style's outline width in pixels: 2 at 256 pixels, growing with the image.
-fn outline_width(view: &View) -> f32 {
+pub(crate) fn outline_width(view: &View) -> f32 {
     (view.width.min(view.height) as f32 / 128.0).max(1.5)
 }
 

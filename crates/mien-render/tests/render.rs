@@ -335,6 +335,62 @@ fn the_drawing_has_outlines_along_the_silhouette() {
 }
 
 #[test]
+fn two_sided_surfaces_are_outlined_in_the_drawing_as_one_sided_ones_are() {
+    // Hair cards, lashes and cloth are two-sided: a card has no back for the outline
+    // pass to push out round its edge, so the edge pass inks their silhouettes.
+    let (_, two_sided) = rewritten(&mien_rig::rewrite::Rewrite {
+        double_sided: true,
+        ..Default::default()
+    });
+    let view = View::square(Style::Drawing, SIZE);
+    let drawing = RENDERER
+        .render_frame(&two_sided, &Frame::NEUTRAL, &view)
+        .unwrap();
+    let inked = inked_silhouette(&drawing, 0.1);
+    assert!(
+        inked > 0.97,
+        "{:.1}% of the two-sided silhouette is inked",
+        inked * 100.0
+    );
+    // Nothing else is inked: the figure's inside matches the one-sided head's.
+    let one_sided = render(&Frame::NEUTRAL, Style::Drawing);
+    let inside = |image: &Image| {
+        let mut dark = 0;
+        for y in SIZE / 4..SIZE * 3 / 4 {
+            for x in SIZE / 3..SIZE * 2 / 3 {
+                dark += usize::from(luma(image.pixel(x, y).unwrap()) < 90.0);
+            }
+        }
+        dark
+    };
+    let (two, one) = (inside(&drawing), inside(&one_sided));
+    assert!(
+        two.abs_diff(one) <= one / 10 + 5,
+        "dark pixels inside the face: {two} two-sided, {one} one-sided"
+    );
+}
+
+#[test]
+fn a_face_without_materials_shows_its_folds_in_the_drawing() {
+    // glTF's default material is a surface like any other: the edge pass inks its
+    // folds and depth jumps (the lips' seam, the eyes in their sockets).
+    let (_, plain) = rewritten(&mien_rig::rewrite::Rewrite {
+        without_materials: true,
+        ..Default::default()
+    });
+    let view = View::square(Style::Drawing, SIZE);
+    let drawing = RENDERER.render_frame(&plain, &left_smile(), &view).unwrap();
+    let mut dark = 0;
+    for y in SIZE / 4..SIZE * 3 / 4 {
+        for x in SIZE / 3..SIZE * 2 / 3 {
+            dark += usize::from(luma(drawing.pixel(x, y).unwrap()) < 120.0);
+        }
+    }
+    // 62 when this was written; 4 when the default material read as background.
+    assert!(dark > 30, "{dark} dark pixels inside the face");
+}
+
+#[test]
 fn renders_are_deterministic() {
     let frame = {
         let mut f = left_smile();
@@ -396,6 +452,37 @@ fn bad_requests_are_errors() {
         RENDERER.load(&HEAD.face, &other_binding),
         Err(RenderError::BindingMismatch(_))
     ));
+}
+
+#[test]
+fn a_drawing_inks_and_fills_what_a_target_moves_far_beyond_the_rest_shape() {
+    // A triangle whose one target pulls a corner four times its size away: drawn at
+    // full weight, the pulled part is surface, opaque, in the drawing as in the
+    // realistic style (the edge pass runs over what the scene can reach, not its rest).
+    let mut mesh = SyntheticMesh::new("head", &["jawOpen"]);
+    mesh.targets[0].delta = [0.0, -4.0, 0.0];
+    let glb = SyntheticFace::new(vec![mesh]).to_glb();
+    let face = Face::from_slice(&glb).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
+    let empty = RENDERER
+        .render_empty(&View::square(Style::Drawing, 64))
+        .unwrap();
+    for style in Style::ALL {
+        let view = View::square(style, 64);
+        let pulled = RENDERER.render(&scene, &[1.0], &view).unwrap();
+        let rest = RENDERER.render(&scene, &[0.0], &view).unwrap();
+        assert!(
+            pulled.pixels().chunks(4).all(|p| p[3] == 255),
+            "{style}: every pixel is opaque"
+        );
+        if style == Style::Drawing {
+            assert!(
+                differing(&pulled, &empty).len() > differing(&rest, &empty).len() * 2,
+                "{style}: the pulled triangle covers more than the rest one"
+            );
+        }
+    }
 }
 
 #[test]

@@ -44,6 +44,10 @@ pub struct Rewrite {
     /// the targets whose ARKit names mean them ([`VRM_FROM_ARKIT`]), and the bones
     /// VRM requires of a humanoid as a skeleton the face is not skinned to.
     pub vrm: bool,
+    /// Every material two-sided (as hair cards, lashes and cloth are).
+    pub double_sided: bool,
+    /// No materials: every primitive drawn with glTF's default material.
+    pub without_materials: bool,
 }
 
 /// The VRM presets a rewritten face declares with [`Rewrite::vrm`], each bound to
@@ -452,7 +456,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             if !targets.is_empty() {
                 primitive["targets"] = json!(targets);
             }
-            if let Some(material) = p.material {
+            if let Some(material) = p.material.filter(|_| !options.without_materials) {
                 primitive["material"] = json!(material);
             }
             primitives.push(primitive);
@@ -528,7 +532,7 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
                 }
                 AlphaMode::Blend => out["alphaMode"] = json!("BLEND"),
             }
-            if m.double_sided {
+            if m.double_sided || options.double_sided {
                 out["doubleSided"] = json!(true);
             }
             out
@@ -540,8 +544,10 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
         "scenes": [{"nodes": (0..nodes.len()).collect::<Vec<_>>()}],
         "nodes": nodes,
         "meshes": meshes,
-        "materials": materials,
     });
+    if !options.without_materials {
+        document["materials"] = json!(materials);
+    }
     // A KTX2 or WebP image is named through its extension, as web faces do.
     let extension = options
         .texture

@@ -251,7 +251,9 @@ fn surface_edges(in: VertexOut, front: bool, base: vec4<f32>) -> SurfaceOut {
         n = -n;
     }
     var out: SurfaceOut;
-    out.colour = shade(in, front, base);
+    // The colour's alpha is the pixel's share of background for the edge pass
+    // (cleared to 1, resolved from the samples): none here.
+    out.colour = vec4<f32>(shade(in, front, base).rgb, 0.0);
     out.edges = vec4<f32>(n.x, n.y, length(globals.eye.xyz - in.world), material.params.y);
     return out;
 }
