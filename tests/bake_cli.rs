@@ -287,27 +287,33 @@ fn web_encoded_faces_validate_bake_and_reload() {
     let dir = scratch("web_faces");
     let head = mien_rig::Face::open(&root().join("assets/faces/head.glb")).unwrap();
     let greeting = root().join("timelines/greeting.ron").display().to_string();
-    for (name, options) in [
+    let rewritten = |options| mien_rig::rewrite::rewrite(&head, &options);
+    for (name, bytes) in [
         (
             "meshopt_quantized",
-            mien_rig::rewrite::Rewrite {
+            rewritten(mien_rig::rewrite::Rewrite {
                 quantize: true,
                 meshopt: true,
                 minus_z_up: true,
                 ..Default::default()
-            },
+            }),
         ),
         (
             "sparse",
-            mien_rig::rewrite::Rewrite {
+            rewritten(mien_rig::rewrite::Rewrite {
                 sparse: true,
                 quantize: true,
                 ..Default::default()
-            },
+            }),
+        ),
+        // Google's Draco encoder's own output (tests/fixtures/faces/README.md).
+        (
+            "draco",
+            std::fs::read(root().join("tests/fixtures/faces/draco_face.glb")).unwrap(),
         ),
     ] {
         let face = dir.join(format!("{name}.glb"));
-        std::fs::write(&face, mien_rig::rewrite::rewrite(&head, &options)).unwrap();
+        std::fs::write(&face, bytes).unwrap();
         validator_errors(&face);
         let out_dir = dir.join(name);
         let out = mien(&[

@@ -212,10 +212,8 @@ fn bad_faces_are_clear_errors_with_exit_2() {
     let no_targets = SyntheticFace::new(vec![SyntheticMesh::new("statue", &[])]).to_glb();
     assert!(refused("statue.glb", &no_targets).contains("no morph targets"));
     let mut compressed = character();
-    compressed.required_extensions = vec!["KHR_draco_mesh_compression".to_owned()];
-    assert!(
-        refused("compressed.glb", &compressed.to_glb()).contains("`KHR_draco_mesh_compression`")
-    );
+    compressed.required_extensions = vec!["EXT_mesh_gpu_instancing".to_owned()];
+    assert!(refused("compressed.glb", &compressed.to_glb()).contains("`EXT_mesh_gpu_instancing`"));
     let glb = character().to_glb();
     assert!(refused("truncated.glb", &glb[..glb.len() / 2]).contains("truncated"));
     assert!(refused("picture.glb", b"\x89PNG\r\n\x1a\n....").contains("not a glTF file"));

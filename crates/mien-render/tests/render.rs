@@ -555,6 +555,33 @@ fn a_quantized_meshopt_compressed_head_renders_as_the_plain_one() {
 }
 
 #[test]
+fn a_draco_compressed_head_renders_as_the_plain_one() {
+    // tests/fixtures/faces/draco_face.glb: the shipped head with eight of its targets
+    // (the jaw's and the smile's among them), compressed by Google's Draco encoder.
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/fixtures/faces/draco_face.glb"
+    );
+    let face = Face::from_slice(&std::fs::read(path).unwrap()).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
+    let mut smiling = jaw_open();
+    smiling[Channel::LowerRaiseMouthCornerLeft] = 40.0;
+    for style in Style::ALL {
+        let view = View::square(style, SIZE);
+        for frame in [Frame::NEUTRAL, smiling] {
+            let compressed = RENDERER.render_frame(&scene, &frame, &view).unwrap();
+            let plain = render(&frame, style);
+            let changed = differing(&compressed, &plain).len();
+            assert!(
+                changed * 200 < (SIZE * SIZE) as usize,
+                "{style}: {changed} pixels differ from the plain head"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_minus_z_up_head_without_node_rotation_renders_upright() {
     let (face, scene) = rewritten(&mien_rig::rewrite::Rewrite {
         minus_z_up: true,

@@ -19,7 +19,7 @@ pub(crate) struct ViewBytes<'a> {
 }
 
 impl ViewBytes<'_> {
-    fn get(&self, index: usize) -> Result<(&[u8], Option<usize>), String> {
+    pub(crate) fn get(&self, index: usize) -> Result<(&[u8], Option<usize>), String> {
         match self.views.get(index) {
             Some(Some((bytes, stride))) => Ok((bytes, *stride)),
             _ => Err(format!("buffer view {index} cannot be read")),

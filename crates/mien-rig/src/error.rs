@@ -17,7 +17,7 @@ pub enum LoadError {
     Unsupported(String),
     /// `extensionsRequired` names an extension mien cannot read.
     #[error(
-        "the file requires the glTF extension `{0}`, which mien cannot read (export the face without it: mien reads meshopt compression and quantization, not Draco)"
+        "the file requires the glTF extension `{0}`, which mien cannot read (export the face without it: mien reads Draco and meshopt compression and quantization)"
     )]
     RequiredExtension(String),
     /// A buffer's data could not be reached.

@@ -15,13 +15,14 @@ use crate::model::{self, Model};
 use crate::picture::{self, Picture};
 use crate::vrm::{self, Vrm};
 
-/// The glTF extensions a face may require and mien still reads: meshopt
-/// compression and quantization it decodes; the others change nothing of how
-/// meshes and morph targets are stored (textures mien cannot decode are drawn
+/// The glTF extensions a face may require and mien still reads: meshopt and
+/// Draco compression and quantization it decodes; the others change nothing of
+/// how meshes and morph targets are stored (textures mien cannot decode are drawn
 /// in their material's colour, with a warning).
 const READABLE_EXTENSIONS: &[&str] = &[
     "EXT_meshopt_compression",
     "KHR_meshopt_compression",
+    crate::draco_primitive::DRACO_EXTENSION,
     "KHR_lights_punctual",
     "KHR_materials_anisotropy",
     "KHR_materials_clearcoat",
@@ -227,15 +228,7 @@ impl Face {
         // none of them without its extension features.
         root.extensions_required.clear();
         check_position_indices(&root)?;
-        let gltf = gltf::Document::from_json(root).map_err(|e| {
-            let text = e.to_string();
-            LoadError::Invalid(
-                text.strip_prefix("invalid glTF: ")
-                    .unwrap_or(&text)
-                    .trim_end_matches(';')
-                    .to_owned(),
-            )
-        })?;
+        let gltf = validated(root)?;
         let buffers = resolve_buffers(&gltf, &document, parts.bin, &mut resolve)?;
         let mut warnings = Vec::new();
         let external_images = resolve_images(&gltf, &mut resolve, &mut warnings);
@@ -394,6 +387,30 @@ fn check_required_extensions(document: &serde_json::Map<String, Value>) -> Resul
         }
     }
     Ok(())
+}
+
+/// The document as the gltf crate reads it, once it follows glTF 2.0: every
+/// problem its validation finds, joined, is the error, except an accessor's missing
+/// `bufferView`: glTF allows one without (its values are zeros, unless sparse values
+/// or a Draco stream give them; morph targets that move nothing are written so),
+/// where the crate asks for it.
+fn validated(root: gltf::json::Root) -> Result<gltf::Document, LoadError> {
+    use gltf::json::validation::{Error, Validate};
+    let mut problems = Vec::new();
+    root.validate(&root, gltf::json::Path::new, &mut |path, error| {
+        let path = path().to_string();
+        let zeros = matches!(error, Error::Missing)
+            && path.starts_with("accessors[")
+            && path.ends_with("].bufferView");
+        if !zeros {
+            problems.push(format!("{path}: {error}"));
+        }
+    });
+    if problems.is_empty() {
+        Ok(gltf::Document::from_json_without_validation(root))
+    } else {
+        Err(LoadError::Invalid(problems.join("; ")))
+    }
 }
 
 /// Refuses a `POSITION` attribute that names a missing accessor, which the gltf

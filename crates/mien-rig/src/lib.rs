@@ -30,6 +30,7 @@ mod bake;
 mod binding;
 mod buffer_writer;
 mod container;
+mod draco_primitive;
 mod error;
 mod export_a2f;
 mod export_anim;

@@ -10,6 +10,7 @@ use gltf::mesh::Mode;
 use serde_json::Value;
 
 use crate::accessor::{self, ViewBytes};
+use crate::draco_primitive::{self, DracoPrimitive};
 use crate::eye_bones::{EyeBone, EyeSide, eye_side};
 use crate::material::{self, Material};
 use crate::meshopt_view;
@@ -226,9 +227,13 @@ pub(crate) fn read(
     for mesh in gltf.meshes() {
         let mut primitives = Vec::new();
         for primitive in mesh.primitives() {
-            if let Some(p) = read_primitive(&primitive, views).map_err(|e| {
-                format!("mesh {} primitive {}: {e}", mesh.index(), primitive.index())
-            })? {
+            let what =
+                |e: String| format!("mesh {} primitive {}: {e}", mesh.index(), primitive.index());
+            let draco = draco_primitive::extension_of(document, mesh.index(), primitive.index())
+                .map(|e| draco_primitive::decode(e, views))
+                .transpose()
+                .map_err(what)?;
+            if let Some(p) = read_primitive(&primitive, views, draco.as_ref()).map_err(what)? {
                 primitives.push(p);
             }
         }
@@ -439,10 +444,27 @@ pub(crate) fn multiply(a: &Matrix, b: &Matrix) -> Matrix {
     out
 }
 
+/// Reads the vertex attribute `accessor` (glTF semantic `semantic`) as `N`-component
+/// vectors: from the primitive's decoded Draco stream where it carries that
+/// attribute, else from the accessor itself.
+fn vectors<const N: usize>(
+    accessor: &gltf::Accessor<'_>,
+    semantic: &str,
+    draco: Option<&DracoPrimitive>,
+    views: &ViewBytes<'_>,
+    pad: f32,
+) -> Result<Vec<[f32; N]>, String> {
+    match draco.and_then(|d| d.vectors::<N>(semantic, accessor.normalized(), pad)) {
+        Some(decoded) => decoded,
+        None => accessor::read_vectors(accessor, views, pad),
+    }
+}
+
 /// Reads one primitive; `None` for points and lines.
 fn read_primitive(
     primitive: &gltf::Primitive<'_>,
     views: &ViewBytes<'_>,
+    draco: Option<&DracoPrimitive>,
 ) -> Result<Option<Primitive>, String> {
     let mode = primitive.mode();
     if !matches!(
@@ -452,10 +474,18 @@ fn read_primitive(
         return Ok(None);
     }
     let positions: Vec<[f32; 3]> = match primitive.get(&gltf::Semantic::Positions) {
-        Some(a) => accessor::read_vectors(&a, views, 0.0)?,
+        Some(a) => vectors(&a, "POSITION", draco, views, 0.0)?,
         None => return Err("it has no POSITION attribute".to_owned()),
     };
     let n = positions.len();
+    if let Some(d) = draco
+        && d.vertex_count != n
+    {
+        return Err(format!(
+            "its Draco stream decodes {} vertices where its POSITION accessor says {n}",
+            d.vertex_count
+        ));
+    }
     let attribute = |semantic: gltf::Semantic| -> Result<Option<gltf::Accessor<'_>>, String> {
         match primitive.get(&semantic) {
             Some(a) if a.count() != n => Err(format!(
@@ -466,26 +496,26 @@ fn read_primitive(
         }
     };
     let normals = attribute(gltf::Semantic::Normals)?
-        .map(|a| accessor::read_vectors::<3>(&a, views, 0.0))
+        .map(|a| vectors::<3>(&a, "NORMAL", draco, views, 0.0))
         .transpose()?;
     let tangents = attribute(gltf::Semantic::Tangents)?
-        .map(|a| accessor::read_vectors::<4>(&a, views, 1.0))
+        .map(|a| vectors::<4>(&a, "TANGENT", draco, views, 1.0))
         .transpose()?;
     let mut tex_coords = [None, None];
     for (k, slot) in tex_coords.iter_mut().enumerate() {
         *slot = attribute(gltf::Semantic::TexCoords(k as u32))?
-            .map(|a| accessor::read_vectors::<2>(&a, views, 0.0))
+            .map(|a| vectors::<2>(&a, &format!("TEXCOORD_{k}"), draco, views, 0.0))
             .transpose()?;
     }
     let colours = attribute(gltf::Semantic::Colors(0))?
-        .map(|a| accessor::read_vectors::<4>(&a, views, 1.0))
+        .map(|a| vectors::<4>(&a, "COLOR_0", draco, views, 1.0))
         .transpose()?;
     let skin = match (
         attribute(gltf::Semantic::Joints(0))?,
         attribute(gltf::Semantic::Weights(0))?,
     ) {
         (Some(j), Some(w)) => Some(SkinWeights {
-            joints: accessor::read_vectors::<4>(&j, views, 0.0)?
+            joints: vectors::<4>(&j, "JOINTS_0", draco, views, 0.0)?
                 .into_iter()
                 .map(|js| {
                     js.map(|j| {
@@ -497,13 +527,14 @@ fn read_primitive(
                     })
                 })
                 .collect(),
-            weights: accessor::read_vectors::<4>(&w, views, 0.0)?,
+            weights: vectors::<4>(&w, "WEIGHTS_0", draco, views, 0.0)?,
         }),
         _ => None,
     };
-    let raw: Vec<u32> = match primitive.indices() {
-        Some(a) => accessor::read_indices(&a, views)?,
-        None => (0..n as u32).collect(),
+    let raw: Vec<u32> = match (draco, primitive.indices()) {
+        (Some(d), _) => d.indices.clone(),
+        (None, Some(a)) => accessor::read_indices(&a, views)?,
+        (None, None) => (0..n as u32).collect(),
     };
     if let Some(bad) = raw.iter().find(|&&i| i as usize >= n) {
         return Err(format!("index {bad} is beyond its {n} vertices"));

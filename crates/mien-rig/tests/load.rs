@@ -98,7 +98,7 @@ fn a_face_without_morph_targets_is_refused() {
 
 #[test]
 fn unsupported_required_extensions_are_named() {
-    for ext in ["KHR_draco_mesh_compression", "EXT_texture_video"] {
+    for ext in ["EXT_mesh_gpu_instancing", "EXT_texture_video"] {
         let mut spec = two_meshes();
         spec.required_extensions = vec!["KHR_texture_transform".to_owned(), ext.to_owned()];
         let err = Face::from_slice(&spec.to_glb()).unwrap_err();
@@ -159,4 +159,76 @@ fn names_that_do_not_match_the_target_count_are_ignored_with_a_warning() {
         "{:?}",
         face.warnings()
     );
+}
+
+#[test]
+fn a_draco_compressed_face_reads_as_the_plain_one() {
+    // tests/fixtures/faces/draco_face.glb: the shipped head with eight targets, every
+    // primitive compressed by Google's Draco encoder (through glTF Transform).
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let draco = Face::open(&root.join("tests/fixtures/faces/draco_face.glb")).unwrap();
+    let plain = Face::open(&root.join("assets/faces/head.glb")).unwrap();
+    let (d, p) = (&draco.model().meshes[0], &plain.model().meshes[0]);
+    assert_eq!(d.len(), p.len());
+    let names = &plain.meshes()[0].target_names;
+    for (k, (a, b)) in d.iter().zip(p).enumerate() {
+        assert_eq!(a.positions.len(), b.positions.len(), "primitive {k}");
+        // Draco quantizes positions to 14 bits of the mesh's box (a few microns
+        // here) and normals to 10 bits.
+        let far =
+            |x: &[f32; 3], y: &[f32; 3]| (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0, f32::max);
+        let position_error = a
+            .positions
+            .iter()
+            .zip(&b.positions)
+            .map(|(x, y)| far(x, y))
+            .fold(0.0, f32::max);
+        assert!(
+            position_error < 1e-4,
+            "primitive {k}: positions off by {position_error}"
+        );
+        let normal_error = a
+            .normals
+            .as_ref()
+            .unwrap()
+            .iter()
+            .zip(b.normals.as_ref().unwrap())
+            .map(|(x, y)| far(x, y))
+            .fold(0.0, f32::max);
+        assert!(
+            normal_error < 0.01,
+            "primitive {k}: normals off by {normal_error}"
+        );
+        // The same triangles (an encoder may start each at another corner).
+        let triangles = |indices: &[u32]| {
+            let mut t: Vec<[u32; 3]> = indices
+                .chunks_exact(3)
+                .map(|t| {
+                    let r = (0..3).min_by_key(|&i| t[i]).unwrap();
+                    [t[r], t[(r + 1) % 3], t[(r + 2) % 3]]
+                })
+                .collect();
+            t.sort_unstable();
+            t
+        };
+        assert_eq!(
+            triangles(&a.indices),
+            triangles(&b.indices),
+            "primitive {k}"
+        );
+        // The uncompressed (sparse) targets line up with the decoded vertices.
+        for (t, name) in draco.meshes()[0].target_names.iter().enumerate() {
+            let u = names.iter().position(|n| n == name).unwrap();
+            let delta_error = a.targets[t]
+                .positions
+                .iter()
+                .zip(&b.targets[u].positions)
+                .map(|(x, y)| far(x, y))
+                .fold(0.0, f32::max);
+            assert!(
+                delta_error < 1e-6,
+                "primitive {k}, {name}: deltas off by {delta_error}"
+            );
+        }
+    }
 }

@@ -97,4 +97,41 @@ proptest! {
         }
         exercise(&json);
     }
+
+    #[test]
+    fn mutated_draco_streams_never_panic(flips in proptest::collection::vec((any::<usize>(), any::<u8>()), 1..8)) {
+        // Bytes of the Draco streams of a file Google's encoder wrote: each decodes,
+        // or is an error (the decoder is another project's code).
+        let (original, streams) = &*DRACO_FACE;
+        let mut glb = original.clone();
+        for (at, byte) in flips {
+            let at = streams[at % streams.len()];
+            glb[at] = byte;
+        }
+        exercise(&glb);
+    }
 }
+
+/// tests/fixtures/faces/draco_face.glb and the offsets in it of its Draco streams' bytes.
+static DRACO_FACE: std::sync::LazyLock<(Vec<u8>, Vec<usize>)> = std::sync::LazyLock::new(|| {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/fixtures/faces/draco_face.glb"
+    );
+    let glb = std::fs::read(path).unwrap();
+    let json_length = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
+    let json: serde_json::Value = serde_json::from_slice(&glb[20..20 + json_length]).unwrap();
+    let bin = 20 + json_length + 8;
+    let mut offsets = Vec::new();
+    for mesh in json["meshes"].as_array().unwrap() {
+        for primitive in mesh["primitives"].as_array().unwrap() {
+            let view = &json["bufferViews"]
+                [primitive["extensions"]["KHR_draco_mesh_compression"]["bufferView"]
+                    .as_u64()
+                    .unwrap() as usize];
+            let start = bin + view["byteOffset"].as_u64().unwrap_or(0) as usize;
+            offsets.extend(start..start + view["byteLength"].as_u64().unwrap() as usize);
+        }
+    }
+    (glb, offsets)
+});
