@@ -163,42 +163,30 @@ fn names_that_do_not_match_the_target_count_are_ignored_with_a_warning() {
 
 #[test]
 fn a_draco_compressed_face_reads_as_the_plain_one() {
-    // tests/fixtures/faces/draco_face.glb: the shipped head with eight targets, every
-    // primitive compressed by Google's Draco encoder (through glTF Transform).
+    // tests/fixtures/faces/draco_face.glb: the shipped head with eight targets and
+    // its hair a static mesh of its own, every primitive compressed by Google's Draco
+    // encoder (through glTF Transform): the face's in order, the hair's reordered.
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let draco = Face::open(&root.join("tests/fixtures/faces/draco_face.glb")).unwrap();
     let plain = Face::open(&root.join("assets/faces/head.glb")).unwrap();
-    let (d, p) = (&draco.model().meshes[0], &plain.model().meshes[0]);
-    assert_eq!(d.len(), p.len());
+    let (face, hair) = (&draco.model().meshes[0], &draco.model().meshes[1]);
+    let p = &plain.model().meshes[0];
+    assert_eq!((face.len(), hair.len(), p.len()), (9, 1, 10));
+    // Draco quantizes positions to 14 bits of the mesh's box (a few microns here)
+    // and normals to 10 bits.
+    let far = |x: &[f32; 3], y: &[f32; 3]| (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0, f32::max);
+    let most = |pairs: &mut dyn Iterator<Item = f32>| pairs.fold(0.0, f32::max);
     let names = &plain.meshes()[0].target_names;
-    for (k, (a, b)) in d.iter().zip(p).enumerate() {
+    for (k, (a, b)) in face.iter().zip(p).enumerate() {
         assert_eq!(a.positions.len(), b.positions.len(), "primitive {k}");
-        // Draco quantizes positions to 14 bits of the mesh's box (a few microns
-        // here) and normals to 10 bits.
-        let far =
-            |x: &[f32; 3], y: &[f32; 3]| (0..3).map(|c| (x[c] - y[c]).abs()).fold(0.0, f32::max);
-        let position_error = a
-            .positions
-            .iter()
-            .zip(&b.positions)
-            .map(|(x, y)| far(x, y))
-            .fold(0.0, f32::max);
+        let positions = most(&mut a.positions.iter().zip(&b.positions).map(|(x, y)| far(x, y)));
         assert!(
-            position_error < 1e-4,
-            "primitive {k}: positions off by {position_error}"
+            positions < 1e-4,
+            "primitive {k}: positions off by {positions}"
         );
-        let normal_error = a
-            .normals
-            .as_ref()
-            .unwrap()
-            .iter()
-            .zip(b.normals.as_ref().unwrap())
-            .map(|(x, y)| far(x, y))
-            .fold(0.0, f32::max);
-        assert!(
-            normal_error < 0.01,
-            "primitive {k}: normals off by {normal_error}"
-        );
+        let (an, bn) = (a.normals.as_ref().unwrap(), b.normals.as_ref().unwrap());
+        let normals = most(&mut an.iter().zip(bn).map(|(x, y)| far(x, y)));
+        assert!(normals < 0.01, "primitive {k}: normals off by {normals}");
         // The same triangles (an encoder may start each at another corner).
         let triangles = |indices: &[u32]| {
             let mut t: Vec<[u32; 3]> = indices
@@ -219,16 +207,41 @@ fn a_draco_compressed_face_reads_as_the_plain_one() {
         // The uncompressed (sparse) targets line up with the decoded vertices.
         for (t, name) in draco.meshes()[0].target_names.iter().enumerate() {
             let u = names.iter().position(|n| n == name).unwrap();
-            let delta_error = a.targets[t]
-                .positions
-                .iter()
-                .zip(&b.targets[u].positions)
-                .map(|(x, y)| far(x, y))
-                .fold(0.0, f32::max);
+            let deltas = most(
+                &mut a.targets[t]
+                    .positions
+                    .iter()
+                    .zip(&b.targets[u].positions)
+                    .map(|(x, y)| far(x, y)),
+            );
             assert!(
-                delta_error < 1e-6,
-                "primitive {k}, {name}: deltas off by {delta_error}"
+                deltas < 1e-6,
+                "primitive {k}, {name}: deltas off by {deltas}"
             );
         }
     }
+    // The hair's vertices come in another order: each of its triangles has the
+    // corners of one of the plain hair's, within Draco's quantization, in the same
+    // turning order (its facing kept).
+    let corners = |q: &mien_rig::model::Primitive| -> Vec<[[f32; 3]; 3]> {
+        q.indices
+            .chunks_exact(3)
+            .map(|t| std::array::from_fn(|k| q.positions[t[k] as usize]))
+            .collect()
+    };
+    let (decoded, expected) = (corners(&hair[0]), corners(&p[9]));
+    assert_eq!(decoded.len(), expected.len());
+    let same = decoded
+        .iter()
+        .filter(|t| {
+            expected
+                .iter()
+                .any(|e| (0..3).any(|r| (0..3).all(|k| far(&t[k], &e[(k + r) % 3]) < 1e-4)))
+        })
+        .count();
+    assert_eq!(
+        same,
+        decoded.len(),
+        "hair triangles found in the plain hair"
+    );
 }
