@@ -294,6 +294,11 @@ impl RigBinding {
         let mut pending = Vec::new();
         for mesh in face.meshes().iter().filter(|m| m.target_count > 0) {
             let mut targets = Vec::new();
+            // Per map, the mesh's first target under each key: a second target of the
+            // same mesh under that key (`eyeBlink_L` beside `eyeBlinkLeft`, or an
+            // ActorCore head's `A25_Jaw_Open` beside its own `Jaw_Open`) is the same
+            // shape again, and driving both would move it twice.
+            let mut first_of: BTreeSet<(usize, String)> = BTreeSet::new();
             for index in 0..mesh.target_count {
                 let name = mesh.target_names.get(index).cloned().unwrap_or_default();
                 let mut drives = Vec::new();
@@ -308,6 +313,17 @@ impl RigBinding {
                     let entries = idx.entries.get(&k).map_or(&[][..], Vec::as_slice);
                     if !entries.is_empty() {
                         matched[m] += 1;
+                        if first_of.contains(&(m, k.clone())) {
+                            not_chosen.get_or_insert_with(|| {
+                                let reason = format!(
+                                    "an earlier target of the same mesh has the same name in {}, and drives",
+                                    map.name
+                                );
+                                (map.name.clone(), reason)
+                            });
+                            continue;
+                        }
+                        first_of.insert((m, k.clone()));
                         let mut driving: Vec<Drive> = entries
                             .iter()
                             .filter(|&&e| *used && map_use.rests(map.entries[e].input).is_none())

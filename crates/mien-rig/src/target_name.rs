@@ -5,7 +5,8 @@
 //! usual styles (`Left`, `_L`, `_l`, `.L`, `-left`, or a bare capital `L` after a
 //! lower-case letter) becomes `left`, and likewise for the right. So `eyeBlinkLeft`,
 //! `eyeBlink_L`, `EyeBlink_L`, `eye_blink_left` and `eyeBlinkL` share one key. A
-//! name-space before the last `.` (`blendShape1.jawOpen`) is dropped, and so are the
+//! name-space before the last `.` (`blendShape1.jawOpen`) is dropped, and so are a
+//! leading index (`A25_Jaw_Open`, as Reallusion numbers the ARKit set) and the
 //! prefixes a rig map lists (`viseme_`).
 
 /// The key of a target name, after dropping any of `prefixes` (case-insensitively).
@@ -18,6 +19,7 @@ pub fn key(name: &str, prefixes: &[String]) -> String {
     {
         name = last;
     }
+    name = without_index(name);
     for prefix in prefixes {
         if name.len() > prefix.len()
             && let Some(head) = name.get(..prefix.len())
@@ -35,6 +37,20 @@ pub fn key(name: &str, prefixes: &[String]) -> String {
         .collect();
     key.push_str(side);
     key
+}
+
+/// `name` without a leading index of one letter, two digits and an underscore, as
+/// Reallusion numbers the ARKit set on Character Creator and ActorCore heads
+/// (`A25_Jaw_Open`, `A38_Mouth_Smile_Left`).
+fn without_index(name: &str) -> &str {
+    match name.as_bytes() {
+        [l, d1, d2, b'_', _, ..]
+            if l.is_ascii_alphabetic() && d1.is_ascii_digit() && d2.is_ascii_digit() =>
+        {
+            &name[4..]
+        }
+        _ => name,
+    }
 }
 
 /// Whether `word` is a side on its own (`l`, `r`, `left`, `right`, any case).
@@ -106,6 +122,19 @@ mod tests {
         assert_eq!(k("cheekPuff"), "cheekpuff");
         assert_eq!(k("RR"), "rr");
         assert_eq!(k("L"), "l");
+    }
+
+    #[test]
+    fn reallusion_indices_drop() {
+        assert_eq!(k("A25_Jaw_Open"), "jawopen");
+        assert_eq!(k("A38_Mouth_Smile_Left"), "mouthsmileleft");
+        assert_eq!(k("A01_Brow_Inner_Up"), "browinnerup");
+        assert_eq!(k("A33_Mouth_Roll_Upper"), "mouthrollupper");
+        // Not an index: other shapes of letters and digits, or nothing after it.
+        assert_eq!(k("AB1_Jaw"), "ab1jaw");
+        assert_eq!(k("A5_Jaw"), "a5jaw");
+        assert_eq!(k("A25_"), "a25");
+        assert_eq!(k("Key 12"), "key12");
     }
 
     #[test]

@@ -659,3 +659,137 @@ fn arkit_shapes_keep_their_regions_on_a_ready_player_me_avatar() {
     assert_eq!(&w[..3], &[0.0, 0.0, 0.0], "{w:?}");
     assert!(w[5] > 0.4 && w[6] > 0.7 && w[8] == 1.0, "{w:?}");
 }
+
+/// Reallusion's names of the ARKit set on Character Creator and ActorCore heads, in
+/// its order, and Apple's names of the same shapes.
+const REALLUSION_ARKIT: [(&str, &str); 52] = [
+    ("A01_Brow_Inner_Up", "browInnerUp"),
+    ("A02_Brow_Down_Left", "browDownLeft"),
+    ("A03_Brow_Down_Right", "browDownRight"),
+    ("A04_Brow_Outer_Up_Left", "browOuterUpLeft"),
+    ("A05_Brow_Outer_Up_Right", "browOuterUpRight"),
+    ("A06_Eye_Look_Up_Left", "eyeLookUpLeft"),
+    ("A07_Eye_Look_Up_Right", "eyeLookUpRight"),
+    ("A08_Eye_Look_Down_Left", "eyeLookDownLeft"),
+    ("A09_Eye_Look_Down_Right", "eyeLookDownRight"),
+    ("A10_Eye_Look_In_Left", "eyeLookInLeft"),
+    ("A11_Eye_Look_In_Right", "eyeLookInRight"),
+    ("A12_Eye_Look_Out_Left", "eyeLookOutLeft"),
+    ("A13_Eye_Look_Out_Right", "eyeLookOutRight"),
+    ("A14_Eye_Blink_Left", "eyeBlinkLeft"),
+    ("A15_Eye_Blink_Right", "eyeBlinkRight"),
+    ("A16_Eye_Squint_Left", "eyeSquintLeft"),
+    ("A17_Eye_Squint_Right", "eyeSquintRight"),
+    ("A18_Eye_Wide_Left", "eyeWideLeft"),
+    ("A19_Eye_Wide_Right", "eyeWideRight"),
+    ("A20_Cheek_Puff", "cheekPuff"),
+    ("A21_Cheek_Squint_Left", "cheekSquintLeft"),
+    ("A22_Cheek_Squint_Right", "cheekSquintRight"),
+    ("A23_Nose_Sneer_Left", "noseSneerLeft"),
+    ("A24_Nose_Sneer_Right", "noseSneerRight"),
+    ("A25_Jaw_Open", "jawOpen"),
+    ("A26_Jaw_Forward", "jawForward"),
+    ("A27_Jaw_Left", "jawLeft"),
+    ("A28_Jaw_Right", "jawRight"),
+    ("A29_Mouth_Funnel", "mouthFunnel"),
+    ("A30_Mouth_Pucker", "mouthPucker"),
+    ("A31_Mouth_Left", "mouthLeft"),
+    ("A32_Mouth_Right", "mouthRight"),
+    ("A33_Mouth_Roll_Upper", "mouthRollUpper"),
+    ("A34_Mouth_Roll_Lower", "mouthRollLower"),
+    ("A35_Mouth_Shrug_Upper", "mouthShrugUpper"),
+    ("A36_Mouth_Shrug_Lower", "mouthShrugLower"),
+    ("A37_Mouth_Close", "mouthClose"),
+    ("A38_Mouth_Smile_Left", "mouthSmileLeft"),
+    ("A39_Mouth_Smile_Right", "mouthSmileRight"),
+    ("A40_Mouth_Frown_Left", "mouthFrownLeft"),
+    ("A41_Mouth_Frown_Right", "mouthFrownRight"),
+    ("A42_Mouth_Dimple_Left", "mouthDimpleLeft"),
+    ("A43_Mouth_Dimple_Right", "mouthDimpleRight"),
+    ("A44_Mouth_Upper_Up_Left", "mouthUpperUpLeft"),
+    ("A45_Mouth_Upper_Up_Right", "mouthUpperUpRight"),
+    ("A46_Mouth_Lower_Down_Left", "mouthLowerDownLeft"),
+    ("A47_Mouth_Lower_Down_Right", "mouthLowerDownRight"),
+    ("A48_Mouth_Press_Left", "mouthPressLeft"),
+    ("A49_Mouth_Press_Right", "mouthPressRight"),
+    ("A50_Mouth_Stretch_Left", "mouthStretchLeft"),
+    ("A51_Mouth_Stretch_Right", "mouthStretchRight"),
+    ("A52_Tongue_Out", "tongueOut"),
+];
+
+#[test]
+fn a_character_creator_head_binds_as_an_apple_named_one() {
+    let names = |pick: fn(&(&'static str, &'static str)) -> &'static str| -> Vec<&'static str> {
+        REALLUSION_ARKIT.iter().map(pick).collect()
+    };
+    let reallusion = RigBinding::automatic(&face(vec![SyntheticMesh::new(
+        "CC_Base_Body",
+        &names(|p| p.0),
+    )]))
+    .unwrap();
+    let apple = RigBinding::automatic(&face(vec![SyntheticMesh::new(
+        "CC_Base_Body",
+        &names(|p| p.1),
+    )]))
+    .unwrap();
+    assert_eq!(reallusion.maps()[0].matched, apple.maps()[0].matched);
+    assert!(apple.maps()[0].matched >= 40, "{:?}", apple.maps());
+    for (r, a) in reallusion.meshes()[0]
+        .targets
+        .iter()
+        .zip(&apple.meshes()[0].targets)
+    {
+        assert_eq!(r.status, a.status, "{} and {}", r.name, a.name);
+    }
+    let frame = {
+        let mut f = Frame::NEUTRAL;
+        f[Channel::OpenCloseJaw] = -50.0;
+        f[Channel::LowerRaiseMouthCornerLeft] = 40.0;
+        f
+    };
+    assert_eq!(weights(&reallusion, &frame), weights(&apple, &frame));
+}
+
+#[test]
+fn a_shape_a_mesh_carries_twice_is_driven_once() {
+    // An ActorCore head carries Reallusion's own shapes beside its numbered ARKit
+    // set; some of them have the same name for a map (`Jaw_Open`, `A25_Jaw_Open`),
+    // and driving both would open the jaw twice. The first drives; the other rests.
+    let binding = RigBinding::automatic(&face(vec![SyntheticMesh::new(
+        "CC_Base_Body",
+        &[
+            "Jaw_Open",
+            "Mouth_Smile_L",
+            "A25_Jaw_Open",
+            "A38_Mouth_Smile_Left",
+            "eyeBlink_L",
+            "A14_Eye_Blink_Left",
+        ],
+    )]))
+    .unwrap();
+    let status = |i: usize| &binding.meshes()[0].targets[i].status;
+    for i in [0, 1, 4] {
+        assert!(
+            matches!(status(i), TargetStatus::Driven(_)),
+            "{i}: {:?}",
+            status(i)
+        );
+    }
+    for i in [2, 3, 5] {
+        assert!(
+            matches!(status(i), TargetStatus::NotChosen { map, reason } if map == "arkit52" && reason.contains("earlier target of the same mesh")),
+            "{i}: {:?}",
+            status(i)
+        );
+    }
+    let mut frame = Frame::NEUTRAL;
+    frame[Channel::OpenCloseJaw] = -100.0;
+    assert_eq!(weights(&binding, &frame)[..3], [1.0, 0.0, 0.0]);
+    let warnings = binding.warnings();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.contains("3 ARKit targets stay at rest") && w.contains("A25_Jaw_Open")),
+        "{warnings:?}"
+    );
+}
