@@ -104,7 +104,7 @@ fn the_table_shows_meshes_targets_maps_and_inputs() {
     );
     assert!(
         messages.contains(&format!(
-            "mien: warning: {path}: head: 1 viseme target stays at rest because the face's ARKit jaw and lip targets carry speech: viseme_aa"
+            "mien: note: {path}: head: 1 viseme target stays at rest because the face's ARKit jaw and lip targets carry speech: viseme_aa"
         )),
         "{messages}"
     );
@@ -316,8 +316,9 @@ fn eye_bones_are_reported_with_their_side() {
         "{text}"
     );
     assert!(
-        stderr(&out)
-            .contains("the gaze channels turn the eye bones mixamorig:RightEye (in renders"),
+        stderr(&out).contains(&format!(
+            "mien: note: {path}: the gaze channels turn the eye bones mixamorig:RightEye (in renders"
+        )),
         "{}",
         stderr(&out)
     );

@@ -130,6 +130,9 @@ pub fn bind(
     for w in binding.warnings() {
         eprintln!("mien: warning: {}: {w}", source.label());
     }
+    for n in binding.notes() {
+        eprintln!("mien: note: {}: {n}", source.label());
+    }
     Ok(binding)
 }
 

@@ -445,5 +445,6 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
         "unmapped_channels": binding.unmapped_channels().iter().map(|c| c.name()).collect::<Vec<_>>(),
         "unmapped_visemes": binding.unmapped_visemes().iter().map(|v| v.name()).collect::<Vec<_>>(),
         "warnings": warnings,
+        "notes": binding.notes(),
     })
 }

@@ -818,11 +818,11 @@ fn eyes_their_bones_turn_follow_the_gaze_channels() {
     assert_eq!(binding.eye_bones().len(), 1, "{:?}", binding.eye_bones());
     assert!(
         binding
-            .warnings()
+            .notes()
             .iter()
             .any(|w| w.contains("the gaze channels turn the eye bones LeftEye (in renders")),
         "{:?}",
-        binding.warnings()
+        binding.notes()
     );
     let view = View::square(Style::Realistic, 128);
     let rest = RENDERER

@@ -691,8 +691,8 @@ impl RigBinding {
         self.inputs().any(|i| matches!(i, Input::Viseme(_)))
     }
 
-    /// What a person should know: targets no map matches, shipped viseme targets
-    /// left at rest, channels that move nothing.
+    /// What a person may have to act on: targets no map matches, channels that
+    /// move nothing, a face that shows no emotion, VRM presets that stop others.
     pub fn warnings(&self) -> Vec<String> {
         let mut out = Vec::new();
         for mesh in &self.meshes {
@@ -724,39 +724,6 @@ impl RigBinding {
                     unmapped.join(", ")
                 ));
             }
-            // Resting targets, by map and reason, in the order first met.
-            let mut resting: Vec<(&str, &str, Vec<&str>)> = Vec::new();
-            for t in &mesh.targets {
-                if let TargetStatus::NotChosen { map, reason } = &t.status {
-                    match resting.iter_mut().find(|(m, r, _)| m == map && r == reason) {
-                        Some((_, _, names)) => names.push(&t.name),
-                        None => resting.push((map, reason, vec![&t.name])),
-                    }
-                }
-            }
-            for (map, reason, names) in resting {
-                let (one, many) = match map {
-                    "oculus15" => ("viseme target".to_owned(), "viseme targets".to_owned()),
-                    "arkit52" => ("ARKit target".to_owned(), "ARKit targets".to_owned()),
-                    "vroid" => ("VRoid shape".to_owned(), "VRoid shapes".to_owned()),
-                    "rpm" => (
-                        "Ready Player Me shape".to_owned(),
-                        "Ready Player Me shapes".to_owned(),
-                    ),
-                    other => (format!("target of {other}"), format!("targets of {other}")),
-                };
-                let (noun, verb) = if names.len() == 1 {
-                    (one, "stays")
-                } else {
-                    (many, "stay")
-                };
-                out.push(format!(
-                    "{}: {} {noun} {verb} at rest because {reason}: {}",
-                    mesh.label,
-                    names.len(),
-                    names.join(", ")
-                ));
-            }
         }
         out.extend(vrm_binding::override_warnings(&self.expression_steps));
         let bone_channels: Vec<Channel> = self
@@ -764,13 +731,6 @@ impl RigBinding {
             .iter()
             .flat_map(|(side, _)| side.channels())
             .collect();
-        if !self.eye_bones.is_empty() {
-            let names: Vec<&str> = self.eye_bones.iter().map(|(_, n)| n.as_str()).collect();
-            out.push(format!(
-                "the gaze channels turn the eye bones {} (in renders, bakes and the studio)",
-                names.join(" and ")
-            ));
-        }
         let channels: Vec<Channel> = self
             .unmapped_channels()
             .into_iter()
@@ -795,6 +755,69 @@ impl RigBinding {
                 } else {
                     " (and the gaze its eye bones)"
                 }
+            ));
+        }
+        out
+    }
+
+    /// What mien chose, for a person to know: targets a map matches that rest (by
+    /// map and reason: another map carries speech or moves the region, a second
+    /// target of a mesh has the same name), and the eye bones the gaze turns.
+    pub fn notes(&self) -> Vec<String> {
+        // Resting targets, by mesh, map and reason, in the order first met; meshes
+        // whose resting targets have the same names, map and reason (an avatar's
+        // head, teeth and eyes that all carry the visemes) share one note.
+        let mut groups: Vec<(Vec<&str>, &str, &str, Vec<&str>)> = Vec::new();
+        for mesh in &self.meshes {
+            let mut resting: Vec<(&str, &str, Vec<&str>)> = Vec::new();
+            for t in &mesh.targets {
+                if let TargetStatus::NotChosen { map, reason } = &t.status {
+                    match resting.iter_mut().find(|(m, r, _)| m == map && r == reason) {
+                        Some((_, _, names)) => names.push(&t.name),
+                        None => resting.push((map, reason, vec![&t.name])),
+                    }
+                }
+            }
+            for (map, reason, names) in resting {
+                match groups
+                    .iter_mut()
+                    .find(|(_, m, r, n)| *m == map && *r == reason && *n == names)
+                {
+                    Some((meshes, ..)) => meshes.push(&mesh.label),
+                    None => groups.push((vec![&mesh.label], map, reason, names)),
+                }
+            }
+        }
+        let mut out = Vec::new();
+        for (meshes, map, reason, names) in groups {
+            let (one, many) = match map {
+                "oculus15" => ("viseme target".to_owned(), "viseme targets".to_owned()),
+                "arkit52" => ("ARKit target".to_owned(), "ARKit targets".to_owned()),
+                "vroid" => ("VRoid shape".to_owned(), "VRoid shapes".to_owned()),
+                "rpm" => (
+                    "Ready Player Me shape".to_owned(),
+                    "Ready Player Me shapes".to_owned(),
+                ),
+                other => (format!("target of {other}"), format!("targets of {other}")),
+            };
+            let (noun, verb) = match (names.len() == 1, meshes.len() == 1) {
+                (true, true) => (one, "stays"),
+                (false, true) => (many, "stay"),
+                (true, false) => (one, "on each stays"),
+                (false, false) => (many, "on each stay"),
+            };
+            out.push(format!(
+                "{}: {} {noun} {verb} at rest because {reason}: {}",
+                meshes.join(", "),
+                names.len(),
+                names.join(", ")
+            ));
+        }
+        if !self.eye_bones.is_empty() {
+            let names: Vec<&str> = self.eye_bones.iter().map(|(_, n)| n.as_str()).collect();
+            out.push(format!(
+                "the gaze channels turn the eye bones {} (in renders, bakes and the studio)",
+                names.join(" and ")
             ));
         }
         out

@@ -239,7 +239,7 @@ fn arkit_mouth_targets_win_over_viseme_targets() {
     ));
     assert!(
         binding
-            .warnings()
+            .notes()
             .iter()
             .any(|w| w.contains("15 viseme targets stay at rest"))
     );
@@ -396,10 +396,10 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
         TargetStatus::NotChosen { map, .. } if map == "arkit52"
     ));
     assert!(
-        binding.warnings().iter().any(|w| w
+        binding.notes().iter().any(|w| w
             .contains("2 ARKit targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves): jawOpen, mouthFunnel")),
         "{:?}",
-        binding.warnings()
+        binding.notes()
     );
 
     // The same face with a jaw that moves speaks through its ARKit targets.
@@ -511,11 +511,11 @@ fn arkit_shapes_that_move_keep_their_regions_on_a_vroid_face() {
     );
     assert!(
         binding
-            .warnings()
+            .notes()
             .iter()
             .any(|w| w.contains("Face: 1 VRoid shape stays at rest because the face's ARKit targets drive its jaw: Fcl_MTH_A")),
         "{:?}",
-        binding.warnings()
+        binding.notes()
     );
 }
 
@@ -556,10 +556,10 @@ fn a_target_only_subtractions_would_move_rests_and_says_so() {
     assert!(matches!(&binding.meshes()[0].targets[0].status,
         TargetStatus::NotChosen { map, reason } if map == "mine" && reason == "only subtractions in mine would move it"));
     assert!(
-        binding.warnings().iter().any(|w| w
+        binding.notes().iter().any(|w| w
             == "blob: 1 target of mine stays at rest because only subtractions in mine would move it: frown"),
         "{:?}",
-        binding.warnings()
+        binding.notes()
     );
 }
 
@@ -785,11 +785,40 @@ fn a_shape_a_mesh_carries_twice_is_driven_once() {
     let mut frame = Frame::NEUTRAL;
     frame[Channel::OpenCloseJaw] = -100.0;
     assert_eq!(weights(&binding, &frame)[..3], [1.0, 0.0, 0.0]);
-    let warnings = binding.warnings();
+    let warnings = binding.notes();
     assert!(
         warnings
             .iter()
             .any(|w| w.contains("3 ARKit targets stay at rest") && w.contains("A25_Jaw_Open")),
+        "{warnings:?}"
+    );
+}
+
+#[test]
+fn meshes_that_rest_the_same_targets_share_one_note() {
+    // A Ready Player Me avatar's head and teeth both carry ARKit shapes and visemes.
+    let both: Vec<&str> = ["jawOpen", "mouthSmileLeft"]
+        .into_iter()
+        .chain(OCULUS)
+        .collect();
+    let binding = RigBinding::automatic(&face(vec![
+        SyntheticMesh::new("Wolf3D_Head", &both),
+        SyntheticMesh::new("Wolf3D_Teeth", &both),
+    ]))
+    .unwrap();
+    let notes = binding.notes();
+    let resting: Vec<&String> = notes.iter().filter(|n| n.contains("at rest")).collect();
+    assert_eq!(resting.len(), 1, "{notes:?}");
+    assert!(
+        resting[0].starts_with(
+            "Wolf3D_Head, Wolf3D_Teeth: 15 viseme targets on each stay at rest because"
+        ),
+        "{notes:?}"
+    );
+    // A choice of mien's, not a problem: no warning says it.
+    let warnings = binding.warnings();
+    assert!(
+        !warnings.iter().any(|w| w.contains("at rest")),
         "{warnings:?}"
     );
 }
