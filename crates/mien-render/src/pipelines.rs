@@ -354,8 +354,8 @@ pub(crate) struct EdgePass {
     pub rows: wgpu::RenderPipeline,
 }
 
-/// The rows pass's target: 1 where a row's reach is all surface (r), 1 where a
-/// two-sided surface is within the outline's width (g).
+/// The rows pass's target: 1 where a row's reach is all surface (r), and how far
+/// the nearest surface along the row is (g).
 pub(crate) const ROWS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg8Unorm;
 
 impl EdgePass {

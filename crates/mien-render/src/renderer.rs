@@ -479,20 +479,8 @@ impl Renderer {
         }
         let inked = content.is_some() && view.style == Style::Drawing;
         if inked {
-            // Two-sided surfaces' silhouettes are searched for only where there are
-            // any (the search widens the edge pass to the outline's width).
-            let cards = content.is_some_and(|(scene, _)| {
-                scene
-                    .primitives
-                    .iter()
-                    .any(|p| p.geometry.material.double_sided && p.geometry.material.is_opaque())
-            });
-            let card_width = if cards {
-                crate::style::outline_width(view)
-            } else {
-                0.0
-            };
-            let params = edge_params(view, card_width);
+            let outline = crate::style::outline_width(view);
+            let params = edge_params(view, outline);
             queue.write_buffer(&self.edge_params, 0, &params);
             // Lines are found only where the scene can be under any frame (and a
             // line's reach round it); elsewhere the image is the background as
@@ -504,7 +492,7 @@ impl Renderer {
                         &scene.reach_bounds,
                         view.width,
                         view.height,
-                        edge_reach(view).max((card_width + 0.5).ceil()) as u32 + 2,
+                        edge_reach(view).max((outline + 0.5).ceil()) as u32 + 2,
                     )
                 });
             let whole = (0, 0, view.width, view.height);
@@ -753,9 +741,9 @@ impl Renderer {
 
 /// The edge pass's uniform for `view`: the ink, the line's reach in pixels, the
 /// thresholds of a depth jump (relative) and a fold (normal change), and the
-/// width of the line it draws round two-sided surfaces (`card_width`: the outline's
-/// where the scene has any, else 0, which spares the search for them).
-fn edge_params(view: &View, card_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
+/// width of the outline it draws against the background where the outline pass
+/// draws none (round cards and open shells).
+fn edge_params(view: &View, outline: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
     let values = [
         0.018f32,
         0.012,
@@ -764,7 +752,7 @@ fn edge_params(view: &View, card_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] 
         edge_reach(view),
         0.025,
         0.55,
-        card_width,
+        outline,
     ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
     for (chunk, v) in out.chunks_exact_mut(4).zip(values) {

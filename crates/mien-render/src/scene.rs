@@ -144,13 +144,7 @@ impl FaceScene {
                 p.material.base_colour[2],
                 p.material.base_colour[3],
                 p.material.roughness,
-                // Negative for a two-sided material: the drawing's edge pass inks
-                // its silhouette itself (the outline pass cannot).
-                if p.material.double_sided {
-                    -(p.material.id as f32)
-                } else {
-                    p.material.id as f32
-                },
+                p.material.id as f32,
                 match p.material.blend {
                     Blend::Opaque => -1.0,
                     Blend::Transparent => -2.0,

@@ -371,6 +371,38 @@ fn two_sided_surfaces_are_outlined_in_the_drawing_as_one_sided_ones_are() {
 }
 
 #[test]
+fn an_open_shell_is_outlined_in_the_drawing() {
+    // One triangle, as the edge of a face mask or a sleeve: it has no back faces for
+    // the outline pass to push out, so the edge pass draws its outline.
+    let glb = SyntheticFace::new(vec![SyntheticMesh::new("mask", &["jawOpen"])]).to_glb();
+    let face = Face::from_slice(&glb).unwrap();
+    let binding = RigBinding::automatic(&face).unwrap();
+    let scene = RENDERER.load(&face, &binding).unwrap();
+    // From farther than the portrait's distance, so that two of its edges are in view.
+    let view = View {
+        camera: mien_render::Orbit {
+            distance: 3.0,
+            ..mien_render::Orbit::FRONT
+        },
+        ..View::square(Style::Drawing, 64)
+    };
+    let drawing = RENDERER.render(&scene, &[0.0], &view).unwrap();
+    let background = drawing.pixel(0, 0).unwrap();
+    let (mut figure, mut ink) = (0, 0);
+    for y in 0..64 {
+        for x in 0..64 {
+            let p = drawing.pixel(x, y).unwrap();
+            figure += usize::from(p != background);
+            ink += usize::from(luma(p) < 90.0);
+        }
+    }
+    assert!(figure > 500, "the triangle is drawn ({figure} pixels)");
+    // Its edges in view are inked (73 pixels when this was written; none from the
+    // outline pass alone).
+    assert!(ink > 40, "{ink} of {figure} pixels are ink");
+}
+
+#[test]
 fn a_face_without_materials_shows_its_folds_in_the_drawing() {
     // glTF's default material is a surface like any other: the edge pass inks its
     // folds and depth jumps (the lips' seam, the eyes in their sockets).

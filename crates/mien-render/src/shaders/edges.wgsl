@@ -1,15 +1,16 @@
 // The drawing style's edge lines: ink where the material changes (lips, eyes,
 // brows, hairline), where the surface folds (the lips' seam) and where depth
 // jumps (an ear against the head), found in the surface pass's edge target; and
-// the silhouette of two-sided surfaces (hair cards, lashes, cloth), which the
-// outline pass cannot push out (a card has no back to show round its edge).
-// The edge target's w is the material's identity, negative for a two-sided one.
+// every surface's silhouette against the background, where the outline pass
+// (back faces pushed out) draws none: round two-sided surfaces (hair cards,
+// lashes, cloth: a card has no back to push out) and open shells (a face mask).
+// The edge target's w is the material's identity (0: background).
 
 struct EdgeParams {
     // rgb: ink (linear); a: unused
     ink: vec4<f32>,
     // x: the line's reach in pixels; y: depth-jump threshold (relative); z: crease
-    // threshold; w: the outline's width in pixels (for two-sided surfaces' silhouettes)
+    // threshold; w: the outline's width in pixels
     params: vec4<f32>,
 };
 
@@ -18,7 +19,7 @@ struct EdgeParams {
 @group(0) @binding(2) var<uniform> edge_params: EdgeParams;
 // r: 1 where every pixel within the silhouette test's reach along the row is
 // surface, 0 where one is background; g: how far along the row the nearest
-// two-sided surface is (the rows pass writes both).
+// surface is (the rows pass writes both).
 @group(0) @binding(3) var rows_in: texture_2d<f32>;
 
 @vertex
@@ -33,7 +34,7 @@ fn edge_at(centre: vec4<f32>, at: vec2<i32>, size: vec2<i32>) -> f32 {
     let p = clamp(at, vec2<i32>(0, 0), size - vec2<i32>(1, 1));
     let other = textureLoad(edges_in, p, 0);
     // Background pixels have material 0; the silhouette is the outline pass's.
-    if abs(centre.w) < 0.5 || abs(other.w) < 0.5 {
+    if centre.w < 0.5 || other.w < 0.5 {
         return 0.0;
     }
     var ink = 0.0;
@@ -58,28 +59,28 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let centre = textureLoad(edges_in, p, 0);
     let r = i32(edge_params.params.x);
     let width = edge_params.params.w;
-    let reach = max(r + 1, card_reach());
+    let reach = max(r + 1, outline_reach());
     // Near the silhouette (background or the outline within reach) the outline
-    // pass draws the line; multisampled coverage there would read as edges.
+    // draws the line; multisampled coverage there would read as edges.
     // The square neighbourhood's test in two steps: the rows pass found each
     // row's, so a column of them is the square's; and the distance to the nearest
-    // two-sided surface, from each row's nearest.
+    // surface, from each row's nearest.
     // The least of them, with no branch in the loop: a software rasteriser
     // runs a block of pixels together, and most of them read every row anyway.
     var surface = 1.0;
-    var card = 1e6;
+    var nearest = 1e6;
     for (var dy = -reach; dy <= reach; dy = dy + 1) {
         let q = clamp(p + vec2<i32>(0, dy), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
         let row = textureLoad(rows_in, q, 0);
         surface = min(surface, select(1.0, row.r, abs(dy) <= r + 1));
-        let dx = row.g * f32(card_reach() + 1);
-        card = min(card, dx * dx + f32(dy * dy));
+        let dx = row.g * f32(outline_reach() + 1);
+        nearest = min(nearest, dx * dx + f32(dy * dy));
     }
     if surface < 0.5 {
-        // A two-sided surface's silhouette: ink on the background side (the
-        // colour's alpha is the pixel's share of background), as wide as the
-        // outline pass draws a one-sided surface's, its outer edge smoothed.
-        let ink = clamp(width + 0.5 - sqrt(card), 0.0, 1.0) * colour.a;
+        // The silhouette: ink on the background side (the colour's alpha is the
+        // pixel's share of background) as wide as the outline pass draws it, its
+        // outer edge smoothed; where that pass drew it, ink on ink.
+        let ink = clamp(width + 0.5 - sqrt(nearest), 0.0, 1.0) * colour.a;
         return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
     }
     var ink = 0.0;
@@ -90,30 +91,30 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
 }
 
-// How far the search for a two-sided surface reaches, in pixels: the outline's width
-// and the half pixel its smoothing takes.
-fn card_reach() -> i32 {
+// How far the search for the nearest surface reaches, in pixels: the outline's
+// width and the half pixel its smoothing takes.
+fn outline_reach() -> i32 {
     return i32(ceil(edge_params.params.w + 0.5));
 }
 
 // The first step of the silhouette test: whether every pixel within reach
 // along the row is surface (r: 1) or one is background (0), and how far the
-// nearest two-sided surface along the row is (g: in units of card_reach() + 1;
-// 1 where none is within reach).
+// nearest surface along the row is (g: in units of outline_reach() + 1; 1 where
+// none is within reach).
 @fragment
 fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let size = vec2<i32>(textureDimensions(edges_in));
     let p = vec2<i32>(position.xy);
     let r = i32(edge_params.params.x);
-    let cards = card_reach();
-    let reach = max(r + 1, cards);
+    let outline = outline_reach();
+    let reach = max(r + 1, outline);
     var surface = 1.0;
-    var card = f32(cards + 1);
+    var nearest = f32(outline + 1);
     for (var dx = -reach; dx <= reach; dx = dx + 1) {
         let q = clamp(p + vec2<i32>(dx, 0), vec2<i32>(0, 0), size - vec2<i32>(1, 1));
         let w = textureLoad(edges_in, q, 0).w;
-        surface = min(surface, select(1.0, step(0.5, abs(w)), abs(dx) <= r + 1));
-        card = select(card, min(card, f32(abs(dx))), w < -0.25);
+        surface = min(surface, select(1.0, step(0.5, w), abs(dx) <= r + 1));
+        nearest = select(nearest, min(nearest, f32(abs(dx))), w > 0.25);
     }
-    return vec4<f32>(surface, card / f32(cards + 1), 0.0, 0.0);
+    return vec4<f32>(surface, nearest / f32(outline + 1), 0.0, 0.0);
 }
