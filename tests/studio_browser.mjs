@@ -240,6 +240,9 @@ try {
   await page.locator('[data-testid="style"]').selectOption("drawing");
   await settled();
   check(changed(realistic, await pixels()) > 500, "the drawing style differs from the realistic one");
+  if (process.env.MIEN_STUDIO_SHOTS) {
+    await page.screenshot({ path: join(process.env.MIEN_STUDIO_SHOTS, "studio-drawing.png") });
+  }
 
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);
   check(outside.length === 0, `no request outside ${origin} (${outside.join(", ")})`);

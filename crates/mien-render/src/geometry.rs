@@ -46,6 +46,8 @@ pub(crate) struct Material {
     pub texture: Option<usize>,
     /// The normal map's index in that list and its scale, if any.
     pub normal_map: Option<(usize, f32)>,
+    /// Whether it is drawn without lighting (`KHR_materials_unlit`).
+    pub unlit: bool,
 }
 
 impl Default for Material {
@@ -58,6 +60,7 @@ impl Default for Material {
             id: 1,
             texture: None,
             normal_map: None,
+            unlit: false,
         }
     }
 }
@@ -321,6 +324,7 @@ impl Geometry {
                         .map_or(model.materials.len() as u32 + 1, |i| i as u32 + 1),
                     texture,
                     normal_map,
+                    unlit: gltf_material.unlit,
                 };
                 primitives.push(place(p, &instance.world, slot, material, &weights));
                 eye_weights.push(model.eye_weights(instance, p));

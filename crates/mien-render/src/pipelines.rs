@@ -39,6 +39,8 @@ pub(crate) struct Shading {
     pub textured: bool,
     /// A normal map with a non-zero scale.
     pub normal_mapped: bool,
+    /// Drawn without lighting (`KHR_materials_unlit`).
+    pub unlit: bool,
 }
 
 /// The pipelines of one morph path, style and [`Shading`].
@@ -148,6 +150,7 @@ impl Pipelines {
             ("DRAWING", flag(edges)),
             ("TEXTURED", flag(shading.textured)),
             ("NORMAL_MAPPED", flag(shading.normal_mapped)),
+            ("UNLIT", flag(shading.unlit)),
         ];
         let options = wgpu::PipelineCompilationOptions {
             constants: &constants,

@@ -24,8 +24,9 @@ use crate::image::Image;
 /// `{"fixed": true}` (its `weights` hold them); a mesh with eyes its bones turn also
 /// has `"gaze": {"first": F, "base": B}`: its targets from `F` on are the eyes' turns,
 /// weighed by the weights from `B` on (after the binding's; see [`gaze_weights`](crate::gaze_weights)). Each material's `extras.mien` holds its
-/// identity in the source (`id`: the drawing style inks where it changes) and its
-/// highlight (`shine`: shininess and strength, as the renderer shades it).
+/// identity in the source (`id`: the drawing style inks where it changes), its
+/// highlight (`shine`: shininess and strength, as the renderer shades it) and whether
+/// it is drawn without lighting (`unlit`, with `KHR_materials_unlit`).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
     let geometry = Geometry::from_face(face, binding)?;
     let mut out = BufferWriter::default();
@@ -95,6 +96,9 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
         "bufferViews": out.views,
         "buffers": [{ "byteLength": out.bin.len() }],
     });
+    if geometry.primitives.iter().any(|p| p.material.unlit) {
+        document["extensionsUsed"] = json!(["KHR_materials_unlit"]);
+    }
     if !images.is_empty() {
         document["images"] = Value::Array(images);
         document["textures"] = Value::Array(textures);
@@ -121,8 +125,11 @@ fn material(primitive: &Primitive) -> Value {
     let mut material = json!({
         "pbrMetallicRoughness": pbr,
         "doubleSided": m.double_sided,
-        "extras": { "mien": { "id": m.id, "shine": m.shine() } },
+        "extras": { "mien": { "id": m.id, "shine": m.shine(), "unlit": m.unlit } },
     });
+    if m.unlit {
+        material["extensions"] = json!({ "KHR_materials_unlit": {} });
+    }
     match m.blend {
         Blend::Opaque => {}
         Blend::Mask(cutoff) => {

@@ -108,6 +108,7 @@ impl FaceScene {
                     .material
                     .normal_map
                     .is_some_and(|(t, scale)| t < textures.len() && scale != 0.0),
+                unlit: p.material.unlit,
             };
             let (texture_view, sampler) = p
                 .material

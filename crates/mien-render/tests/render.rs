@@ -403,6 +403,34 @@ fn an_open_shell_is_outlined_in_the_drawing() {
 }
 
 #[test]
+fn unlit_materials_show_their_colour_unshaded_in_both_styles() {
+    // KHR_materials_unlit (toon and VRM avatars' materials): the base colour as it is,
+    // as a glTF viewer shows it, not lit by mien's lights.
+    let (_, unlit) = rewritten(&mien_rig::rewrite::Rewrite {
+        unlit: true,
+        ..Default::default()
+    });
+    // The spread of the cheeks' and nose's brightness, which light and shade vary.
+    let spread = |image: &Image| {
+        let values: Vec<f32> = (SIZE * 9 / 20..SIZE * 12 / 20)
+            .flat_map(|y| (SIZE * 7 / 20..SIZE * 13 / 20).map(move |x| (x, y)))
+            .map(|(x, y)| luma(image.pixel(x, y).unwrap()))
+            .collect();
+        let mean = values.iter().sum::<f32>() / values.len() as f32;
+        (values.iter().map(|v| (v - mean).powi(2)).sum::<f32>() / values.len() as f32).sqrt()
+    };
+    for style in Style::ALL {
+        let view = View::square(style, SIZE);
+        let flat = RENDERER
+            .render_frame(&unlit, &Frame::NEUTRAL, &view)
+            .unwrap();
+        let lit = render(&Frame::NEUTRAL, style);
+        let (flat, lit) = (spread(&flat), spread(&lit));
+        assert!(flat * 3.0 < lit, "{style}: unlit {flat:.2}, lit {lit:.2}");
+    }
+}
+
+#[test]
 fn a_face_without_materials_shows_its_folds_in_the_drawing() {
     // glTF's default material is a surface like any other: the edge pass inks its
     // folds and depth jumps (the lips' seam, the eyes in their sockets).

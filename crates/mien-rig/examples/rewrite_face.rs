@@ -1,6 +1,7 @@
 //! Writes a face again in the encodings web-delivered faces use, to look at or
 //! to try mien on: `cargo run -p mien-rig --example rewrite_face -- IN.glb OUT.glb
-//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--vrm] [--texture FILE.png|FILE.ktx2|FILE.webp]`.
+//! [--quantize] [--meshopt] [--sparse] [--minus-z-up] [--vrm] [--unlit] [--double-sided]
+//! [--without-materials] [--texture FILE.png|FILE.ktx2|FILE.webp]`.
 
 use mien_rig::Face;
 use mien_rig::rewrite::{Rewrite, rewrite};
@@ -21,6 +22,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--sparse" => options.sparse = true,
             "--minus-z-up" => options.minus_z_up = true,
             "--vrm" => options.vrm = true,
+            "--unlit" => options.unlit = true,
+            "--double-sided" => options.double_sided = true,
+            "--without-materials" => options.without_materials = true,
             "--texture" => {
                 options.texture = Some(std::fs::read(
                     args.next().ok_or("--texture needs a PNG, KTX2 or WebP")?,

@@ -48,6 +48,9 @@ pub struct Rewrite {
     pub double_sided: bool,
     /// No materials: every primitive drawn with glTF's default material.
     pub without_materials: bool,
+    /// Every material drawn without lighting (`KHR_materials_unlit`, as toon and VRM
+    /// avatars' materials are).
+    pub unlit: bool,
 }
 
 /// The VRM presets a rewritten face declares with [`Rewrite::vrm`], each bound to
@@ -535,6 +538,9 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             if m.double_sided || options.double_sided {
                 out["doubleSided"] = json!(true);
             }
+            if m.unlit || options.unlit {
+                out["extensions"] = json!({"KHR_materials_unlit": {}});
+            }
             out
         })
         .collect();
@@ -612,6 +618,9 @@ pub fn rewrite(face: &Face, options: &Rewrite) -> Vec<u8> {
             "expressions": {"preset": presets},
         }});
         used.push("VRMC_vrm");
+    }
+    if options.unlit || model.materials.iter().any(|m| m.unlit) {
+        used.push("KHR_materials_unlit");
     }
     if !used.is_empty() {
         document["extensionsUsed"] = json!(used);

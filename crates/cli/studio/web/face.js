@@ -127,6 +127,8 @@ uniform float alphaCutoff;
 uniform float blended;
 // The highlight as mien shades the material: shininess and strength (its extras).
 uniform vec2 shine;
+// Drawn without lighting (KHR_materials_unlit; its extras say so too).
+uniform float unlit;
 uniform float outline;
 varying vec3 vWorld;
 varying vec3 vNormal;
@@ -177,7 +179,7 @@ void main() {
     vec3 n = normalize(vNormal);
     if (!gl_FrontFacing) n = -n;
     vec3 v = normalize(eye - vWorld);
-    vec3 c = styleParams.x < 0.5 ? realistic(n, v, base.rgb) : drawing(n, base.rgb);
+    vec3 c = unlit > 0.5 ? base.rgb : styleParams.x < 0.5 ? realistic(n, v, base.rgb) : drawing(n, base.rgb);
     gl_FragColor = vec4(c, blended > 0.5 ? base.a : 1.0);
   }
   #include <colorspace_fragment>
@@ -200,6 +202,7 @@ function faceMaterial(original, outline) {
       blended: { value: blended ? 1 : 0 },
       shine: { value: new THREE.Vector2(...(original && original.userData.mien ? original.userData.mien.shine : [6, 0.15])) },
       outline: { value: outline ? 1 : 0 },
+      unlit: { value: original && original.userData.mien && original.userData.mien.unlit ? 1 : 0 },
     },
     vertexShader: VERTEX,
     fragmentShader: FRAGMENT,
@@ -225,26 +228,32 @@ void main() {
 }`;
 
 // The silhouette test's first step (as shaders/edges.wgsl's rows pass): 1 where every
-// pixel within reach along the row is surface, 0 where one is background.
+// pixel within reach along the row is surface, 0 where one is background (r), and how
+// far along the row the nearest surface is (g, in units of the outline's reach + 1).
 const ROWS_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
-uniform vec3 edgeParams;
+uniform vec4 edgeParams;
 void main() {
   ivec2 size = textureSize(edges, 0);
   ivec2 p = ivec2(gl_FragCoord.xy);
   int r = int(edgeParams.x);
+  int outline = int(ceil(edgeParams.w + 0.5));
+  int reach = max(r + 1, outline);
   float surface = 1.0;
-  for (int dx = -r - 1; dx <= r + 1; dx++) {
-    surface = min(surface, step(0.5, texelFetch(edges, clamp(p + ivec2(dx, 0), ivec2(0), size - 1), 0).w));
+  float nearest = float(outline + 1);
+  for (int dx = -reach; dx <= reach; dx++) {
+    float w = texelFetch(edges, clamp(p + ivec2(dx, 0), ivec2(0), size - 1), 0).w;
+    if (abs(dx) <= r + 1) surface = min(surface, step(0.5, w));
+    if (w > 0.25) nearest = min(nearest, float(abs(dx)));
   }
-  gl_FragColor = vec4(surface);
+  gl_FragColor = vec4(surface, nearest / float(outline + 1), 0.0, 1.0);
 }`;
 
 const INK_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
 uniform sampler2D rows;
 uniform vec3 ink;
-uniform vec3 edgeParams; // reach in pixels, depth-jump threshold, crease threshold
+uniform vec4 edgeParams; // reach in pixels, depth-jump threshold, crease threshold, outline width
 float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
   vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);
   if (centre.w < 0.5 || other.w < 0.5) return 0.0;
@@ -263,12 +272,26 @@ void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec4 centre = texelFetch(edges, p, 0);
   int r = int(edgeParams.x);
-  // The square's test in two steps: a column of the rows pass's answers.
+  int outline = int(ceil(edgeParams.w + 0.5));
+  int reach = max(r + 1, outline);
+  // The square's test in two steps: a column of the rows pass's answers; and the
+  // distance to the nearest surface.
   float surface = 1.0;
-  for (int dy = -r - 1; dy <= r + 1; dy++) {
-    surface = min(surface, texelFetch(rows, clamp(p + ivec2(0, dy), ivec2(0), size - 1), 0).r);
+  float nearest = 1e6;
+  for (int dy = -reach; dy <= reach; dy++) {
+    vec4 row = texelFetch(rows, clamp(p + ivec2(0, dy), ivec2(0), size - 1), 0);
+    if (abs(dy) <= r + 1) surface = min(surface, row.r);
+    float dx = row.g * float(outline + 1);
+    nearest = min(nearest, dx * dx + float(dy * dy));
   }
-  if (surface < 0.5) discard;
+  if (surface < 0.5) {
+    // Every surface's silhouette against the background, where the outline (back
+    // faces pushed out) draws none: round hair cards and open shells.
+    if (centre.w >= 0.5) discard;
+    gl_FragColor = vec4(ink, clamp(edgeParams.w + 0.5 - sqrt(nearest), 0.0, 1.0));
+    #include <colorspace_fragment>
+    return;
+  }
   float amount = edgeAt(centre, p + ivec2(r, 0), size);
   amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
   amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
@@ -283,7 +306,7 @@ function makeEdgePass() {
   if (!floats || !(gl instanceof WebGL2RenderingContext)) return null;
   const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
   const rowsTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
-  const edgeParams = { value: new THREE.Vector3(1, 0.025, 0.55) };
+  const edgeParams = { value: new THREE.Vector4(1, 0.025, 0.55, 1.5) };
   const rows = fullscreenScene({ edges: { value: target.texture }, edgeParams }, ROWS_FRAGMENT, false);
   const overlay = fullscreenScene(
     { edges: { value: target.texture }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams },
@@ -493,6 +516,7 @@ function render() {
       edgePass.rowsTarget.setSize(px, px);
     }
     edgePass.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
+    edgePass.edgeParams.value.w = outlineWidth;
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
       f.outline.visible = false;

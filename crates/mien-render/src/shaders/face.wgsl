@@ -36,6 +36,9 @@ override DRAWING: bool = false;
 override TEXTURED: bool = true;
 // Whether the material has a normal map (else no map is sampled or derivatives taken).
 override NORMAL_MAPPED: bool = true;
+// Whether the material asks to be drawn without lighting (`KHR_materials_unlit`, as
+// toon and VRM avatars' materials do): its base colour as it is, in both styles.
+override UNLIT: bool = false;
 
 // The colour, and for the drawing's edge pass: the normal's x and y, the
 // distance from the eye and the material's identity.
@@ -197,7 +200,9 @@ fn shade(in: VertexOut, front: bool, base: vec4<f32>) -> vec4<f32> {
     let n = surface_normal(in, front);
     let v = normalize(globals.eye.xyz - in.world);
     var colour: vec3<f32>;
-    if DRAWING {
+    if UNLIT {
+        colour = base.rgb;
+    } else if DRAWING {
         colour = drawing(n, base.rgb);
     } else {
         colour = realistic(n, v, base.rgb);
