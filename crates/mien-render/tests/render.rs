@@ -334,6 +334,15 @@ fn the_drawing_has_outlines_along_the_silhouette() {
     );
 }
 
+/// How many pixels of the face's middle (the eyes to the mouth, away from the
+/// silhouette) are darker than `luma_below`.
+fn dark_inside(image: &Image, luma_below: f32) -> usize {
+    (SIZE / 4..SIZE * 3 / 4)
+        .flat_map(|y| (SIZE / 3..SIZE * 2 / 3).map(move |x| (x, y)))
+        .filter(|&(x, y)| luma(image.pixel(x, y).unwrap()) < luma_below)
+        .count()
+}
+
 #[test]
 fn two_sided_surfaces_are_outlined_in_the_drawing_as_one_sided_ones_are() {
     // Hair cards, lashes and cloth are two-sided: a card has no back for the outline
@@ -354,16 +363,7 @@ fn two_sided_surfaces_are_outlined_in_the_drawing_as_one_sided_ones_are() {
     );
     // Nothing else is inked: the figure's inside matches the one-sided head's.
     let one_sided = render(&Frame::NEUTRAL, Style::Drawing);
-    let inside = |image: &Image| {
-        let mut dark = 0;
-        for y in SIZE / 4..SIZE * 3 / 4 {
-            for x in SIZE / 3..SIZE * 2 / 3 {
-                dark += usize::from(luma(image.pixel(x, y).unwrap()) < 90.0);
-            }
-        }
-        dark
-    };
-    let (two, one) = (inside(&drawing), inside(&one_sided));
+    let (two, one) = (dark_inside(&drawing, 90.0), dark_inside(&one_sided, 90.0));
     assert!(
         two.abs_diff(one) <= one / 10 + 5,
         "dark pixels inside the face: {two} two-sided, {one} one-sided"
@@ -440,12 +440,7 @@ fn a_face_without_materials_shows_its_folds_in_the_drawing() {
     });
     let view = View::square(Style::Drawing, SIZE);
     let drawing = RENDERER.render_frame(&plain, &left_smile(), &view).unwrap();
-    let mut dark = 0;
-    for y in SIZE / 4..SIZE * 3 / 4 {
-        for x in SIZE / 3..SIZE * 2 / 3 {
-            dark += usize::from(luma(drawing.pixel(x, y).unwrap()) < 120.0);
-        }
-    }
+    let dark = dark_inside(&drawing, 120.0);
     // 62 when this was written; 4 when the default material read as background.
     assert!(dark > 30, "{dark} dark pixels inside the face");
 }
