@@ -185,6 +185,37 @@ pub(crate) struct Texture {
     pub srgb: bool,
 }
 
+/// Below this share of its one-sided opaque surface facing away from the front, a
+/// face is an open shell facing the camera (a mask: about 1 % of it faces away),
+/// not a closed head (about half of it does), and the outline pass finds too few
+/// back faces to outline it.
+const OPEN_SHELL_AWAY_SHARE: f32 = 0.2;
+
+/// The share of the one-sided opaque primitives' area whose triangles face away
+/// from the front (−Z, the face being upright and looking along +Z); 0 where there
+/// is none.
+fn away_share(primitives: &[Primitive]) -> f32 {
+    let (mut away, mut all) = (0.0f64, 0.0f64);
+    for p in primitives
+        .iter()
+        .filter(|p| p.material.is_opaque() && !p.material.double_sided)
+    {
+        for t in p.indices.chunks_exact(3) {
+            let [a, b, c] = [0, 1, 2].map(|k| p.positions.get(t[k] as usize).copied());
+            let (Some(a), Some(b), Some(c)) = (a, b, c) else {
+                continue;
+            };
+            let n = math::cross(math::sub(b, a), math::sub(c, a));
+            let area = f64::from(math::dot(n, n).sqrt());
+            all += area;
+            if n[2] < 0.0 {
+                away += area;
+            }
+        }
+    }
+    if all > 0.0 { (away / all) as f32 } else { 0.0 }
+}
+
 /// A face's geometry: every primitive of every node of the scene.
 #[derive(Debug, Clone)]
 pub(crate) struct Geometry {
@@ -198,6 +229,10 @@ pub(crate) struct Geometry {
     pub scene_bounds: Bounds,
     /// The box everything can reach under any frame ([`Primitive::reach`]).
     pub reach_bounds: Bounds,
+    /// Whether the drawing's edge pass must draw the silhouette against the
+    /// background itself: the outline pass pushes back faces out, which a two-sided
+    /// surface (a hair card) and an open shell facing the camera (a face mask) lack.
+    pub silhouette_by_edges: bool,
     /// What loading could not show as the file asks (textures it cannot decode).
     pub warnings: Vec<String>,
     /// The rotation (rows: the character's left, up and forward, in the file's
@@ -350,6 +385,10 @@ impl Geometry {
         let mut face_bounds = Bounds::EMPTY;
         let mut scene_bounds = Bounds::EMPTY;
         let mut reach_bounds = Bounds::EMPTY;
+        let silhouette_by_edges = primitives
+            .iter()
+            .any(|p| p.material.double_sided && p.material.is_opaque())
+            || away_share(&primitives) < OPEN_SHELL_AWAY_SHARE;
         for p in &primitives {
             let b = p.bounds();
             scene_bounds.union(&b);
@@ -370,6 +409,7 @@ impl Geometry {
             face_bounds,
             scene_bounds,
             reach_bounds,
+            silhouette_by_edges,
             warnings,
             upright: frame,
             eye_degrees,

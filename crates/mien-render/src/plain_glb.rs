@@ -26,7 +26,9 @@ use crate::image::Image;
 /// weighed by the weights from `B` on (after the binding's; see [`gaze_weights`](crate::gaze_weights)). Each material's `extras.mien` holds its
 /// identity in the source (`id`: the drawing style inks where it changes), its
 /// highlight (`shine`: shininess and strength, as the renderer shades it) and whether
-/// it is drawn without lighting (`unlit`, with `KHR_materials_unlit`).
+/// it is drawn without lighting (`unlit`, with `KHR_materials_unlit`); the scene's
+/// `extras.mien.silhouette_by_edges` says whether the drawing's edge pass draws the
+/// silhouette against the background (see `Geometry::silhouette_by_edges`).
 pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderError> {
     let geometry = Geometry::from_face(face, binding)?;
     let mut out = BufferWriter::default();
@@ -79,7 +81,10 @@ pub fn plain_glb(face: &Face, binding: &RigBinding) -> Result<Vec<u8>, RenderErr
             "generator": concat!("mien ", env!("CARGO_PKG_VERSION"), " (the face as mien draws it)"),
         },
         "scene": 0,
-        "scenes": [{ "nodes": (0..nodes.len()).collect::<Vec<_>>() }],
+        "scenes": [{
+            "nodes": (0..nodes.len()).collect::<Vec<_>>(),
+            "extras": { "mien": { "silhouette_by_edges": geometry.silhouette_by_edges } },
+        }],
         "nodes": nodes,
         "cameras": [{
             "type": "perspective",

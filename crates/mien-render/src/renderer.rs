@@ -479,7 +479,14 @@ impl Renderer {
         }
         let inked = content.is_some() && view.style == Style::Drawing;
         if inked {
-            let outline = crate::style::outline_width(view);
+            // The silhouette against the background is searched for only where the
+            // outline pass cannot draw it (it widens the edge pass to the outline's
+            // width): round two-sided surfaces and open shells.
+            let outline = if content.is_some_and(|(scene, _)| scene.silhouette_by_edges) {
+                crate::style::outline_width(view)
+            } else {
+                0.0
+            };
             let params = edge_params(view, outline);
             queue.write_buffer(&self.edge_params, 0, &params);
             // Lines are found only where the scene can be under any frame (and a
@@ -742,7 +749,7 @@ impl Renderer {
 /// The edge pass's uniform for `view`: the ink, the line's reach in pixels, the
 /// thresholds of a depth jump (relative) and a fold (normal change), and the
 /// width of the outline it draws against the background where the outline pass
-/// draws none (round cards and open shells).
+/// cannot (round cards and open shells; 0 elsewhere, which spares the search).
 fn edge_params(view: &View, outline: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
     let values = [
         0.018f32,

@@ -40,6 +40,8 @@ pub struct FaceScene {
     pub(crate) scene_bounds: Bounds,
     /// The box the scene can reach under any frame (the drawing's edge pass runs there).
     pub(crate) reach_bounds: Bounds,
+    /// Whether the drawing's edge pass draws the silhouette against the background.
+    pub(crate) silhouette_by_edges: bool,
     pub(crate) expression_bounds: Bounds,
     pub(crate) portrait_bounds: Bounds,
     pub(crate) warnings: Vec<String>,
@@ -247,6 +249,7 @@ impl FaceScene {
             face_bounds: geometry.face_bounds,
             scene_bounds: geometry.scene_bounds,
             reach_bounds: geometry.reach_bounds,
+            silhouette_by_edges: geometry.silhouette_by_edges,
             expression_bounds,
             portrait_bounds,
             warnings: geometry.warnings,

@@ -36,6 +36,9 @@ const DRAG_SCALE = 0.6;
 const scene = new THREE.Scene();
 const camera = new THREE.PerspectiveCamera(THREE.MathUtils.radToDeg(0.28), 1, 0.01, 100);
 let faceMeshes = []; // { mesh, outline, slot, surface, edges, morph }
+// Whether the drawing's edge pass draws the silhouette against the background (the
+// face's scene extras: a face with two-sided cards or an open shell, as mien render).
+let silhouetteByEdges = false;
 let faceLoaded = false;
 
 // The looks of `mien render` (assets/render/looks.ron, sent in the studio's info):
@@ -287,7 +290,7 @@ void main() {
   if (surface < 0.5) {
     // Every surface's silhouette against the background, where the outline (back
     // faces pushed out) draws none: round hair cards and open shells.
-    if (centre.w >= 0.5) discard;
+    if (centre.w >= 0.5 || edgeParams.w <= 0.0) discard;
     gl_FragColor = vec4(ink, clamp(edgeParams.w + 0.5 - sqrt(nearest), 0.0, 1.0));
     #include <colorspace_fragment>
     return;
@@ -336,13 +339,15 @@ function fullscreenScene(uniforms, fragmentShader, transparent) {
 // The face at /face is the one mien draws (crates/mien-render/src/plain_glb.rs):
 // upright, in world space, decoded, one mesh per primitive, each naming in
 // `extras.mien` its slice of the weights mien sends ({offset, count}) or that its own
-// weights hold ({fixed}), and each material its identity (`extras.mien.id`).
+// weights hold ({fixed}), each material its identity (`extras.mien.id`), and the scene
+// whether the drawing inks its silhouette in the edge pass (`silhouette_by_edges`).
 async function loadFace(url) {
   const bytes = await (await fetch(url)).arrayBuffer();
   const loader = new THREE.GLTFLoader();
   const gltf = await new Promise((resolve, reject) => loader.parse(bytes, "", resolve, reject));
   scene.clear();
   faceMeshes = [];
+  silhouetteByEdges = !!(gltf.scene.userData.mien && gltf.scene.userData.mien.silhouette_by_edges);
   gltf.scene.updateMatrixWorld(true);
   const meshes = [];
   gltf.scene.traverse((object) => object.isMesh && meshes.push(object));
@@ -516,7 +521,7 @@ function render() {
       edgePass.rowsTarget.setSize(px, px);
     }
     edgePass.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
-    edgePass.edgeParams.value.w = outlineWidth;
+    edgePass.edgeParams.value.w = silhouetteByEdges ? outlineWidth : 0;
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
       f.outline.visible = false;

@@ -80,7 +80,8 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         // The silhouette: ink on the background side (the colour's alpha is the
         // pixel's share of background) as wide as the outline pass draws it, its
         // outer edge smoothed; where that pass drew it, ink on ink.
-        let ink = clamp(width + 0.5 - sqrt(nearest), 0.0, 1.0) * colour.a;
+        // (None where the outline pass draws it alone: width 0.)
+        let ink = select(0.0, clamp(width + 0.5 - sqrt(nearest), 0.0, 1.0), width > 0.0) * colour.a;
         return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
     }
     var ink = 0.0;
