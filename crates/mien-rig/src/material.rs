@@ -106,7 +106,8 @@ pub struct Material {
     pub alpha_mode: AlphaMode,
     /// Whether back faces are drawn too.
     pub double_sided: bool,
-    /// Whether the material asks to be drawn without lighting (`KHR_materials_unlit`).
+    /// Whether the material asks to be drawn without lighting (`KHR_materials_unlit`,
+    /// or a VRM MToon material, whose fallback that is).
     pub unlit: bool,
 }
 
@@ -187,10 +188,11 @@ fn read_material(m: &Value, textures: &[Value], samplers: &[Value]) -> Material 
         roughness: number(field("roughnessFactor"), 1.0, 0.0, 1.0),
         alpha_mode,
         double_sided: m.get("doubleSided").and_then(Value::as_bool) == Some(true),
-        unlit: m
-            .get("extensions")
-            .and_then(|e| e.get("KHR_materials_unlit"))
-            .is_some(),
+        // A VRM avatar's MToon material (`VRMC_materials_mtoon`) is drawn as its
+        // specification's fallback for renderers without MToon: unlit.
+        unlit: ["KHR_materials_unlit", "VRMC_materials_mtoon"]
+            .iter()
+            .any(|name| m.get("extensions").and_then(|e| e.get(name)).is_some()),
     }
 }
 
@@ -256,6 +258,21 @@ fn texture_slot(info: &Value, textures: &[Value], samplers: &[Value]) -> Option<
 mod tests {
     use super::*;
     use serde_json::json;
+
+    #[test]
+    fn unlit_and_mtoon_materials_are_unlit() {
+        let doc = json!({"materials": [
+            {"extensions": {"KHR_materials_unlit": {}}},
+            {"extensions": {"VRMC_materials_mtoon": {"specVersion": "1.0"}}},
+            {"extensions": {"KHR_materials_clearcoat": {}}},
+            {},
+        ]});
+        let Value::Object(doc) = doc else {
+            unreachable!()
+        };
+        let unlit: Vec<bool> = read_materials(&doc).iter().map(|m| m.unlit).collect();
+        assert_eq!(unlit, [true, true, false, false]);
+    }
 
     #[test]
     fn textures_transforms_and_alpha_modes_are_read() {
