@@ -56,6 +56,38 @@ fn character() -> SyntheticFace {
 }
 
 #[test]
+fn csv_lists_every_target_with_what_drives_it() {
+    let path = write("character_csv.glb", &character().to_glb());
+    let out = mien(&["rig", "inspect", &path, "--format", "csv"]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let text = stdout(&out);
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("mesh,mesh_index,target_index,target,max_delta,driven_by")
+    );
+    let rows: Vec<&str> = lines.collect();
+    let targets: usize = mien_rig::Face::open(std::path::Path::new(&path))
+        .unwrap()
+        .meshes()
+        .iter()
+        .map(|m| m.target_count)
+        .sum();
+    assert_eq!(rows.len(), targets, "{text}");
+    assert!(
+        rows.iter()
+            .any(|r| r.starts_with("head,0,0,jawOpen,") && r.ends_with(",OpenCloseJaw- ×1")),
+        "{text}"
+    );
+    // A reason with a comma is one quoted field.
+    assert!(
+        rows.iter()
+            .all(|r| r.matches(',').count() == 5 || r.contains('"')),
+        "{text}"
+    );
+}
+
+#[test]
 fn the_table_shows_meshes_targets_maps_and_inputs() {
     let path = write("character.glb", &character().to_glb());
     let out = mien(&["rig", "inspect", &path]);

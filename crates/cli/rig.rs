@@ -56,7 +56,8 @@ struct InspectArgs {
     #[arg(long, value_name = "FILE")]
     map: Vec<PathBuf>,
 
-    /// Output format (table or json).
+    /// Output format: table, json, or csv (one row per morph target: mesh, target,
+    /// largest displacement and what drives it or why it rests).
     #[arg(long, value_enum, default_value_t)]
     format: OutputFormat,
 }
@@ -69,11 +70,6 @@ pub fn run(args: RigArgs, access: &FileAccess) -> Result<(), CliError> {
 }
 
 fn inspect(args: InspectArgs, access: &FileAccess) -> Result<(), CliError> {
-    if args.format == OutputFormat::Csv {
-        return Err(CliError::input(
-            "--format csv: `mien rig inspect` prints a table or JSON",
-        ));
-    }
     let source = FaceSource::File(args.file.clone());
     let face = face_arg::load_face(&source, access)?;
     let binding = face_arg::bind(&face, &source, &args.map, access)?;
@@ -86,7 +82,8 @@ fn inspect(args: InspectArgs, access: &FileAccess) -> Result<(), CliError> {
             text.push('\n');
             text
         }
-        _ => report_table(&args.file, &face, &binding),
+        OutputFormat::Csv => report_csv(&face, &binding),
+        OutputFormat::Table => report_table(&args.file, &face, &binding),
     };
     crate::write_stdout(&text)
 }
@@ -133,6 +130,60 @@ fn inputs(binding: &RigBinding) -> BTreeMap<Input, Vec<(String, String, f64)>> {
         }
     }
     out
+}
+
+/// The largest displacement of target `index` over `mesh`'s primitives, where readable.
+fn max_delta(mesh: &mien_rig::FaceMesh, index: usize) -> Option<f32> {
+    mesh.primitives
+        .iter()
+        .filter_map(|p| p.targets.get(index).and_then(|x| x.max_displacement))
+        .reduce(f32::max)
+}
+
+/// What drives a target (`OpenCloseJaw- ×1 + …`, `VRM happy ×1`), or why it rests.
+fn target_text(status: &TargetStatus) -> String {
+    match status {
+        TargetStatus::Driven(drives) => drives
+            .iter()
+            .map(|d| drive_text(d.input, d.gain))
+            .collect::<Vec<_>>()
+            .join(" + "),
+        TargetStatus::WithoutChannel { map } => {
+            format!("(at rest: {map} knows it, mien has no channel for it)")
+        }
+        TargetStatus::NotChosen { map, reason } => {
+            format!("(at rest: {map} matches it, but {reason})")
+        }
+        TargetStatus::Expressions(list) => list
+            .iter()
+            .map(|(preset, weight)| format!("VRM {} ×{weight}", preset.name()))
+            .collect::<Vec<_>>()
+            .join(" + "),
+        TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
+    }
+}
+
+/// One row per morph target: its mesh, index and name, its largest displacement (full
+/// precision; empty where unreadable) and what drives it or why it rests, as the table.
+fn report_csv(face: &Face, binding: &RigBinding) -> String {
+    use crate::play::csv_field;
+    let mut t = String::from("mesh,mesh_index,target_index,target,max_delta,driven_by\n");
+    for mesh in binding.meshes() {
+        let source = &face.meshes()[mesh.mesh];
+        for target in &mesh.targets {
+            let delta = max_delta(source, target.index).map_or(String::new(), |d| d.to_string());
+            let _ = writeln!(
+                t,
+                "{},{},{},{},{delta},{}",
+                csv_field(&mesh.label),
+                mesh.mesh,
+                target.index,
+                csv_field(&target.name),
+                csv_field(&target_text(&target.status))
+            );
+        }
+    }
+    t
 }
 
 fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
@@ -207,31 +258,9 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
             "#", "target", "max delta"
         );
         for target in &mesh.targets {
-            let delta = source
-                .primitives
-                .iter()
-                .filter_map(|p| p.targets.get(target.index).and_then(|x| x.max_displacement))
-                .reduce(f32::max)
-                .map_or("-".to_owned(), |d| format!("{d:.4}"));
-            let what = match &target.status {
-                TargetStatus::Driven(drives) => drives
-                    .iter()
-                    .map(|d| drive_text(d.input, d.gain))
-                    .collect::<Vec<_>>()
-                    .join(" + "),
-                TargetStatus::WithoutChannel { map } => {
-                    format!("(at rest: {map} knows it, mien has no channel for it)")
-                }
-                TargetStatus::NotChosen { map, reason } => {
-                    format!("(at rest: {map} matches it, but {reason})")
-                }
-                TargetStatus::Expressions(list) => list
-                    .iter()
-                    .map(|(preset, weight)| format!("VRM {} ×{weight}", preset.name()))
-                    .collect::<Vec<_>>()
-                    .join(" + "),
-                TargetStatus::Unmapped => "(at rest: no map matches it)".to_owned(),
-            };
+            let delta =
+                max_delta(source, target.index).map_or("-".to_owned(), |d| format!("{d:.4}"));
+            let what = target_text(&target.status);
             let name = if target.name.is_empty() {
                 "(unnamed)"
             } else {
