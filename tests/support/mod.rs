@@ -72,41 +72,76 @@ pub fn stderr(out: &Output) -> String {
     String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
-/// The validator's error count for `file`, or `None` where it cannot run (outside CI).
-pub fn validator_errors(file: &Path) -> Option<u64> {
-    let dir = std::env::var_os("MIEN_GLTF_VALIDATOR_DIR")
+/// The folder an npm tool was installed into (`$var`, else `target/<default>`), where
+/// every one of `packages` is there and `node` runs; else why not.
+fn npm_tool(var: &str, default: &str, packages: &[&str]) -> Result<PathBuf, String> {
+    let dir = std::env::var_os(var)
         .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/gltf-validator"));
-    let available = dir
-        .join("node_modules/gltf-validator/package.json")
-        .is_file()
-        && Command::new("node")
+        .unwrap_or_else(|| root().join("target").join(default));
+    let installed = packages.iter().all(|p| {
+        dir.join("node_modules")
+            .join(p)
+            .join("package.json")
+            .is_file()
+    });
+    let node = || {
+        Command::new("node")
             .arg("--version")
             .output()
-            .is_ok_and(|o| o.status.success());
-    if !available {
-        assert!(
-            std::env::var("CI").map_or(true, |v| v != "true"),
-            "the Khronos glTF-Validator is required under CI=true (npm install --prefix target/gltf-validator gltf-validator)"
-        );
-        eprintln!(
-            "note: skipping the glTF-Validator check: not installed in {}",
+            .is_ok_and(|o| o.status.success())
+    };
+    if !installed {
+        Err(format!(
+            "{} not installed in {}",
+            packages.join(", "),
             dir.display()
-        );
-        return None;
+        ))
+    } else if !node() {
+        Err("no node on the PATH".to_owned())
+    } else {
+        Ok(dir)
     }
+}
+
+/// Runs the node `script` (under the repository root) with `args`, the tool's folder
+/// `dir` in `$var`; it must succeed (`what` names it in the failure) and print JSON.
+fn node_json(script: &str, args: &[&Path], var: &str, dir: &Path, what: &str) -> serde_json::Value {
     let out = Command::new("node")
-        .arg(root().join("crates/mien-rig/tests/validate.cjs"))
-        .arg(file)
-        .env("MIEN_GLTF_VALIDATOR_DIR", &dir)
+        .arg(root().join(script))
+        .args(args)
+        .env(var, dir)
         .output()
         .expect("node runs");
     assert!(
         out.status.success(),
-        "{}",
+        "{what}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| panic!("{script} prints JSON: {e}"))
+}
+
+/// The validator's error count for `file`, or `None` where it cannot run (outside CI).
+pub fn validator_errors(file: &Path) -> Option<u64> {
+    let var = "MIEN_GLTF_VALIDATOR_DIR";
+    let dir = match npm_tool(var, "gltf-validator", &["gltf-validator"]) {
+        Ok(dir) => dir,
+        Err(why) => {
+            assert!(
+                std::env::var("CI").map_or(true, |v| v != "true"),
+                "the Khronos glTF-Validator is required under CI=true (npm install --prefix target/gltf-validator gltf-validator): {why}"
+            );
+            eprintln!("note: skipping the glTF-Validator check: {why}");
+            return None;
+        }
+    };
+    let what = format!("the validator on {}", file.display());
+    let v = node_json(
+        "crates/mien-rig/tests/validate.cjs",
+        &[file],
+        var,
+        &dir,
+        &what,
+    );
     assert_eq!(v["errors"], 0, "{}: {v}", file.display());
     v["errors"].as_u64()
 }
@@ -115,37 +150,21 @@ pub fn validator_errors(file: &Path) -> Option<u64> {
 /// report), or `None` where three-vrm is not installed in `target/three-vrm` (or
 /// `MIEN_THREE_VRM_DIR`), with a note.
 pub fn three_vrm_play(vrma: &Path, vrm: &Path) -> Option<serde_json::Value> {
-    let dir = std::env::var_os("MIEN_THREE_VRM_DIR")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| root().join("target/three-vrm"));
-    let installed = ["three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation"]
-        .iter()
-        .all(|p| {
-            dir.join("node_modules")
-                .join(p)
-                .join("package.json")
-                .is_file()
-        });
-    if !installed {
-        eprintln!(
-            "note: skipping the three-vrm check: three, @pixiv/three-vrm and @pixiv/three-vrm-animation are not installed in {}",
-            dir.display()
-        );
-        return None;
-    }
-    let out = Command::new("node")
-        .arg(root().join("tests/support/three_vrm.mjs"))
-        .arg(vrma)
-        .arg(vrm)
-        .env("MIEN_THREE_VRM_DIR", &dir)
-        .output()
-        .expect("node runs");
-    assert!(
-        out.status.success(),
-        "three-vrm fails on {} and {}: {}",
-        vrma.display(),
-        vrm.display(),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    Some(serde_json::from_slice(&out.stdout).expect("three_vrm.mjs prints JSON"))
+    let var = "MIEN_THREE_VRM_DIR";
+    let packages = ["three", "@pixiv/three-vrm", "@pixiv/three-vrm-animation"];
+    let dir = match npm_tool(var, "three-vrm", &packages) {
+        Ok(dir) => dir,
+        Err(why) => {
+            eprintln!("note: skipping the three-vrm check: {why}");
+            return None;
+        }
+    };
+    let what = format!("three-vrm on {} and {}", vrma.display(), vrm.display());
+    Some(node_json(
+        "tests/support/three_vrm.mjs",
+        &[vrma, vrm],
+        var,
+        &dir,
+        &what,
+    ))
 }
