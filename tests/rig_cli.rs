@@ -243,6 +243,13 @@ fn refused(name: &str, bytes: &[u8]) -> String {
 fn bad_faces_are_clear_errors_with_exit_2() {
     let no_targets = SyntheticFace::new(vec![SyntheticMesh::new("statue", &[])]).to_glb();
     assert!(refused("statue.glb", &no_targets).contains("no morph targets"));
+    // A face that is not there is named once.
+    let out = mien(&["rig", "inspect", "no_such_face.glb"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert_eq!(
+        stderr(&out).trim_end(),
+        "mien: error: no_such_face.glb: cannot read the face: no such file"
+    );
     let mut compressed = character();
     compressed.required_extensions = vec!["EXT_mesh_gpu_instancing".to_owned()];
     assert!(refused("compressed.glb", &compressed.to_glb()).contains("`EXT_mesh_gpu_instancing`"));

@@ -4,7 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use mien_files::{FileAccess, shown};
-use mien_rig::{Face, RigBinding, RigMap};
+use mien_rig::{Face, LoadError, RigBinding, RigMap};
 
 use crate::error::CliError;
 use crate::input_file;
@@ -102,7 +102,11 @@ pub fn load_face(source: &FaceSource, access: &FileAccess) -> Result<Face, CliEr
         FaceSource::Shipped => Face::from_slice(SHIPPED_HEAD_GLB),
         FaceSource::File(path) => Face::open_with(path, access),
     }
-    .map_err(|e| CliError::input(format!("{}: {e}", source.label())))?;
+    .map_err(|e| match e {
+        // The file access's message names the file already.
+        LoadError::Io(message) => CliError::input(message),
+        other => CliError::input(format!("{}: {other}", source.label())),
+    })?;
     for w in face.warnings() {
         eprintln!("mien: warning: {}: {w}", source.label());
     }

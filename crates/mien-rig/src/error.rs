@@ -30,7 +30,7 @@ pub enum LoadError {
         /// Why its bytes could not be had.
         reason: String,
     },
-    /// The file could not be read from disk.
+    /// The file could not be read from disk (the message names it).
     #[error("{0}")]
     Io(String),
     /// No mesh of the file has morph targets, so there is nothing to drive.
