@@ -313,17 +313,16 @@ impl RigBinding {
                     let entries = idx.entries.get(&k).map_or(&[][..], Vec::as_slice);
                     if !entries.is_empty() {
                         matched[m] += 1;
-                        if first_of.contains(&(m, k.clone())) {
+                        if !first_of.insert((m, k)) {
                             not_chosen.get_or_insert_with(|| {
                                 let reason = format!(
-                                    "an earlier target of the same mesh has the same name in {}, and drives",
+                                    "an earlier target of the same mesh has the same name in {}",
                                     map.name
                                 );
                                 (map.name.clone(), reason)
                             });
                             continue;
                         }
-                        first_of.insert((m, k.clone()));
                         let mut driving: Vec<Drive> = entries
                             .iter()
                             .filter(|&&e| *used && map_use.rests(map.entries[e].input).is_none())
