@@ -482,12 +482,12 @@ impl Renderer {
             // The silhouette against the background is searched for only where the
             // outline pass cannot draw it (it widens the edge pass to the outline's
             // width): round two-sided surfaces and open shells.
-            let outline = if content.is_some_and(|(scene, _)| scene.silhouette_by_edges) {
+            let silhouette_width = if content.is_some_and(|(scene, _)| scene.silhouette_by_edges) {
                 crate::style::outline_width(view)
             } else {
                 0.0
             };
-            let params = edge_params(view, outline);
+            let params = edge_params(view, silhouette_width);
             queue.write_buffer(&self.edge_params, 0, &params);
             // Lines are found only where the scene can be under any frame (and a
             // line's reach round it); elsewhere the image is the background as
@@ -499,7 +499,7 @@ impl Renderer {
                         &scene.reach_bounds,
                         view.width,
                         view.height,
-                        edge_reach(view).max((outline + 0.5).ceil()) as u32 + 2,
+                        edge_reach(view).max((silhouette_width + 0.5).ceil()) as u32 + 2,
                     )
                 });
             let whole = (0, 0, view.width, view.height);
@@ -750,7 +750,7 @@ impl Renderer {
 /// thresholds of a depth jump (relative) and a fold (normal change), and the
 /// width of the outline it draws against the background where the outline pass
 /// cannot (round cards and open shells; 0 elsewhere, which spares the search).
-fn edge_params(view: &View, outline: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
+fn edge_params(view: &View, silhouette_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
     let values = [
         0.018f32,
         0.012,
@@ -759,7 +759,7 @@ fn edge_params(view: &View, outline: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
         edge_reach(view),
         0.025,
         0.55,
-        outline,
+        silhouette_width,
     ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
     for (chunk, v) in out.chunks_exact_mut(4).zip(values) {
