@@ -386,22 +386,19 @@ fn read_vrm1(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
                 continue;
             };
             let at = format!("VRMC_vrm.expressions.preset.{}", preset.name());
-            let mut binds = Vec::new();
-            for (i, bind) in list(expression.get("morphTargetBinds")).iter().enumerate() {
-                let here = format!("{at}.morphTargetBinds[{i}]");
-                let node = index(bind.get("node"));
-                let mesh = node.and_then(|n| shape.node_meshes.get(n).copied().flatten());
-                let Some(mesh) = mesh else {
-                    warnings.push(format!(
-                        "{here}: node {} shows no mesh; the bind is skipped",
-                        show(bind.get("node"))
-                    ));
-                    continue;
-                };
-                if let Some(b) = morph_bind(bind, mesh, 1.0, shape, &here, warnings) {
-                    binds.push(b);
-                }
-            }
+            // VRM 1.0 binds name the node that shows the mesh.
+            let binds = read_binds(
+                expression.get("morphTargetBinds"),
+                &format!("{at}.morphTargetBinds"),
+                1.0,
+                |bind| {
+                    index(bind.get("node"))
+                        .and_then(|n| shape.node_meshes.get(n).copied().flatten())
+                        .ok_or_else(|| format!("node {} shows no mesh", show(bind.get("node"))))
+                },
+                shape,
+                warnings,
+            );
             let overrides = VrmGroup::ALL.map(|group| {
                 match expression.get(group.override_key()).and_then(Value::as_str) {
                     Some("block") => VrmOverride::Block,
@@ -569,21 +566,19 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
             ));
             continue;
         }
-        let mut binds = Vec::new();
-        for (i, bind) in list(group.get("binds")).iter().enumerate() {
-            let here = format!("VRM.blendShapeMaster.blendShapeGroups[{g}].binds[{i}]");
-            let Some(mesh) = index(bind.get("mesh")).filter(|m| *m < shape.target_counts.len())
-            else {
-                warnings.push(format!(
-                    "{here}: mesh {} is not in the file; the bind is skipped",
-                    show(bind.get("mesh"))
-                ));
-                continue;
-            };
-            if let Some(b) = morph_bind(bind, mesh, 0.01, shape, &here, warnings) {
-                binds.push(b);
-            }
-        }
+        // VRM 0.x binds name the mesh, and weigh 0..100.
+        let binds = read_binds(
+            group.get("binds"),
+            &format!("VRM.blendShapeMaster.blendShapeGroups[{g}].binds"),
+            0.01,
+            |bind| {
+                index(bind.get("mesh"))
+                    .filter(|m| *m < shape.target_counts.len())
+                    .ok_or_else(|| format!("mesh {} is not in the file", show(bind.get("mesh"))))
+            },
+            shape,
+            warnings,
+        );
         expressions.push(VrmExpression {
             preset,
             binds,
@@ -646,6 +641,28 @@ fn read_vrm0(vrm: &Value, shape: &FileShape, warnings: &mut Vec<String>) -> Vrm 
         look_ranges,
         bone_ranges,
     }
+}
+
+/// The binds in the array `binds` (at `at` in the file): each one's mesh found by
+/// `mesh_of` (or a warning that names why not, and the bind skipped), then read by
+/// [`morph_bind`] with its weight times `scale`.
+fn read_binds(
+    binds: Option<&Value>,
+    at: &str,
+    scale: f32,
+    mesh_of: impl Fn(&Value) -> Result<usize, String>,
+    shape: &FileShape,
+    warnings: &mut Vec<String>,
+) -> Vec<MorphBind> {
+    let mut out = Vec::new();
+    for (i, bind) in list(binds).iter().enumerate() {
+        let here = format!("{at}[{i}]");
+        match mesh_of(bind) {
+            Ok(mesh) => out.extend(morph_bind(bind, mesh, scale, shape, &here, warnings)),
+            Err(why) => warnings.push(format!("{here}: {why}; the bind is skipped")),
+        }
+    }
+    out
 }
 
 /// One bind of `mesh`: its `index` (the morph target) and `weight` times `scale`,
