@@ -51,12 +51,17 @@ struct Table {
 }
 
 impl Table {
-    fn normalize(&self, symbol: &str) -> String {
-        let mut s = match self.case {
+    /// `symbol` in the table's case.
+    fn cased(&self, symbol: &str) -> String {
+        match self.case {
             Case::Exact => symbol.to_owned(),
             Case::Upper => symbol.to_uppercase(),
             Case::Lower => symbol.to_lowercase(),
-        };
+        }
+    }
+
+    fn normalize(&self, symbol: &str) -> String {
+        let mut s = self.cased(symbol);
         if self.strip_stress {
             let kept = s.trim_end_matches(['0', '1', '2']).len();
             if kept > 0 {
@@ -66,8 +71,12 @@ impl Table {
         s
     }
 
+    /// The visemes of `symbol`: a row for it with its stress digit (`AH0`, the
+    /// unstressed schwa), else the row of the symbol without it.
     fn get(&self, symbol: &str) -> Option<&Vec<Viseme>> {
-        self.symbols.get(&self.normalize(symbol))
+        self.symbols
+            .get(&self.cased(symbol))
+            .or_else(|| self.symbols.get(&self.normalize(symbol)))
     }
 
     /// The longest known symbol that `symbol` starts with, shorter than all of it.
@@ -435,7 +444,9 @@ mod tests {
         check(SymbolSet::Arpabet, "", &["sil"]);
         check(SymbolSet::Timit, "bcl", &["PP"]);
         check(SymbolSet::Timit, "h#", &["sil"]);
-        check(SymbolSet::Timit, "ax-h", &["aa"]);
+        check(SymbolSet::Timit, "ax-h", &["E"]);
+        check(SymbolSet::Arpabet, "AH0", &["E"]);
+        check(SymbolSet::Arpabet, "ah1", &["aa"]);
         check(SymbolSet::Rhubarb, "G", &["FF"]);
         check(SymbolSet::Polly, "S", &["CH"]);
         check(SymbolSet::Polly, "s", &["SS"]);
@@ -443,6 +454,142 @@ mod tests {
         check(SymbolSet::PrestonBlair, "rest", &["sil"]);
         check(SymbolSet::Ipa, "tʃ", &["CH"]);
         check(SymbolSet::Viseme, "kk", &["kk"]);
+    }
+
+    /// The same sound shows the same visemes whichever notation an aligner writes
+    /// it in: each ARPAbet and TIMIT phone as its IPA equivalent through the chart.
+    #[test]
+    fn arpabet_and_timit_show_what_their_ipa_shows() {
+        let maps = VisemeMaps::builtin();
+        let shows = |set, symbol: &str| {
+            let (visemes, guess) = maps.visemes_of(set, symbol);
+            assert!(guess.is_none(), "{set} {symbol}: {guess:?}");
+            visemes
+        };
+        let arpabet = [
+            ("AA1", "ɑ"),
+            ("AE1", "æ"),
+            ("AH1", "ʌ"),
+            ("AH2", "ʌ"),
+            ("AH0", "ə"),
+            ("AO1", "ɔ"),
+            ("AW1", "aʊ"),
+            ("AY1", "aɪ"),
+            ("EH1", "ɛ"),
+            ("ER1", "ɝ"),
+            ("EY1", "eɪ"),
+            ("IH1", "ɪ"),
+            ("IY1", "i"),
+            ("OW1", "oʊ"),
+            ("OY1", "ɔɪ"),
+            ("UH1", "ʊ"),
+            ("UW1", "u"),
+            ("B", "b"),
+            ("P", "p"),
+            ("M", "m"),
+            ("F", "f"),
+            ("V", "v"),
+            ("TH", "θ"),
+            ("DH", "ð"),
+            ("T", "t"),
+            ("D", "d"),
+            ("N", "n"),
+            ("L", "l"),
+            ("K", "k"),
+            ("G", "ɡ"),
+            ("NG", "ŋ"),
+            ("CH", "tʃ"),
+            ("JH", "dʒ"),
+            ("SH", "ʃ"),
+            ("ZH", "ʒ"),
+            ("S", "s"),
+            ("Z", "z"),
+            ("R", "ɹ"),
+            ("W", "w"),
+            ("Y", "j"),
+            ("HH", "h"),
+            ("AX", "ə"),
+            ("AXR", "ɚ"),
+            ("IX", "ɨ"),
+            ("UX", "ʉ"),
+            ("DX", "ɾ"),
+            ("EL", "l̩"),
+            ("EM", "m̩"),
+            ("EN", "n̩"),
+            ("Q", "ʔ"),
+            ("WH", "ʍ"),
+        ];
+        let timit = [
+            ("iy", "i"),
+            ("ih", "ɪ"),
+            ("eh", "ɛ"),
+            ("ey", "eɪ"),
+            ("ae", "æ"),
+            ("aa", "ɑ"),
+            ("aw", "aʊ"),
+            ("ay", "aɪ"),
+            ("ah", "ʌ"),
+            ("ao", "ɔ"),
+            ("oy", "ɔɪ"),
+            ("ow", "oʊ"),
+            ("uh", "ʊ"),
+            ("uw", "u"),
+            ("ux", "ʉ"),
+            ("er", "ɝ"),
+            ("ax", "ə"),
+            ("ix", "ɨ"),
+            ("axr", "ɚ"),
+            ("ax-h", "ə"),
+            ("b", "b"),
+            ("bcl", "b"),
+            ("p", "p"),
+            ("pcl", "p"),
+            ("d", "d"),
+            ("dcl", "d"),
+            ("t", "t"),
+            ("tcl", "t"),
+            ("g", "ɡ"),
+            ("gcl", "ɡ"),
+            ("k", "k"),
+            ("kcl", "k"),
+            ("dx", "ɾ"),
+            ("q", "ʔ"),
+            ("jh", "dʒ"),
+            ("ch", "tʃ"),
+            ("s", "s"),
+            ("sh", "ʃ"),
+            ("z", "z"),
+            ("zh", "ʒ"),
+            ("f", "f"),
+            ("th", "θ"),
+            ("v", "v"),
+            ("dh", "ð"),
+            ("m", "m"),
+            ("n", "n"),
+            ("ng", "ŋ"),
+            ("em", "m̩"),
+            ("en", "n̩"),
+            ("eng", "ŋ̍"),
+            ("l", "l"),
+            ("r", "ɹ"),
+            ("w", "w"),
+            ("y", "j"),
+            ("hh", "h"),
+            ("hv", "ɦ"),
+            ("el", "l̩"),
+        ];
+        for (set, pairs) in [
+            (SymbolSet::Arpabet, &arpabet[..]),
+            (SymbolSet::Timit, &timit[..]),
+        ] {
+            for (symbol, ipa) in pairs {
+                assert_eq!(
+                    shows(set, symbol),
+                    shows(SymbolSet::Ipa, ipa),
+                    "{set} {symbol} against IPA {ipa}"
+                );
+            }
+        }
     }
 
     #[test]
