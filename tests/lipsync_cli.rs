@@ -2,7 +2,7 @@
 
 mod support;
 
-use support::{mien, stderr, stdout};
+use support::{mien, scratch, stderr, stdout};
 
 use std::path::PathBuf;
 
@@ -150,6 +150,45 @@ fn textgrid_other_tier_and_ipa_of_several_languages() {
         stderr(&strict)
     );
     assert!(strict.stdout.is_empty());
+}
+
+/// Labels as real aligners and dictionaries write them in other languages: nasal vowels
+/// precomposed (NFC text: Portuguese "mão"), a Yoruba labial-velar stop with its tie.
+/// Each reads as what it is, with no warning, so `--strict` passes.
+#[test]
+fn precomposed_letters_and_labial_velars_read_as_what_they_are() {
+    let dir = scratch("lipsync-nfc");
+    let path = dir.join("mao_kpa.json");
+    let cues = [
+        ("m", 0.0, 0.08),
+        ("ã", 0.08, 0.2),
+        ("w̃", 0.2, 0.28),
+        ("k͡p", 0.28, 0.36),
+        ("a", 0.36, 0.5),
+        ("õ", 0.5, 0.62),
+        ("ẽ", 0.62, 0.74),
+    ];
+    let json = serde_json::json!({
+        "version": 1,
+        "set": "ipa",
+        "cues": cues.iter().map(|(s, a, b)| serde_json::json!({"start_s": a, "end_s": b, "symbol": s})).collect::<Vec<_>>(),
+    });
+    std::fs::write(&path, json.to_string()).unwrap();
+    let path = path.display().to_string();
+    let output = mien(&[
+        "lipsync",
+        "--phonemes",
+        &path,
+        "--visemes",
+        "--format",
+        "json",
+        "--strict",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    assert!(!stderr(&output).contains("warning"), "{}", stderr(&output));
+    let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&output)).unwrap();
+    let shown: Vec<&str> = rows.iter().map(|r| r["viseme"].as_str().unwrap()).collect();
+    assert_eq!(shown, ["PP", "aa", "ou", "PP", "aa", "oh", "E"]);
 }
 
 #[test]

@@ -178,6 +178,16 @@ impl IpaChart {
         .unwrap_or_default()
     }
 
+    /// The chart's segment for the letter `c`, if it has one.
+    fn segment(&self, c: char, buffer: &mut [u8; 4]) -> Option<Segment> {
+        let key: &str = c.encode_utf8(buffer);
+        if let Some(&f) = self.consonants.get(key) {
+            Some(Segment::Consonant(f))
+        } else {
+            self.vowels.get(key).map(|&f| Segment::Vowel(f))
+        }
+    }
+
     /// Reads `symbol` by its segments' features, or `None` when it has no chart symbol.
     pub(crate) fn read(&self, symbol: &str) -> Option<IpaReading> {
         let mut segments = Vec::new();
@@ -187,13 +197,25 @@ impl IpaChart {
             if is_mark(c) || c.is_whitespace() {
                 continue;
             }
-            let key: &str = c.encode_utf8(&mut buffer);
-            if let Some(&f) = self.consonants.get(key) {
-                segments.push(Segment::Consonant(f));
-            } else if let Some(&f) = self.vowels.get(key) {
-                segments.push(Segment::Vowel(f));
-            } else {
-                strange.push(c);
+            if let Some(segment) = self.segment(c, &mut buffer) {
+                segments.push(segment);
+                continue;
+            }
+            // A precomposed letter the chart lacks (ã, ẽ, õ: Portuguese's nasal vowels
+            // as NFC text writes them; é, ǎ with tone marks) reads as its letter and
+            // marks; letters the chart has whole (ç, ä) are read whole above.
+            let mut base = None;
+            unicode_normalization::char::decompose_canonical(c, |d| {
+                if base.is_none() && !is_mark(d) {
+                    base = Some(d);
+                }
+            });
+            match base
+                .filter(|&b| b != c)
+                .and_then(|b| self.segment(b, &mut buffer))
+            {
+                Some(segment) => segments.push(segment),
+                None => strange.push(c),
             }
         }
         let first = *segments.first()?;
@@ -220,6 +242,28 @@ impl IpaChart {
                 ))
             ]
         );
+        // A labial-velar stop or nasal (k͡p, ɡ͡b, ŋ͡m of West African languages, with or
+        // without the tie): both closures at once, and the lips' is the one seen. Other
+        // pairs of stops (pt) are clusters, read by the first with a note.
+        let labial_velar = match segments.as_slice() {
+            [
+                Segment::Consonant(ConsonantFeatures(p1, m1)),
+                Segment::Consonant(ConsonantFeatures(p2, m2)),
+            ] if m1 == m2
+                && matches!(m1, Manner::Plosive | Manner::Nasal | Manner::Implosive)
+                && matches!(
+                    (p1, p2),
+                    (Place::Bilabial, Place::Velar) | (Place::Velar, Place::Bilabial)
+                ) =>
+            {
+                Some(if p1 == &Place::Bilabial {
+                    segments[0]
+                } else {
+                    segments[1]
+                })
+            }
+            _ => None,
+        };
         let (visemes, shape_note) = if segments.len() == 1 {
             (self.visemes_of(first), None)
         } else if diphthong {
@@ -234,6 +278,8 @@ impl IpaChart {
             (visemes, None)
         } else if affricate {
             (self.visemes_of(segments[1]), None)
+        } else if let Some(labial) = labial_velar {
+            (self.visemes_of(labial), None)
         } else {
             (
                 self.visemes_of(first),
@@ -320,6 +366,22 @@ mod tests {
             ("ɥ", "ou"),
             ("ʘ", "PP"),
             ("ɓ", "PP"),
+            // Precomposed letters the chart lacks read as letter and marks.
+            ("ã", "aa"),
+            ("ẽ", "E"),
+            ("ĩ", "ih"),
+            ("õ", "oh"),
+            ("ũ", "ou"),
+            ("ɐ̃", "aa"),
+            ("ǎ", "aa"),
+            ("é", "E"),
+            // Letters it has whole stay whole: ç is no c.
+            ("ç", "CH"),
+            // Labial-velar stops show the lips' closure.
+            ("k͡p", "PP"),
+            ("kp", "PP"),
+            ("ɡ͡b", "PP"),
+            ("ŋ͡m", "PP"),
         ] {
             let reading = chart
                 .read(symbol)
