@@ -366,6 +366,9 @@ mod tests {
             ("ɥ", "ou"),
             ("ʘ", "PP"),
             ("ɓ", "PP"),
+            // espeak-ng's reduced vowels.
+            ("ᵻ", "ih"),
+            ("ᵿ", "ou"),
             // Precomposed letters the chart lacks read as letter and marks.
             ("ã", "aa"),
             ("ẽ", "E"),
