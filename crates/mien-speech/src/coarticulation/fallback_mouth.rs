@@ -27,7 +27,8 @@ pub fn fallback_mouth(fallback: &FallbackFrame, params: &CoarticulationParams, f
     for (channel, value) in SPEECH_CHANNELS.into_iter().zip(target) {
         frame[channel] = *value;
     }
-    frame[Channel::OpenCloseJaw] = -full_jaw_open(params) * fallback.jaw_open.clamp(0.0, 1.0);
+    // `0.0 - x`, not `-x`: a shut jaw is 0, never -0 (which the CSV and JSON would print).
+    frame[Channel::OpenCloseJaw] = 0.0 - full_jaw_open(params) * fallback.jaw_open.clamp(0.0, 1.0);
     if fallback.lip_open <= 0.0 && fallback.jaw_open > 0.0 {
         apply_closure(frame, &params.closure, 1.0);
     }
@@ -40,6 +41,20 @@ mod tests {
     use mien_core::{Viseme, lip_aperture};
 
     use super::*;
+
+    #[test]
+    fn a_shut_jaw_is_zero_not_negative_zero() {
+        let params = CoarticulationParams::builtin();
+        let mut frame = Frame::NEUTRAL;
+        let silent = FallbackFrame {
+            jaw_open: 0.0,
+            lip_open: 0.0,
+            viseme: Viseme::Sil,
+        };
+        fallback_mouth(&silent, &params, &mut frame);
+        assert!(frame[Channel::OpenCloseJaw].is_sign_positive());
+        assert_eq!(format!("{}", frame[Channel::OpenCloseJaw]), "0");
+    }
 
     #[test]
     fn silence_rests_and_vowels_open() {
