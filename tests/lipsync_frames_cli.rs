@@ -217,7 +217,7 @@ fn every_audio_format_decodes_and_bad_audio_is_exit_2() {
     for entry in std::fs::read_dir(&fixtures).unwrap() {
         let path = entry.unwrap().path();
         let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-        if !["mp3", "ogg", "flac", "wav"].contains(&ext) {
+        if !["mp3", "ogg", "flac", "wav", "m4a", "aiff", "caf"].contains(&ext) {
             continue;
         }
         formats += 1;
@@ -229,7 +229,8 @@ fn every_audio_format_decodes_and_bad_audio_is_exit_2() {
             "csv",
         ]);
         let (_, rows) = csv(&out);
-        assert!(rows.len() > 20, "{}", path.display());
+        // 0.25 s and more at the default 60 fps.
+        assert!(rows.len() > 14, "{}", path.display());
         // Cut in half: a clear error.
         let bytes = std::fs::read(&path).unwrap();
         let cut = std::env::temp_dir().join(format!("mien-cut-{}.{ext}", std::process::id()));
@@ -238,7 +239,18 @@ fn every_audio_format_decodes_and_bad_audio_is_exit_2() {
         assert_eq!(out.status.code(), Some(2), "{}", path.display());
         let _ = std::fs::remove_file(&cut);
     }
-    assert!(formats >= 3, "MP3, Ogg Vorbis and FLAC fixtures");
+    assert!(
+        formats >= 7,
+        "MP3, Ogg Vorbis, FLAC, two M4A, AIFF and CAF fixtures"
+    );
+    // Opus (in Ogg and in WebM) is refused with what to do instead.
+    for name in ["tone440_mono_48000.opus", "tone440_mono_48000.webm"] {
+        let path = fixtures.join(name).display().to_string();
+        let out = mien(&["lipsync", "--audio", &path]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(err.contains("Opus") && err.contains("ffmpeg -i"), "{err}");
+    }
     let not_audio = root().join("README.md");
     let out = mien(&["lipsync", "--audio", &not_audio.display().to_string()]);
     assert_eq!(out.status.code(), Some(2));

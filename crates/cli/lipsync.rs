@@ -54,7 +54,7 @@ pub struct LipsyncArgs {
     #[arg(long)]
     cues: bool,
 
-    /// The recording (WAV, MP3, Ogg Vorbis or FLAC): its length is checked against the cues
+    /// The recording (WAV, AIFF, CAF, MP3, M4A (AAC or Apple Lossless), Ogg Vorbis or FLAC): its length is checked against the cues
     /// (a track past the audio by more than a frame is an error), its rate times TIMIT labels,
     /// and without --phonemes the fallback analyses it.
     #[arg(long, value_name = "AUDIO")]

@@ -33,6 +33,7 @@ mod fallback;
 mod features;
 mod frames;
 mod lpc;
+mod mp4_edit;
 mod params;
 mod smoothing;
 mod viterbi;

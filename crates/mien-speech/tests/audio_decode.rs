@@ -1,6 +1,6 @@
 //! Decoding every supported format: WAVs the test writes with hound (8/16/24-bit
-//! integer and 32-bit float, mono and stereo) and the shipped MP3, Ogg Vorbis and FLAC
-//! fixtures; truncated, damaged and non-audio input are errors, never panics.
+//! integer and 32-bit float, mono and stereo) and the shipped MP3, Ogg Vorbis, FLAC,
+//! M4A (AAC and Apple Lossless), AIFF and CAF fixtures; truncated, damaged and non-audio input are errors, never panics.
 
 use std::io::Cursor;
 use std::path::PathBuf;
@@ -153,12 +153,92 @@ fn flac_fixture_mixes_a_one_sided_tone_to_half() {
     }
 }
 
+/// The first sample whose magnitude passes `level`.
+fn onset(x: &[f32], level: f32) -> usize {
+    x.iter().position(|s| s.abs() > level).unwrap_or(x.len())
+}
+
+/// M4A as phones and Macs record it: AAC (lossy, with the encoder's priming and
+/// padding, which the file's edit list cuts) and Apple Lossless. The tone starts at
+/// 0.1 s: 4410 frames in, in the decoded samples as in the file's presented time.
+#[test]
+fn m4a_fixtures_present_what_the_file_says() {
+    for name in ["onset440_mono_44100.m4a", "onset440_mono_44100_alac.m4a"] {
+        let audio = decode_file(&fixture(name)).unwrap();
+        assert_eq!(audio.sample_rate, 44_100, "{name}");
+        assert_eq!(audio.channels_in_source, 1, "{name}");
+        assert_eq!(
+            audio.samples.len(),
+            22_050,
+            "{name}: 0.5 s, no priming or padding"
+        );
+        let at = onset(&audio.samples, 0.02);
+        assert!(
+            (4405..=4420).contains(&at),
+            "{name}: the tone starts at frame {at}"
+        );
+        let middle = &audio.samples[6000..20000];
+        assert!(
+            (rms(middle) - 0.0625 / 2f64.sqrt()).abs() < 0.004,
+            "{name}: {}",
+            rms(middle)
+        );
+        assert!((rising_crossings_per_s(middle, 44_100) - 440.0).abs() < 10.0);
+    }
+}
+
+#[test]
+fn aiff_and_caf_fixtures() {
+    let aiff = decode_file(&fixture("tone440_mono_22050.aiff")).unwrap();
+    assert_eq!((aiff.sample_rate, aiff.channels_in_source), (22_050, 1));
+    assert_eq!(aiff.samples.len(), 11_025);
+    let caf = decode_file(&fixture("tone440_stereo_16000.caf")).unwrap();
+    assert_eq!((caf.sample_rate, caf.channels_in_source), (16_000, 2));
+    assert_eq!(caf.samples.len(), 4000);
+    // Uncompressed 16-bit: the 1/16 sine itself; in the CAF, ffmpeg's mono-to-stereo
+    // upmix put it in both channels at -3 dB, and the mix of two equal channels keeps it.
+    for (audio, rate, amp) in [
+        (&aiff, 22_050, 0.0625),
+        (&caf, 16_000, 0.0625 / 2f64.sqrt()),
+    ] {
+        for (n, got) in audio.samples.iter().enumerate().skip(50).step_by(89) {
+            let want =
+                amp * (2.0 * std::f64::consts::PI * 440.0 * n as f64 / f64::from(rate)).sin();
+            assert!(
+                (f64::from(*got) - want).abs() < 1e-3,
+                "sample {n}: {got} vs {want}"
+            );
+        }
+    }
+}
+
+/// Opus (WhatsApp voice notes, browsers' recordings: `.opus`, `.webm`) is not
+/// decoded; the error says so and how to convert it.
+#[test]
+fn opus_is_refused_clearly() {
+    for name in ["tone440_mono_48000.opus", "tone440_mono_48000.webm"] {
+        let err = decode_file(&fixture(name)).unwrap_err();
+        assert!(
+            matches!(err, DecodeError::Unsupported { .. }),
+            "{name}: {err:?}"
+        );
+        let text = err.to_string();
+        assert!(
+            text.contains("Opus") && text.contains("ffmpeg -i line."),
+            "{name}: {text}"
+        );
+        assert!(text.contains("M4A"), "{name}: {text}");
+    }
+}
+
 #[test]
 fn the_same_bytes_decode_the_same() {
     for name in [
         "tone440_mono_22050.mp3",
         "tone440_stereo_44100.ogg",
         "tone440_left_48000.flac",
+        "onset440_mono_44100.m4a",
+        "onset440_mono_44100_alac.m4a",
     ] {
         assert_eq!(
             decode_file(&fixture(name)).unwrap(),
@@ -257,8 +337,15 @@ proptest! {
 
     /// Damaged bytes inside the compressed fixtures never panic.
     #[test]
-    fn damaged_fixtures_never_panic(which in 0usize..3, at in any::<prop::sample::Index>(), byte in any::<u8>(), n in 1usize..8) {
-        let name = ["tone440_mono_22050.mp3", "tone440_stereo_44100.ogg", "tone440_left_48000.flac"][which];
+    fn damaged_fixtures_never_panic(which in 0usize..6, at in any::<prop::sample::Index>(), byte in any::<u8>(), n in 1usize..8) {
+        let name = [
+            "tone440_mono_22050.mp3",
+            "tone440_stereo_44100.ogg",
+            "tone440_left_48000.flac",
+            "onset440_mono_44100.m4a",
+            "onset440_mono_44100_alac.m4a",
+            "tone440_stereo_16000.caf",
+        ][which];
         let mut bytes = std::fs::read(fixture(name)).unwrap();
         let start = at.index(bytes.len());
         for b in bytes.iter_mut().skip(start).take(n) {

@@ -26,7 +26,7 @@ use crate::timeline::{DEFAULT_FPS, Voice};
 pub struct VoiceFiles<'a> {
     /// The recording's path (its extension hints the audio format; problems name it).
     pub audio_path: &'a Path,
-    /// The recording's bytes (WAV, MP3, Ogg Vorbis or FLAC).
+    /// The recording's bytes (any format `mien_speech::decode` reads: WAV, AIFF, CAF, MP3, M4A, Ogg Vorbis, FLAC).
     pub audio: &'a [u8],
     /// The cue file, or `None` for a recording alone (the audio-only analyser times it).
     pub cues: Option<CueFile<'a>>,

@@ -1,4 +1,5 @@
-//! Decoding audio files (WAV, MP3, Ogg Vorbis, FLAC) into one mono channel of `f32`.
+//! Decoding audio files (WAV, AIFF, CAF, MP3, M4A, Ogg Vorbis, FLAC) into one mono
+//! channel of `f32`.
 
 use std::io::Cursor;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -8,17 +9,27 @@ use mien_core::limits::{MAX_BINARY_BYTES, MAX_TIME_S, MAX_TIME_TEXT};
 use mien_core::seconds;
 use mien_files::{FileAccess, FileError};
 use symphonia::core::codecs::audio::AudioDecoderOptions;
+use symphonia::core::codecs::audio::well_known::CODEC_ID_OPUS;
 use symphonia::core::errors::Error as SymphoniaError;
 use symphonia::core::formats::probe::Hint;
 use symphonia::core::formats::{FormatOptions, TrackType};
 use symphonia::core::io::{MediaSourceStream, MediaSourceStreamOptions};
 use symphonia::core::meta::MetadataOptions;
 
+use super::mp4_edit::{PresentedSpan, presented_span};
 use crate::bounds::MAX_SAMPLE_RATE_HZ;
 
 /// The formats [`decode`] reads, as named in its errors.
-pub const SUPPORTED_FORMATS: &str =
-    "WAV (8-, 16-, 24-, 32-bit integer or float PCM), MP3, Ogg Vorbis or FLAC";
+pub const SUPPORTED_FORMATS: &str = "WAV (8-, 16-, 24-, 32-bit integer or float PCM), AIFF, CAF, MP3, M4A/MP4 (AAC or Apple Lossless), Ogg Vorbis or FLAC";
+
+/// How a WebM or Matroska file begins (its EBML header).
+const EBML_MAGIC: [u8; 4] = [0x1A, 0x45, 0xDF, 0xA3];
+
+/// Why Opus is refused, and what to do instead.
+const OPUS_REFUSED: &str = "Opus audio (as WhatsApp voice notes and Discord record it) is not decoded here: convert it first, e.g. `ffmpeg -i line.opus line.wav`";
+
+/// Why WebM and Matroska are refused, and what to do instead.
+const WEBM_REFUSED: &str = "a WebM or Matroska file (as browsers record, in Opus) is not read here: convert it first, e.g. `ffmpeg -i line.webm line.wav`";
 
 /// A decoded clip: every channel of the source mixed down to one, at the source's rate.
 #[derive(Debug, Clone, PartialEq)]
@@ -117,7 +128,7 @@ pub fn decode_path(access: &FileAccess, path: &Path) -> Result<DecodedAudio, Dec
     decode_with_hint(&bytes, extension)
 }
 
-/// Decodes `bytes` of a WAV, MP3, Ogg Vorbis or FLAC file into a mono mix.
+/// Decodes `bytes` of an audio file (see [`SUPPORTED_FORMATS`]) into a mono mix.
 ///
 /// ```
 /// let err = mien_speech::decode(b"definitely not audio").unwrap_err();
@@ -134,6 +145,11 @@ pub fn decode_with_hint(
 ) -> Result<DecodedAudio, DecodeError> {
     if bytes.is_empty() {
         return Err(DecodeError::Empty);
+    }
+    if bytes.starts_with(&EBML_MAGIC) {
+        return Err(DecodeError::Unsupported {
+            detail: WEBM_REFUSED.to_owned(),
+        });
     }
     // The decoders are meant never to panic; should one do so on a damaged stream, the
     // caller still gets an error, not an abort.
@@ -198,6 +214,37 @@ fn stream_error(e: SymphoniaError, frames_so_far: usize, rate: u32) -> DecodeErr
     }
 }
 
+/// The part of the decoded `mono` that an MP4's edit list presents: its delay as
+/// silence, then the decoded frames less the encoder's priming and padding.
+fn presented(mut mono: Vec<f32>, span: PresentedSpan, rate: u32) -> Result<Vec<f32>, DecodeError> {
+    let skip = usize::try_from(span.skip)
+        .unwrap_or(usize::MAX)
+        .min(mono.len());
+    mono.drain(..skip);
+    if let Some(keep) = span.keep {
+        mono.truncate(usize::try_from(keep).unwrap_or(usize::MAX));
+    }
+    if mono.is_empty() {
+        return Err(DecodeError::NoSamples);
+    }
+    if span.lead_in > 0 {
+        let frames = span.lead_in.saturating_add(mono.len() as u64);
+        if frames > max_frames(rate) {
+            return Err(DecodeError::TooLong {
+                frames,
+                rate,
+                at_least: false,
+            });
+        }
+        let mut out = Vec::new();
+        reserve(&mut out, frames)?;
+        out.resize(span.lead_in as usize, 0.0);
+        out.extend_from_slice(&mono);
+        mono = out;
+    }
+    Ok(mono)
+}
+
 fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, DecodeError> {
     let mss = MediaSourceStream::new(
         Box::new(Cursor::new(bytes)),
@@ -234,6 +281,11 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
         .and_then(|p| p.audio())
         .ok_or(DecodeError::NoAudioTrack)?
         .clone();
+    if params.codec == CODEC_ID_OPUS {
+        return Err(DecodeError::Unsupported {
+            detail: OPUS_REFUSED.to_owned(),
+        });
+    }
     let mut decoder = symphonia::default::get_codecs()
         .make_audio_decoder(&params, &AudioDecoderOptions::default())
         .map_err(|e| match e {
@@ -339,6 +391,9 @@ fn decode_inner(bytes: &[u8], extension: Option<&str>) -> Result<DecodedAudio, D
         return Err(DecodeError::Malformed {
             detail: "the stream contains samples that are not finite numbers".to_owned(),
         });
+    }
+    if let Some(span) = presented_span(bytes, rate) {
+        mono = presented(mono, span, rate)?;
     }
     Ok(DecodedAudio {
         sample_rate: rate,
