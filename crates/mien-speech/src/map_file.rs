@@ -48,7 +48,8 @@ pub(crate) struct MapFile {
     pub set: SymbolSet,
     /// How symbols are normalised before lookup.
     pub case: Case,
-    /// Whether trailing stress digits (0, 1, 2) are dropped before lookup.
+    /// Whether trailing stress digits (0, 1, 2) are dropped for a symbol that has no
+    /// row with its digit (`AH0` has one; `AH1` reads as `AH`).
     pub strip_stress: bool,
     /// The fraction of a cue's time the first viseme of a sequence takes (0..1).
     pub split_first: f64,
