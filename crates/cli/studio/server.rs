@@ -236,6 +236,9 @@ fn audio_type(path: &Path) -> &'static str {
         "mp3" => "audio/mpeg",
         "ogg" => "audio/ogg",
         "flac" => "audio/flac",
+        "m4a" | "mp4" => "audio/mp4",
+        "aif" | "aiff" => "audio/aiff",
+        "caf" => "audio/x-caf",
         _ => "application/octet-stream",
     }
 }
@@ -428,6 +431,24 @@ fn events(studio: &Studio, request: tiny_http::Request) {
         };
         if sent.and_then(|()| out.flush()).is_err() {
             return;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn recordings_are_served_with_their_media_type() {
+        for (name, kind) in [
+            ("line.WAV", "audio/wav"),
+            ("line.m4a", "audio/mp4"),
+            ("line.aiff", "audio/aiff"),
+            ("line.flac", "audio/flac"),
+            ("line", "application/octet-stream"),
+        ] {
+            assert_eq!(audio_type(Path::new(name)), kind, "{name}");
         }
     }
 }
