@@ -22,18 +22,22 @@ fn fixture(name: &str) -> String {
 /// Runs `mien lipsync --phonemes FILE --visemes --format json EXTRA…` and returns the
 /// (start, end, viseme) rows, checking success.
 fn visemes(file: &str, extra: &[&str]) -> Vec<(f64, f64, String)> {
-    let path = fixture(file);
+    visemes_at(&fixture(file), extra)
+}
+
+/// [`visemes`] of the file at `path`.
+fn visemes_at(path: &str, extra: &[&str]) -> Vec<(f64, f64, String)> {
     let mut args = vec![
         "lipsync",
         "--phonemes",
-        path.as_str(),
+        path,
         "--visemes",
         "--format",
         "json",
     ];
     args.extend_from_slice(extra);
     let output = mien(&args);
-    assert!(output.status.success(), "{file}: {}", stderr(&output));
+    assert!(output.status.success(), "{path}: {}", stderr(&output));
     let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&output)).expect("JSON output");
     rows.iter()
         .map(|row| {
@@ -174,21 +178,9 @@ fn precomposed_letters_and_labial_velars_read_as_what_they_are() {
         "cues": cues.iter().map(|(s, a, b)| serde_json::json!({"start_s": a, "end_s": b, "symbol": s})).collect::<Vec<_>>(),
     });
     std::fs::write(&path, json.to_string()).unwrap();
-    let path = path.display().to_string();
-    let output = mien(&[
-        "lipsync",
-        "--phonemes",
-        &path,
-        "--visemes",
-        "--format",
-        "json",
-        "--strict",
-    ]);
-    assert!(output.status.success(), "{}", stderr(&output));
-    assert!(!stderr(&output).contains("warning"), "{}", stderr(&output));
-    let rows: Vec<serde_json::Value> = serde_json::from_str(&stdout(&output)).unwrap();
-    let shown: Vec<&str> = rows.iter().map(|r| r["viseme"].as_str().unwrap()).collect();
-    assert_eq!(shown, ["PP", "aa", "ou", "PP", "aa", "oh", "E"]);
+    // --strict fails on any symbol that had to be guessed.
+    let rows = visemes_at(&path.display().to_string(), &["--strict"]);
+    assert_eq!(names(&rows), ["PP", "aa", "ou", "PP", "aa", "oh", "E"]);
 }
 
 #[test]
