@@ -341,3 +341,108 @@ fn web_encoded_faces_validate_bake_and_reload() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A face rigged with visemes for speech, beside ARKit lip names on an empty jaw and
+/// VRoid's open mouth (as exporters that add ARKit names to a VRoid avatar leave
+/// it): the visemes speak, and the jaw and lip shapes show the expression alone, so
+/// a surprised face opens its mouth there without speaking a second time.
+#[test]
+fn a_viseme_face_shows_the_expressions_jaw_through_its_other_shapes() {
+    let dir = scratch("viseme_face");
+    let visemes = [
+        "viseme_sil",
+        "viseme_PP",
+        "viseme_FF",
+        "viseme_TH",
+        "viseme_DD",
+        "viseme_kk",
+        "viseme_CH",
+        "viseme_SS",
+        "viseme_nn",
+        "viseme_RR",
+        "viseme_aa",
+        "viseme_E",
+        "viseme_I",
+        "viseme_O",
+        "viseme_U",
+    ];
+    let mut names: Vec<&str> = visemes.to_vec();
+    names.extend(["jawOpen", "mouthFunnel", "Fcl_MTH_A"]);
+    let mut mesh = SyntheticMesh::new("Face", &names);
+    mesh.targets[15].delta = [0.0; 3];
+    let face = dir.join("hybrid.glb");
+    std::fs::write(&face, SyntheticFace::new(vec![mesh]).to_glb()).unwrap();
+    let f = face.display().to_string();
+    let inspect = mien(&["rig", "inspect", &f]);
+    assert!(
+        String::from_utf8_lossy(&inspect.stderr).contains("show the expression alone"),
+        "{}",
+        String::from_utf8_lossy(&inspect.stderr)
+    );
+    let baked = |timeline: &Path, out: &str| -> Vec<Vec<f32>> {
+        let out_dir = dir.join(out);
+        let path = timeline.display().to_string();
+        let run = mien(&[
+            "bake",
+            &path,
+            "--face",
+            &f,
+            "--out",
+            &out_dir.display().to_string(),
+        ]);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+        let gltf = gltf::Gltf::open(out_dir.join("animation.glb")).unwrap();
+        let channel = gltf.animations().next().unwrap().channels().next().unwrap();
+        let weights: Vec<f32> = match channel.reader(|_| gltf.blob.as_deref()).read_outputs() {
+            Some(gltf::animation::util::ReadOutputs::MorphTargetWeights(w)) => {
+                w.into_f32().collect()
+            }
+            _ => panic!("morph-target weights"),
+        };
+        weights.chunks(names.len()).map(<[f32]>::to_vec).collect()
+    };
+    let (aa, open) = (10, 17);
+    // Six emotions, no voice: the visemes stay silent, the surprised and fearful
+    // jaw opens VRoid's mouth.
+    let silent = baked(&root().join("timelines/six-emotions.ron"), "six");
+    assert!(silent.iter().all(|w| w[aa] == 0.0));
+    let widest = silent.iter().map(|w| w[open]).fold(0.0, f32::max);
+    assert!(widest > 0.3, "the open mouth reaches {widest}");
+    // A spoken line: the visemes speak, and the open mouth follows the
+    // expression's jaw alone: frame for frame as it does with the voice muted.
+    let greeting = root().join("timelines/greeting.ron");
+    let spoken = baked(&greeting, "greeting");
+    let text = std::fs::read_to_string(&greeting).unwrap();
+    let muted_text = text
+        .replace("\"../", &format!("\"{}/", root().display()))
+        .replace(
+            "(layer: speech, regions: [\"mouth\"], keys: [(time_s: 0.0, gain: 1.0)])",
+            "(layer: speech, regions: [\"mouth\"], keys: [(time_s: 0.0, gain: 0.0)])",
+        );
+    assert!(muted_text.contains("gain: 0.0)])"));
+    let muted_path = dir.join("muted.ron");
+    std::fs::write(&muted_path, muted_text).unwrap();
+    let muted = baked(&muted_path, "muted");
+    assert!(spoken.iter().any(|w| w[aa] > 0.3), "the visemes speak");
+    assert!(
+        muted.iter().all(|w| w[aa] == 0.0),
+        "the muted voice moves no viseme"
+    );
+    assert_eq!(spoken.len(), muted.len());
+    assert!(
+        spoken.iter().any(|w| w[open] > 0.2),
+        "the arc's surprise opens the mouth"
+    );
+    for (i, (a, b)) in spoken.iter().zip(&muted).enumerate() {
+        assert!(
+            (a[open] - b[open]).abs() < 1e-6,
+            "frame {i}: {} with the voice, {} without",
+            a[open],
+            b[open]
+        );
+    }
+}

@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use mien_files::FileAccess;
 use mien_rig::vrm::{VrmGroup, VrmOverride};
-use mien_rig::{ExpressionStatus, Face, Input, RigBinding, TargetStatus};
+use mien_rig::{Drive, ExpressionStatus, Face, Input, Part, RigBinding, TargetStatus};
 use serde_json::{Value, json};
 
 use crate::error::CliError;
@@ -96,9 +96,25 @@ fn node_label(face: &Face, index: usize) -> String {
         .map_or_else(|| format!("node {index}"), |n| n.label())
 }
 
-/// `Channel+ ×gain` or `viseme aa ×gain`.
-fn drive_text(input: Input, gain: f64) -> String {
-    format!("{input} ×{gain}")
+/// `Channel+ ×gain` or `viseme aa ×gain`; `(expression)` after a channel the
+/// face shows from the expression layer alone (its visemes carry speech).
+fn drive_text(d: &Drive) -> String {
+    match d.part {
+        Part::Mixed => format!("{} ×{}", d.input, d.gain),
+        Part::Expression => format!("{} ×{} (expression)", d.input, d.gain),
+    }
+}
+
+/// The JSON of one drive: its input, gain, map and layer.
+fn drive_json(d: &Drive) -> Value {
+    let mut v = input_json(d.input);
+    v["gain"] = json!(d.gain);
+    v["map"] = json!(d.map);
+    v["layer"] = json!(match d.part {
+        Part::Mixed => "mixed",
+        Part::Expression => "expression",
+    });
+    v
 }
 
 /// For every input that drives something: the `mesh/target` (or `VRM/preset`) it
@@ -145,7 +161,7 @@ fn target_text(status: &TargetStatus) -> String {
     match status {
         TargetStatus::Driven(drives) => drives
             .iter()
-            .map(|d| drive_text(d.input, d.gain))
+            .map(drive_text)
             .collect::<Vec<_>>()
             .join(" + "),
         TargetStatus::WithoutChannel { map } => {
@@ -292,7 +308,7 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
             let how = match &bound.status {
                 ExpressionStatus::Driven(drives) => drives
                     .iter()
-                    .map(|d| drive_text(d.input, d.gain))
+                    .map(drive_text)
                     .collect::<Vec<_>>()
                     .join(" + "),
                 ExpressionStatus::Rests(reason) => format!("(at rest: {reason})"),
@@ -395,12 +411,7 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
                     let (status, extra) = match &t.status {
                         TargetStatus::Driven(drives) => (
                             "driven",
-                            json!(drives.iter().map(|d| {
-                                let mut v = input_json(d.input);
-                                v["gain"] = json!(d.gain);
-                                v["map"] = json!(d.map);
-                                v
-                            }).collect::<Vec<_>>()),
+                            json!(drives.iter().map(drive_json).collect::<Vec<_>>()),
                         ),
                         TargetStatus::WithoutChannel { map } => ("without_channel", json!(map)),
                         TargetStatus::NotChosen { map, .. } => ("not_chosen", json!(map)),
@@ -455,12 +466,7 @@ fn report_json(path: &Path, face: &Face, binding: &RigBinding, warnings: &[Strin
                 match &bound.status {
                     ExpressionStatus::Driven(drives) => {
                         v["status"] = json!("driven");
-                        v["drives"] = json!(drives.iter().map(|d| {
-                            let mut x = input_json(d.input);
-                            x["gain"] = json!(d.gain);
-                            x["map"] = json!(d.map);
-                            x
-                        }).collect::<Vec<_>>());
+                        v["drives"] = json!(drives.iter().map(drive_json).collect::<Vec<_>>());
                     }
                     ExpressionStatus::Rests(reason) => {
                         v["status"] = json!("at_rest");

@@ -5,7 +5,8 @@ use std::ops::{Index, IndexMut};
 use crate::{Channel, Viseme};
 
 /// One instant of a face: a signed percentage per channel (-100..100, the
-/// paper's sign conventions) and the speech layer's weight per viseme (0..1).
+/// paper's sign conventions), the speech layer's weight per viseme (0..1), and
+/// the expression layer's part of each channel.
 ///
 /// A frame is a fixed-size value; the per-frame path fills caller-owned frames
 /// and never allocates.
@@ -15,6 +16,14 @@ pub struct Frame {
     pub channels: [f64; Channel::COUNT],
     /// Viseme weights, indexed by [`Viseme::index`].
     pub visemes: [f64; Viseme::COUNT],
+    /// The expression layer's part of each channel, indexed like `channels`: what
+    /// the layer mix gave it over the speech layer's (see
+    /// [`MixRules::mix`](crate::MixRules::mix)). A face whose visemes carry speech
+    /// shows its jaw and lips' expression from these, and speech through the
+    /// visemes. An evaluated expression's frame holds its channels here too; a frame
+    /// with no expression layer (a speech track's, or one made by hand) holds 0, and
+    /// such a face then shows its jaw and lips through the visemes alone.
+    pub expression: [f64; Channel::COUNT],
 }
 
 impl Frame {
@@ -22,6 +31,7 @@ impl Frame {
     pub const NEUTRAL: Frame = Frame {
         channels: [0.0; Channel::COUNT],
         visemes: [0.0; Viseme::COUNT],
+        expression: [0.0; Channel::COUNT],
     };
 
     /// The weight of `viseme`.

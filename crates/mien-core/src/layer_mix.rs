@@ -108,8 +108,10 @@ impl MixRules {
     }
 
     /// Mixes the dampened `expression` over the dampened `speech` into `out`, channel
-    /// by channel. Viseme weights come from the speech layer, their non-silent part
-    /// scaled by the lips' speech gain (the rest goes to `sil`).
+    /// by channel, and keeps the expression's part of each (the mix less what the
+    /// speech layer alone would give) in `out.expression`. Viseme weights come from
+    /// the speech layer, their non-silent part scaled by the lips' speech gain (the
+    /// rest goes to `sil`).
     ///
     /// The speech layer's contacts are not enforced here: the caller re-applies them
     /// to `out` (they depend on the speech model's data).
@@ -119,7 +121,10 @@ impl MixRules {
             let r = channel.region().index();
             let e = expression.channels[i] * gains.expression[r];
             let s = speech.channels[i] * gains.speech[r];
-            out.channels[i] = self.modes[i].combine(e, s);
+            let mode = self.modes[i];
+            out.channels[i] = mode.combine(e, s);
+            // What the expression adds over the speech layer alone.
+            out.expression[i] = out.channels[i] - mode.combine(0.0, s);
         }
         let g = gains.speech[Region::Lips.index()];
         let mut voiced = 0.0;
@@ -240,6 +245,35 @@ mod tests {
         assert_eq!(out[Channel::LowerRaiseEyebrowInnerLeft], 10.0);
         assert_eq!(out.viseme(Viseme::Aa), 0.4);
         assert!((out.viseme(Viseme::Sil) - 0.6).abs() < 1e-12);
+        // The expression's part of each channel: what it adds over the speech alone.
+        assert_eq!(out.expression[Channel::OpenCloseJaw.index()], -20.0);
+        assert_eq!(
+            out.expression[Channel::LowerRaiseEyebrowInnerLeft.index()],
+            10.0
+        );
+    }
+
+    #[test]
+    fn the_expression_part_is_what_the_expression_adds() {
+        let rules = MixRules::builtin();
+        let (mut e, mut s, mut out) = (Frame::NEUTRAL, Frame::NEUTRAL, Frame::NEUTRAL);
+        // A fearful stretch (speech_over 40) over speech that stretches the mouth too:
+        // the speech takes the channel over as it moves it further, and the
+        // expression's part shrinks.
+        e[Channel::StretchMouthCornerLeft] = 30.0;
+        s[Channel::StretchMouthCornerLeft] = 20.0;
+        // A jaw (add) opened by both: the expression's part is its own.
+        e[Channel::OpenCloseJaw] = -30.0;
+        s[Channel::OpenCloseJaw] = -50.0;
+        rules.mix(&e, &s, &LayerGains::NONE, &mut out);
+        let i = Channel::StretchMouthCornerLeft.index();
+        assert!((out.channels[i] - 35.0).abs() < 1e-12);
+        assert!((out.expression[i] - 15.0).abs() < 1e-12);
+        assert_eq!(out[Channel::OpenCloseJaw], -80.0);
+        assert_eq!(out.expression[Channel::OpenCloseJaw.index()], -30.0);
+        // With no speech, all of each channel is the expression's.
+        rules.mix(&e, &Frame::NEUTRAL, &LayerGains::NONE, &mut out);
+        assert_eq!(out.expression, out.channels);
     }
 
     #[test]

@@ -174,6 +174,8 @@ impl RuleSet {
             *value = acc.value(self.aggregation);
         }
         out.frame.visemes = Frame::NEUTRAL.visemes;
+        // The expression layer alone: all of each channel is its part.
+        out.frame.expression = out.frame.channels;
     }
 
     /// The classic weighted average of the mix's nominal faces (the `average`
@@ -217,9 +219,11 @@ impl RuleSet {
             }
         }
         out.actions = face.actions;
+        // The expression layer alone: all of each channel is its part.
         out.frame = Frame {
             channels: face.channels,
             visemes: Frame::NEUTRAL.visemes,
+            expression: face.channels,
         };
     }
 }

@@ -15,9 +15,11 @@
 //! expression layer's smile or frown together; its viseme targets, if any, stay
 //! at rest. The VRoid map drives a face's VRoid expression shapes (`Fcl_…`) that
 //! move, in each region where no ARKit target moves (a model with both, such as a
-//! "Perfect Sync" VRoid face, has ARKit shapes made for tracking: they drive), and
-//! its jaw and lips only where no viseme targets carry speech; so no region is moved
-//! by two shapes of the same kind. The Ready Player Me map (its avatars' own
+//! "Perfect Sync" VRoid face, has ARKit shapes made for tracking: they drive); so no
+//! region is moved by two shapes of the same kind. Where viseme targets carry
+//! speech, the jaw and lip shapes of the other maps read the frame's expression part
+//! alone ([`Part::Expression`]): the visemes speak, and those shapes open a
+//! surprised jaw or raise a disgusted lip without speaking a second time. The Ready Player Me map (its avatars' own
 //! `mouthSmile`, `eyesClosed` and `mouthOpen`) drives a face by the same rule. A VRM
 //! avatar's declared preset expressions
 //! (`vrm:happy`, `vrm:aa`, …: the VRM map) drive the targets the file binds to them,
@@ -30,7 +32,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use mien_core::{Channel, Frame, Region, RegionSet, Viseme};
 
 use crate::eye_bones::EyeSide;
-use crate::rig_map::{Input, RigMap};
+use crate::rig_map::{Input, Part, RigMap};
 use crate::target_name::key;
 use crate::vrm::VrmPreset;
 use crate::vrm_binding::{self, BoundExpression, ExpressionStep};
@@ -39,6 +41,12 @@ use crate::{BindError, Face, WeightBufferError};
 /// The regions whose ARKit targets can form speech: with any of them, a face is
 /// driven through the channels and its viseme targets stay at rest.
 const SPEECH_REGIONS: RegionSet = RegionSet::of(&[Region::Jaw, Region::Lips]);
+
+/// Why a face's jaw and lip shapes read the expression alone: its visemes speak.
+const VISEMES_SPEAK: &str = "the face's visemes carry speech";
+
+/// The notes' key for targets that show the expression alone (see [`VISEMES_SPEAK`]).
+const EXPRESSION_ALONE: &str = "";
 
 /// One input of one map that drives a target.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,6 +57,9 @@ pub struct Drive {
     pub input: Input,
     /// Its gain.
     pub gain: f64,
+    /// Which of the frame's channel values it reads: the mixed ones, or the
+    /// expression's part alone where the face's visemes carry speech.
+    pub part: Part,
 }
 
 /// What the binding does with one morph target.
@@ -122,6 +133,9 @@ struct MapUse {
     reason: String,
     unused_reason: String,
     resting: Vec<(RegionSet, String)>,
+    /// Regions whose entries read the frame's expression part alone (see
+    /// [`Part::Expression`]): the jaw and lips, where the face's visemes speak.
+    expression_only: RegionSet,
 }
 
 impl MapUse {
@@ -133,6 +147,17 @@ impl MapUse {
             reason: "given".to_owned(),
             unused_reason: String::new(),
             resting: Vec::new(),
+            expression_only: RegionSet::EMPTY,
+        }
+    }
+
+    /// The part of the frame an entry reading `input` reads.
+    fn part(&self, input: Input) -> Part {
+        match input {
+            Input::Channel(channel, _) if self.expression_only.contains(channel.region()) => {
+                Part::Expression
+            }
+            _ => Part::Mixed,
         }
     }
 
@@ -158,6 +183,7 @@ impl MapUse {
 struct Term {
     input: Input,
     gain: f64,
+    part: Part,
     weight: usize,
 }
 
@@ -187,7 +213,7 @@ impl RigBinding {
         let (arkit_reason, use_visemes, oculus_reason) = if mouth > 0 && jaw == 0 && visemes > 0 {
             (
                 format!(
-                    "the face's {mouth} ARKit lip targets have no jaw that moves; its visemes carry speech"
+                    "the face's {mouth} ARKit lip targets have no jaw that moves; its visemes carry speech, and its jaw and lips show the expression alone"
                 ),
                 true,
                 format!(
@@ -212,22 +238,20 @@ impl RigBinding {
                 "the face has no ARKit jaw or lip targets".to_owned(),
             )
         };
-        // Where visemes carry speech beside ARKit lips, the lips rest: one layer
-        // of speech, not two.
-        let resting = if use_visemes {
-            vec![(
-                SPEECH_REGIONS,
-                "the face's visemes carry speech (it has no ARKit jaw that moves)".to_owned(),
-            )]
+        // Where visemes carry speech beside ARKit lips, the lips show the
+        // expression alone: one layer of speech, not two.
+        let expression_only = if use_visemes {
+            SPEECH_REGIONS
         } else {
-            Vec::new()
+            RegionSet::EMPTY
         };
         let arkit = MapUse {
             map: arkit,
             used: true,
             reason: arkit_reason,
             unused_reason: String::new(),
-            resting,
+            resting: Vec::new(),
+            expression_only,
         };
         let visemes_speak = use_visemes && visemes > 0;
         let vroid = region_map_use(
@@ -257,6 +281,7 @@ impl RigBinding {
             },
             unused_reason: "the face declares no VRM expressions".to_owned(),
             resting: Vec::new(),
+            expression_only: RegionSet::EMPTY,
         };
         RigBinding::bind(
             face,
@@ -269,6 +294,7 @@ impl RigBinding {
                     reason: oculus_reason,
                     unused_reason: "the face's ARKit jaw and lip targets carry speech".to_owned(),
                     resting: Vec::new(),
+                    expression_only: RegionSet::EMPTY,
                 },
                 vroid,
                 rpm,
@@ -330,6 +356,7 @@ impl RigBinding {
                                 map: map.name.clone(),
                                 input: map.entries[e].input,
                                 gain: map.entries[e].gain,
+                                part: map_use.part(map.entries[e].input),
                             })
                             .collect();
                         // Subtractions alone never move a target: it rests.
@@ -390,6 +417,7 @@ impl RigBinding {
                             map: map.name.clone(),
                             input: map.entries[e].input,
                             gain: map.entries[e].gain,
+                            part: map_use.part(map.entries[e].input),
                         }),
                 );
             }
@@ -465,6 +493,7 @@ impl RigBinding {
                         terms.extend(drives.iter().map(|d| Term {
                             input: d.input,
                             gain: d.gain,
+                            part: d.part,
                             weight: offset + target.index,
                         }));
                     }
@@ -628,7 +657,8 @@ impl RigBinding {
             let weight = self.terms[i].weight;
             let mut sum = 0.0f64;
             while i < self.terms.len() && self.terms[i].weight == weight {
-                sum += self.terms[i].gain * self.terms[i].input.read(frame);
+                let term = &self.terms[i];
+                sum += term.gain * term.input.read_part(frame, term.part);
                 i += 1;
             }
             weights[weight] = sum.clamp(0.0, 1.0) as f32;
@@ -766,15 +796,27 @@ impl RigBinding {
         // Resting targets, by mesh, map and reason, in the order first met; meshes
         // whose resting targets have the same names, map and reason (an avatar's
         // head, teeth and eyes that all carry the visemes) share one note.
+        // Targets that show the expression alone (their face's visemes speak) are
+        // grouped the same way, under the reason `VISEMES_SPEAK` and no resting.
         let mut groups: Vec<(Vec<&str>, &str, &str, Vec<&str>)> = Vec::new();
         for mesh in &self.meshes {
             let mut resting: Vec<(&str, &str, Vec<&str>)> = Vec::new();
             for t in &mesh.targets {
-                if let TargetStatus::NotChosen { map, reason } = &t.status {
-                    match resting.iter_mut().find(|(m, r, _)| m == map && r == reason) {
-                        Some((_, _, names)) => names.push(&t.name),
-                        None => resting.push((map, reason, vec![&t.name])),
+                let (map, reason) = match &t.status {
+                    TargetStatus::NotChosen { map, reason } => (map.as_str(), reason.as_str()),
+                    TargetStatus::Driven(drives)
+                        if drives.iter().any(|d| d.part == Part::Expression) =>
+                    {
+                        (drives[0].map.as_str(), EXPRESSION_ALONE)
                     }
+                    _ => continue,
+                };
+                match resting
+                    .iter_mut()
+                    .find(|(m, r, _)| *m == map && *r == reason)
+                {
+                    Some((_, _, names)) => names.push(&t.name),
+                    None => resting.push((map, reason, vec![&t.name])),
                 }
             }
             for (map, reason, names) in resting {
@@ -799,14 +841,19 @@ impl RigBinding {
                 ),
                 other => (format!("target of {other}"), format!("targets of {other}")),
             };
-            let (noun, verb) = match (names.len() == 1, meshes.len() == 1) {
-                (true, true) => (one, "stays"),
-                (false, true) => (many, "stay"),
-                (true, false) => (one, "on each stays"),
-                (false, false) => (many, "on each stay"),
+            let (noun, each) = match meshes.len() {
+                1 => (if names.len() == 1 { one } else { many }, ""),
+                _ => (if names.len() == 1 { one } else { many }, "on each "),
+            };
+            let what = if reason == EXPRESSION_ALONE {
+                let verb = if names.len() == 1 { "shows" } else { "show" };
+                format!("{verb} the expression alone, not speech, because {VISEMES_SPEAK}")
+            } else {
+                let verb = if names.len() == 1 { "stays" } else { "stay" };
+                format!("{verb} at rest because {reason}")
             };
             out.push(format!(
-                "{}: {} {noun} {verb} at rest because {reason}: {}",
+                "{}: {} {noun} {each}{what}: {}",
                 meshes.join(", "),
                 names.len(),
                 names.join(", ")
@@ -883,7 +930,7 @@ fn region_map_use(
         .collect();
     // Region names as prose: `mouth_corners` as "mouth corners".
     let prose = |r: &Region| r.name().replace('_', " ");
-    let mut resting: Vec<(RegionSet, String)> = by_arkit
+    let resting: Vec<(RegionSet, String)> = by_arkit
         .iter()
         .map(|r| {
             (
@@ -892,15 +939,18 @@ fn region_map_use(
             )
         })
         .collect();
-    if visemes_speak {
-        resting.push((SPEECH_REGIONS, "the face's visemes carry speech".to_owned()));
-    }
+    let expression_only = if visemes_speak {
+        SPEECH_REGIONS
+    } else {
+        RegionSet::EMPTY
+    };
     let mut region_map = MapUse {
         map,
         used: false,
         reason: String::new(),
         unused_reason: format!("its {noun} move nothing"),
         resting,
+        expression_only,
     };
     let rests = region_map.resting_regions();
     let moving = moving_matches(face, &region_map.map, |_| true);
@@ -922,7 +972,7 @@ fn region_map_use(
             ));
         }
         if visemes_speak {
-            reason.push_str("; its visemes carry speech");
+            reason.push_str("; its visemes carry speech, its jaw and lips the expression alone");
         }
         if free == 0 {
             reason.push_str("; so none is driven");

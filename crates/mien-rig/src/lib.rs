@@ -63,7 +63,7 @@ pub use export_live_link::{
 pub use export_vrma::write_vrma;
 pub use face::{Face, FaceMesh, FaceNode, FacePrimitive, MorphTarget, SourceFormat};
 pub use rig_map::{
-    ARKIT52_RON, Input, MapEntry, OCULUS15_RON, RIG_MAP_VERSION, RPM_RON, RigMap, Side, VRM_RON,
-    VROID_RON,
+    ARKIT52_RON, Input, MapEntry, OCULUS15_RON, Part, RIG_MAP_VERSION, RPM_RON, RigMap, Side,
+    VRM_RON, VROID_RON,
 };
 pub use vrm_binding::{BoundExpression, ExpressionStatus};

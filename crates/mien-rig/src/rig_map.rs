@@ -55,13 +55,37 @@ pub enum Input {
     Viseme(Viseme),
 }
 
+/// Which part of a frame's channel values an input reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
+pub enum Part {
+    /// The mixed channels, speech and expression together.
+    #[default]
+    Mixed,
+    /// The expression layer's part of each channel alone ([`Frame::expression`]):
+    /// for a face whose visemes carry speech, so that its jaw and lip shapes show
+    /// the expression without speaking a second time.
+    ///
+    /// [`Frame::expression`]: mien_core::Frame::expression
+    Expression,
+}
+
 impl Input {
     /// The input's value in `frame`, 0..1 for in-range frames; 0 where the frame
     /// holds something that is not a finite number.
     pub fn read(self, frame: &mien_core::Frame) -> f64 {
+        self.read_part(frame, Part::Mixed)
+    }
+
+    /// [`read`](Self::read) from `part` of the frame's channels (visemes are read
+    /// as they are).
+    pub fn read_part(self, frame: &mien_core::Frame, part: Part) -> f64 {
+        let channels = match part {
+            Part::Mixed => &frame.channels,
+            Part::Expression => &frame.expression,
+        };
         let v = match self {
-            Input::Channel(channel, Side::Positive) => frame.channels[channel.index()] / 100.0,
-            Input::Channel(channel, Side::Negative) => -frame.channels[channel.index()] / 100.0,
+            Input::Channel(channel, Side::Positive) => channels[channel.index()] / 100.0,
+            Input::Channel(channel, Side::Negative) => -channels[channel.index()] / 100.0,
             Input::Viseme(viseme) => frame.visemes[viseme.index()],
         };
         if v.is_finite() { v.max(0.0) } else { 0.0 }

@@ -3,7 +3,7 @@
 
 use mien_core::{Channel, Frame, Viseme};
 use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
-use mien_rig::{Face, Input, RigBinding, RigMap, Side, TargetStatus};
+use mien_rig::{Face, Input, Part, RigBinding, RigMap, Side, TargetStatus};
 
 fn face(meshes: Vec<SyntheticMesh>) -> Face {
     Face::from_slice(&SyntheticFace::new(meshes).to_glb()).expect("the synthetic face loads")
@@ -387,20 +387,26 @@ fn arkit_lips_without_a_jaw_that_moves_leave_speech_to_the_visemes() {
     frame[Channel::PushPullTopLip] = 40.0;
     frame[Channel::LowerRaiseMouthCornerLeft] = 30.0;
     let w = weights(&binding, &frame);
-    // The viseme speaks; the ARKit jaw and lips rest (one layer of speech);
-    // the smile, no speech shape, still follows its corner.
+    // The viseme speaks; the ARKit jaw and lips show the expression's part alone
+    // (one layer of speech), none in a frame made by hand; the smile, no speech
+    // shape, still follows its corner.
     assert_eq!(w[10], 1.0);
     assert_eq!((w[15], w[16], w[17]), (0.0, 0.0, 0.6));
     assert!(matches!(
         &binding.meshes()[0].targets[16].status,
-        TargetStatus::NotChosen { map, .. } if map == "arkit52"
+        TargetStatus::Driven(drives) if drives.iter().all(|d| d.map == "arkit52" && d.part == Part::Expression)
     ));
     assert!(
-        binding.notes().iter().any(|w| w
-            .contains("2 ARKit targets stay at rest because the face's visemes carry speech (it has no ARKit jaw that moves): jawOpen, mouthFunnel")),
+        binding.notes().iter().any(|n| n.contains(
+            "face: 2 ARKit targets show the expression alone, not speech, because the face's visemes carry speech: jawOpen, mouthFunnel"
+        )),
         "{:?}",
         binding.notes()
     );
+    // A mixed frame's expression part (a pout over the speech) moves the funnel.
+    frame.expression[Channel::PushPullTopLip.index()] = 40.0;
+    let w = weights(&binding, &frame);
+    assert_eq!((w[10], w[16]), (1.0, 0.2));
 
     // The same face with a jaw that moves speaks through its ARKit targets.
     let mut moving = mesh;
@@ -530,12 +536,18 @@ fn visemes_carry_speech_on_a_vroid_face_that_has_them() {
     frame[Channel::OpenCloseJaw] = -50.0;
     frame[Channel::LowerRaiseMouthCornerLeft] = 30.0;
     let w = weights(&binding, &frame);
-    // The viseme speaks, VRoid's vowel rests (speech is shown once); the smile,
-    // no speech shape, follows the corner.
+    // The viseme speaks; VRoid's open mouth shows the expression's part of the jaw
+    // alone (speech is shown once), none in a frame made by hand; the smile, no
+    // speech shape, follows the corner.
     assert_eq!((w[10], w[15]), (1.0, 0.0), "{w:?}");
     assert!((w[16] - 0.27).abs() < 1e-6, "{w:?}");
     assert!(matches!(&binding.meshes()[0].targets[15].status,
-        TargetStatus::NotChosen { map, reason } if map == "vroid" && reason == "the face's visemes carry speech"));
+        TargetStatus::Driven(drives) if drives.iter().all(|d| d.map == "vroid" && d.part == Part::Expression)));
+    // A surprised jaw over the speech opens it.
+    frame.expression[Channel::OpenCloseJaw.index()] = -25.0;
+    let w = weights(&binding, &frame);
+    assert_eq!(w[10], 1.0);
+    assert!(w[15] > 0.2, "{w:?}");
 }
 
 #[test]
@@ -609,7 +621,8 @@ fn a_ready_player_me_avatar_smiles_and_blinks_beside_its_visemes() {
     frame[Channel::CloseEyelidTopLeft] = 100.0;
     frame[Channel::CloseEyelidTopRight] = 100.0;
     let w = weights(&binding, &frame);
-    // The visemes speak (aa 0.6); mouthOpen rests, the smile 0.76, the blink whole.
+    // The visemes speak (aa 0.6); mouthOpen shows the expression's part of the jaw
+    // alone (none in a frame made by hand), the smile 0.76, the blink whole.
     assert!(
         close(
             &w[10..],
@@ -618,8 +631,10 @@ fn a_ready_player_me_avatar_smiles_and_blinks_beside_its_visemes() {
         "{w:?}"
     );
     let status = |i: usize| &binding.meshes()[0].targets[i].status;
-    assert!(matches!(status(15), TargetStatus::NotChosen { map, reason }
-        if map == "rpm" && reason == "the face's visemes carry speech"));
+    assert!(matches!(status(15), TargetStatus::Driven(drives)
+        if drives.iter().all(|d| d.map == "rpm" && d.part == Part::Expression)));
+    frame.expression[Channel::OpenCloseJaw.index()] = -30.0;
+    assert!(weights(&binding, &frame)[15] > 0.2);
     assert!(matches!(status(18), TargetStatus::WithoutChannel { map } if map == "rpm"));
 }
 
