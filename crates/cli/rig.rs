@@ -105,12 +105,13 @@ fn drive_text(d: &Drive) -> String {
     }
 }
 
-/// The JSON of one drive: its input, gain, map and layer.
+/// The JSON of one drive: its input, gain, map and part of the frame (`mixed`, or
+/// `expression` where the face's visemes carry speech).
 fn drive_json(d: &Drive) -> Value {
     let mut v = input_json(d.input);
     v["gain"] = json!(d.gain);
     v["map"] = json!(d.map);
-    v["layer"] = json!(match d.part {
+    v["part"] = json!(match d.part {
         Part::Mixed => "mixed",
         Part::Expression => "expression",
     });
