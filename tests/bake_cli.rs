@@ -7,7 +7,7 @@ use support::{mien, root, scratch, validator_errors};
 
 use std::path::{Path, PathBuf};
 
-use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+use mien_rig::synthetic::{OCULUS_VISEME_TARGETS, SyntheticFace, SyntheticMesh};
 
 /// A small ARKit-named face: a head with mouth and brow targets, and teeth following the jaw.
 fn arkit_face(dir: &Path) -> PathBuf {
@@ -349,24 +349,7 @@ fn web_encoded_faces_validate_bake_and_reload() {
 #[test]
 fn a_viseme_face_shows_the_expressions_jaw_through_its_other_shapes() {
     let dir = scratch("viseme_face");
-    let visemes = [
-        "viseme_sil",
-        "viseme_PP",
-        "viseme_FF",
-        "viseme_TH",
-        "viseme_DD",
-        "viseme_kk",
-        "viseme_CH",
-        "viseme_SS",
-        "viseme_nn",
-        "viseme_RR",
-        "viseme_aa",
-        "viseme_E",
-        "viseme_I",
-        "viseme_O",
-        "viseme_U",
-    ];
-    let mut names: Vec<&str> = visemes.to_vec();
+    let mut names: Vec<&str> = OCULUS_VISEME_TARGETS.to_vec();
     names.extend(["jawOpen", "mouthFunnel", "Fcl_MTH_A"]);
     let mut mesh = SyntheticMesh::new("Face", &names);
     mesh.targets[15].delta = [0.0; 3];

@@ -8,6 +8,26 @@ use serde_json::{Value, json};
 use crate::buffer_writer::BufferWriter;
 use crate::container;
 
+/// The 15 Oculus viseme targets as Ready Player Me and Oculus name them, in
+/// viseme order: a synthetic mesh with these names speaks through its visemes.
+pub const OCULUS_VISEME_TARGETS: [&str; 15] = [
+    "viseme_sil",
+    "viseme_PP",
+    "viseme_FF",
+    "viseme_TH",
+    "viseme_DD",
+    "viseme_kk",
+    "viseme_CH",
+    "viseme_SS",
+    "viseme_nn",
+    "viseme_RR",
+    "viseme_aa",
+    "viseme_E",
+    "viseme_I",
+    "viseme_O",
+    "viseme_U",
+];
+
 /// One morph target of a synthetic mesh.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SyntheticTarget {

@@ -2,7 +2,7 @@
 //! both naming styles, one-sided shapes, shared names across meshes, viseme-only faces.
 
 use mien_core::{Channel, Frame, Viseme};
-use mien_rig::synthetic::{SyntheticFace, SyntheticMesh};
+use mien_rig::synthetic::{OCULUS_VISEME_TARGETS as OCULUS, SyntheticFace, SyntheticMesh};
 use mien_rig::{Face, Input, Part, RigBinding, RigMap, Side, TargetStatus};
 
 fn face(meshes: Vec<SyntheticMesh>) -> Face {
@@ -118,24 +118,6 @@ fn meshes_sharing_names_each_follow_the_jaw() {
         "{warnings}"
     );
 }
-
-const OCULUS: [&str; 15] = [
-    "viseme_sil",
-    "viseme_PP",
-    "viseme_FF",
-    "viseme_TH",
-    "viseme_DD",
-    "viseme_kk",
-    "viseme_CH",
-    "viseme_SS",
-    "viseme_nn",
-    "viseme_RR",
-    "viseme_aa",
-    "viseme_E",
-    "viseme_I",
-    "viseme_O",
-    "viseme_U",
-];
 
 #[test]
 fn a_viseme_only_face_follows_the_speech_layer() {
