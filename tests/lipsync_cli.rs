@@ -400,3 +400,35 @@ fn write_silence(path: &std::path::Path, rate: u32, seconds: f64) {
     }
     writer.finalize().expect("the WAV is written");
 }
+
+/// A file in another notation (X-SAMPA's `@` in an IPA file) warns once per symbol,
+/// with how many more cues have it, not once per cue.
+#[test]
+fn a_repeated_unknown_symbol_warns_once() {
+    let dir = scratch("lipsync-repeated");
+    let path = dir.join("xsampa.json");
+    let cues: Vec<serde_json::Value> = (0..30)
+        .map(|i| {
+            serde_json::json!({
+                "start_s": f64::from(i) * 0.1,
+                "end_s": f64::from(i + 1) * 0.1,
+                "symbol": if i % 2 == 0 { "@" } else { "a" },
+            })
+        })
+        .collect();
+    let json = serde_json::json!({"version": 1, "set": "ipa", "cues": cues});
+    std::fs::write(&path, json.to_string()).unwrap();
+    let output = mien(&[
+        "lipsync",
+        "--phonemes",
+        &path.display().to_string(),
+        "--visemes",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let warnings = stderr(&output);
+    assert_eq!(warnings.matches("mien: warning:").count(), 1, "{warnings}");
+    assert!(
+        warnings.contains("unknown ipa symbol `@` (cue 1, line 1, 0 s–0.1 s, and 14 more cues)"),
+        "{warnings}"
+    );
+}

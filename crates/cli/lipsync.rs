@@ -388,8 +388,8 @@ fn report_unknown(mapped: &Mapped, strict: bool) -> Result<(), CliError> {
             "{first}{more}; --strict allows none"
         )));
     }
-    for unknown in &mapped.unknown {
-        eprintln!("mien: warning: {unknown}");
+    for warning in mapped.warnings() {
+        eprintln!("mien: warning: {warning}");
     }
     Ok(())
 }

@@ -118,8 +118,11 @@ pub struct UnknownSymbol {
     pub reason: String,
 }
 
-impl fmt::Display for UnknownSymbol {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl UnknownSymbol {
+    /// The message, saying where the symbol first is and, when it is there `more`
+    /// times again, so; `varies` when those map to other visemes (a symbol with no
+    /// shape of its own takes its neighbours').
+    fn describe(&self, f: &mut dyn fmt::Write, more: usize, varies: bool) -> fmt::Result {
         write!(
             f,
             "unknown {} symbol `{}` (",
@@ -136,15 +139,28 @@ impl fmt::Display for UnknownSymbol {
                 origin.entry, origin.index, origin.line
             )?;
         }
-        let names: Vec<&str> = self.visemes.iter().map(|v| v.name()).collect();
         write!(
             f,
-            "{}–{}): {}; mapped to {}",
+            "{}–{}",
             mien_core::seconds(self.start_s),
-            mien_core::seconds(self.end_s),
-            self.reason,
-            names.join(" ")
-        )
+            mien_core::seconds(self.end_s)
+        )?;
+        if more > 0 {
+            let cues = if more == 1 { "cue" } else { "cues" };
+            write!(f, ", and {more} more {cues}")?;
+        }
+        let names: Vec<&str> = self.visemes.iter().map(|v| v.name()).collect();
+        write!(f, "): {}; mapped to {}", self.reason, names.join(" "))?;
+        if varies {
+            write!(f, " there, elsewhere as its neighbours")?;
+        }
+        Ok(())
+    }
+}
+
+impl fmt::Display for UnknownSymbol {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.describe(f, 0, false)
     }
 }
 
@@ -155,6 +171,35 @@ pub struct Mapped {
     pub track: VisemeTrack,
     /// The symbols not in their set, in time order.
     pub unknown: Vec<UnknownSymbol>,
+}
+
+impl Mapped {
+    /// One warning per unknown symbol, in the order first met: where it first is and
+    /// how many more cues have it (a file written in another notation would
+    /// otherwise warn once per cue).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut groups: Vec<(&UnknownSymbol, usize, bool)> = Vec::new();
+        for unknown in &self.unknown {
+            match groups.iter_mut().find(|(first, ..)| {
+                first.symbol == unknown.symbol && first.reason == unknown.reason
+            }) {
+                Some((first, more, varies)) => {
+                    *more += 1;
+                    *varies |= first.visemes != unknown.visemes;
+                }
+                None => groups.push((unknown, 0, false)),
+            }
+        }
+        groups
+            .into_iter()
+            .map(|(first, more, varies)| {
+                let mut text = String::new();
+                // Writing to a String cannot fail.
+                let _ = first.describe(&mut text, more, varies);
+                text
+            })
+            .collect()
+    }
 }
 
 /// The maps of every symbol set onto the 15 visemes.
@@ -667,6 +712,35 @@ mod tests {
             message.contains("`PT`") && message.contains("phones") && message.contains("line 9"),
             "{message}"
         );
+    }
+
+    #[test]
+    fn a_repeated_unknown_symbol_warns_once() {
+        let maps = VisemeMaps::builtin();
+        // X-SAMPA's schwa `@` in an IPA file, three times; a `§` with it once.
+        let symbols = ["@", "a", "@", "§", "i", "@"];
+        let cues = symbols
+            .iter()
+            .enumerate()
+            .map(|(i, s)| Cue::new(i as f64 * 0.1, (i + 1) as f64 * 0.1, *s))
+            .collect();
+        let track = CueTrack::new(SymbolSet::Ipa, cues).unwrap();
+        let mapped = maps.map_track(&track, &[]);
+        assert_eq!(mapped.unknown.len(), 4);
+        let warnings = mapped.warnings();
+        assert_eq!(warnings.len(), 2, "{warnings:?}");
+        assert!(
+            warnings[0].starts_with("unknown ipa symbol `@` (0 s–0.1 s, and 2 more cues): "),
+            "{}",
+            warnings[0]
+        );
+        assert!(
+            warnings[1].contains("`§` (0.3 s–0.4 s): "),
+            "{}",
+            warnings[1]
+        );
+        // One occurrence reads as the symbol's own message.
+        assert_eq!(warnings[1], mapped.unknown[2].to_string());
     }
 
     #[test]

@@ -299,7 +299,7 @@ pub(crate) fn build_voice(
         }
     };
     let mapped = VisemeMaps::builtin().map(&imported);
-    warnings.extend(mapped.unknown.iter().map(ToString::to_string));
+    warnings.extend(mapped.warnings());
     let words = files.cues.and_then(|cues| {
         let words = mien_speech::words(cues.bytes, &shown(cues.path));
         (!words.is_empty()).then_some(words)
