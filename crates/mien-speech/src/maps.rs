@@ -178,16 +178,22 @@ impl Mapped {
     /// how many more cues have it (a file written in another notation would
     /// otherwise warn once per cue).
     pub fn warnings(&self) -> Vec<String> {
+        // Each group's place in `groups`, by symbol and reason: a track of two million
+        // distinct unknown symbols groups in n log n, not n².
+        let mut place: BTreeMap<(&str, &str), usize> = BTreeMap::new();
         let mut groups: Vec<(&UnknownSymbol, usize, bool)> = Vec::new();
         for unknown in &self.unknown {
-            match groups.iter_mut().find(|(first, ..)| {
-                first.symbol == unknown.symbol && first.reason == unknown.reason
-            }) {
-                Some((first, more, varies)) => {
+            let key = (unknown.symbol.as_str(), unknown.reason.as_str());
+            match place.get(&key) {
+                Some(&g) => {
+                    let (first, more, varies) = &mut groups[g];
                     *more += 1;
                     *varies |= first.visemes != unknown.visemes;
                 }
-                None => groups.push((unknown, 0, false)),
+                None => {
+                    place.insert(key, groups.len());
+                    groups.push((unknown, 0, false));
+                }
             }
         }
         groups
