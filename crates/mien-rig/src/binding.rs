@@ -42,11 +42,12 @@ use crate::{BindError, Face, WeightBufferError};
 /// driven through the channels and its viseme targets stay at rest.
 const SPEECH_REGIONS: RegionSet = RegionSet::of(&[Region::Jaw, Region::Lips]);
 
+/// A note's group of targets: the map, and why they rest (`None`: they show the
+/// expression alone).
+type NoteKey<'a> = (&'a str, Option<&'a str>);
+
 /// Why a face's jaw and lip shapes read the expression alone: its visemes speak.
 const VISEMES_SPEAK: &str = "the face's visemes carry speech";
-
-/// The notes' key for targets that show the expression alone (see [`VISEMES_SPEAK`]).
-const EXPRESSION_ALONE: &str = "";
 
 /// One input of one map that drives a target.
 #[derive(Debug, Clone, PartialEq)]
@@ -797,40 +798,36 @@ impl RigBinding {
         // whose resting targets have the same names, map and reason (an avatar's
         // head, teeth and eyes that all carry the visemes) share one note.
         // Targets that show the expression alone (their face's visemes speak) are
-        // grouped the same way, under the reason `VISEMES_SPEAK` and no resting.
-        let mut groups: Vec<(Vec<&str>, &str, &str, Vec<&str>)> = Vec::new();
+        // grouped the same way, with no reason to rest (`None`).
+        let mut groups: Vec<(Vec<&str>, NoteKey, Vec<&str>)> = Vec::new();
         for mesh in &self.meshes {
-            let mut resting: Vec<(&str, &str, Vec<&str>)> = Vec::new();
+            let mut resting: Vec<(NoteKey, Vec<&str>)> = Vec::new();
             for t in &mesh.targets {
                 let (map, reason) = match &t.status {
-                    TargetStatus::NotChosen { map, reason } => (map.as_str(), reason.as_str()),
+                    TargetStatus::NotChosen { map, reason } => {
+                        (map.as_str(), Some(reason.as_str()))
+                    }
                     TargetStatus::Driven(drives)
                         if drives.iter().any(|d| d.part == Part::Expression) =>
                     {
-                        (drives[0].map.as_str(), EXPRESSION_ALONE)
+                        (drives[0].map.as_str(), None)
                     }
                     _ => continue,
                 };
-                match resting
-                    .iter_mut()
-                    .find(|(m, r, _)| *m == map && *r == reason)
-                {
-                    Some((_, _, names)) => names.push(&t.name),
-                    None => resting.push((map, reason, vec![&t.name])),
+                match resting.iter_mut().find(|(key, _)| *key == (map, reason)) {
+                    Some((_, names)) => names.push(&t.name),
+                    None => resting.push(((map, reason), vec![&t.name])),
                 }
             }
-            for (map, reason, names) in resting {
-                match groups
-                    .iter_mut()
-                    .find(|(_, m, r, n)| *m == map && *r == reason && *n == names)
-                {
+            for (key, names) in resting {
+                match groups.iter_mut().find(|(_, k, n)| *k == key && *n == names) {
                     Some((meshes, ..)) => meshes.push(&mesh.label),
-                    None => groups.push((vec![&mesh.label], map, reason, names)),
+                    None => groups.push((vec![&mesh.label], key, names)),
                 }
             }
         }
         let mut out = Vec::new();
-        for (meshes, map, reason, names) in groups {
+        for (meshes, (map, reason), names) in groups {
             let (one, many) = match map {
                 "oculus15" => ("viseme target".to_owned(), "viseme targets".to_owned()),
                 "arkit52" => ("ARKit target".to_owned(), "ARKit targets".to_owned()),
@@ -841,16 +838,18 @@ impl RigBinding {
                 ),
                 other => (format!("target of {other}"), format!("targets of {other}")),
             };
-            let (noun, each) = match meshes.len() {
-                1 => (if names.len() == 1 { one } else { many }, ""),
-                _ => (if names.len() == 1 { one } else { many }, "on each "),
-            };
-            let what = if reason == EXPRESSION_ALONE {
-                let verb = if names.len() == 1 { "shows" } else { "show" };
-                format!("{verb} the expression alone, not speech, because {VISEMES_SPEAK}")
-            } else {
-                let verb = if names.len() == 1 { "stays" } else { "stay" };
-                format!("{verb} at rest because {reason}")
+            let single = names.len() == 1;
+            let noun = if single { one } else { many };
+            let each = if meshes.len() == 1 { "" } else { "on each " };
+            let what = match reason {
+                None => {
+                    let verb = if single { "shows" } else { "show" };
+                    format!("{verb} the expression alone, not speech, because {VISEMES_SPEAK}")
+                }
+                Some(reason) => {
+                    let verb = if single { "stays" } else { "stay" };
+                    format!("{verb} at rest because {reason}")
+                }
             };
             out.push(format!(
                 "{}: {} {noun} {each}{what}: {}",
