@@ -32,6 +32,17 @@ fn arkit_face(dir: &Path) -> PathBuf {
     path
 }
 
+/// The morph-target weights of the first channel of a baked file's first animation,
+/// every frame's in a row.
+fn baked_weights(glb: &Path) -> Vec<f32> {
+    let gltf = gltf::Gltf::open(glb).expect("the bake re-loads");
+    let channel = gltf.animations().next().unwrap().channels().next().unwrap();
+    match channel.reader(|_| gltf.blob.as_deref()).read_outputs() {
+        Some(gltf::animation::util::ReadOutputs::MorphTargetWeights(w)) => w.into_f32().collect(),
+        _ => panic!("morph-target weights"),
+    }
+}
+
 #[test]
 fn every_example_timeline_bakes_validates_and_reloads() {
     let dir = scratch("examples");
@@ -246,12 +257,7 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let gltf = gltf::Gltf::open(mapped.join("animation.glb")).unwrap();
-    let channel = gltf.animations().next().unwrap().channels().next().unwrap();
-    let weights: Vec<f32> = match channel.reader(|_| gltf.blob.as_deref()).read_outputs() {
-        Some(gltf::animation::util::ReadOutputs::MorphTargetWeights(w)) => w.into_f32().collect(),
-        _ => panic!("morph-target weights"),
-    };
+    let weights = baked_weights(&mapped.join("animation.glb"));
     assert!(
         weights.chunks(2).any(|w| w[0] > 0.2),
         "the mouth opens while Mia speaks"
@@ -378,14 +384,7 @@ fn a_viseme_face_shows_the_expressions_jaw_through_its_other_shapes() {
             "{}",
             String::from_utf8_lossy(&run.stderr)
         );
-        let gltf = gltf::Gltf::open(out_dir.join("animation.glb")).unwrap();
-        let channel = gltf.animations().next().unwrap().channels().next().unwrap();
-        let weights: Vec<f32> = match channel.reader(|_| gltf.blob.as_deref()).read_outputs() {
-            Some(gltf::animation::util::ReadOutputs::MorphTargetWeights(w)) => {
-                w.into_f32().collect()
-            }
-            _ => panic!("morph-target weights"),
-        };
+        let weights = baked_weights(&out_dir.join("animation.glb"));
         weights.chunks(names.len()).map(<[f32]>::to_vec).collect()
     };
     let (aa, open) = (10, 17);
