@@ -24,6 +24,7 @@ mod ordered_json;
 mod output_folder;
 mod output_format;
 mod play;
+mod quiet_device_select;
 mod render;
 mod rig;
 mod rules_arg;
@@ -113,6 +114,7 @@ fn command() -> clap::Command {
 }
 
 fn main() -> ExitCode {
+    quiet_device_select::apply();
     let cli = match command()
         .try_get_matches()
         .and_then(|m| Cli::from_arg_matches(&m))
