@@ -57,9 +57,21 @@ fn a_short_timeline_renders_its_folder() {
     assert_ne!(first, png, "the smile changes the picture");
     let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok();
     assert_eq!(out_dir.join("preview.mp4").is_file(), has_ffmpeg);
-    // mien wrote the folder: a second run replaces it and gives the same bytes.
-    let again = mien(&args);
+    // mien wrote the folder: a second run replaces it and gives the same bytes. It
+    // runs as on a headless server (no Wayland runtime folder): stderr holds mien's
+    // own lines only, no graphics library's stray "error:".
+    let again = Command::new(env!("CARGO_BIN_EXE_mien"))
+        .args(&args)
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
     assert!(again.status.success());
+    let stderr = String::from_utf8_lossy(&again.stderr);
+    assert!(
+        stderr.lines().all(|line| line.starts_with("mien: ")),
+        "{stderr}"
+    );
     assert_eq!(
         std::fs::read(out_dir.join("frames/000010.png")).unwrap(),
         png,
