@@ -67,7 +67,13 @@ try {
     errors.push(e.message);
     console.log(`page error: ${e.message}`);
   });
-  page.on("console", (m) => m.type() === "error" && console.log(`console: ${m.text()}`));
+  // An error on the console (a shader that does not compile, in the page or its
+  // worker) fails the test like an exception does.
+  page.on("console", (m) => {
+    if (m.type() !== "error") return;
+    errors.push(m.text());
+    console.log(`console: ${m.text()}`);
+  });
   await page.goto(url.href);
   await page.waitForFunction(() => document.body.dataset.ready === "true", null, { timeout: 60000 });
   check(true, "the page is ready (the face is drawn)");

@@ -114,6 +114,9 @@ pub(crate) struct Gpu {
 pub(crate) const COLOUR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// The format of the drawing style's edge target: normal x and y, distance, material.
 pub(crate) const EDGE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+/// The format of the drawing style's crease target: how far the expression turned
+/// the normal from the rest shape's, along the image's right and up.
+pub(crate) const CREASE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg16Float;
 /// The depth format.
 pub(crate) const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
@@ -169,6 +172,7 @@ fn open_adapter(adapter: &wgpu::Adapter, samples: u32) -> Result<Gpu, RenderErro
     let samples = if samples > 1
         && supports(COLOUR_FORMAT, samples)
         && supports(EDGE_FORMAT, samples)
+        && supports(CREASE_FORMAT, samples)
         && supports(DEPTH_FORMAT, samples)
     {
         samples

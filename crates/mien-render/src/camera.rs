@@ -142,6 +142,9 @@ pub(crate) struct Camera {
     pub eye: [f32; 3],
     /// The view-projection matrix (world to clip).
     pub view_projection: Mat4,
+    /// The image's right and up directions in world space (unit length).
+    pub screen_right: [f32; 3],
+    pub screen_up: [f32; 3],
     /// The vertical field of view (radians).
     pub fov_y: f32,
     /// The near and far planes' distances.
@@ -183,11 +186,14 @@ impl Camera {
             (eye, math::scale(out, -1.0), near, far)
         };
         let view = math::look_to(eye, forward, [0.0, 1.0, 0.0]);
+        let (screen_right, screen_up, _) = math::view_axes(forward, [0.0, 1.0, 0.0]);
         let near = near.max(1e-4);
         let projection = math::perspective(FOV_Y, aspect, near, far);
         Camera {
             eye,
             view_projection: math::mul(&projection, &view),
+            screen_right,
+            screen_up,
             fov_y: FOV_Y,
             near,
             far,

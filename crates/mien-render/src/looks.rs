@@ -46,6 +46,23 @@ pub struct Looks {
     pub ink: [f32; 3],
     /// The drawing's tone bands.
     pub tone_bands: u32,
+    /// The drawing's valley lines: the creases an expression makes.
+    pub valley_lines: ValleyLines,
+}
+
+/// The drawing's lines along the bottom of the surface's valleys (a wrinkled nose, a
+/// frown between the brows, the fold from nose to mouth in a smile).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ValleyLines {
+    /// The curvature across a valley, in 1/m, where its line starts; the line is
+    /// full at twice that.
+    pub curvature_per_m: f32,
+    /// The image's height over the baseline the curvature is measured across (in
+    /// pixels: height / this, at least 2), so the same creases show at any size.
+    pub baseline_per_height: f32,
+    /// The line's darkness at full strength (0..1).
+    pub darkness: f32,
 }
 
 static LOOKS: LazyLock<Looks> = LazyLock::new(|| {

@@ -110,15 +110,21 @@ pub(crate) fn normal_matrix(m: &Mat4) -> (Mat4, f32) {
 
 /// A right-handed view matrix for an eye at `eye` looking along `forward` with `up`.
 pub(crate) fn look_to(eye: Vec3, forward: Vec3, up: Vec3) -> Mat4 {
-    let f = normalize_or(forward, [0.0, 0.0, -1.0]);
-    let s = normalize_or(cross(f, up), [1.0, 0.0, 0.0]);
-    let u = cross(s, f);
+    let (s, u, f) = view_axes(forward, up);
     [
         [s[0], u[0], -f[0], 0.0],
         [s[1], u[1], -f[1], 0.0],
         [s[2], u[2], -f[2], 0.0],
         [-dot(s, eye), -dot(u, eye), dot(f, eye), 1.0],
     ]
+}
+
+/// The view's axes in world space for a camera looking along `forward` with `up`
+/// above it: the image's right, its up and the forward direction, all unit length.
+pub(crate) fn view_axes(forward: Vec3, up: Vec3) -> (Vec3, Vec3, Vec3) {
+    let f = normalize_or(forward, [0.0, 0.0, -1.0]);
+    let s = normalize_or(cross(f, up), [1.0, 0.0, 0.0]);
+    (s, cross(s, f), f)
 }
 
 /// A right-handed perspective projection with depth 0..1 (wgpu's clip space).

@@ -30,8 +30,9 @@ fn active_targets<'a>(
         .filter(|&(t, w)| w != 0.0 && w.is_finite() && primitive.target_moves[t])
 }
 
-/// The primitive's vertices (position, normal, texture coordinates, colour)
-/// morphed by `weights`, as the vertex buffer's bytes; with no weights, the rest shape.
+/// The primitive's vertices (position, normal, texture coordinates, colour, and the
+/// rest shape's normal) morphed by `weights`, as the vertex buffer's bytes; with no
+/// weights, the rest shape.
 /// Each vertex is summed from the targets that move it, straight into `out`; `out`
 /// and `active` (the targets that move, found once) are kept from frame to frame, so
 /// a frame allocates nothing.
@@ -53,6 +54,7 @@ pub(crate) fn vertices(
         .zip(&primitive.colours)
         .enumerate()
     {
+        let rest_normal = *n;
         let (mut p, mut n) = (*p, *n);
         for &(t, w) in active.iter() {
             let delta = |deltas: &[Vec<[f32; 3]>]| deltas[t].get(i).copied().unwrap_or_default();
@@ -65,7 +67,7 @@ pub(crate) fn vertices(
                 n[k] += w * dn[k];
             }
         }
-        for v in p.iter().chain(&n).chain(uv).chain(c) {
+        for v in p.iter().chain(&n).chain(uv).chain(c).chain(&rest_normal) {
             out.extend_from_slice(&v.to_le_bytes());
         }
     }
@@ -143,8 +145,8 @@ mod tests {
         assert_eq!(
             floats,
             [
-                0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0, //
-                1.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0
+                0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 1.0, //
+                1.0, 0.0, 0.5, 0.0, 0.0, 1.0, 0.25, 0.5, 1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 1.0
             ]
         );
     }

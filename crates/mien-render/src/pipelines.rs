@@ -1,7 +1,7 @@
 //! The render pipelines: for each morph path (GPU-summed or CPU-applied), the
 //! surface pass (one-sided, two-sided, blended) and the drawing style's outline.
 
-use crate::backend::{COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT};
+use crate::backend::{COLOUR_FORMAT, CREASE_FORMAT, DEPTH_FORMAT, EDGE_FORMAT};
 use crate::style::GLOBALS_SIZE;
 
 /// The face shader without its morph step.
@@ -14,13 +14,13 @@ const MORPH_CPU_WGSL: &str = include_str!("shaders/morph_cpu.wgsl");
 const EDGES_WGSL: &str = include_str!("shaders/edges.wgsl");
 
 /// The size of the edge pass's uniform in bytes.
-pub(crate) const EDGE_PARAMS_SIZE: u64 = 32;
+pub(crate) const EDGE_PARAMS_SIZE: u64 = 48;
 
 /// The size of a primitive's material uniform in bytes.
 pub(crate) const MATERIAL_SIZE: u64 = 48;
 /// The stride of a vertex: position and normal (three floats each), texture
-/// coordinates (two) and colour (four).
-pub(crate) const VERTEX_STRIDE: u64 = 48;
+/// coordinates (two), colour (four) and the rest shape's normal (three).
+pub(crate) const VERTEX_STRIDE: u64 = 60;
 
 /// Where a primitive's morph targets are applied.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -191,6 +191,11 @@ impl Pipelines {
                 offset: 32,
                 shader_location: 3,
             },
+            wgpu::VertexAttribute {
+                format: wgpu::VertexFormat::Float32x3,
+                offset: 48,
+                shader_location: 4,
+            },
         ];
         let buffers = [Some(wgpu::VertexBufferLayout {
             array_stride: VERTEX_STRIDE,
@@ -212,6 +217,15 @@ impl Pipelines {
                 }),
                 Some(wgpu::ColorTargetState {
                     format: EDGE_FORMAT,
+                    blend: None,
+                    write_mask: if writes_edges {
+                        wgpu::ColorWrites::ALL
+                    } else {
+                        wgpu::ColorWrites::empty()
+                    },
+                }),
+                Some(wgpu::ColorTargetState {
+                    format: CREASE_FORMAT,
                     blend: None,
                     write_mask: if writes_edges {
                         wgpu::ColorWrites::ALL
@@ -277,7 +291,7 @@ impl Pipelines {
                     module: &module,
                     entry_point: Some(fragment),
                     compilation_options: options.clone(),
-                    targets: &targets(blend, writes_edges)[..if edges { 2 } else { 1 }],
+                    targets: &targets(blend, writes_edges)[..if edges { 3 } else { 1 }],
                 }),
                 multiview_mask: None,
                 cache: None,
@@ -351,15 +365,17 @@ pub(crate) struct EdgePass {
     pub layout: wgpu::BindGroupLayout,
     /// The full-screen pipeline.
     pub pipeline: wgpu::RenderPipeline,
-    /// The layout of the rows pass's bind group (the edge target and the parameters).
+    /// The layout of the rows pass's bind group (the edge target, the parameters and
+    /// the crease target).
     pub rows_layout: wgpu::BindGroupLayout,
     /// The rows pass: the silhouette test along each row, into [`ROWS_FORMAT`].
     pub rows: wgpu::RenderPipeline,
 }
 
-/// The rows pass's target: 1 where a row's reach is all surface (r), and how far
-/// the nearest surface along the row is (g).
-pub(crate) const ROWS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rg8Unorm;
+/// The rows pass's target: 1 where a row's reach is all surface (r), how far the
+/// nearest surface along the row is (g), and how deep in a valley across the row
+/// (b) and the column (a) the pixel lies.
+pub(crate) const ROWS_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 impl EdgePass {
     /// Builds the edge pass.
@@ -390,7 +406,7 @@ impl EdgePass {
         });
         let rows_layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("edge rows"),
-            entries: &[texture(1), params],
+            entries: &[texture(1), params, texture(4)],
         });
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("edges"),

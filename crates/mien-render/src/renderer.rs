@@ -7,10 +7,11 @@ use mien_core::Frame;
 use mien_rig::{Face, RigBinding};
 
 use crate::backend::{
-    self, AdapterSummary, Backend, COLOUR_FORMAT, DEPTH_FORMAT, EDGE_FORMAT, Gpu,
+    self, AdapterSummary, Backend, COLOUR_FORMAT, CREASE_FORMAT, DEPTH_FORMAT, EDGE_FORMAT, Gpu,
 };
 use crate::camera::Camera;
 use crate::geometry::{Blend, Geometry};
+use crate::looks::Looks;
 use crate::pipelines::{
     self, EDGE_PARAMS_SIZE, EdgePass, MorphPath, Pipelines, ROWS_FORMAT, Shading,
 };
@@ -64,6 +65,10 @@ struct Targets {
     msaa_edges: Option<wgpu::TextureView>,
     /// The single-sampled edge target the edge pass reads.
     edges_view: wgpu::TextureView,
+    /// The multisampled crease target (none with one sample).
+    msaa_creases: Option<wgpu::TextureView>,
+    /// The single-sampled crease target the rows pass reads.
+    creases_view: wgpu::TextureView,
     /// The drawing style's image: the colour with edge lines (read back in the drawing style).
     inked: wgpu::Texture,
     inked_view: wgpu::TextureView,
@@ -375,6 +380,10 @@ impl Renderer {
                 Some(msaa) => (msaa, Some(&targets.edges_view)),
                 None => (&targets.edges_view, None),
             };
+            let (creases_target, creases_resolve) = match &targets.msaa_creases {
+                Some(msaa) => (msaa, Some(&targets.creases_view)),
+                None => (&targets.creases_view, None),
+            };
             let drawing = view.style == Style::Drawing;
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("face"),
@@ -397,7 +406,16 @@ impl Renderer {
                             store: wgpu::StoreOp::Store,
                         },
                     }),
-                ][..if drawing { 2 } else { 1 }],
+                    Some(wgpu::RenderPassColorAttachment {
+                        view: creases_target,
+                        depth_slice: None,
+                        resolve_target: creases_resolve,
+                        ops: wgpu::Operations {
+                            load: wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT),
+                            store: wgpu::StoreOp::Store,
+                        },
+                    }),
+                ][..if drawing { 3 } else { 1 }],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &targets.depth,
                     depth_ops: Some(wgpu::Operations {
@@ -487,7 +505,8 @@ impl Renderer {
             } else {
                 0.0
             };
-            let params = edge_params(view, silhouette_width);
+            let fov_y = camera.as_ref().map_or(0.0, |c| c.fov_y);
+            let params = edge_params(view, fov_y, silhouette_width);
             queue.write_buffer(&self.edge_params, 0, &params);
             // Lines are found only where the scene can be under any frame (and a
             // line's reach round it); elsewhere the image is the background as
@@ -623,6 +642,22 @@ impl Renderer {
             wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
         )
         .create_view(&wgpu::TextureViewDescriptor::default());
+        let creases_view = texture(
+            "creases",
+            CREASE_FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        )
+        .create_view(&wgpu::TextureViewDescriptor::default());
+        let msaa_creases = (samples > 1).then(|| {
+            texture(
+                "creases msaa",
+                CREASE_FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+            .create_view(&wgpu::TextureViewDescriptor::default())
+        });
         let msaa_edges = (samples > 1).then(|| {
             texture(
                 "edges msaa",
@@ -659,7 +694,11 @@ impl Renderer {
         let rows_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("edge rows"),
             layout: &self.edge_pass.rows_layout,
-            entries: &[view_entry(1, &edges_view), params_entry()],
+            entries: &[
+                view_entry(1, &edges_view),
+                params_entry(),
+                view_entry(4, &creases_view),
+            ],
         });
         let edge_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("edges"),
@@ -702,6 +741,8 @@ impl Renderer {
             msaa,
             msaa_edges,
             edges_view,
+            msaa_creases,
+            creases_view,
             inked,
             inked_view,
             edge_group,
@@ -749,17 +790,29 @@ impl Renderer {
 /// The edge pass's uniform for `view`: the ink, the line's reach in pixels, the
 /// thresholds of a depth jump (relative) and a fold (normal change), and the
 /// width of the outline it draws against the background where the outline pass
-/// cannot (round cards and open shells; 0 elsewhere, which spares the search).
-fn edge_params(view: &View, silhouette_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
+/// cannot (round cards and open shells; 0 elsewhere, which spares the search); and
+/// the valley lines' threshold, baseline and darkness, with the size on the surface
+/// of a pixel at distance 1 times the image's height (from the field of view `fov_y`).
+fn edge_params(view: &View, fov_y: f32, silhouette_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
+    let looks = Looks::shipped();
+    let valley = looks.valley_lines;
+    let baseline = (view.height as f32 / valley.baseline_per_height)
+        .round()
+        .max(2.0);
+    let [r, g, b] = looks.ink;
     let values = [
-        0.018f32,
-        0.012,
-        0.010,
+        r,
+        g,
+        b,
         1.0,
         edge_reach(view),
         0.025,
         0.55,
         silhouette_width,
+        valley.curvature_per_m,
+        baseline,
+        valley.darkness,
+        2.0 * (fov_y / 2.0).tan(),
     ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];
     for (chunk, v) in out.chunks_exact_mut(4).zip(values) {

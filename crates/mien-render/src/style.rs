@@ -92,7 +92,7 @@ pub(crate) fn outline_width(view: &View) -> f32 {
 }
 
 /// The size of the shader's globals in bytes.
-pub(crate) const GLOBALS_SIZE: usize = 14 * 16;
+pub(crate) const GLOBALS_SIZE: usize = 16 * 16;
 
 /// The shader's globals for `view` seen through `camera`, as bytes.
 pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
@@ -117,7 +117,8 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
     let rgb1 = |c: [f32; 3]| [c[0], c[1], c[2], 1.0];
     let w = view.width as f32;
     let h = view.height as f32;
-    let vectors: [[f32; 4]; 10] = [
+    let axis = |v: [f32; 3]| [v[0], v[1], v[2], 0.0];
+    let vectors: [[f32; 4]; 12] = [
         [camera.eye[0], camera.eye[1], camera.eye[2], 1.0],
         rgb1(key),
         rgb1(looks.key_colour),
@@ -128,6 +129,8 @@ pub(crate) fn globals(view: &View, camera: &Camera) -> [u8; GLOBALS_SIZE] {
         rgb1(looks.ink),
         [style, bands, outline, specular],
         [w, h, 1.0 / w, 1.0 / h],
+        axis(camera.screen_right),
+        axis(camera.screen_up),
     ];
     let mut out = [0u8; GLOBALS_SIZE];
     let floats = camera

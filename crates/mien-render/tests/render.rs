@@ -944,3 +944,31 @@ fn a_vrm_avatars_eye_bones_turn_as_its_look_at_declares() {
         "{yaw} {pitch}"
     );
 }
+
+#[test]
+fn a_wrinkled_nose_is_drawn_with_crease_lines_and_a_face_at_rest_with_none() {
+    // The drawing inks the creases an expression makes (looks.ron's valley_lines):
+    // the nose wrinkle's folds across the bridge, between the eyes. The rest shape's
+    // own valleys (where the nose meets the cheeks) get no line.
+    let mut wrinkled = Frame::NEUTRAL;
+    wrinkled[Channel::RaiseNose] = 80.0;
+    let view = View::square(Style::Drawing, SIZE);
+    let face = HEAD
+        .scene
+        .pixel_rect(&HEAD.scene.expression_bounds(), &view);
+    let (w, h) = (face.right - face.left, face.bottom - face.top);
+    let ink_in_bridge = |image: &Image| {
+        let mut ink = 0;
+        for y in (face.top + 0.2 * h) as u32..(face.top + 0.45 * h) as u32 {
+            for x in (face.left + 0.4 * w) as u32..(face.left + 0.6 * w) as u32 {
+                ink += usize::from(luma(image.pixel(x, y).unwrap()) < 120.0);
+            }
+        }
+        ink
+    };
+    let rest = ink_in_bridge(&render(&Frame::NEUTRAL, Style::Drawing));
+    let creased = ink_in_bridge(&render(&wrinkled, Style::Drawing));
+    // 0 and 20 when this was written; 0 and 0 without the crease lines.
+    assert_eq!(rest, 0, "ink between the eyes at rest");
+    assert!(creased >= 10, "{creased} pixels of ink between the eyes");
+}

@@ -54,6 +54,9 @@ const shared = {
   sky: { value: new THREE.Vector3() },
   ground: { value: new THREE.Vector3() },
   ink: { value: new THREE.Vector3() },
+  // The drawing's crease lines: the curvature where a line starts (1/m), the image's
+  // height over the baseline, the line's darkness (looks.valley_lines).
+  valley: { value: new THREE.Vector3(20, 160, 0.9) },
   styleParams: { value: new THREE.Vector4(0, 3, 0, 0.35) },
   viewport: { value: new THREE.Vector2(512, 512) },
 };
@@ -71,6 +74,8 @@ function useLooks(looks) {
   shared.ground.value.set(...looks.ground);
   shared.ink.value.set(...looks.ink);
   view.bands = looks.tone_bands;
+  const v = looks.valley_lines;
+  shared.valley.value.set(v.curvature_per_m, v.baseline_per_height, v.darkness);
 }
 
 const VERTEX = /* glsl */ `
@@ -79,8 +84,10 @@ const VERTEX = /* glsl */ `
 uniform vec4 styleParams;
 uniform vec2 viewport;
 uniform float outline;
+attribute vec3 restNormal;
 varying vec3 vWorld;
 varying vec3 vNormal;
+varying vec3 vRestNormal;
 varying vec2 vUv;
 varying vec4 vColour;
 void main() {
@@ -100,6 +107,8 @@ void main() {
   vec3 n = normalize(mat3(modelMatrix) * objectNormal);
   vWorld = world.xyz;
   vNormal = n;
+  // The rest shape's normal (blendOnCpu keeps it), for the drawing's creases.
+  vRestNormal = dot(restNormal, restNormal) > 0.0 ? normalize(mat3(modelMatrix) * restNormal) : n;
   vec4 clip = projectionMatrix * viewMatrix * world;
   if (outline > 0.5) {
     // Back faces pushed out along the normal by a fixed width in pixels.
@@ -217,25 +226,59 @@ function faceMaterial(original, outline) {
 }
 
 // The drawing style's edge lines (shaders/edges.wgsl): a pass that writes each pixel's
-// normal, distance and material, then ink where the material changes, the surface folds
-// or the depth jumps, away from the silhouette (the outline draws that).
+// normal (along the image's right and up), distance and material, and how far the
+// expression turned the normal from the rest shape's; then ink where the material
+// changes, the surface folds, the depth jumps or the expression made a crease, away
+// from the silhouette (the outline draws that).
 const EDGES_FRAGMENT = /* glsl */ `
 uniform vec3 eye;
 uniform float materialId;
 varying vec3 vWorld;
 varying vec3 vNormal;
+varying vec3 vRestNormal;
+layout(location = 0) out highp vec4 edgesOut;
+layout(location = 1) out highp vec4 creases;
 void main() {
   vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n;
-  gl_FragColor = vec4(n.x, n.y, length(eye - vWorld), materialId);
+  vec3 rest = vRestNormal;
+  if (!gl_FrontFacing) {
+    n = -n;
+    rest = -rest;
+  }
+  vec2 across = (viewMatrix * vec4(n, 0.0)).xy;
+  edgesOut = vec4(across, length(eye - vWorld), materialId);
+  creases = vec4((viewMatrix * vec4(n - rest, 0.0)).xy, 0.0, 1.0);
 }`;
 
 // The silhouette test's first step (as shaders/edges.wgsl's rows pass): 1 where every
 // pixel within reach along the row is surface, 0 where one is background (r), and how
-// far along the row the nearest surface is (g, in units of the outline's reach + 1).
+// far along the row the nearest surface is (g, in units of the outline's reach + 1);
+// and how deep in a crease across the row (b) and the column (a) the pixel lies.
 const ROWS_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
+uniform sampler2D creases;
 uniform vec4 edgeParams;
+uniform vec4 valleyParams; // threshold (1/m), baseline (pixels), darkness, 2 tan(fov / 2)
+// As shaders/edges.wgsl's valley_depth: the normals a baseline before and after the
+// pixel turned toward each other, as far as the expression turned them so, over the
+// distance between them on the surface, as a share of 4 x the threshold.
+float valleyDepth(vec4 centre, ivec2 p, ivec2 size, ivec2 d) {
+  int k = int(valleyParams.y);
+  ivec2 pa = clamp(p - d * k, ivec2(0), size - 1);
+  ivec2 pb = clamp(p + d * k, ivec2(0), size - 1);
+  vec4 a = texelFetch(edges, pa, 0);
+  vec4 b = texelFetch(edges, pb, 0);
+  float near = max(centre.z, 1e-6);
+  bool oneSurface = centre.w >= 0.5 && abs(a.w - centre.w) < 0.01 && abs(b.w - centre.w) < 0.01
+    && max(abs(a.z - near), abs(b.z - near)) / near < edgeParams.y;
+  // Rows run up the image here: d is along the image's right and up, as the normals.
+  vec2 along = vec2(d);
+  float turn = dot(a.xy - b.xy, along);
+  float turned = dot(texelFetch(creases, pa, 0).xy - texelFetch(creases, pb, 0).xy, along);
+  float span = float(2 * k) * near * valleyParams.w / float(size.y);
+  float depth = min(turn, turned) / span / (4.0 * valleyParams.x);
+  return oneSurface ? clamp(depth, 0.0, 1.0) : 0.0;
+}
 void main() {
   ivec2 size = textureSize(edges, 0);
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -249,7 +292,8 @@ void main() {
     if (abs(dx) <= r + 1) surface = min(surface, step(0.5, w));
     if (w > 0.25) nearest = min(nearest, float(abs(dx)));
   }
-  gl_FragColor = vec4(surface, nearest / float(outline + 1), 0.0, 1.0);
+  vec4 centre = texelFetch(edges, p, 0);
+  gl_FragColor = vec4(surface, nearest / float(outline + 1), valleyDepth(centre, p, size, ivec2(1, 0)), valleyDepth(centre, p, size, ivec2(0, 1)));
 }`;
 
 const INK_FRAGMENT = /* glsl */ `
@@ -257,6 +301,18 @@ uniform sampler2D edges;
 uniform sampler2D rows;
 uniform vec3 ink;
 uniform vec4 edgeParams; // reach in pixels, depth-jump threshold, crease threshold, outline width
+uniform vec4 valleyParams;
+// A crease line where the crease across the row (or the column) is deepest along it.
+float valleyLine(ivec2 p, ivec2 size) {
+  vec4 here = texelFetch(rows, p, 0);
+  float left = texelFetch(rows, clamp(p - ivec2(1, 0), ivec2(0), size - 1), 0).b;
+  float right = texelFetch(rows, clamp(p + ivec2(1, 0), ivec2(0), size - 1), 0).b;
+  float above = texelFetch(rows, clamp(p + ivec2(0, 1), ivec2(0), size - 1), 0).a;
+  float below = texelFetch(rows, clamp(p - ivec2(0, 1), ivec2(0), size - 1), 0).a;
+  float acrossRow = here.b >= left && here.b > right ? here.b : 0.0;
+  float acrossColumn = here.a >= above && here.a > below ? here.a : 0.0;
+  return valleyParams.z * smoothstep(0.25, 0.5, max(acrossRow, acrossColumn));
+}
 float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
   vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);
   if (centre.w < 0.5 || other.w < 0.5) return 0.0;
@@ -298,6 +354,7 @@ void main() {
   float amount = edgeAt(centre, p + ivec2(r, 0), size);
   amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
   amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
+  amount = max(amount, valleyLine(p, size));
   gl_FragColor = vec4(ink, amount);
   #include <colorspace_fragment>
 }`;
@@ -307,16 +364,22 @@ function makeEdgePass() {
   const gl = renderer.getContext();
   const floats = renderer.extensions.has("EXT_color_buffer_float") || renderer.extensions.has("EXT_color_buffer_half_float");
   if (!floats || !(gl instanceof WebGL2RenderingContext)) return null;
-  const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true });
+  // Two textures: the edges (normal, distance, material) and the creases.
+  const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true, count: 2 });
   const rowsTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
   const edgeParams = { value: new THREE.Vector4(1, 0.025, 0.55, 1.5) };
-  const rows = fullscreenScene({ edges: { value: target.texture }, edgeParams }, ROWS_FRAGMENT, false);
+  const valleyParams = { value: new THREE.Vector4(20, 2, 0.9, 2 * Math.tan(0.14)) };
+  const rows = fullscreenScene(
+    { edges: { value: target.textures[0] }, creases: { value: target.textures[1] }, edgeParams, valleyParams },
+    ROWS_FRAGMENT,
+    false,
+  );
   const overlay = fullscreenScene(
-    { edges: { value: target.texture }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams },
+    { edges: { value: target.textures[0] }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams, valleyParams },
     INK_FRAGMENT,
     true,
   );
-  return { target, rowsTarget, rows, overlay, edgeParams, camera: new THREE.Camera() };
+  return { target, rowsTarget, rows, overlay, edgeParams, valleyParams, camera: new THREE.Camera() };
 }
 
 // A scene of one screen-filling quad drawn by `fragmentShader` with `uniforms`.
@@ -364,6 +427,7 @@ async function loadFace(url) {
       },
       vertexShader: VERTEX,
       fragmentShader: EDGES_FRAGMENT,
+      glslVersion: THREE.GLSL3,
       side: object.material.side,
     });
     const outline = new THREE.Mesh(object.geometry, faceMaterial(original, true));
@@ -406,6 +470,8 @@ function blendOnCpu(geometry) {
   };
   const restPosition = read(geometry.attributes.position);
   const restNormal = geometry.attributes.normal ? read(geometry.attributes.normal) : null;
+  // The rest shape's normal stays with the vertices, for the drawing's creases.
+  geometry.setAttribute("restNormal", new THREE.BufferAttribute(restNormal ? restNormal.slice() : new Float32Array(geometry.attributes.position.count * 3), 3));
   const moves = targets.map((target, k) => {
     const dp = read(target);
     const dn = restNormal && targetNormals[k] ? read(targetNormals[k]) : null;
@@ -522,6 +588,9 @@ function render() {
     }
     edgePass.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
     edgePass.edgeParams.value.w = silhouetteByEdges ? outlineWidth : 0;
+    const valley = shared.valley.value;
+    const fov = THREE.MathUtils.degToRad(camera.fov);
+    edgePass.valleyParams.value.set(valley.x, Math.max(Math.round(px / valley.y), 2), valley.z, 2 * Math.tan(fov / 2));
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
       f.outline.visible = false;

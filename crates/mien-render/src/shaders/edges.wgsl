@@ -1,6 +1,8 @@
 // The drawing style's edge lines: ink where the material changes (lips, eyes,
-// brows, hairline), where the surface folds (the lips' seam) and where depth
-// jumps (an ear against the head), found in the surface pass's edge target; and
+// brows, hairline), where the surface folds (the lips' seam), where depth
+// jumps (an ear against the head) and along the bottom of a valley of the surface
+// (the creases an expression makes: a wrinkled nose, a frown between the brows,
+// the fold from nose to mouth in a smile), found in the surface pass's edge target; and
 // every surface's silhouette against the background, where the outline pass
 // (back faces pushed out) draws none: round two-sided surfaces (hair cards,
 // lashes, cloth: a card has no back to push out) and open shells (a face mask).
@@ -12,6 +14,10 @@ struct EdgeParams {
     // x: the line's reach in pixels; y: depth-jump threshold (relative); z: crease
     // threshold; w: the outline's width in pixels
     params: vec4<f32>,
+    // Valley lines: x: the curvature where a line starts (it is full at twice
+    // that); y: the baseline in pixels the curvature is measured over; z: the
+    // line's darkness; w: unused
+    valley: vec4<f32>,
 };
 
 @group(0) @binding(0) var colour_in: texture_2d<f32>;
@@ -19,8 +25,12 @@ struct EdgeParams {
 @group(0) @binding(2) var<uniform> edge_params: EdgeParams;
 // r: 1 where every pixel within the silhouette test's reach along the row is
 // surface, 0 where one is background; g: how far along the row the nearest
-// surface is (the rows pass writes both).
+// surface is; b and a: how deep in a valley across the row and across the column
+// the pixel is (the rows pass writes them all).
 @group(0) @binding(3) var rows_in: texture_2d<f32>;
+// How far the expression turned each pixel's normal from the rest shape's, along
+// the image's right and up (the rows pass reads it).
+@group(0) @binding(4) var creases_in: texture_2d<f32>;
 
 @vertex
 fn vs_fullscreen(@builtin(vertex_index) index: u32) -> @builtin(position) vec4<f32> {
@@ -89,7 +99,54 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, 0), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(0, r), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, r), size) * 0.7);
+    ink = max(ink, valley_line(p, size));
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
+}
+
+// A valley line's ink at `p`: where the valley across the row (or the column) is
+// deepest along it, so the line is one pixel wide down the valley's bottom.
+fn valley_line(p: vec2<i32>, size: vec2<i32>) -> f32 {
+    let here = rows_at(p, size);
+    let left = rows_at(p - vec2<i32>(1, 0), size).b;
+    let right = rows_at(p + vec2<i32>(1, 0), size).b;
+    let above = rows_at(p - vec2<i32>(0, 1), size).a;
+    let below = rows_at(p + vec2<i32>(0, 1), size).a;
+    let across_row = select(0.0, here.b, here.b >= left && here.b > right);
+    let across_column = select(0.0, here.a, here.a >= above && here.a > below);
+    // Stored as a share of 4 × the threshold: the line starts at 0.25, full at 0.5.
+    return edge_params.valley.z * smoothstep(0.25, 0.5, max(across_row, across_column));
+}
+
+fn rows_at(q: vec2<i32>, size: vec2<i32>) -> vec4<f32> {
+    return textureLoad(rows_in, clamp(q, vec2<i32>(0, 0), size - vec2<i32>(1, 1)), 0);
+}
+
+// How deep in a crease across the direction `d` (in pixels: right and down) the
+// surface at `p` lies: how far the normals a baseline before and after it turn
+// toward each other, over the distance on the surface between them (a
+// curvature, in 1/m, whatever the image's size and the camera's distance), as
+// far as the expression turned them so: the valleys of the rest shape (where the
+// nose meets the cheek, the eyes' sockets) are no creases, nor is a slope the
+// expression merely tilts. As a share of 4 × the threshold; 0 on a convex surface
+// and where the baseline crosses a material change, the background or a depth jump.
+fn valley_depth(centre: vec4<f32>, p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) -> f32 {
+    let k = i32(edge_params.valley.y);
+    let last = size - vec2<i32>(1, 1);
+    let pa = clamp(p - d * k, vec2<i32>(0, 0), last);
+    let pb = clamp(p + d * k, vec2<i32>(0, 0), last);
+    let a = textureLoad(edges_in, pa, 0);
+    let b = textureLoad(edges_in, pb, 0);
+    let near = max(centre.z, 1e-6);
+    let one_surface = centre.w >= 0.5 && abs(a.w - centre.w) < 0.01 && abs(b.w - centre.w) < 0.01
+        && max(abs(a.z - near), abs(b.z - near)) / near < edge_params.params.y;
+    // The normal's second component is along the image's up, d's along its down.
+    let along = vec2<f32>(f32(d.x), -f32(d.y));
+    let turn = dot(a.xy - b.xy, along);
+    let turned = dot(textureLoad(creases_in, pa, 0).xy - textureLoad(creases_in, pb, 0).xy, along);
+    // A pixel at distance z spans z × valley.w / height on the surface.
+    let span = f32(2 * k) * near * edge_params.valley.w / f32(size.y);
+    let depth = min(turn, turned) / span / (4.0 * edge_params.valley.x);
+    return select(0.0, clamp(depth, 0.0, 1.0), one_surface);
 }
 
 // How far the search for the nearest surface reaches, in pixels: the outline's
@@ -101,7 +158,8 @@ fn outline_reach() -> i32 {
 // The first step of the silhouette test: whether every pixel within reach
 // along the row is surface (r: 1) or one is background (0), and how far the
 // nearest surface along the row is (g: in units of outline_reach() + 1; 1 where
-// none is within reach).
+// none is within reach); and how deep in a valley across the row (b) and the
+// column (a) the pixel lies, for the valley lines.
 @fragment
 fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let size = vec2<i32>(textureDimensions(edges_in));
@@ -117,5 +175,11 @@ fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
         surface = min(surface, select(1.0, step(0.5, w), abs(dx) <= r + 1));
         nearest = select(nearest, min(nearest, f32(abs(dx))), w > 0.25);
     }
-    return vec4<f32>(surface, nearest / f32(outline + 1), 0.0, 0.0);
+    let centre = textureLoad(edges_in, p, 0);
+    return vec4<f32>(
+        surface,
+        nearest / f32(outline + 1),
+        valley_depth(centre, p, size, vec2<i32>(1, 0)),
+        valley_depth(centre, p, size, vec2<i32>(0, 1)),
+    );
 }

@@ -16,6 +16,9 @@ struct Globals {
     style: vec4<f32>,
     // width, height, 1 / width, 1 / height
     viewport: vec4<f32>,
+    // The image's right and up directions in world space (w unused).
+    screen_right: vec4<f32>,
+    screen_up: vec4<f32>,
 };
 
 struct Material {
@@ -40,11 +43,14 @@ override NORMAL_MAPPED: bool = true;
 // toon and VRM avatars' materials do): its base colour as it is, in both styles.
 override UNLIT: bool = false;
 
-// The colour, and for the drawing's edge pass: the normal's x and y, the
-// distance from the eye and the material's identity.
+// The colour, and for the drawing's edge pass: the normal's components along the
+// image's right and up, the distance from the eye and the material's identity.
 struct SurfaceOut {
     @location(0) colour: vec4<f32>,
     @location(1) edges: vec4<f32>,
+    // How far the expression turned the normal from the rest shape's, along the
+    // image's right and up (z, w unused): where it deepened a valley, a crease.
+    @location(2) creases: vec4<f32>,
 };
 
 struct Morphed {
@@ -65,6 +71,8 @@ struct VertexIn {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) colour: vec4<f32>,
+    // The normal of the rest shape (before any morph target).
+    @location(4) rest_normal: vec3<f32>,
 };
 
 struct VertexOut {
@@ -73,6 +81,7 @@ struct VertexOut {
     @location(1) normal: vec3<f32>,
     @location(2) uv: vec2<f32>,
     @location(3) colour: vec4<f32>,
+    @location(4) rest_normal: vec3<f32>,
 };
 
 @vertex
@@ -84,6 +93,7 @@ fn vs_surface(v: VertexIn) -> VertexOut {
     out.normal = m.normal;
     out.uv = v.uv;
     out.colour = v.colour;
+    out.rest_normal = v.rest_normal;
     return out;
 }
 
@@ -105,6 +115,7 @@ fn vs_outline(v: VertexIn) -> VertexOut {
     out.normal = n;
     out.uv = v.uv;
     out.colour = v.colour;
+    out.rest_normal = v.rest_normal;
     return out;
 }
 
@@ -259,7 +270,14 @@ fn surface_edges(in: VertexOut, front: bool, base: vec4<f32>) -> SurfaceOut {
     // The colour's alpha is the pixel's share of background for the edge pass
     // (cleared to 1, resolved from the samples): none here.
     out.colour = vec4<f32>(shade(in, front, base).rgb, 0.0);
-    out.edges = vec4<f32>(n.x, n.y, length(globals.eye.xyz - in.world), material.params.y);
+    let across = vec2<f32>(dot(n, globals.screen_right.xyz), dot(n, globals.screen_up.xyz));
+    out.edges = vec4<f32>(across, length(globals.eye.xyz - in.world), material.params.y);
+    var rest = normalize(in.rest_normal);
+    if !front {
+        rest = -rest;
+    }
+    let turn = n - rest;
+    out.creases = vec4<f32>(dot(turn, globals.screen_right.xyz), dot(turn, globals.screen_up.xyz), 0.0, 0.0);
     return out;
 }
 
@@ -293,7 +311,8 @@ fn fs_outline_edges(in: VertexOut) -> SurfaceOut {
 fn outline_edges() -> SurfaceOut {
     var out: SurfaceOut;
     out.colour = vec4<f32>(globals.ink.rgb, 1.0);
-    // Not written (the pipeline masks it): the outline is no surface.
+    // Not written (the pipeline masks them): the outline is no surface.
     out.edges = vec4<f32>(0.0);
+    out.creases = vec4<f32>(0.0);
     return out;
 }
