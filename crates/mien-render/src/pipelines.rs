@@ -202,6 +202,18 @@ impl Pipelines {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &attributes,
         })];
+        // The drawing's targets for the edge pass, written by surfaces (not outlines).
+        let edge_target = |format, writes: bool| {
+            Some(wgpu::ColorTargetState {
+                format,
+                blend: None,
+                write_mask: if writes {
+                    wgpu::ColorWrites::ALL
+                } else {
+                    wgpu::ColorWrites::empty()
+                },
+            })
+        };
         let targets = |blend: Option<wgpu::BlendState>, writes_edges| {
             [
                 Some(wgpu::ColorTargetState {
@@ -215,24 +227,8 @@ impl Pipelines {
                         wgpu::ColorWrites::ALL
                     },
                 }),
-                Some(wgpu::ColorTargetState {
-                    format: EDGE_FORMAT,
-                    blend: None,
-                    write_mask: if writes_edges {
-                        wgpu::ColorWrites::ALL
-                    } else {
-                        wgpu::ColorWrites::empty()
-                    },
-                }),
-                Some(wgpu::ColorTargetState {
-                    format: CREASE_FORMAT,
-                    blend: None,
-                    write_mask: if writes_edges {
-                        wgpu::ColorWrites::ALL
-                    } else {
-                        wgpu::ColorWrites::empty()
-                    },
-                }),
+                edge_target(EDGE_FORMAT, writes_edges),
+                edge_target(CREASE_FORMAT, writes_edges),
             ]
         };
         let (surface, masked, outline, masked_outline) = if edges {

@@ -635,38 +635,29 @@ impl Renderer {
                 | wgpu::TextureUsages::TEXTURE_BINDING,
         );
         let colour_view = colour.create_view(&wgpu::TextureViewDescriptor::default());
-        let edges_view = texture(
-            "edges",
-            EDGE_FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        )
-        .create_view(&wgpu::TextureViewDescriptor::default());
-        let creases_view = texture(
-            "creases",
-            CREASE_FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        )
-        .create_view(&wgpu::TextureViewDescriptor::default());
-        let msaa_creases = (samples > 1).then(|| {
-            texture(
-                "creases msaa",
-                CREASE_FORMAT,
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
+        // A target the edge pass reads, single-sampled, and the multisampled one it
+        // is resolved from (none with one sample).
+        let resolved = |label: &'static str, format| {
+            let single = texture(
+                label,
+                format,
+                1,
+                wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
             )
-            .create_view(&wgpu::TextureViewDescriptor::default())
-        });
-        let msaa_edges = (samples > 1).then(|| {
-            texture(
-                "edges msaa",
-                EDGE_FORMAT,
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            )
-            .create_view(&wgpu::TextureViewDescriptor::default())
-        });
+            .create_view(&wgpu::TextureViewDescriptor::default());
+            let multi = (samples > 1).then(|| {
+                texture(
+                    label,
+                    format,
+                    samples,
+                    wgpu::TextureUsages::RENDER_ATTACHMENT,
+                )
+                .create_view(&wgpu::TextureViewDescriptor::default())
+            });
+            (single, multi)
+        };
+        let (edges_view, msaa_edges) = resolved("edges", EDGE_FORMAT);
+        let (creases_view, msaa_creases) = resolved("creases", CREASE_FORMAT);
         let inked = texture(
             "inked",
             COLOUR_FORMAT,
