@@ -250,6 +250,39 @@ try {
     await page.screenshot({ path: join(process.env.MIEN_STUDIO_SHOTS, "studio-drawing.png") });
   }
 
+  // The drawing inks the creases an expression makes, as mien render does: disgust's
+  // wrinkled nose between the eyes, where a face at rest has no line.
+  const setMix = async (emotion, value) => {
+    await page.locator(`[data-testid="mix-${emotion}"]`).evaluate((el, v) => {
+      el.value = v;
+      el.dispatchEvent(new Event("input", { bubbles: true }));
+    }, String(value));
+    await settled();
+  };
+  // Ink (near-black pixels) between the eyes, in the face view's own pixels.
+  const inkBetweenEyes = () =>
+    page.evaluate(() => {
+      const src = document.querySelector('[data-testid="face-view"] canvas');
+      const c = document.createElement("canvas");
+      c.width = src.width;
+      c.height = src.height;
+      const ctx = c.getContext("2d");
+      ctx.drawImage(src, 0, 0);
+      const [x, y, w, h] = [0.45, 0.3, 0.1, 0.16].map((f, i) => Math.round(f * (i % 2 ? c.height : c.width)));
+      const d = ctx.getImageData(x, y, w, h).data;
+      let ink = 0;
+      for (let i = 0; i < d.length; i += 4) if (0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2] < 80) ink++;
+      return ink;
+    });
+  await setMix("sadness", 0);
+  const atRest = await inkBetweenEyes();
+  await setMix("disgust", 100);
+  const disgusted = await inkBetweenEyes();
+  console.log(`ink between the eyes: ${atRest} at rest, ${disgusted} in disgust`);
+  // 14 → 77 pixels when this was written; 14 → 35 without the crease lines (the brows
+  // come down into the box).
+  check(disgusted - atRest > 40, `disgust's wrinkled nose is inked (${atRest} → ${disgusted} pixels)`);
+
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);
   check(outside.length === 0, `no request outside ${origin} (${outside.join(", ")})`);
   const live = `${origin.replace(/^http/, "ws")}/api/live`;
