@@ -110,7 +110,7 @@ pub enum StyleName {
     /// Lit and skin-toned.
     #[default]
     Realistic,
-    /// Outlines and flat tones.
+    /// Outlines, the expression's creases and flat tones.
     Drawing,
 }
 

@@ -68,7 +68,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "FILE")]
     map: Vec<PathBuf>,
 
-    /// `realistic` (lit, skin-toned) or `drawing` (outlines and flat tones).
+    /// `realistic` (lit, skin-toned) or `drawing` (outlines, the expression's creases and flat tones).
     #[arg(long, value_name = "STYLE", default_value = "realistic", value_parser = parse_style)]
     style: Style,
 

@@ -15,7 +15,7 @@ pub enum Style {
     #[default]
     Realistic,
     /// An illustration: flat tones in three bands, lit from the front so they mark
-    /// only form shadows, with dark outlines, on paper.
+    /// only form shadows, with dark outlines and the creases the expression makes, on paper.
     Drawing,
 }
 
