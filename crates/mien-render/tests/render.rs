@@ -471,14 +471,22 @@ fn the_cpu_morph_path_agrees_with_the_gpu_path() {
     let mut frame = left_smile();
     frame[Channel::OpenCloseJaw] = -60.0;
     frame[Channel::LowerRaiseEyebrowInnerRight] = 50.0;
-    let view = View::square(Style::Realistic, SIZE);
-    let on_gpu = RENDERER.render_frame(&HEAD.scene, &frame, &view).unwrap();
-    let on_cpu = RENDERER.render_frame(&cpu, &frame, &view).unwrap();
-    let changed = differing(&on_gpu, &on_cpu).len();
-    assert!(
-        changed <= 20,
-        "{changed} pixels differ between the morph paths"
-    );
+    // In the drawing too: its crease lines read the rest shape's normals, which each
+    // path keeps its own way.
+    frame[Channel::RaiseNose] = 80.0;
+    let mut on_cpu = None;
+    for style in Style::ALL {
+        let view = View::square(style, SIZE);
+        let on_gpu = RENDERER.render_frame(&HEAD.scene, &frame, &view).unwrap();
+        let cpu_image = RENDERER.render_frame(&cpu, &frame, &view).unwrap();
+        let changed = differing(&on_gpu, &cpu_image).len();
+        assert!(
+            changed <= 20,
+            "{style}: {changed} pixels differ between the morph paths"
+        );
+        on_cpu.get_or_insert(cpu_image);
+    }
+    let on_cpu = on_cpu.unwrap();
     assert!(
         differing(&on_cpu, &render(&Frame::NEUTRAL, Style::Realistic)).len() > 300,
         "the CPU path morphs"
