@@ -259,7 +259,8 @@ try {
     }, String(value));
     await settled();
   };
-  // Ink (near-black pixels) between the eyes, in the face view's own pixels.
+  // Ink (pixels darker than the drawing's shadow tone) on the bridge of the nose,
+  // below the brows, in the face view's own pixels.
   const inkBetweenEyes = () =>
     page.evaluate(() => {
       const src = document.querySelector('[data-testid="face-view"] canvas');
@@ -268,20 +269,22 @@ try {
       c.height = src.height;
       const ctx = c.getContext("2d");
       ctx.drawImage(src, 0, 0);
-      const [x, y, w, h] = [0.45, 0.3, 0.1, 0.16].map((f, i) => Math.round(f * (i % 2 ? c.height : c.width)));
+      const [x, y, w, h] = [0.46, 0.4, 0.08, 0.07].map((f, i) => Math.round(f * (i % 2 ? c.height : c.width)));
       const d = ctx.getImageData(x, y, w, h).data;
       let ink = 0;
-      for (let i = 0; i < d.length; i += 4) if (0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2] < 80) ink++;
+      for (let i = 0; i < d.length; i += 4) if (0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2] < 115) ink++;
       return ink;
     });
   await setMix("sadness", 0);
   const atRest = await inkBetweenEyes();
   await setMix("disgust", 100);
   const disgusted = await inkBetweenEyes();
+  if (process.env.MIEN_STUDIO_SHOTS) {
+    await page.locator('[data-testid="face-view"] canvas').screenshot({ path: join(process.env.MIEN_STUDIO_SHOTS, "studio-disgust.png") });
+  }
   console.log(`ink between the eyes: ${atRest} at rest, ${disgusted} in disgust`);
-  // 14 → 77 pixels when this was written; 14 → 35 without the crease lines (the brows
-  // come down into the box).
-  check(disgusted - atRest > 40, `disgust's wrinkled nose is inked (${atRest} → ${disgusted} pixels)`);
+  // 0 → 72 pixels when this was written; 0 → 0 without the crease lines.
+  check(disgusted - atRest > 30, `disgust's wrinkled nose is inked (${atRest} → ${disgusted} pixels)`);
 
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);
   check(outside.length === 0, `no request outside ${origin} (${outside.join(", ")})`);

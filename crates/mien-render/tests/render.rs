@@ -969,14 +969,14 @@ fn a_wrinkled_nose_is_drawn_with_crease_lines_and_a_face_at_rest_with_none() {
         let mut ink = 0;
         for y in (face.top + 0.2 * h) as u32..(face.top + 0.45 * h) as u32 {
             for x in (face.left + 0.4 * w) as u32..(face.left + 0.6 * w) as u32 {
-                ink += usize::from(luma(image.pixel(x, y).unwrap()) < 120.0);
+                ink += usize::from(luma(image.pixel(x, y).unwrap()) < 150.0);
             }
         }
         ink
     };
     let rest = ink_in_bridge(&render(&Frame::NEUTRAL, Style::Drawing));
     let creased = ink_in_bridge(&render(&wrinkled, Style::Drawing));
-    // 0 and 20 when this was written; 0 and 0 without the crease lines.
+    // 0 and 39 when this was written; 0 and 0 without the crease lines.
     assert_eq!(rest, 0, "ink between the eyes at rest");
-    assert!(creased >= 10, "{creased} pixels of ink between the eyes");
+    assert!(creased >= 20, "{creased} pixels of ink between the eyes");
 }

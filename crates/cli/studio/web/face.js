@@ -302,16 +302,32 @@ uniform sampler2D rows;
 uniform vec3 ink;
 uniform vec4 edgeParams; // reach in pixels, depth-jump threshold, crease threshold, outline width
 uniform vec4 valleyParams;
-// A crease line where the crease across the row (or the column) is deepest along it.
+// A crease line as wide as the other edge lines (plus half a pixel) down the valley's
+// bottom, placed to a fraction of a pixel where the crease's depth across the row (or
+// the column) peaks (as shaders/edges.wgsl's valley_line).
+float valleyCover(float d[5], float width) {
+  float cover = 0.0;
+  for (int j = 1; j <= 3; j++) {
+    float l = d[j - 1];
+    float m = d[j];
+    float r = d[j + 1];
+    float curve = l - 2.0 * m + r;
+    float shift = curve < -1e-6 ? clamp(0.5 * (l - r) / curve, -0.5, 0.5) : 0.0;
+    float centre = float(j - 2) + shift;
+    float overlap = clamp(min(0.5, centre + 0.5 * width) - max(-0.5, centre - 0.5 * width), 0.0, 1.0);
+    if (m >= l && m > r) cover = max(cover, overlap * smoothstep(0.25, 0.5, m));
+  }
+  return cover;
+}
 float valleyLine(ivec2 p, ivec2 size) {
-  vec4 here = texelFetch(rows, p, 0);
-  float left = texelFetch(rows, clamp(p - ivec2(1, 0), ivec2(0), size - 1), 0).b;
-  float right = texelFetch(rows, clamp(p + ivec2(1, 0), ivec2(0), size - 1), 0).b;
-  float above = texelFetch(rows, clamp(p + ivec2(0, 1), ivec2(0), size - 1), 0).a;
-  float below = texelFetch(rows, clamp(p - ivec2(0, 1), ivec2(0), size - 1), 0).a;
-  float acrossRow = here.b >= left && here.b > right ? here.b : 0.0;
-  float acrossColumn = here.a >= above && here.a > below ? here.a : 0.0;
-  return valleyParams.z * smoothstep(0.25, 0.5, max(acrossRow, acrossColumn));
+  float row[5];
+  float column[5];
+  for (int k = -2; k <= 2; k++) {
+    row[k + 2] = texelFetch(rows, clamp(p + ivec2(k, 0), ivec2(0), size - 1), 0).b;
+    column[k + 2] = texelFetch(rows, clamp(p + ivec2(0, k), ivec2(0), size - 1), 0).a;
+  }
+  float width = edgeParams.x + 0.5;
+  return valleyParams.z * max(valleyCover(row, width), valleyCover(column, width));
 }
 float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
   vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);

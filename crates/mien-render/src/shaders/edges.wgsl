@@ -103,18 +103,49 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
 }
 
-// A valley line's ink at `p`: where the valley across the row (or the column) is
-// deepest along it, so the line is one pixel wide down the valley's bottom.
+// A valley line's ink at `p`: a line as wide as the other edge lines (and half a
+// pixel, so that at one pixel it reads as strongly as they do) down the valley's
+// bottom, where the crease's depth across the row (or the column) peaks,
+// placed to a fraction of a pixel between the peak and its neighbours, so its
+// edges are smooth.
 fn valley_line(p: vec2<i32>, size: vec2<i32>) -> f32 {
-    let here = rows_at(p, size);
-    let left = rows_at(p - vec2<i32>(1, 0), size).b;
-    let right = rows_at(p + vec2<i32>(1, 0), size).b;
-    let above = rows_at(p - vec2<i32>(0, 1), size).a;
-    let below = rows_at(p + vec2<i32>(0, 1), size).a;
-    let across_row = select(0.0, here.b, here.b >= left && here.b > right);
-    let across_column = select(0.0, here.a, here.a >= above && here.a > below);
-    // Stored as a share of 4 × the threshold: the line starts at 0.25, full at 0.5.
-    return edge_params.valley.z * smoothstep(0.25, 0.5, max(across_row, across_column));
+    let width = edge_params.params.x + 0.5;
+    let row = array<f32, 5>(
+        rows_at(p - vec2<i32>(2, 0), size).b,
+        rows_at(p - vec2<i32>(1, 0), size).b,
+        rows_at(p, size).b,
+        rows_at(p + vec2<i32>(1, 0), size).b,
+        rows_at(p + vec2<i32>(2, 0), size).b,
+    );
+    let column = array<f32, 5>(
+        rows_at(p - vec2<i32>(0, 2), size).a,
+        rows_at(p - vec2<i32>(0, 1), size).a,
+        rows_at(p, size).a,
+        rows_at(p + vec2<i32>(0, 1), size).a,
+        rows_at(p + vec2<i32>(0, 2), size).a,
+    );
+    return edge_params.valley.z * max(valley_cover(row, width), valley_cover(column, width));
+}
+
+// How much of the middle pixel of `depths` (five along one direction) a line of
+// `width` pixels covers, centred on a peak of the depths at the middle one or a
+// neighbour (found to a fraction of a pixel by a parabola through the peak and
+// its two neighbours), times the line's strength there (the depths are shares of
+// 4 × the threshold: a line starts at 0.25 and is full at 0.5).
+fn valley_cover(depths: array<f32, 5>, width: f32) -> f32 {
+    var cover = 0.0;
+    for (var j = 1; j <= 3; j = j + 1) {
+        let l = depths[j - 1];
+        let m = depths[j];
+        let r = depths[j + 1];
+        let curve = l - 2.0 * m + r;
+        let shift = select(0.0, clamp(0.5 * (l - r) / curve, -0.5, 0.5), curve < -1e-6);
+        let centre = f32(j - 2) + shift;
+        let overlap = clamp(min(0.5, centre + 0.5 * width) - max(-0.5, centre - 0.5 * width), 0.0, 1.0);
+        let peak = m >= l && m > r;
+        cover = max(cover, select(0.0, overlap * smoothstep(0.25, 0.5, m), peak));
+    }
+    return cover;
 }
 
 fn rows_at(q: vec2<i32>, size: vec2<i32>) -> vec4<f32> {
