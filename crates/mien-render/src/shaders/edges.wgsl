@@ -110,21 +110,20 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
 // edges are smooth.
 fn valley_line(p: vec2<i32>, size: vec2<i32>) -> f32 {
     let width = edge_params.params.x + 0.5;
-    let row = array<f32, 5>(
-        rows_at(p - vec2<i32>(2, 0), size).b,
-        rows_at(p - vec2<i32>(1, 0), size).b,
-        rows_at(p, size).b,
-        rows_at(p + vec2<i32>(1, 0), size).b,
-        rows_at(p + vec2<i32>(2, 0), size).b,
-    );
-    let column = array<f32, 5>(
-        rows_at(p - vec2<i32>(0, 2), size).a,
-        rows_at(p - vec2<i32>(0, 1), size).a,
-        rows_at(p, size).a,
-        rows_at(p + vec2<i32>(0, 1), size).a,
-        rows_at(p + vec2<i32>(0, 2), size).a,
-    );
-    return edge_params.valley.z * max(valley_cover(row, width), valley_cover(column, width));
+    let across_row = valley_cover(depths_along(p, size, vec2<i32>(1, 0)), width);
+    let across_column = valley_cover(depths_along(p, size, vec2<i32>(0, 1)), width);
+    return edge_params.valley.z * max(across_row, across_column);
+}
+
+// The crease's depth at the five pixels from p - 2d to p + 2d: across the row (the
+// rows pass's b) along a row, across the column (its a) along a column.
+fn depths_along(p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) -> array<f32, 5> {
+    var out: array<f32, 5>;
+    for (var k = -2; k <= 2; k = k + 1) {
+        let texel = rows_at(p + d * k, size);
+        out[k + 2] = select(texel.a, texel.b, d.x != 0);
+    }
+    return out;
 }
 
 // How much of the middle pixel of `depths` (five along one direction) a line of
