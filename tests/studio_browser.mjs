@@ -130,7 +130,7 @@ try {
   await settled();
   // The update rate: a drag at 60 pointer moves a second for two seconds, sent inside
   // the page (the test's own mouse events come slower on a busy machine).
-  const { rate, seconds } = await page.evaluate(async () => {
+  const dragRate = () => page.evaluate(async () => {
     const pad = document.querySelector('[data-testid="emotion-point"]');
     const r = pad.getBoundingClientRect();
     const at = (k) => ({
@@ -160,6 +160,7 @@ try {
     pad.dispatchEvent(new PointerEvent("pointerup", at(1)));
     return { rate, seconds };
   });
+  const { rate, seconds } = await dragRate();
   await settled();
   console.log(`dragging: ${rate.toFixed(1)} face updates a second over ${seconds.toFixed(2)} s`);
   // The rate is reported, not asserted: speed belongs in measurements, not in a test
@@ -285,6 +286,9 @@ try {
   console.log(`ink between the eyes: ${atRest} at rest, ${disgusted} in disgust`);
   // 0 → 72 pixels when this was written; 0 → 0 without the crease lines.
   check(disgusted - atRest > 30, `disgust's wrinkled nose is inked (${atRest} → ${disgusted} pixels)`);
+  const drawingDrag = await dragRate();
+  await settled();
+  console.log(`dragging in the drawing style: ${drawingDrag.rate.toFixed(1)} face updates a second over ${drawingDrag.seconds.toFixed(2)} s`);
 
   check(errors.length === 0, `no script errors (${errors.join("; ")})`);
   check(outside.length === 0, `no request outside ${origin} (${outside.join(", ")})`);
