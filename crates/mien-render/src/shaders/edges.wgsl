@@ -14,9 +14,10 @@ struct EdgeParams {
     // x: the line's reach in pixels; y: depth-jump threshold (relative); z: crease
     // threshold; w: the outline's width in pixels
     params: vec4<f32>,
-    // Valley lines: x: the curvature where a line starts (it is full at twice
-    // that); y: the baseline in pixels the curvature is measured over; z: the
-    // line's darkness; w: unused
+    // Valley lines: x: the curvature (1/m) where a line starts (it is full at
+    // twice that); y: the baseline in pixels the curvature is measured over; z:
+    // the line's darkness; w: 2 tan(fov_y / 2), so that a pixel at distance z
+    // spans z × w / height on the surface
     valley: vec4<f32>,
 };
 
@@ -147,6 +148,7 @@ fn valley_cover(depths: array<f32, 5>, width: f32) -> f32 {
     return cover;
 }
 
+// The rows pass's texel at `q`, clamped to the image.
 fn rows_at(q: vec2<i32>, size: vec2<i32>) -> vec4<f32> {
     return textureLoad(rows_in, clamp(q, vec2<i32>(0, 0), size - vec2<i32>(1, 1)), 0);
 }
