@@ -272,7 +272,8 @@ fn surface_edges(in: VertexOut, front: bool, base: vec4<f32>) -> SurfaceOut {
     out.colour = vec4<f32>(shade(in, front, base).rgb, 0.0);
     let across = vec2<f32>(dot(n, globals.screen_right.xyz), dot(n, globals.screen_up.xyz));
     out.edges = vec4<f32>(across, length(globals.eye.xyz - in.world), material.params.y);
-    var rest = normalize(in.rest_normal);
+    // A rest normal of no length (a degenerate vertex) counts as unturned.
+    var rest = select(normalize(in.normal), normalize(in.rest_normal), dot(in.rest_normal, in.rest_normal) > 1e-12);
     if !front {
         rest = -rest;
     }
