@@ -46,15 +46,31 @@ pub struct Looks {
     pub ink: [f32; 3],
     /// The drawing's tone bands.
     pub tone_bands: u32,
-    /// The drawing's valley lines: the creases an expression makes.
-    pub valley_lines: ValleyLines,
+    /// The drawing's edge lines inside the figure: where depth jumps and where the
+    /// surface folds.
+    pub edge_lines: EdgeLines,
+    /// The drawing's crease lines: the creases an expression makes.
+    pub crease_lines: CreaseLines,
+}
+
+/// Where the drawing's edge pass inks a line between two neighbouring pixels of one
+/// figure (besides a change of material).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EdgeLines {
+    /// A jump in distance from the eye, as a share of the nearer distance, where a
+    /// line starts (full at twice that).
+    pub depth_jump: f32,
+    /// A change of the normal (its components across the image) where a fold's line
+    /// starts (full at 1.5 times that).
+    pub fold: f32,
 }
 
 /// The drawing's lines along the bottom of the surface's valleys (a wrinkled nose, a
 /// frown between the brows, the fold from nose to mouth in a smile).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ValleyLines {
+pub struct CreaseLines {
     /// The curvature across a valley, in 1/m, where its line starts; the line is
     /// full at twice that.
     pub curvature_per_m: f32,

@@ -782,12 +782,12 @@ impl Renderer {
 /// thresholds of a depth jump (relative) and a fold (normal change), and the
 /// width of the outline it draws against the background where the outline pass
 /// cannot (round cards and open shells; 0 elsewhere, which spares the search); and
-/// the valley lines' threshold, baseline and darkness, with the size on the surface
+/// the crease lines' threshold, baseline and darkness, with the size on the surface
 /// of a pixel at distance 1 times the image's height (from the field of view `fov_y`).
 fn edge_params(view: &View, fov_y: f32, silhouette_width: f32) -> [u8; EDGE_PARAMS_SIZE as usize] {
     let looks = Looks::shipped();
-    let valley = looks.valley_lines;
-    let baseline = (view.height as f32 / valley.baseline_per_height)
+    let creases = looks.crease_lines;
+    let baseline = (view.height as f32 / creases.baseline_per_height)
         .round()
         .max(2.0);
     let [r, g, b] = looks.ink;
@@ -797,12 +797,12 @@ fn edge_params(view: &View, fov_y: f32, silhouette_width: f32) -> [u8; EDGE_PARA
         b,
         1.0,
         edge_reach(view),
-        0.025,
-        0.55,
+        looks.edge_lines.depth_jump,
+        looks.edge_lines.fold,
         silhouette_width,
-        valley.curvature_per_m,
+        creases.curvature_per_m,
         baseline,
-        valley.darkness,
+        creases.darkness,
         2.0 * (fov_y / 2.0).tan(),
     ];
     let mut out = [0u8; EDGE_PARAMS_SIZE as usize];

@@ -955,7 +955,7 @@ fn a_vrm_avatars_eye_bones_turn_as_its_look_at_declares() {
 
 #[test]
 fn a_wrinkled_nose_is_drawn_with_crease_lines_and_a_face_at_rest_with_none() {
-    // The drawing inks the creases an expression makes (looks.ron's valley_lines):
+    // The drawing inks the creases an expression makes (looks.ron's crease_lines):
     // the nose wrinkle's folds across the bridge, between the eyes. The rest shape's
     // own valleys (where the nose meets the cheeks) get no line.
     let mut wrinkled = Frame::NEUTRAL;

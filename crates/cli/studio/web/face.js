@@ -55,8 +55,10 @@ const shared = {
   ground: { value: new THREE.Vector3() },
   ink: { value: new THREE.Vector3() },
   // The drawing's crease lines: the curvature where a line starts (1/m), the image's
-  // height over the baseline, the line's darkness (looks.valley_lines).
-  valley: { value: new THREE.Vector3(20, 160, 0.9) },
+  // height over the baseline, the line's darkness (looks.crease_lines).
+  creases: { value: new THREE.Vector3() },
+  // The drawing's edge lines: the depth-jump and fold thresholds (looks.edge_lines).
+  edgeLines: { value: new THREE.Vector2() },
   styleParams: { value: new THREE.Vector4(0, 3, 0, 0.35) },
   viewport: { value: new THREE.Vector2(512, 512) },
 };
@@ -74,8 +76,9 @@ function useLooks(looks) {
   shared.ground.value.set(...looks.ground);
   shared.ink.value.set(...looks.ink);
   view.bands = looks.tone_bands;
-  const v = looks.valley_lines;
-  shared.valley.value.set(v.curvature_per_m, v.baseline_per_height, v.darkness);
+  const v = looks.crease_lines;
+  shared.creases.value.set(v.curvature_per_m, v.baseline_per_height, v.darkness);
+  shared.edgeLines.value.set(looks.edge_lines.depth_jump, looks.edge_lines.fold);
 }
 
 const VERTEX = /* glsl */ `
@@ -258,12 +261,12 @@ const ROWS_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
 uniform sampler2D creases;
 uniform vec4 edgeParams;
-uniform vec4 valleyParams; // threshold (1/m), baseline (pixels), darkness, 2 tan(fov / 2)
-// As shaders/edges.wgsl's valley_depth: the normals a baseline before and after the
+uniform vec4 creaseParams; // threshold (1/m), baseline (pixels), darkness, 2 tan(fov / 2)
+// As shaders/edges.wgsl's crease_depth: the normals a baseline before and after the
 // pixel turned toward each other, as far as the expression turned them so, over the
 // distance between them on the surface, as a share of 4 x the threshold.
-float valleyDepth(vec4 centre, ivec2 p, ivec2 size, ivec2 d) {
-  int k = int(valleyParams.y);
+float creaseDepth(vec4 centre, ivec2 p, ivec2 size, ivec2 d) {
+  int k = int(creaseParams.y);
   ivec2 pa = clamp(p - d * k, ivec2(0), size - 1);
   ivec2 pb = clamp(p + d * k, ivec2(0), size - 1);
   vec4 a = texelFetch(edges, pa, 0);
@@ -275,8 +278,8 @@ float valleyDepth(vec4 centre, ivec2 p, ivec2 size, ivec2 d) {
   vec2 along = vec2(d);
   float turn = dot(a.xy - b.xy, along);
   float turned = dot(texelFetch(creases, pa, 0).xy - texelFetch(creases, pb, 0).xy, along);
-  float span = float(2 * k) * near * valleyParams.w / float(size.y);
-  float depth = min(turn, turned) / span / (4.0 * valleyParams.x);
+  float span = float(2 * k) * near * creaseParams.w / float(size.y);
+  float depth = min(turn, turned) / span / (4.0 * creaseParams.x);
   return oneSurface ? clamp(depth, 0.0, 1.0) : 0.0;
 }
 void main() {
@@ -293,19 +296,19 @@ void main() {
     if (w > 0.25) nearest = min(nearest, float(abs(dx)));
   }
   vec4 centre = texelFetch(edges, p, 0);
-  gl_FragColor = vec4(surface, nearest / float(outline + 1), valleyDepth(centre, p, size, ivec2(1, 0)), valleyDepth(centre, p, size, ivec2(0, 1)));
+  gl_FragColor = vec4(surface, nearest / float(outline + 1), creaseDepth(centre, p, size, ivec2(1, 0)), creaseDepth(centre, p, size, ivec2(0, 1)));
 }`;
 
 const INK_FRAGMENT = /* glsl */ `
 uniform sampler2D edges;
 uniform sampler2D rows;
 uniform vec3 ink;
-uniform vec4 edgeParams; // reach in pixels, depth-jump threshold, crease threshold, outline width
-uniform vec4 valleyParams;
+uniform vec4 edgeParams; // reach in pixels, depth-jump threshold, fold threshold, outline width
+uniform vec4 creaseParams;
 // A crease line as wide as the other edge lines (plus half a pixel) down the valley's
 // bottom, placed to a fraction of a pixel where the crease's depth across the row (or
-// the column) peaks (as shaders/edges.wgsl's valley_line).
-float valleyCover(float d[5], float width) {
+// the column) peaks (as shaders/edges.wgsl's crease_line).
+float creaseCover(float d[5], float width) {
   float cover = 0.0;
   for (int j = 1; j <= 3; j++) {
     float l = d[j - 1];
@@ -319,7 +322,7 @@ float valleyCover(float d[5], float width) {
   }
   return cover;
 }
-float valleyLine(ivec2 p, ivec2 size) {
+float creaseLine(ivec2 p, ivec2 size) {
   float row[5];
   float column[5];
   for (int k = -2; k <= 2; k++) {
@@ -327,7 +330,7 @@ float valleyLine(ivec2 p, ivec2 size) {
     column[k + 2] = texelFetch(rows, clamp(p + ivec2(0, k), ivec2(0), size - 1), 0).a;
   }
   float width = edgeParams.x + 0.5;
-  return valleyParams.z * max(valleyCover(row, width), valleyCover(column, width));
+  return creaseParams.z * max(creaseCover(row, width), creaseCover(column, width));
 }
 float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
   vec4 other = texelFetch(edges, clamp(at, ivec2(0), size - 1), 0);
@@ -338,8 +341,8 @@ float edgeAt(vec4 centre, ivec2 at, ivec2 size) {
   float near = max(min(centre.z, other.z), 1e-6);
   float jump = abs(other.z - centre.z) / near;
   amount = max(amount, smoothstep(edgeParams.y, edgeParams.y * 2.0, jump));
-  float crease = length(other.xy - centre.xy);
-  amount = max(amount, 0.8 * smoothstep(edgeParams.z, edgeParams.z * 1.5, crease));
+  float fold = length(other.xy - centre.xy);
+  amount = max(amount, 0.8 * smoothstep(edgeParams.z, edgeParams.z * 1.5, fold));
   return amount;
 }
 void main() {
@@ -370,7 +373,7 @@ void main() {
   float amount = edgeAt(centre, p + ivec2(r, 0), size);
   amount = max(amount, edgeAt(centre, p + ivec2(0, -r), size));
   amount = max(amount, edgeAt(centre, p + ivec2(r, -r), size) * 0.7);
-  amount = max(amount, valleyLine(p, size));
+  amount = max(amount, creaseLine(p, size));
   gl_FragColor = vec4(ink, amount);
   #include <colorspace_fragment>
 }`;
@@ -383,19 +386,20 @@ function makeEdgePass() {
   // Two textures: the edges (normal, distance, material) and the creases.
   const target = new THREE.WebGLRenderTarget(1, 1, { type: THREE.HalfFloatType, depthBuffer: true, count: 2 });
   const rowsTarget = new THREE.WebGLRenderTarget(1, 1, { depthBuffer: false });
-  const edgeParams = { value: new THREE.Vector4(1, 0.025, 0.55, 1.5) };
-  const valleyParams = { value: new THREE.Vector4(20, 2, 0.9, 2 * Math.tan(0.14)) };
+  // Set for each frame from the looks and the view.
+  const edgeParams = { value: new THREE.Vector4() };
+  const creaseParams = { value: new THREE.Vector4() };
   const rows = fullscreenScene(
-    { edges: { value: target.textures[0] }, creases: { value: target.textures[1] }, edgeParams, valleyParams },
+    { edges: { value: target.textures[0] }, creases: { value: target.textures[1] }, edgeParams, creaseParams },
     ROWS_FRAGMENT,
     false,
   );
   const overlay = fullscreenScene(
-    { edges: { value: target.textures[0] }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams, valleyParams },
+    { edges: { value: target.textures[0] }, rows: { value: rowsTarget.texture }, ink: shared.ink, edgeParams, creaseParams },
     INK_FRAGMENT,
     true,
   );
-  return { target, rowsTarget, rows, overlay, edgeParams, valleyParams, camera: new THREE.Camera() };
+  return { target, rowsTarget, rows, overlay, edgeParams, creaseParams, camera: new THREE.Camera() };
 }
 
 // A scene of one screen-filling quad drawn by `fragmentShader` with `uniforms`.
@@ -603,10 +607,12 @@ function render() {
       edgePass.rowsTarget.setSize(px, px);
     }
     edgePass.edgeParams.value.x = Math.max(Math.round(px / 384), 1);
+    edgePass.edgeParams.value.y = shared.edgeLines.value.x;
+    edgePass.edgeParams.value.z = shared.edgeLines.value.y;
     edgePass.edgeParams.value.w = silhouetteByEdges ? outlineWidth : 0;
-    const valley = shared.valley.value;
+    const creases = shared.creases.value;
     const fov = THREE.MathUtils.degToRad(camera.fov);
-    edgePass.valleyParams.value.set(valley.x, Math.max(Math.round(px / valley.y), 2), valley.z, 2 * Math.tan(fov / 2));
+    edgePass.creaseParams.value.set(creases.x, Math.max(Math.round(px / creases.y), 2), creases.z, 2 * Math.tan(fov / 2));
     for (const f of faceMeshes) {
       f.mesh.material = f.edges;
       f.outline.visible = false;

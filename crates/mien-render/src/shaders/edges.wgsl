@@ -11,14 +11,14 @@
 struct EdgeParams {
     // rgb: ink (linear); a: unused
     ink: vec4<f32>,
-    // x: the line's reach in pixels; y: depth-jump threshold (relative); z: crease
+    // x: the line's reach in pixels; y: depth-jump threshold (relative); z: fold
     // threshold; w: the outline's width in pixels
     params: vec4<f32>,
-    // Valley lines: x: the curvature (1/m) where a line starts (it is full at
+    // Crease lines: x: the curvature (1/m) where a line starts (it is full at
     // twice that); y: the baseline in pixels the curvature is measured over; z:
     // the line's darkness; w: 2 tan(fov_y / 2), so that a pixel at distance z
     // spans z × w / height on the surface
-    valley: vec4<f32>,
+    creases: vec4<f32>,
 };
 
 @group(0) @binding(0) var colour_in: texture_2d<f32>;
@@ -57,8 +57,8 @@ fn edge_at(centre: vec4<f32>, at: vec2<i32>, size: vec2<i32>) -> f32 {
     let near = max(min(centre.z, other.z), 1e-6);
     let depth_jump = abs(other.z - centre.z) / near;
     ink = max(ink, smoothstep(edge_params.params.y, edge_params.params.y * 2.0, depth_jump));
-    let crease = length(other.xy - centre.xy);
-    ink = max(ink, 0.8 * smoothstep(edge_params.params.z, edge_params.params.z * 1.5, crease));
+    let fold = length(other.xy - centre.xy);
+    ink = max(ink, 0.8 * smoothstep(edge_params.params.z, edge_params.params.z * 1.5, fold));
     return ink;
 }
 
@@ -100,20 +100,20 @@ fn fs_edges(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, 0), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(0, r), size));
     ink = max(ink, edge_at(centre, p + vec2<i32>(r, r), size) * 0.7);
-    ink = max(ink, valley_line(p, size));
+    ink = max(ink, crease_line(p, size));
     return vec4<f32>(mix(colour.rgb, edge_params.ink.rgb, ink), 1.0);
 }
 
-// A valley line's ink at `p`: a line as wide as the other edge lines (and half a
+// A crease line's ink at `p`: a line as wide as the other edge lines (and half a
 // pixel, so that at one pixel it reads as strongly as they do) down the valley's
 // bottom, where the crease's depth across the row (or the column) peaks,
 // placed to a fraction of a pixel between the peak and its neighbours, so its
 // edges are smooth.
-fn valley_line(p: vec2<i32>, size: vec2<i32>) -> f32 {
+fn crease_line(p: vec2<i32>, size: vec2<i32>) -> f32 {
     let width = edge_params.params.x + 0.5;
-    let across_row = valley_cover(depths_along(p, size, vec2<i32>(1, 0)), width);
-    let across_column = valley_cover(depths_along(p, size, vec2<i32>(0, 1)), width);
-    return edge_params.valley.z * max(across_row, across_column);
+    let across_row = crease_cover(depths_along(p, size, vec2<i32>(1, 0)), width);
+    let across_column = crease_cover(depths_along(p, size, vec2<i32>(0, 1)), width);
+    return edge_params.creases.z * max(across_row, across_column);
 }
 
 // The crease's depth at the five pixels from p - 2d to p + 2d: across the row (the
@@ -132,7 +132,7 @@ fn depths_along(p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) -> array<f32, 5> {
 // neighbour (found to a fraction of a pixel by a parabola through the peak and
 // its two neighbours), times the line's strength there (the depths are shares of
 // 4 × the threshold: a line starts at 0.25 and is full at 0.5).
-fn valley_cover(depths: array<f32, 5>, width: f32) -> f32 {
+fn crease_cover(depths: array<f32, 5>, width: f32) -> f32 {
     var cover = 0.0;
     for (var j = 1; j <= 3; j = j + 1) {
         let l = depths[j - 1];
@@ -161,8 +161,8 @@ fn rows_at(q: vec2<i32>, size: vec2<i32>) -> vec4<f32> {
 // nose meets the cheek, the eyes' sockets) are no creases, nor is a slope the
 // expression merely tilts. As a share of 4 × the threshold; 0 on a convex surface
 // and where the baseline crosses a material change, the background or a depth jump.
-fn valley_depth(centre: vec4<f32>, p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) -> f32 {
-    let k = i32(edge_params.valley.y);
+fn crease_depth(centre: vec4<f32>, p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) -> f32 {
+    let k = i32(edge_params.creases.y);
     let last = size - vec2<i32>(1, 1);
     let pa = clamp(p - d * k, vec2<i32>(0, 0), last);
     let pb = clamp(p + d * k, vec2<i32>(0, 0), last);
@@ -175,9 +175,9 @@ fn valley_depth(centre: vec4<f32>, p: vec2<i32>, size: vec2<i32>, d: vec2<i32>) 
     let along = vec2<f32>(f32(d.x), -f32(d.y));
     let turn = dot(a.xy - b.xy, along);
     let turned = dot(textureLoad(creases_in, pa, 0).xy - textureLoad(creases_in, pb, 0).xy, along);
-    // A pixel at distance z spans z × valley.w / height on the surface.
-    let span = f32(2 * k) * near * edge_params.valley.w / f32(size.y);
-    let depth = min(turn, turned) / span / (4.0 * edge_params.valley.x);
+    // A pixel at distance z spans z × creases.w / height on the surface.
+    let span = f32(2 * k) * near * edge_params.creases.w / f32(size.y);
+    let depth = min(turn, turned) / span / (4.0 * edge_params.creases.x);
     return select(0.0, clamp(depth, 0.0, 1.0), one_surface);
 }
 
@@ -191,7 +191,7 @@ fn outline_reach() -> i32 {
 // along the row is surface (r: 1) or one is background (0), and how far the
 // nearest surface along the row is (g: in units of outline_reach() + 1; 1 where
 // none is within reach); and how deep in a valley across the row (b) and the
-// column (a) the pixel lies, for the valley lines.
+// column (a) the pixel lies, for the crease lines.
 @fragment
 fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     let size = vec2<i32>(textureDimensions(edges_in));
@@ -211,7 +211,7 @@ fn fs_rows(@builtin(position) position: vec4<f32>) -> @location(0) vec4<f32> {
     return vec4<f32>(
         surface,
         nearest / f32(outline + 1),
-        valley_depth(centre, p, size, vec2<i32>(1, 0)),
-        valley_depth(centre, p, size, vec2<i32>(0, 1)),
+        crease_depth(centre, p, size, vec2<i32>(1, 0)),
+        crease_depth(centre, p, size, vec2<i32>(0, 1)),
     );
 }
