@@ -3,7 +3,7 @@
 
 mod support;
 
-use support::{mien, root, scratch, validator_errors};
+use support::{mien, mien_ok, root, scratch, validator_errors};
 
 use std::path::{Path, PathBuf};
 
@@ -242,7 +242,7 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
     assert_eq!(refused.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&refused.stderr).contains("--map"));
     let mapped = dir.join("mapped");
-    let out = mien(&[
+    mien_ok(&[
         "bake",
         &greeting,
         "--face",
@@ -252,11 +252,6 @@ fn every_character_bakes_and_rig_maps_drive_any_face() {
         "--out",
         &mapped.display().to_string(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     let weights = baked_weights(&mapped.join("animation.glb"));
     assert!(
         weights.chunks(2).any(|w| w[0] > 0.2),
@@ -371,7 +366,7 @@ fn a_viseme_face_shows_the_expressions_jaw_through_its_other_shapes() {
     let baked = |timeline: &Path, out: &str| -> Vec<Vec<f32>> {
         let out_dir = dir.join(out);
         let path = timeline.display().to_string();
-        let run = mien(&[
+        mien_ok(&[
             "bake",
             &path,
             "--face",
@@ -379,11 +374,6 @@ fn a_viseme_face_shows_the_expressions_jaw_through_its_other_shapes() {
             "--out",
             &out_dir.display().to_string(),
         ]);
-        assert!(
-            run.status.success(),
-            "{}",
-            String::from_utf8_lossy(&run.stderr)
-        );
         let weights = baked_weights(&out_dir.join("animation.glb"));
         weights.chunks(names.len()).map(<[f32]>::to_vec).collect()
     };

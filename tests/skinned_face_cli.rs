@@ -7,7 +7,7 @@ mod support;
 
 use mien_rig::BufferWriter;
 use serde_json::{Value, json};
-use support::{mien, root, scratch};
+use support::{mien_ok, root, scratch};
 
 /// A 4×4 matrix, column-major, in f64.
 type Matrix = [[f64; 4]; 4];
@@ -158,7 +158,7 @@ fn render(name: &str, face: &std::path::Path) -> mien_render::Image {
     )
     .unwrap();
     let out_dir = dir.join("out");
-    let out = mien(&[
+    mien_ok(&[
         "render",
         &timeline.display().to_string(),
         "--face",
@@ -168,11 +168,6 @@ fn render(name: &str, face: &std::path::Path) -> mien_render::Image {
         "--out",
         &out_dir.display().to_string(),
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     mien_render::Image::from_png(&std::fs::read(out_dir.join("frames/000010.png")).unwrap())
         .unwrap()
 }

@@ -14,6 +14,14 @@ pub fn mien(args: &[&str]) -> Output {
         .expect("the mien binary runs")
 }
 
+/// Runs the mien binary with `args` and asserts that it succeeds (its stderr is the
+/// failure's message).
+pub fn mien_ok(args: &[&str]) -> Output {
+    let out = mien(args);
+    assert!(out.status.success(), "{}", stderr(&out));
+    out
+}
+
 /// The repository's root folder.
 pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

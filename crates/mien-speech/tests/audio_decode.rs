@@ -61,6 +61,13 @@ fn rms(x: &[f32]) -> f64 {
 }
 
 /// Crossings of zero from below, per second: about 440 for the test tone.
+/// Asserts that `x` (at `rate`) is the fixtures' 440 Hz tone at RMS `level`.
+fn assert_tone(x: &[f32], rate: u32, level: f64, what: &str) {
+    assert!((rms(x) - level).abs() < 0.004, "{what}: RMS {}", rms(x));
+    let hz = rising_crossings_per_s(x, rate);
+    assert!((hz - 440.0).abs() < 10.0, "{what}: {hz} Hz");
+}
+
 fn rising_crossings_per_s(x: &[f32], rate: u32) -> f64 {
     let n = x.windows(2).filter(|w| w[0] < 0.0 && w[1] >= 0.0).count();
     n as f64 * f64::from(rate) / x.len() as f64
@@ -106,14 +113,13 @@ fn mp3_fixture() {
         "{}",
         audio.duration_s()
     );
-    let middle = &audio.samples[2000..9000];
     // ffmpeg's sine source has amplitude 1/8; at volume 0.5: 1/16, RMS 0.0442.
-    assert!(
-        (rms(middle) - 0.0625 / 2f64.sqrt()).abs() < 0.004,
-        "{}",
-        rms(middle)
+    assert_tone(
+        &audio.samples[2000..9000],
+        22_050,
+        0.0625 / 2f64.sqrt(),
+        "mp3",
     );
-    assert!((rising_crossings_per_s(middle, 22_050) - 440.0).abs() < 10.0);
 }
 
 #[test]
@@ -126,15 +132,9 @@ fn ogg_vorbis_fixture_mixes_stereo() {
         "{}",
         audio.duration_s()
     );
-    let middle = &audio.samples[4000..18000];
     // ffmpeg's mono-to-stereo upmix puts the 1/16 tone in both channels at -3 dB
     // (RMS 0.0313); the mix of two equal channels keeps it.
-    assert!(
-        (rms(middle) - 0.0625 / 2.0).abs() < 0.004,
-        "{}",
-        rms(middle)
-    );
-    assert!((rising_crossings_per_s(middle, 44_100) - 440.0).abs() < 10.0);
+    assert_tone(&audio.samples[4000..18000], 44_100, 0.0625 / 2.0, "ogg");
 }
 
 #[test]
@@ -177,13 +177,12 @@ fn m4a_fixtures_present_what_the_file_says() {
             (4405..=4420).contains(&at),
             "{name}: the tone starts at frame {at}"
         );
-        let middle = &audio.samples[6000..20000];
-        assert!(
-            (rms(middle) - 0.0625 / 2f64.sqrt()).abs() < 0.004,
-            "{name}: {}",
-            rms(middle)
+        assert_tone(
+            &audio.samples[6000..20000],
+            44_100,
+            0.0625 / 2f64.sqrt(),
+            name,
         );
-        assert!((rising_crossings_per_s(middle, 44_100) - 440.0).abs() < 10.0);
     }
 }
 

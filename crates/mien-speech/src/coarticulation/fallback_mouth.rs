@@ -43,20 +43,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_shut_jaw_is_zero_not_negative_zero() {
-        let params = CoarticulationParams::builtin();
-        let mut frame = Frame::NEUTRAL;
-        let silent = FallbackFrame {
-            jaw_open: 0.0,
-            lip_open: 0.0,
-            viseme: Viseme::Sil,
-        };
-        fallback_mouth(&silent, &params, &mut frame);
-        assert!(frame[Channel::OpenCloseJaw].is_sign_positive());
-        assert_eq!(format!("{}", frame[Channel::OpenCloseJaw]), "0");
-    }
-
-    #[test]
     fn silence_rests_and_vowels_open() {
         let p = CoarticulationParams::builtin();
         let mut f = Frame::NEUTRAL;
@@ -67,6 +53,9 @@ mod tests {
         };
         fallback_mouth(&silent, &p, &mut f);
         assert_eq!(f.channels, Frame::NEUTRAL.channels);
+        // A shut jaw is 0, not -0 (which CSV and JSON print as "-0").
+        assert!(f[Channel::OpenCloseJaw].is_sign_positive());
+        assert_eq!(format!("{}", f[Channel::OpenCloseJaw]), "0");
         assert_eq!(f.viseme(Viseme::Sil), 1.0);
         let vowel = FallbackFrame {
             jaw_open: 0.8,
