@@ -32,11 +32,14 @@ mod envelope;
 mod fallback;
 mod features;
 mod frames;
+mod gate;
+mod lip_closures;
 mod lpc;
 mod mp4_edit;
 mod params;
 mod smoothing;
 mod viterbi;
+mod vowel_classes;
 
 #[cfg(test)]
 mod test_noise;

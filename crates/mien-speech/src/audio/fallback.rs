@@ -28,9 +28,12 @@ use crate::{Cue, CueTrack, SymbolSet};
 
 use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS, measure_frames};
 use super::frames::{check_input, frame_count, frame_time_s};
+use super::gate::{Gate, levels_of, noise_floor, reference_level, refine_runs};
+use super::lip_closures::{ClipFrames, mark_lip_closures};
 use super::params::{AudioFallbackParams, Shape};
 use super::smoothing::{AttackRelease, percentile};
 use super::viterbi::best_path;
+use super::vowel_classes::{CLASSES, class_costs, f1_range, f2_range, is_fricative, speaker_shift};
 use super::{AnalysisError, DecodedAudio};
 
 /// The note to show when a clip's mouth motion comes from this fallback.
@@ -102,304 +105,6 @@ impl FallbackTrack {
     }
 }
 
-/// The noise gate's state machine. Besides the levels, it shuts fast when the level
-/// falls far below its recent peak (the end of a word, even in a reverberant room), and
-/// then opens again only on a new onset: a rise above the lowest level since it shut.
-struct Gate {
-    open_db: f64,
-    close_db: f64,
-    floor_dbfs: f64,
-    hold_frames: usize,
-    release_drop_db: f64,
-    peak_decay_db: f64,
-    reopen_rise_db: f64,
-    open: bool,
-    below_for: usize,
-    peak: f64,
-    trough: f64,
-}
-
-impl Gate {
-    fn step(&mut self, level: f64) -> bool {
-        if level <= self.floor_dbfs {
-            self.open = false;
-            self.trough = level;
-        } else if !self.open {
-            self.trough = self.trough.min(level);
-            self.open = level > self.open_db && level >= self.trough + self.reopen_rise_db;
-            self.below_for = 0;
-            self.peak = level;
-        } else {
-            self.peak = level.max(self.peak - self.peak_decay_db);
-            if level < self.peak - self.release_drop_db {
-                self.open = false;
-                self.trough = level;
-            } else if level < self.close_db {
-                self.below_for += 1;
-                if self.below_for > self.hold_frames {
-                    self.open = false;
-                    self.trough = level;
-                }
-            } else {
-                self.below_for = 0;
-            }
-        }
-        self.open
-    }
-}
-
-/// The classes the Viterbi pass chooses among for a speaking frame: the mid-open
-/// default and the four vowel shapes that differ from it.
-const CLASSES: [Viseme; 5] = [Viseme::Ih, Viseme::E, Viseme::Aa, Viseme::Oh, Viseme::Ou];
-
-/// Hz to Bark (Traunmüller 1990).
-fn bark(hz: f64) -> f64 {
-    26.81 * hz / (1960.0 + hz) - 0.53
-}
-
-/// Whether a frame sounds like a fricative.
-fn is_fricative(f: &FrameFeatures, c: &super::params::Classify) -> bool {
-    f.band_share[2] > c.fricative_high_share.0
-        || f.zero_crossings_per_s > c.fricative_zero_crossings_per_s.0
-}
-
-/// The speaker's formant shift in Bark: the expected median minus the clip's median
-/// over its strong voiced frames, each clamped to the allowed range.
-fn speaker_shift(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    reference: f64,
-    c: &super::params::Classify,
-) -> (f64, f64) {
-    let max = c.max_speaker_shift_bark.0;
-    if max <= 0.0 {
-        return (0.0, 0.0);
-    }
-    let (mut b1, mut b2) = (Vec::new(), Vec::new());
-    for (f, _) in features.iter().zip(speaking).filter(|(_, s)| **s) {
-        if let Some((f1, f2)) = f.formants
-            && reference - f.level_dbfs <= c.vowel_below_reference_db.0
-            && !is_fricative(f, c)
-        {
-            b1.push(bark(f1));
-            b2.push(bark(f2));
-        }
-    }
-    match (percentile(&b1, 0.5), percentile(&b2, 0.5)) {
-        (Some(m1), Some(m2)) => (
-            (bark(c.speaker_median_hz.0) - m1).clamp(-max, max),
-            (bark(c.speaker_median_hz.1) - m2).clamp(-max, max),
-        ),
-        _ => (0.0, 0.0),
-    }
-}
-
-/// The clip's own F1 range in Bark: the `open_f1_percentiles` of the F1 of its strong
-/// voiced frames (`None` when it has none, or when the open vowel does not use it).
-fn f1_range(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    reference: f64,
-    c: &super::params::Classify,
-) -> Option<(f64, f64)> {
-    if c.open_rel_cost == 0.0 && c.open_low_cost == 0.0 {
-        return None;
-    }
-    speaker_range(features, speaking, reference, c, |(f1, _)| f1)
-}
-
-/// The same for F2, for the front mid vowel (`None` when it does not use it).
-fn f2_range(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    reference: f64,
-    c: &super::params::Classify,
-) -> Option<(f64, f64)> {
-    if c.front_low_cost == 0.0 {
-        return None;
-    }
-    speaker_range(features, speaking, reference, c, |(_, f2)| f2)
-}
-
-/// The `open_f1_percentiles` in Bark of one formant (`pick`) over the clip's strong
-/// voiced frames.
-fn speaker_range(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    reference: f64,
-    c: &super::params::Classify,
-    pick: impl Fn((f64, f64)) -> f64,
-) -> Option<(f64, f64)> {
-    let b: Vec<f64> = features
-        .iter()
-        .zip(speaking)
-        .filter(|(f, s)| {
-            **s && reference - f.level_dbfs <= c.vowel_below_reference_db.0 && !is_fricative(f, c)
-        })
-        .filter_map(|(f, _)| f.formants.map(|p| bark(pick(p))))
-        .collect();
-    Some((
-        percentile(&b, c.open_f1_percentiles.0)?,
-        percentile(&b, c.open_f1_percentiles.1)?,
-    ))
-}
-
-/// The gate's open runs, refined with what an offline analysis can see: runs that never
-/// rise clearly above the open level are noise (shut), onsets move earlier over a rising
-/// level just under the open level, and a run's quiet tail is shut.
-fn refine_runs(
-    speaking: &mut [bool],
-    levels: &[f64],
-    open_db: f64,
-    g: &super::params::Gate,
-    fps: f64,
-) {
-    let n = speaking.len();
-    let lead = (g.onset_lead_s.0 * fps).round() as usize;
-    let mut runs = Vec::new();
-    let mut i = 0;
-    while i < n {
-        if !speaking[i] {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && speaking[i] {
-            i += 1;
-        }
-        runs.push((start, i));
-    }
-    for (start, end) in runs {
-        let peak = levels[start..end]
-            .iter()
-            .copied()
-            .fold(SILENCE_DBFS, f64::max);
-        if g.min_peak_above_open_db.0 > 0.0 && peak < open_db + g.min_peak_above_open_db.0 {
-            speaking[start..end].iter_mut().for_each(|s| *s = false);
-            continue;
-        }
-        if g.offset_trim_db.0 > 0.0 {
-            let mut e = end;
-            while e > start + 1
-                && levels[e - 1] < peak - g.offset_trim_db.0
-                && levels[e - 1] < open_db + g.offset_trim_db.0
-            {
-                e -= 1;
-                speaking[e] = false;
-            }
-        }
-        let mut s = start;
-        while s > 0
-            && start - s < lead
-            && !speaking[s - 1]
-            && levels[s - 1] > open_db - g.onset_lead_db.0
-            && levels[s - 1] <= levels[s]
-        {
-            s -= 1;
-            speaking[s] = true;
-        }
-    }
-}
-
-/// Each class's cost on one speaking frame (see [`super::params::Classify`]).
-fn class_costs(
-    f: &FrameFeatures,
-    below_reference_db: f64,
-    below_local_db: f64,
-    shift: (f64, f64),
-    open: Option<(f64, f64)>,
-    front: Option<(f64, f64)>,
-    c: &super::params::Classify,
-) -> [f64; 5] {
-    let default = c.default_cost.0;
-    let Some((f1, f2)) = f.formants else {
-        return [
-            default,
-            f64::MAX / 4.0,
-            f64::MAX / 4.0,
-            f64::MAX / 4.0,
-            f64::MAX / 4.0,
-        ];
-    };
-    let (b1, b2) = (bark(f1) + shift.0, bark(f2) + shift.1);
-    let penalty = c.weak_cost_per_db.0
-        * (below_reference_db - c.vowel_below_reference_db.0).max(0.0)
-        + if is_fricative(f, c) {
-            c.fricative_cost.0
-        } else {
-            0.0
-        };
-    let cost = |(p1, p2): (f64, f64)| {
-        let d1 = b1 - bark(p1);
-        let d2 = c.f2_weight.0 * (b2 - bark(p2));
-        c.cost_per_bark.0 * (d1 * d1 + d2 * d2).sqrt() + penalty
-    };
-    let extra = &c.vowel_extra_cost;
-    let open_extra = open.map_or(0.0, |(lo, hi)| {
-        let r = if hi > lo {
-            (bark(f1) - lo) / (hi - lo)
-        } else {
-            0.5
-        };
-        let bonus = if below_local_db <= c.open_below_local_db.0 {
-            c.open_rel_cost * (r - c.open_rel_f1).max(0.0)
-        } else {
-            0.0
-        };
-        c.open_low_cost * (c.open_low_f1 - r).max(0.0) - bonus
-    }) + c.open_local_cost_per_db.0
-        * (below_local_db - c.open_below_local_db.0).max(0.0);
-    let front_extra = front.map_or(0.0, |(lo, hi)| {
-        let r = if hi > lo {
-            (bark(f2) - lo) / (hi - lo)
-        } else {
-            0.5
-        };
-        c.front_low_cost * (c.front_low_f2 - r).max(0.0)
-    }) + c.front_local_cost_per_db.0
-        * (below_local_db - c.open_below_local_db.0).max(0.0);
-    [
-        default,
-        cost(c.e_hz) + extra.E + front_extra,
-        cost(c.aa_hz) + extra.aa + open_extra,
-        cost(c.oh_hz) + extra.oh,
-        cost(c.ou_hz) + extra.ou,
-    ]
-}
-
-/// The F2 (Hz) of the nearest frame with formants to `i`, looking `dir` (±1) at most
-/// `reach` frames, among speaking frames.
-fn f2_near(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    i: usize,
-    dir: i64,
-    reach: usize,
-) -> Option<f64> {
-    (0..=reach as i64)
-        .map(|k| i as i64 + dir * k)
-        .take_while(|&j| j >= 0 && (j as usize) < features.len() && speaking[j as usize])
-        .find_map(|j| features[j as usize].formants.map(|(_, f2)| f2))
-}
-
-/// How far F2 falls over `reach` frames toward frame `edge` from the side `dir`
-/// points to (the frame `edge + dir · reach` and beyond is farther away), in Hz.
-fn f2_fall(
-    features: &[FrameFeatures],
-    speaking: &[bool],
-    edge: usize,
-    dir: i64,
-    reach: usize,
-) -> Option<f64> {
-    let near = f2_near(features, speaking, edge, dir, reach / 2)?;
-    let far_i = edge as i64 + dir * reach as i64;
-    if far_i < 0 || far_i as usize >= features.len() {
-        return None;
-    }
-    let far = f2_near(features, speaking, far_i as usize, -dir, reach / 2)?;
-    Some(far - near)
-}
-
 /// The shape of an open class (closed classes have none).
 fn shape(v: Viseme, p: &AudioFallbackParams) -> Option<Shape> {
     let s = &p.shapes;
@@ -413,17 +118,6 @@ fn shape(v: Viseme, p: &AudioFallbackParams) -> Option<Shape> {
         Viseme::Nn | Viseme::DD => Some(s.nn),
         _ => None,
     }
-}
-
-/// The clip's reference level: the gate's `reference_percentile` of its audible
-/// frames' `levels` (`None` when none is audible).
-fn reference_level(levels: &[f64], g: &super::params::Gate) -> Option<f64> {
-    let audible: Vec<f64> = levels
-        .iter()
-        .copied()
-        .filter(|&l| l > SILENCE_DBFS && l > g.floor_dbfs)
-        .collect();
-    percentile(&audible, g.reference_percentile.0)
 }
 
 /// Frames `0..n` of `audio` at `fps` measured; in a noisy room (the reference less than
@@ -457,20 +151,6 @@ fn measured(
         Some(spectrum) => measure_frames(audio, params, n, fps, Some((&spectrum, &params.denoise))),
         None => features,
     }
-}
-
-/// Every frame's level.
-fn levels_of(features: &[FrameFeatures]) -> Vec<f64> {
-    features.iter().map(|f| f.level_dbfs).collect()
-}
-
-/// The noise floor over every frame's `levels` (digital silence is no noise); one
-/// too close to the reference is no floor but the speech itself (a clip without
-/// pauses), and [`SILENCE_DBFS`] is returned.
-fn noise_floor(levels: &[f64], g: &super::params::Gate, reference: f64) -> f64 {
-    percentile(levels, g.noise_percentile.0)
-        .filter(|&l| l < reference - g.noise_within_db.0)
-        .unwrap_or(SILENCE_DBFS)
 }
 
 /// Runs the fallback on `audio` at `fps` with `params`.
@@ -515,29 +195,21 @@ pub fn analyse_fallback(
     };
     let open_db = speech_level(g.above_noise_share.0);
     let hysteresis = g.close_below_reference_db.0 - g.open_below_reference_db.0;
-    let mut gate = Gate {
+    let mut gate = Gate::new(
+        g,
         open_db,
-        close_db: (reference - g.close_below_reference_db.0).max(open_db - hysteresis),
-        floor_dbfs: g.floor_dbfs,
-        hold_frames: frames_of(g.hold_s.0),
-        release_drop_db: g.release_drop_db.0,
-        peak_decay_db: g.peak_decay_db_per_s.0 / fps,
-        reopen_rise_db: g.reopen_rise_db.0,
-        open: false,
-        below_for: 0,
-        peak: SILENCE_DBFS,
-        trough: SILENCE_DBFS,
-    };
-    let gate_level = gate.open_db;
+        (reference - g.close_below_reference_db.0).max(open_db - hysteresis),
+        fps,
+    );
     let range = params.opening.range_db.0;
     let mut speaking: Vec<bool> = features.iter().map(|f| gate.step(f.level_dbfs)).collect();
-    refine_runs(&mut speaking, &all_levels, gate_level, g, fps);
+    refine_runs(&mut speaking, &all_levels, open_db, g, fps);
     let openings: Vec<f64> = features
         .iter()
         .zip(&speaking)
         .map(|(f, &s)| {
             if s {
-                ((f.level_dbfs - gate_level) / range).clamp(0.0, 1.0)
+                ((f.level_dbfs - open_db) / range).clamp(0.0, 1.0)
             } else {
                 0.0
             }
@@ -569,176 +241,26 @@ pub fn analyse_fallback(
         }
     }
 
-    // What each frame was before the closure detector (a closure trimmed away
-    // returns to it).
-    let before_closures = decided.clone();
-    // Lip closures: dips (or gaps) with F2 falling into them.
-    let cl = &params.closures;
-    let context = frames_of(cl.context_s.0).max(1);
-    let max_len = frames_of(cl.max_s.0).max(1);
+    // Lip closures: murmurs, and dips or gaps with F2 falling into them.
     let levels: Vec<f64> = features
         .iter()
         .zip(&speaking)
         .map(|(f, &s)| if s { f.level_dbfs } else { SILENCE_DBFS })
         .collect();
-    // The closures' own view of speech: the gate's open frames, less those under the
-    // closures' gap level (a stop's silence the gate, set low for weak sounds, spans).
-    let gap_db = speech_level(cl.gap_above_noise_share.0);
-    let sounding: Vec<bool> = levels.iter().map(|&l| l >= gap_db).collect();
-    let closure_levels: Vec<f64> = levels
-        .iter()
-        .zip(&sounding)
-        .map(|(&l, &s)| if s { l } else { SILENCE_DBFS })
-        .collect();
-    let in_dip: Vec<bool> = (0..n)
-        .map(|i| {
-            let (lo, hi) = (i.saturating_sub(context), (i + context + 1).min(n));
-            let peak = closure_levels[lo..hi]
-                .iter()
-                .copied()
-                .fold(SILENCE_DBFS, f64::max);
-            closure_levels[i] < peak - cl.dip_db.0
-        })
-        .collect();
-    let mut i = 0;
-    while i < n {
-        if !in_dip[i] {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && in_dip[i] {
-            i += 1;
-        }
-        let end = i;
-        let left = start > 0 && sounding[start - 1];
-        let right = end < n && sounding[end];
-        let len = end - start;
-        let (from, to) = if left && right {
-            if len > max_len {
-                continue;
-            }
-            (start, end)
-        } else if left || right {
-            // The start or end of speech: a short closure just outside it.
-            let edge = frames_of(cl.edge_s.0);
-            if edge == 0 || sounding[start..end].iter().any(|&s| s) {
-                continue;
-            }
-            if right {
-                (end.saturating_sub(edge).max(start), end)
-            } else {
-                (start, (start + edge).min(end))
-            }
-        } else {
-            continue;
-        };
-        let falls: Vec<f64> = [
-            left.then(|| f2_fall(&features, &speaking, start - 1, -1, context))
-                .flatten(),
-            right
-                .then(|| f2_fall(&features, &speaking, end, 1, context))
-                .flatten(),
-        ]
-        .into_iter()
-        .flatten()
-        .collect();
-        // A dip the gate stayed open through needs F2 to fall into it; a gap (or the
-        // edge of speech) needs gap_f2_fall_hz.
-        let needed = if sounding[start..end].iter().all(|&s| s) {
-            cl.f2_fall_hz
-        } else {
-            cl.gap_f2_fall_hz
-        };
-        // A stretch that hisses is a fricative the gate or the dip took in, not the
-        // silence of closed lips.
-        let hissing = features[start..end]
-            .iter()
-            .filter(|f| {
-                f.level_dbfs > noise + cl.hiss_above_noise_db.0 && is_fricative(f, &params.classify)
-            })
-            .count();
-        if hissing as f64 > cl.max_hissing_share.0 * len as f64 {
-            continue;
-        }
-        if !falls.is_empty() && falls.iter().sum::<f64>() / falls.len() as f64 >= needed {
-            decided[from..to]
-                .iter_mut()
-                .for_each(|d| *d = Some(Viseme::PP));
-        }
-    }
-
-    // Voiced lip closures: runs of nasal murmur with a low second resonance.
-    let murmur = |i: usize| {
-        speaking[i]
-            && features[i]
-                .formants
-                .is_some_and(|(f1, f2)| f1 < cl.murmur_max_f1_hz.0 && f2 < cl.murmur_max_f2_hz.0)
-            && reference - features[i].level_dbfs > cl.murmur_below_reference_db.0
-            && !is_fricative(&features[i], &params.classify)
+    let clip = ClipFrames {
+        features: &features,
+        speaking: &speaking,
+        levels: &levels,
+        reference,
+        noise,
+        fps,
     };
-    let murmur_min = frames_of(cl.murmur_min_s.0).max(1);
-    let mut i = 0;
-    while i < n {
-        if !murmur(i) {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && murmur(i) {
-            i += 1;
-        }
-        if i - start >= murmur_min {
-            decided[start..i]
-                .iter_mut()
-                .for_each(|d| *d = Some(Viseme::PP));
-        }
-    }
-    // A lip closure found spans the stop gap next to it (an m running into a p or b, a
-    // b's voice bar before its silence), up to the longest closure.
-    let extendable = |d: Option<Viseme>| d == Some(Viseme::DD);
-    let mut i = 0;
-    while i < n {
-        if decided[i] != Some(Viseme::PP) {
-            i += 1;
-            continue;
-        }
-        let mut start = i;
-        while i < n && decided[i] == Some(Viseme::PP) {
-            i += 1;
-        }
-        let mut end = i;
-        while start > 0 && end - start < max_len && extendable(decided[start - 1]) {
-            start -= 1;
-            decided[start] = Some(Viseme::PP);
-        }
-        while end < n && end - start < max_len && extendable(decided[end]) {
-            decided[end] = Some(Viseme::PP);
-            end += 1;
-        }
-        i = end;
-    }
-
-    // A closure is shown for at most show_max_s, at its middle: the evidence says that
-    // the lips close somewhere in it, not that they stay shut throughout.
-    let show_max = frames_of(cl.show_max_s.0).max(1);
-    let mut i = 0;
-    while i < n {
-        if decided[i] != Some(Viseme::PP) {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && decided[i] == Some(Viseme::PP) {
-            i += 1;
-        }
-        if i - start > show_max {
-            let keep = start + (i - start - show_max) / 2;
-            for k in (start..keep).chain(keep + show_max..i) {
-                decided[k] = before_closures[k];
-            }
-        }
-    }
+    mark_lip_closures(
+        &mut decided,
+        clip,
+        speech_level(params.closures.gap_above_noise_share.0),
+        params,
+    );
 
     // The remaining speaking frames: classes by Viterbi over each run.
     let c = &params.classify;
