@@ -269,8 +269,9 @@ const NOISY_FLOOR_EXACT: f64 = 55.0;
 /// Openness agreement on the human clips with noise today (63.1; 59.9 without), rounded
 /// down.
 const NOISY_FLOOR_OPENNESS: f64 = 63.0;
-/// P/b/m closed on the human clips with noise today (of 22; 17 without).
-const NOISY_FLOOR_BILABIALS: usize = 20;
+/// P/b/m closed on the human clips with noise today (21 of 22; 17 without the noise
+/// taken out, 20 before an edge closure could lie next to an onset's first frames).
+const NOISY_FLOOR_BILABIALS: usize = 21;
 
 /// Exact-shape agreement on the human clips today (66.4), rounded down.
 const HUMAN_FLOOR_EXACT: f64 = 66.0;
@@ -331,9 +332,11 @@ fn the_fallback_on_the_demo_voices() {
     assert!(total.bilabial_percent() >= FLOOR_BILABIAL, "{total:?}");
 }
 
-/// Exact-shape agreement of the fallback today, rounded down.
-const FLOOR_EXACT: f64 = 64.5;
+/// Exact-shape agreement of the fallback today (64.4), rounded down: 65.0 before an
+/// edge closure could lie next to an onset's first frames, which closes the lips on
+/// the 19th p/b/m and shows a few closures in silence (closed either way).
+const FLOOR_EXACT: f64 = 64.0;
 /// Openness agreement of the fallback today, rounded down.
 const FLOOR_OPENNESS: f64 = 82.0;
-/// Share of p/b/m the fallback closes today (18 of 19), rounded down.
-const FLOOR_BILABIAL: f64 = 94.0;
+/// Share of p/b/m the fallback closes today (19 of 19).
+const FLOOR_BILABIAL: f64 = 100.0;

@@ -512,6 +512,35 @@ mod tests {
     }
 
     #[test]
+    fn speech_that_starts_softly_still_has_its_lips_close_before_it() {
+        let rate = 16_000;
+        let track = |onset_s: f64| {
+            let audio = clip(vec![
+                vec![0.0; 6400],
+                // The first 20 ms of the word 16 dB under its vowel (a release, or a
+                // voice rising): speech already, yet inside the dip before the vowel.
+                vowel(rate, onset_s, 120.0, [750.0, 1200.0], 0.08),
+                vowel(rate, 0.4, 120.0, [750.0, 1200.0], 0.5),
+                vec![0.0; 6400],
+            ]);
+            analyse_fallback(&audio, 100.0, &AudioFallbackParams::builtin()).unwrap()
+        };
+        for onset_s in [0.0, 0.02] {
+            let t = track(onset_s);
+            // The speech starts at 0.40 s: a closure just before it, in the silence.
+            let closed: Vec<usize> = (30..42)
+                .filter(|&i| t.frames[i].viseme == Viseme::PP)
+                .collect();
+            assert!(
+                !closed.is_empty(),
+                "onset {onset_s} s: {:?}",
+                &t.frames[30..45]
+            );
+            assert!(closed.iter().all(|&i| i < 40), "in the silence: {closed:?}");
+        }
+    }
+
+    #[test]
     fn a_quiet_murmur_with_a_low_second_resonance_closes_the_lips() {
         let rate = 16_000;
         // The murmur spans 0.55 .. 0.63 s.

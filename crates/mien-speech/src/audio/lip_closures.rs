@@ -92,13 +92,27 @@ pub(super) fn mark_lip_closures(
         } else if left || right {
             // The start or end of speech: a short closure just outside it.
             let edge = frames_of(cl.edge_s.0);
-            if edge == 0 || sounding[start..end].iter().any(|&s| s) {
+            if edge == 0 {
                 continue;
             }
+            // The closure lies in the dip's silent part, next to the speech: the dip
+            // may end on the onset's first frames (a burst or a rising voice, already
+            // over the gap level) or begin on the last ones.
             if right {
-                (end.saturating_sub(edge).max(start), end)
+                let onset = (start..end).find(|&k| sounding[k]).unwrap_or(end);
+                if onset == start {
+                    continue;
+                }
+                (onset.saturating_sub(edge).max(start), onset)
             } else {
-                (start, (start + edge).min(end))
+                let offset = (start..end)
+                    .rev()
+                    .find(|&k| sounding[k])
+                    .map_or(start, |k| k + 1);
+                if offset == end {
+                    continue;
+                }
+                (offset, (offset + edge).min(end))
             }
         } else {
             continue;
