@@ -366,7 +366,7 @@ fn report_table(path: &Path, face: &Face, binding: &RigBinding) -> String {
     t
 }
 
-/// An input as JSON: `{"channel", "side"}` or `{"viseme"}`.
+/// An input as JSON: `{"channel", "side"}`, `{"viseme"}` or `{"derived": "lip_seal"}`.
 fn input_json(input: Input) -> Value {
     match input {
         Input::Channel(c, side) => json!({"channel": c.name(), "side": match side {
@@ -374,6 +374,7 @@ fn input_json(input: Input) -> Value {
             mien_rig::Side::Negative => "negative",
         }}),
         Input::Viseme(v) => json!({"viseme": v.name()}),
+        Input::LipSeal => json!({"derived": "lip_seal"}),
     }
 }
 

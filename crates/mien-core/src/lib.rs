@@ -59,7 +59,7 @@ pub use frame::Frame;
 pub use frame_count::{checked_frame_count, frame_count};
 pub use label::{Comparison, Label};
 pub use layer_mix::{DEFAULT_MIX_RON, LayerGains, MixMode, MixRules};
-pub use lip_aperture::{bottom_lip_to_close, lip_aperture};
+pub use lip_aperture::{bottom_lip_to_close, lip_aperture, lip_seal};
 pub use located_error::LocatedError;
 pub use membership::{Magnitude, MembershipError, MembershipSet, Shape, ShapeError};
 pub use quote::{escape_control, quote_token, seconds};

@@ -37,9 +37,60 @@ pub fn bottom_lip_to_close(frame: &Frame) -> f64 {
     others / BOTTOM_LIP_SHARE
 }
 
+/// How far the lips close over the jaw's opening, in shares of the jaw's full
+/// opening (0..1): the jaw's opening (`max(0, −OpenCloseJaw) / 100`) times the part
+/// of the lip gap it makes that the lips take back (the bottom lip's raise and the
+/// press, less the top lip's raise, by the weights of [`lip_aperture`]), clamped to
+/// 0..1 of it.
+///
+/// A face that shows lips meeting over an open jaw with a shape of its own reads it
+/// (ARKit's `mouthClose`, whose weight equal to `jawOpen` holds the lips together):
+/// 0.2 for lips sealed over a jaw open 20 % (`LipAperture` 0), 0 where the lips
+/// follow the jaw or open further.
+pub fn lip_seal(channels: &[f64; Channel::COUNT]) -> f64 {
+    let value = |c: Channel| channels[c.index()];
+    let jaw_open = (-value(Channel::OpenCloseJaw)).max(0.0);
+    let jaw_gap = JAW_SHARE * jaw_open;
+    if jaw_gap <= 0.0 {
+        return 0.0;
+    }
+    let closing = BOTTOM_LIP_SHARE * value(Channel::LowerRaiseBottomLip)
+        + PRESS_SHARE * value(Channel::PressLips).max(0.0)
+        - TOP_LIP_SHARE * value(Channel::LowerRaiseTopLip);
+    jaw_open / 100.0 * (closing / jaw_gap).clamp(0.0, 1.0)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_seal_is_the_jaw_opening_the_lips_take_back() {
+        let mut f = Frame::NEUTRAL;
+        assert_eq!(lip_seal(&f.channels), 0.0, "no jaw, nothing to seal");
+        f[Channel::OpenCloseJaw] = -20.0;
+        assert_eq!(lip_seal(&f.channels), 0.0, "the lips follow the jaw");
+        f[Channel::LowerRaiseTopLip] = 10.0;
+        f[Channel::LowerRaiseBottomLip] = -10.0;
+        assert_eq!(lip_seal(&f.channels), 0.0, "the lips open further");
+        f[Channel::LowerRaiseTopLip] = 0.0;
+        f[Channel::PressLips] = 30.0;
+        f[Channel::LowerRaiseBottomLip] = bottom_lip_to_close(&f);
+        assert_eq!(lip_aperture(&f), 0.0);
+        assert!(
+            (lip_seal(&f.channels) - 0.2).abs() < 1e-12,
+            "sealed over the whole 20 %"
+        );
+        f[Channel::LowerRaiseBottomLip] += 50.0;
+        assert!(
+            (lip_seal(&f.channels) - 0.2).abs() < 1e-12,
+            "never more than the jaw"
+        );
+        f[Channel::LowerRaiseBottomLip] = 15.0;
+        f[Channel::PressLips] = 0.0;
+        // A quarter of the 12 points of aperture the jaw makes taken back (3, by the lip).
+        assert!((lip_seal(&f.channels) - 0.05).abs() < 1e-12);
+    }
 
     #[test]
     fn neutral_is_closed_and_the_widest_is_100() {

@@ -92,7 +92,7 @@ fn classify(status: &TargetStatus) -> (Option<Part>, i32) {
                     side = -1;
                 }
             }
-            Input::Viseme(_) => part = part.or(Some(Part::Mouth)),
+            Input::Viseme(_) | Input::LipSeal => part = part.or(Some(Part::Mouth)),
         }
     }
     (part, side)

@@ -231,6 +231,42 @@ fn centroid_row(pixels: &[(u32, u32)]) -> f64 {
     pixels.iter().map(|(_, y)| f64::from(*y)).sum::<f64>() / pixels.len().max(1) as f64
 }
 
+/// Whether a pixel shows the teeth: bright and nearly grey (skin and lips are
+/// warm, the mouth's inside dark).
+fn is_tooth(p: [u8; 4]) -> bool {
+    let [r, g, b, _] = p.map(f32::from);
+    r.min(g).min(b) > 150.0 && r.max(g).max(b) - r.min(g).min(b) < 45.0
+}
+
+/// The tooth pixels of `image` in the lower half.
+fn tooth_pixels(image: &Image) -> usize {
+    (SIZE / 2..SIZE)
+        .flat_map(|y| (0..SIZE).map(move |x| (x, y)))
+        .filter(|&(x, y)| image.pixel(x, y).is_some_and(is_tooth))
+        .count()
+}
+
+#[test]
+fn lips_meet_at_a_p_b_m_said_over_an_open_jaw() {
+    // A smiling p, b or m as the coarticulation's closure makes it: the jaw open
+    // 20 %, the lips pressed, the bottom lip raised until LipAperture is 0.
+    let mut open = Frame::NEUTRAL;
+    open[Channel::OpenCloseJaw] = -20.0;
+    open[Channel::LowerRaiseMouthCornerLeft] = 47.0;
+    open[Channel::LowerRaiseMouthCornerRight] = 47.0;
+    let mut closed = open;
+    closed[Channel::PressLips] = 30.0;
+    closed[Channel::LowerRaiseBottomLip] = mien_core::bottom_lip_to_close(&closed);
+    assert_eq!(mien_core::lip_aperture(&closed), 0.0);
+    let teeth_open = tooth_pixels(&render(&open, Style::Realistic));
+    assert!(
+        teeth_open > 20,
+        "the open jaw shows the teeth ({teeth_open} pixels)"
+    );
+    let teeth_closed = tooth_pixels(&render(&closed, Style::Realistic));
+    assert_eq!(teeth_closed, 0, "the lips meet over the teeth");
+}
+
 #[test]
 fn left_smile_lifts_the_image_right_mouth_corner_only() {
     let neutral = render(&Frame::NEUTRAL, Style::Realistic);

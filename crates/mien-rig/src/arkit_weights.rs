@@ -145,8 +145,8 @@ mod tests {
     #[test]
     fn the_shipped_map_drives_the_shapes_it_has_channels_for() {
         let weights = ArkitWeights::shipped();
-        // 52 shapes, less the ten the map lists as without a channel.
-        assert_eq!(weights.driven(), 42);
+        // 52 shapes, less the nine the map lists as without a channel.
+        assert_eq!(weights.driven(), 43);
         let mut frame = Frame::NEUTRAL;
         frame[Channel::OpenCloseJaw] = -50.0;
         frame[Channel::LowerRaiseMouthCornerLeft] = 80.0;
@@ -159,6 +159,23 @@ mod tests {
         assert_eq!(at("mouthSmileRight"), 0.0);
         assert_eq!(at("eyeLookOutLeft"), 0.3);
         assert_eq!(EyeRotations::of(&frame).left, [0.3, 0.0, 0.0]);
+        assert_eq!(at("mouthClose"), 0.0, "the lips follow the jaw");
+    }
+
+    #[test]
+    fn lips_that_meet_over_an_open_jaw_hold_mouth_close_at_the_jaw_s_weight() {
+        // A p, b or m as the coarticulation's closure makes it: the jaw open 20 %, the
+        // lips pressed and the bottom lip raised until LipAperture is 0.
+        let mut frame = Frame::NEUTRAL;
+        frame[Channel::OpenCloseJaw] = -20.0;
+        frame[Channel::PressLips] = 30.0;
+        frame[Channel::LowerRaiseBottomLip] = mien_core::bottom_lip_to_close(&frame);
+        assert_eq!(mien_core::lip_aperture(&frame), 0.0);
+        let mut out = [0.0; 52];
+        ArkitWeights::shipped().weights(&frame, &mut out);
+        let at = |name: &str| out[ARKIT_SHAPES.iter().position(|s| *s == name).unwrap()];
+        assert!((at("jawOpen") - 0.2).abs() < 1e-6);
+        assert!((at("mouthClose") - at("jawOpen")).abs() < 1e-6);
     }
 
     #[test]

@@ -154,11 +154,13 @@ impl MapUse {
 
     /// The part of the frame an entry reading `input` reads.
     fn part(&self, input: Input) -> Part {
-        match input {
-            Input::Channel(channel, _) if self.expression_only.contains(channel.region()) => {
-                Part::Expression
-            }
-            _ => Part::Mixed,
+        if input
+            .region()
+            .is_some_and(|r| self.expression_only.contains(r))
+        {
+            Part::Expression
+        } else {
+            Part::Mixed
         }
     }
 
@@ -169,12 +171,10 @@ impl MapUse {
 
     /// Why an entry reading `input` rests, if it does.
     fn rests(&self, input: Input) -> Option<&str> {
-        let Input::Channel(channel, _) = input else {
-            return None;
-        };
+        let region = input.region()?;
         self.resting
             .iter()
-            .find(|(regions, _)| regions.contains(channel.region()))
+            .find(|(regions, _)| regions.contains(region))
             .map(|(_, why)| why.as_str())
     }
 }
@@ -687,7 +687,7 @@ impl RigBinding {
             .inputs()
             .filter_map(|i| match i {
                 Input::Channel(c, _) => Some(c),
-                Input::Viseme(_) => None,
+                Input::Viseme(_) | Input::LipSeal => None,
             })
             .collect();
         Channel::ALL
@@ -702,7 +702,7 @@ impl RigBinding {
             .inputs()
             .filter_map(|i| match i {
                 Input::Viseme(v) => Some(v),
-                Input::Channel(..) => None,
+                Input::Channel(..) | Input::LipSeal => None,
             })
             .collect();
         Viseme::ALL

@@ -10,7 +10,7 @@
 use std::collections::BTreeSet;
 use std::fmt;
 
-use mien_core::{Channel, LocatedError, Viseme, quote_token, ron_text};
+use mien_core::{Channel, LocatedError, Region, Viseme, quote_token, ron_text};
 use serde::Deserialize;
 use serde::de::{self, Deserializer};
 
@@ -53,6 +53,21 @@ pub enum Input {
     Channel(Channel, Side),
     /// A viseme's weight (0..1).
     Viseme(Viseme),
+    /// How far the lips close over the jaw's opening ([`mien_core::lip_seal`]): for a
+    /// shape that holds the lips together over an open jaw (ARKit's `mouthClose`).
+    LipSeal,
+}
+
+impl Input {
+    /// The face region the input moves: its channel's, the lips' for the lip seal,
+    /// none for a viseme (it moves the whole mouth).
+    pub fn region(self) -> Option<Region> {
+        match self {
+            Input::Channel(channel, _) => Some(channel.region()),
+            Input::LipSeal => Some(Region::Lips),
+            Input::Viseme(_) => None,
+        }
+    }
 }
 
 /// Which part of a frame's channel values an input reads.
@@ -87,6 +102,7 @@ impl Input {
             Input::Channel(channel, Side::Positive) => channels[channel.index()] / 100.0,
             Input::Channel(channel, Side::Negative) => -channels[channel.index()] / 100.0,
             Input::Viseme(viseme) => frame.visemes[viseme.index()],
+            Input::LipSeal => mien_core::lip_seal(channels),
         };
         if v.is_finite() { v.max(0.0) } else { 0.0 }
     }
@@ -97,6 +113,7 @@ impl fmt::Display for Input {
         match self {
             Input::Channel(channel, side) => write!(f, "{channel}{side}"),
             Input::Viseme(viseme) => write!(f, "viseme {viseme}"),
+            Input::LipSeal => f.write_str("the lip seal"),
         }
     }
 }
@@ -241,7 +258,17 @@ struct RawEntry {
     side: Option<Side>,
     #[serde(default)]
     viseme: Option<VisemeName>,
+    #[serde(default)]
+    derived: Option<Derived>,
     gain: Gain,
+}
+
+/// A value derived from several channels.
+#[derive(Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum Derived {
+    /// [`Input::LipSeal`].
+    LipSeal,
 }
 
 /// One entry, checked: a channel with a side, or a viseme.
@@ -252,6 +279,20 @@ impl<'de> Deserialize<'de> for Entry {
         let raw = RawEntry::deserialize(d)?;
         if raw.target.trim().is_empty() {
             return Err(de::Error::custom("an entry's `target` is empty"));
+        }
+        if let Some(Derived::LipSeal) = raw.derived {
+            if raw.channel.is_some() || raw.side.is_some() || raw.viseme.is_some() {
+                return Err(de::Error::custom(format!(
+                    "entry for `{}`: `derived` reads no `channel`, `side` or `viseme`",
+                    quote_token(&raw.target)
+                )));
+            }
+            return Ok(Entry(MapEntry {
+                target: raw.target,
+                aliases: raw.aliases,
+                input: Input::LipSeal,
+                gain: raw.gain.0,
+            }));
         }
         let input = match (raw.channel, raw.side, raw.viseme) {
             (Some(c), Some(side), None) => Input::Channel(c.0, side),
@@ -277,7 +318,7 @@ impl<'de> Deserialize<'de> for Entry {
             }
             (None, _, None) => {
                 return Err(de::Error::custom(format!(
-                    "entry for `{}`: give a `channel` (with a `side`) or a `viseme`",
+                    "entry for `{}`: give a `channel` (with a `side`), a `viseme` or `derived: lip_seal`",
                     quote_token(&raw.target)
                 )));
             }
@@ -375,6 +416,30 @@ mod tests {
             })
             .collect();
         assert_eq!(visemes.len(), Viseme::COUNT);
+    }
+
+    #[test]
+    fn an_entry_reads_the_lip_seal_alone() {
+        let map = |entry: &str| {
+            RigMap::from_ron(
+                "m.ron",
+                &format!("(version: 1, name: \"m\", entries: [{entry}])"),
+            )
+        };
+        let m = map(r#"(target: "mouthClose", derived: lip_seal, gain: 1.0)"#).unwrap();
+        assert_eq!(m.entries[0].input, Input::LipSeal);
+        let mut frame = mien_core::Frame::NEUTRAL;
+        frame[Channel::OpenCloseJaw] = -20.0;
+        frame[Channel::LowerRaiseBottomLip] = 60.0;
+        assert!((Input::LipSeal.read(&frame) - 0.2).abs() < 1e-12);
+        let both = map(r#"(target: "mouthClose", derived: lip_seal, channel: PressLips, side: positive, gain: 1.0)"#)
+            .unwrap_err()
+            .to_string();
+        assert!(both.contains("`derived` reads no `channel`"), "{both}");
+        let unknown = map(r#"(target: "mouthClose", derived: lip_gap, gain: 1.0)"#)
+            .unwrap_err()
+            .to_string();
+        assert!(unknown.contains("lip_seal"), "{unknown}");
     }
 
     #[test]

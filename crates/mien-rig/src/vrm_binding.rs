@@ -145,6 +145,7 @@ pub(crate) fn taken_regions<'a>(
         let regions = match drive.input {
             Input::Channel(c, _) => vec![c.region()],
             Input::Viseme(_) => vec![Region::Jaw, Region::Lips],
+            Input::LipSeal => vec![Region::Lips],
         };
         for region in regions {
             if !taken.iter().any(|(r, _)| *r == region) {
