@@ -265,6 +265,16 @@ fn lips_meet_at_a_p_b_m_said_over_an_open_jaw() {
     );
     let teeth_closed = tooth_pixels(&render(&closed, Style::Realistic));
     assert_eq!(teeth_closed, 0, "the lips meet over the teeth");
+    // The same before a rounded vowel: the lips pushed forward (ARKit's mouthFunnel,
+    // which parts them) and the corners drawn in.
+    let mut rounded = closed;
+    rounded[Channel::PushPullTopLip] = 47.0;
+    rounded[Channel::PushPullBottomLip] = 43.0;
+    rounded[Channel::StretchMouthCornerLeft] = -43.0;
+    rounded[Channel::StretchMouthCornerRight] = -43.0;
+    assert_eq!(mien_core::lip_aperture(&rounded), 0.0);
+    let teeth_rounded = tooth_pixels(&render(&rounded, Style::Realistic));
+    assert_eq!(teeth_rounded, 0, "rounded lips meet too");
 }
 
 #[test]
