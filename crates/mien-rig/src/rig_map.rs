@@ -58,18 +58,6 @@ pub enum Input {
     LipSeal,
 }
 
-impl Input {
-    /// The face region the input moves: its channel's, the lips' for the lip seal,
-    /// none for a viseme (it moves the whole mouth).
-    pub fn region(self) -> Option<Region> {
-        match self {
-            Input::Channel(channel, _) => Some(channel.region()),
-            Input::LipSeal => Some(Region::Lips),
-            Input::Viseme(_) => None,
-        }
-    }
-}
-
 /// Which part of a frame's channel values an input reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Default)]
 pub enum Part {
@@ -85,6 +73,16 @@ pub enum Part {
 }
 
 impl Input {
+    /// The face region the input moves: its channel's, the lips' for the lip seal,
+    /// none for a viseme (it moves the whole mouth).
+    pub fn region(self) -> Option<Region> {
+        match self {
+            Input::Channel(channel, _) => Some(channel.region()),
+            Input::LipSeal => Some(Region::Lips),
+            Input::Viseme(_) => None,
+        }
+    }
+
     /// The input's value in `frame`, 0..1 for in-range frames; 0 where the frame
     /// holds something that is not a finite number.
     pub fn read(self, frame: &mien_core::Frame) -> f64 {
@@ -271,7 +269,7 @@ enum Derived {
     LipSeal,
 }
 
-/// One entry, checked: a channel with a side, or a viseme.
+/// One entry, checked: a channel with a side, a viseme, or a derived value.
 struct Entry(MapEntry);
 
 impl<'de> Deserialize<'de> for Entry {
