@@ -142,9 +142,13 @@ impl Batch {
                     shown(root)
                 )));
             }
-            Ok(_) => match read_marker(&marker_path) {
-                Some(found) if found == wanted => {}
-                Some(found) if found.command == command => {
+            // The listing before the marker: mien writes a batch's marker before
+            // anything else in it, so a folder found holding more than a marker being
+            // written has its marker by the time it is read (a shard starting beside
+            // another, as a Slurm array's do, sees the other's folder mid-creation).
+            Ok(_) => match (is_empty(root)?, read_marker(&marker_path)) {
+                (_, Some(found)) if found == wanted => {}
+                (_, Some(found)) if found.command == command => {
                     if !force {
                         return Err(CliError::input(format!(
                             "{} holds the results of a different {command} (its design or stimuli changed); \
@@ -153,21 +157,21 @@ impl Batch {
                         )));
                     }
                 }
-                Some(found) => {
+                (_, Some(found)) => {
                     return Err(CliError::input(format!(
                         "{} holds the results of `mien {}`; choose another --out",
                         shown(root),
                         found.command
                     )));
                 }
-                None if marker_path.exists() => {
+                (_, None) if marker_path.exists() => {
                     return Err(CliError::input(format!(
                         "{} is not a marker mien wrote; remove it to write into this folder",
                         shown(&marker_path)
                     )));
                 }
-                None => {
-                    if !is_empty(root)? {
+                (empty, None) => {
+                    if !empty {
                         if !force {
                             return Err(CliError::input(format!(
                                 "{} exists and mien did not write it (it has no {BATCH_MARKER}); pass --force \
