@@ -146,9 +146,9 @@ impl Batch {
             // anything else in it, so a folder found holding more than a marker being
             // written has its marker by the time it is read (a shard starting beside
             // another, as a Slurm array's do, sees the other's folder mid-creation).
-            Ok(_) => match (is_empty(root)?, read_marker(&marker_path)) {
-                (_, Some(found)) if found == wanted => {}
-                (_, Some(found)) if found.command == command => {
+            Ok(_) => match (is_empty(root)?, marker_at(&marker_path)) {
+                (_, MarkerFound::Ours(found)) if found == wanted => {}
+                (_, MarkerFound::Ours(found)) if found.command == command => {
                     if !force {
                         return Err(CliError::input(format!(
                             "{} holds the results of a different {command} (its design or stimuli changed); \
@@ -157,20 +157,20 @@ impl Batch {
                         )));
                     }
                 }
-                (_, Some(found)) => {
+                (_, MarkerFound::Ours(found)) => {
                     return Err(CliError::input(format!(
                         "{} holds the results of `mien {}`; choose another --out",
                         shown(root),
                         found.command
                     )));
                 }
-                (_, None) if marker_path.exists() => {
+                (_, MarkerFound::Foreign) => {
                     return Err(CliError::input(format!(
                         "{} is not a marker mien wrote; remove it to write into this folder",
                         shown(&marker_path)
                     )));
                 }
-                (empty, None) => {
+                (empty, MarkerFound::Absent) => {
                     if !empty {
                         if !force {
                             return Err(CliError::input(format!(
@@ -389,9 +389,34 @@ pub fn write_shared(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
 }
 
 fn read_marker(path: &Path) -> Option<Marker> {
-    let bytes = std::fs::read(path).ok()?;
-    let marker: Marker = serde_json::from_slice(&bytes).ok()?;
-    (marker.version == BATCH_VERSION).then_some(marker)
+    match marker_at(path) {
+        MarkerFound::Ours(marker) => Some(marker),
+        MarkerFound::Absent | MarkerFound::Foreign => None,
+    }
+}
+
+/// What a batch folder's marker file holds, read once.
+enum MarkerFound {
+    /// No marker file.
+    Absent,
+    /// A marker this mien wrote.
+    Ours(Marker),
+    /// A file of the marker's name that is not one.
+    Foreign,
+}
+
+fn marker_at(path: &Path) -> MarkerFound {
+    let Ok(bytes) = std::fs::read(path) else {
+        return if path.exists() {
+            MarkerFound::Foreign
+        } else {
+            MarkerFound::Absent
+        };
+    };
+    match serde_json::from_slice::<Marker>(&bytes) {
+        Ok(marker) if marker.version == BATCH_VERSION => MarkerFound::Ours(marker),
+        _ => MarkerFound::Foreign,
+    }
 }
 
 /// Whether `root` holds nothing but another process's marker being written.
