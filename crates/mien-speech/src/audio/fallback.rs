@@ -27,7 +27,7 @@ use mien_core::Viseme;
 use crate::{Cue, CueTrack, SymbolSet};
 
 use super::features::{FeatureExtractor, FrameFeatures, SILENCE_DBFS, measure_frames};
-use super::frames::{check_input, frame_count, frame_time_s};
+use super::frames::{check_input, frame_count, frame_time_s, runs_where};
 use super::gate::{Gate, levels_of, noise_floor, reference_level, refine_runs};
 use super::lip_closures::{ClipFrames, mark_lip_closures};
 use super::params::{AudioFallbackParams, Shape};
@@ -224,18 +224,9 @@ pub fn analyse_fallback(
 
     // Shut gaps inside speech, short enough, are a stop's closure: mid-open.
     let gap_fill = frames_of(params.classify.gap_fill_max_s.0);
-    let mut i = 0;
-    while i < n {
-        if speaking[i] {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && !speaking[i] {
-            i += 1;
-        }
-        if start > 0 && i < n && i - start <= gap_fill {
-            decided[start..i]
+    for (start, end) in runs_where(n, |i| !speaking[i]) {
+        if start > 0 && end < n && end - start <= gap_fill {
+            decided[start..end]
                 .iter_mut()
                 .for_each(|d| *d = Some(Viseme::DD));
         }
@@ -277,17 +268,8 @@ pub fn analyse_fallback(
     let sm = &params.smoothing;
     let min_frames = frames_of(sm.min_duration_s.0).max(1);
     let mut classes: Vec<Viseme> = decided.iter().map(|d| d.unwrap_or(Viseme::Sil)).collect();
-    let mut i = 0;
-    while i < n {
-        if decided[i].is_some() {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && decided[i].is_none() {
-            i += 1;
-        }
-        let costs: Vec<f64> = (start..i)
+    for (start, end) in runs_where(n, |i| decided[i].is_none()) {
+        let costs: Vec<f64> = (start..end)
             .flat_map(|k| {
                 let f = &features[k];
                 class_costs(

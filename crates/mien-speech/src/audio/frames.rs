@@ -7,6 +7,24 @@ use super::{AnalysisError, DecodedAudio};
 /// The number of frames of a clip: mien's one frame rule, `floor(d · fps + 1e-9) + 1`.
 pub(crate) use mien_core::frame_count;
 
+/// The maximal runs `start..end` of the frames `0..n` on which `holds` is true, in order.
+pub(crate) fn runs_where(n: usize, holds: impl Fn(usize) -> bool) -> Vec<(usize, usize)> {
+    let mut runs = Vec::new();
+    let mut i = 0;
+    while i < n {
+        if holds(i) {
+            let start = i;
+            while i < n && holds(i) {
+                i += 1;
+            }
+            runs.push((start, i));
+        } else {
+            i += 1;
+        }
+    }
+    runs
+}
+
 /// The time of frame `i` in seconds.
 pub(crate) fn frame_time_s(i: usize, fps: f64) -> f64 {
     i as f64 / fps

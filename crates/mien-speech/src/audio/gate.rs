@@ -3,6 +3,7 @@
 //! of its open runs.
 
 use super::features::{FrameFeatures, SILENCE_DBFS};
+use super::frames::runs_where;
 use super::smoothing::percentile;
 
 /// The noise gate's state machine. Besides the levels, it shuts fast when the level
@@ -82,20 +83,7 @@ pub(super) fn refine_runs(
 ) {
     let n = speaking.len();
     let lead = (g.onset_lead_s.0 * fps).round() as usize;
-    let mut runs = Vec::new();
-    let mut i = 0;
-    while i < n {
-        if !speaking[i] {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && speaking[i] {
-            i += 1;
-        }
-        runs.push((start, i));
-    }
-    for (start, end) in runs {
+    for (start, end) in runs_where(n, |i| speaking[i]) {
         let peak = levels[start..end]
             .iter()
             .copied()

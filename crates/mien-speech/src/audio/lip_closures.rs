@@ -7,6 +7,7 @@
 use mien_core::Viseme;
 
 use super::features::{FrameFeatures, SILENCE_DBFS};
+use super::frames::runs_where;
 use super::params::AudioFallbackParams;
 use super::vowel_classes::is_fricative;
 
@@ -70,17 +71,7 @@ pub(super) fn mark_lip_closures(
             closure_levels[i] < peak - cl.dip_db.0
         })
         .collect();
-    let mut i = 0;
-    while i < n {
-        if !in_dip[i] {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && in_dip[i] {
-            i += 1;
-        }
-        let end = i;
+    for (start, end) in runs_where(n, |i| in_dip[i]) {
         let left = start > 0 && sounding[start - 1];
         let right = end < n && sounding[end];
         let len = end - start;
@@ -162,18 +153,9 @@ pub(super) fn mark_lip_closures(
             && !is_fricative(&features[i], &params.classify)
     };
     let murmur_min = frames_of(cl.murmur_min_s.0).max(1);
-    let mut i = 0;
-    while i < n {
-        if !murmur(i) {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && murmur(i) {
-            i += 1;
-        }
-        if i - start >= murmur_min {
-            decided[start..i]
+    for (start, end) in runs_where(n, murmur) {
+        if end - start >= murmur_min {
+            decided[start..end]
                 .iter_mut()
                 .for_each(|d| *d = Some(Viseme::PP));
         }
@@ -181,17 +163,7 @@ pub(super) fn mark_lip_closures(
     // A lip closure found spans the stop gap next to it (an m running into a p or b, a
     // b's voice bar before its silence), up to the longest closure.
     let extendable = |d: Option<Viseme>| d == Some(Viseme::DD);
-    let mut i = 0;
-    while i < n {
-        if decided[i] != Some(Viseme::PP) {
-            i += 1;
-            continue;
-        }
-        let mut start = i;
-        while i < n && decided[i] == Some(Viseme::PP) {
-            i += 1;
-        }
-        let mut end = i;
+    for (mut start, mut end) in runs_where(n, |i| decided[i] == Some(Viseme::PP)) {
         while start > 0 && end - start < max_len && extendable(decided[start - 1]) {
             start -= 1;
             decided[start] = Some(Viseme::PP);
@@ -200,25 +172,15 @@ pub(super) fn mark_lip_closures(
             decided[end] = Some(Viseme::PP);
             end += 1;
         }
-        i = end;
     }
 
     // A closure is shown for at most show_max_s, at its middle: the evidence says that
     // the lips close somewhere in it, not that they stay shut throughout.
     let show_max = frames_of(cl.show_max_s.0).max(1);
-    let mut i = 0;
-    while i < n {
-        if decided[i] != Some(Viseme::PP) {
-            i += 1;
-            continue;
-        }
-        let start = i;
-        while i < n && decided[i] == Some(Viseme::PP) {
-            i += 1;
-        }
-        if i - start > show_max {
-            let keep = start + (i - start - show_max) / 2;
-            for k in (start..keep).chain(keep + show_max..i) {
+    for (start, end) in runs_where(n, |i| decided[i] == Some(Viseme::PP)) {
+        if end - start > show_max {
+            let keep = start + (end - start - show_max) / 2;
+            for k in (start..keep).chain(keep + show_max..end) {
                 decided[k] = before_closures[k];
             }
         }
