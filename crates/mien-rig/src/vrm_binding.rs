@@ -142,10 +142,10 @@ pub(crate) fn taken_regions<'a>(
         TargetStatus::Driven(drives) => drives.as_slice(),
         _ => &[],
     }) {
-        let regions = match drive.input {
-            Input::Channel(c, _) => vec![c.region()],
-            Input::Viseme(_) => vec![Region::Jaw, Region::Lips],
-            Input::LipSeal => vec![Region::Lips],
+        // A viseme moves the whole mouth: the jaw and the lips.
+        let regions = match drive.input.region() {
+            Some(region) => vec![region],
+            None => vec![Region::Jaw, Region::Lips],
         };
         for region in regions {
             if !taken.iter().any(|(r, _)| *r == region) {
